@@ -1,0 +1,547 @@
+"""The RHES model: state layout, the right-hand side ``rhs(t, x, u, params)``, power flows and stored energy.
+
+Pure physics, no Gymnasium and no road: the road enters as the input vector ``u`` (height, its rate and its
+second rate), with the electrical load and the valve commands. Every line that implements an equation of
+Zheng & Gao 2019 carries its number; readings and corrections follow ``docs/MODEL.md``.
+
+Fluid nodes are integrated in a log-pressure coordinate ``z = ln y``, ``y = ln(1 + 99 P / P_ref)``, in which
+Boes' modulus (eq. 11) is explicit: ``P = P_ref/99 (e^y - 1)``, ``beta = beta_ref y / (2 ln 10)``. The fluid
+content ``g = ln(rho / rho_r)`` (density relative to that at the return pressure) is an explicit function of
+``z`` too, ``g = K [z + S(e^z)] - g_0`` (the exponential integral of the Boes law), and the node equation
+``dz/dt = (net inflow - dV/dt) / (V K e^y)`` is eq. (10)/(26) exactly (``dP/dt = beta dg/dt``). Why: with
+Boes' law a cavitating chamber's pressure sinks like P ~ rho^272 towards zero; as a state, P underflows and
+the solver loses the fluid's mass, while ``z`` stays of order ln P and keeps counting the void, so the fluid
+mass is conserved (docs/MODEL.md, "Cavitation").
+
+The compiled kernel ``evaluate`` returns the derivatives, the power flows of the energy ledger and, on
+request, their analytic Jacobians, which both solvers use.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .params import G, RHESParams
+
+# ---------------------------------------------------------------------------------------------------------
+# State layout
+X_S, V_S, X_US, V_US, Z_A, Z_B, Z_M, V_ACF, OMEGA, CURRENT, VALVE, BYPASS = range(12)
+N_STATE = 12
+STATE_NAMES = (
+    "x_s [m]", "v_s [m/s]", "x_us [m]", "v_us [m/s]", "z_A [-]", "z_B [-]", "z_m [-]",
+    "V_acf [m^3]", "omega [rad/s]", "I [A]", "valve [-]", "bypass [-]",
+)  # fmt: skip
+
+# Inputs u
+U_W, U_WD, U_WDD, U_RL, U_VALVE, U_BYPASS = range(6)
+N_INPUT = 6
+
+# Power flows of the ledger [W]: road input, regenerated, and every loss
+(E_ROAD, E_REGEN, E_COPPER, E_FRICTION, E_MOTOR_MECH, E_LEAKAGE, E_PIPE, E_CHECK_VALVES, E_ACC_PORT,
+ E_BYPASS, E_COMPRESSIBILITY, E_PASSIVE, E_BUMP) = range(13)  # fmt: skip
+N_POWER = 13
+POWER_NAMES = (
+    "road_work", "regenerated", "copper", "shaft_friction", "motor_mechanical", "motor_leakage", "pipe",
+    "check_valves", "accumulator_port", "bypass", "compressibility", "passive_damper", "bump_stop_damping",
+)  # fmt: skip
+
+# Stored energies [J]
+(S_KE_BODY, S_KE_WHEEL, S_SPRING, S_TYRE, S_BUMP, S_GAS, S_SHAFT, S_INDUCTOR) = range(8)
+N_STORED = 8
+STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", "gas", "shaft", "inductor")
+
+# Packed parameter vector (compiled code takes one float array)
+_PNAMES = (
+    "MS", "MUS", "KS", "KT", "C", "KBUMP", "CBUMP", "LBUMP", "XEXT", "XCOMP", "DT0", "MG",
+    "AA", "AB", "X0", "XB0", "VDEAD", "BREF", "PREF", "EOSK", "EOSC0",
+    "KCV", "PLAM", "PSW", "PR", "RPL", "VPL", "KBP", "TAUV",
+    "V0", "PPC", "KAPPA", "KAC", "VEMPTY",
+    "DR", "ETAM", "KLK", "J", "CVISC", "PMB",
+    "KG", "RIN", "LIN", "PASSIVE", "FH0",
+)  # fmt: skip
+for _i, _n in enumerate(_PNAMES):
+    globals()["P_" + _n] = _i
+N_PARAM = len(_PNAMES)
+
+_EULER_GAMMA = 0.5772156649015329
+_LN10 = math.log(10.0)
+
+
+def _series_s(y: float) -> float:
+    """S(y) = sum_k y^k / (k k!), so that Ei(y) = gamma + ln y + S(y) (pure Python twin of ``_eos_s``)."""
+    term, total, k = y, y, 1
+    while abs(term) > 1e-18 * max(abs(total), 1e-300):
+        k += 1
+        term *= y / k
+        total += term / k
+    return total
+
+
+def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
+    """Flatten a parameter set into the float vector the compiled kernel reads (SI units throughout)."""
+    if damper not in ("rhes", "passive"):
+        raise ValueError(f"damper = {damper!r} is not valid; choose 'rhes' or 'passive'")
+    car, cyl, val, acc, mot, gen = (
+        params.car, params.cylinder, params.valves, params.accumulator, params.motor, params.generator,
+    )  # fmt: skip
+    p = np.zeros(N_PARAM)
+    sqrt_2_rho = math.sqrt(2.0 / cyl.rho)
+    p[P_MS], p[P_MUS], p[P_KS], p[P_KT], p[P_C] = car.m_s, car.m_us, car.k_s, car.k_t, car.c
+    p[P_KBUMP], p[P_CBUMP], p[P_LBUMP] = car.k_bump, car.c_bump, car.bump_length
+    p[P_XEXT] = cyl.x0 - car.bump_length  # bump stop engages in extension beyond this deflection [m]
+    p[P_XCOMP] = -(cyl.stroke - cyl.x0) + car.bump_length  # ... and in compression below this one [m]
+    p[P_DT0] = params.static_tyre_deflection
+    p[P_MG] = (car.m_s + car.m_us) * G
+    p[P_AA], p[P_AB] = cyl.area_a, cyl.area_b
+    p[P_X0], p[P_XB0], p[P_VDEAD] = cyl.x0, cyl.stroke - cyl.x0, cyl.dead_volume
+    p[P_BREF], p[P_PREF] = cyl.beta_ref, cyl.p_ref
+    # Boes EOS: ln(rho/rho_r) = K [Ei(y) - Ei(y_r)], y = ln(1 + 99 P / P_ref), K = 2 ln10 P_ref / (99 beta_ref)
+    p[P_EOSK] = 2.0 * _LN10 * cyl.p_ref / (99.0 * cyl.beta_ref)
+    y_r = math.log1p(99.0 * val.p_return / cyl.p_ref)
+    p[P_EOSC0] = p[P_EOSK] * (math.log(y_r) + _series_s(y_r))  # g_0: g = 0 at the return pressure
+    p[P_KCV] = val.c_cv * val.area_cv * sqrt_2_rho
+    p[P_PLAM], p[P_PSW], p[P_PR] = val.p_lam, val.p_sw, val.p_return
+    p[P_RPL] = val.pipe_resistance(cyl.rho, cyl.nu)
+    p[P_VPL] = val.pipe_volume
+    p[P_KBP] = val.c_cv * val.area_bypass * sqrt_2_rho
+    p[P_TAUV] = val.tau_valve
+    p[P_V0], p[P_PPC], p[P_KAPPA] = acc.v0, acc.p_precharge, acc.kappa
+    p[P_KAC] = acc.c_ac * acc.area_port * sqrt_2_rho
+    p[P_VEMPTY] = acc.v_empty
+    p[P_DR], p[P_ETAM] = mot.d_rad, mot.eta_m
+    p[P_KLK] = mot.leakage_coefficient(cyl.nu)
+    p[P_J], p[P_CVISC], p[P_PMB] = mot.inertia, mot.c_visc, mot.p_mech_blend
+    p[P_KG], p[P_RIN], p[P_LIN] = gen.k_g, gen.r_in, gen.l_in
+    p[P_PASSIVE] = 1.0 if damper == "passive" else 0.0
+    p[P_FH0] = val.p_return * (cyl.area_a - cyl.area_b)  # F_h at the initial pressures, on the spring preload
+    return p
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Fluid equation of state (eq. 11, log10 reading)
+
+
+@njit(cache=True, error_model="numpy")
+def _eos_s(y):
+    term = y
+    total = y
+    k = 1.0
+    while abs(term) > 1e-17 * abs(total):
+        k += 1.0
+        term *= y / k
+        total += term / k
+        if k > 200.0:
+            break
+    return total
+
+
+@njit(cache=True, error_model="numpy")
+def eos_pressure(z, p):
+    """Pressure [Pa], Boes bulk modulus [Pa] (eq. 11) and y = e^z at the log-pressure coordinate ``z``.
+
+    eq. (11) with log10: beta = beta_ref/2 log10(99 P / P_ref + 1) = beta_ref y / (2 ln 10).
+    """
+    y = math.exp(z)
+    return p[P_PREF] / 99.0 * math.expm1(y), p[P_BREF] * y / (2.0 * _LN10), y
+
+
+@njit(cache=True, error_model="numpy")
+def fluid_content(z, p):
+    """g = ln(rho / rho_r) [-] of fluid at coordinate ``z``: integral of dP / beta from P_r (eq. 11)."""
+    return p[P_EOSK] * (z + _eos_s(math.exp(z))) - p[P_EOSC0]
+
+
+def z_of_pressure(pressure: float, params_vec: np.ndarray) -> float:
+    """Coordinate z of fluid at an absolute pressure [Pa] > 0."""
+    if not pressure > 0.0:
+        raise ValueError(f"pressure = {pressure!r} Pa is outside its valid range (0, inf)")
+    return math.log(math.log1p(99.0 * pressure / params_vec[P_PREF]))
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Orifice law (eqs. 8, 9, 15) regularised near zero pressure drop (docs/MODEL.md)
+
+
+@njit(cache=True, error_model="numpy")
+def _orifice(dp, k, plam):
+    """Two-way orifice Q = k dp / (dp^2 + plam^2)^(1/4) [m^3/s] and dQ/d(dp)."""
+    r = dp * dp + plam * plam
+    r14 = 1.0 / math.sqrt(math.sqrt(r))
+    return k * dp * r14, k * r14 * (1.0 - dp * dp / (2.0 * r))
+
+
+@njit(cache=True, error_model="numpy")
+def _check_valve(dp, k, plam, psw):
+    """Check valve: the orifice law times the opening factor (1 + tanh(dp / p_sw)) / 2, and its slope."""
+    q, dq = _orifice(dp, k, plam)
+    th = math.tanh(dp / psw)
+    s = 0.5 * (1.0 + th)
+    ds = 0.5 * (1.0 - th * th) / psw
+    return q * s, dq * s + q * ds
+
+
+# Basis of the analytic Jacobian: partials are first taken with respect to these physical variables,
+# then mapped onto the state (X = x_s - x_us, P_i = P(g_i)).
+_B_X, _B_XD, _B_XUS, _B_PA, _B_PB, _B_PM, _B_VACF, _B_OM, _B_I, _B_AV, _B_BP = range(11)
+_NB = 11
+
+
+@njit(cache=True, error_model="numpy")
+def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
+    """Derivatives ``f`` (N_STATE), power flows ``pw`` (N_POWER) and, if ``want_jac``, their Jacobians.
+
+    ``jac`` (N_STATE x N_STATE) and ``jq`` (N_POWER x N_STATE) are d/dx of ``f`` and ``pw``; ``ft`` and
+    ``qt`` their explicit time derivatives through the road (for the Rosenbrock solver). Returns the body
+    acceleration [m/s^2], the damping force [N] and the end-stop penetration [m].
+    """
+    passive = p[P_PASSIVE] > 0.5
+    aa, ab, pr = p[P_AA], p[P_AB], p[P_PR]
+    xs, vs, xus, vus = x[X_S], x[V_S], x[X_US], x[V_US]
+    defl = xs - xus  # eq. (4), positive in extension
+    rate = vs - vus
+    w, wd, wdd = u[U_W], u[U_WD], u[U_WDD]
+    rl = u[U_RL]
+    open_circuit = not (rl < 1e300)
+
+    # --- Tyre: unilateral contact (pushes, never pulls), dynamic load F_t - M g -------------------------
+    dt = p[P_DT0] + w - xus
+    contact = dt > 0.0
+    f_tyre = p[P_KT] * dt if contact else 0.0
+
+    # --- End stops (bump stops at both ends of the stroke) -------------------------------------------------
+    de = defl - p[P_XEXT]
+    de = de if de > 0.0 else 0.0
+    dc = p[P_XCOMP] - defl
+    dc = dc if dc > 0.0 else 0.0
+    cb = p[P_CBUMP] / p[P_LBUMP]
+    f_es = p[P_KBUMP] * (de - dc) + cb * (de + dc) * rate
+    dfes_dx = p[P_KBUMP] * ((1.0 if de > 0.0 else 0.0) + (1.0 if dc > 0.0 else 0.0)) + cb * rate * (
+        (1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0)
+    )
+    dfes_dxd = cb * (de + dc)
+
+    # --- Hydraulics ------------------------------------------------------------------------------------------
+    pa, ba, ya = eos_pressure(x[Z_A], p)
+    pb, bb, yb = eos_pressure(x[Z_B], p)
+    pm, bm, ym = eos_pressure(x[Z_M], p)
+    # dz/dt = dg/dt / (K e^y), dP/dz = beta K e^y
+    ka = 1.0 / (p[P_EOSK] * math.exp(ya))
+    kb = 1.0 / (p[P_EOSK] * math.exp(yb))
+    km = 1.0 / (p[P_EOSK] * math.exp(ym))
+    va = aa * (p[P_X0] - defl) + p[P_VDEAD]  # eq. (5) plus dead volume
+    vb = ab * (p[P_XB0] + defl) + p[P_VDEAD]  # eq. (5) plus dead volume
+    floor = 0.1 * p[P_VDEAD]  # only reached far outside the documented validity (end stops crushed)
+    dva = -aa
+    dvb = ab
+    if va < floor:
+        va, dva = floor, 0.0
+    if vb < floor:
+        vb, dvb = floor, 0.0
+
+    kcv, plam, psw = p[P_KCV], p[P_PLAM], p[P_PSW]
+    qa_in, dqa_in = _check_valve(pr - pa, kcv, plam, psw)  # eq. (9)
+    qa_out, dqa_out = _check_valve(pa - pm, kcv, plam, psw)  # eq. (8)
+    qb_in, dqb_in = _check_valve(pr - pb, kcv, plam, psw)  # eq. (9)
+    qb_out, dqb_out = _check_valve(pb - pm, kcv, plam, psw)  # eq. (8)
+
+    # Accumulator (eqs. 12-15): state V_acf; P_ac from the adiabatic law consistent with eq. (13)
+    v0 = p[P_V0]
+    vacf = x[V_ACF]
+    vacf_p = vacf if vacf > 0.0 else 0.0
+    vgas = v0 - vacf_p  # eq. (14)
+    kap = p[P_KAPPA]
+    pac = p[P_PPC] * (v0 / vgas) ** kap  # eq. (12) inverted: V_acf = V0 [1 - (P_pc/P_ac)^(1/k)]
+    dpac = kap * pac / vgas  # dP_ac/dV_acf, eq. (13)
+    av = x[VALVE]
+    av = 0.0 if av < 0.0 else (1.0 if av > 1.0 else av)
+    dp_ac = pm - pac
+    h_ac, dh_ac = _orifice(dp_ac, p[P_KAC], plam)  # eq. (15), regularised
+    th = math.tanh(dp_ac / psw)
+    s_ac = 0.5 * (1.0 + th)
+    ds_ac = 0.5 * (1.0 - th * th) / psw
+    ve = p[P_VEMPTY]
+    phi = vacf_p / (vacf_p + ve)  # an empty accumulator cannot discharge
+    dphi = ve / ((vacf_p + ve) * (vacf_p + ve)) if vacf > 0.0 else 0.0
+    gate = s_ac + (1.0 - s_ac) * phi
+    q_ac = av * h_ac * gate
+    dqac_dpm = av * (dh_ac * gate + h_ac * ds_ac * (1.0 - phi))
+    dqac_dv = -dqac_dpm * dpac + av * h_ac * (1.0 - s_ac) * dphi
+    dqac_dav = h_ac * gate
+
+    # Motor and pipe (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot, dP_mot = P_m - P_r - R_pl Q_m
+    dr, klk, rpl = p[P_DR], p[P_KLK], p[P_RPL]
+    om = x[OMEGA]
+    den = 1.0 + klk * rpl
+    dpr = pm - pr
+    q_m = (dr * om + klk * dpr) / den
+    dpmot = dpr - rpl * q_m
+    dqm_dpm, dqm_dom = klk / den, dr / den
+    ddp_dpm, ddp_dom = 1.0 / den, -rpl * dr / den
+    # eq. (21) with a loss that never creates energy: eta_m when the fluid drives the shaft,
+    # 1/eta_m when the shaft drives the fluid, blended over p_mech_blend watts of hydraulic power.
+    ph = dr * dpmot * om
+    xm = ph / p[P_PMB]
+    thm = math.tanh(xm)
+    eta = p[P_ETAM]
+    cf = (1.0 - eta) if xm >= 0.0 else (1.0 / eta - 1.0)
+    t_m = dr * dpmot * (1.0 - cf * thm)
+    sech2 = 1.0 - thm * thm
+    dtm_ddp = dr * (1.0 - cf * thm) - dr * dpmot * cf * sech2 * dr * om / p[P_PMB]
+    dtm_dom_direct = -dr * dpmot * cf * sech2 * dr * dpmot / p[P_PMB]
+    dtm_dpm = dtm_ddp * ddp_dpm
+    dtm_dom = dtm_ddp * ddp_dom + dtm_dom_direct
+
+    # Bypass valve (extension beyond the paper): motor line -> return, opening b of the full area
+    bp = x[BYPASS]
+    bp = 0.0 if bp < 0.0 else (1.0 if bp > 1.0 else bp)
+    h_bp, dh_bp = _orifice(dpr, p[P_KBP], plam)
+    q_bp = bp * h_bp
+
+    # Node balances: dg/dt = (net inflow - dV/dt) / V, i.e. eq. (10) and eq. (26) with dP = beta dg
+    n_a = qa_in - qa_out + aa * rate  # eq. (10), A: V_A = A_A (X0 - X)
+    n_b = qb_in - qb_out - ab * rate  # eq. (10), B: V_B = A_B (X0 + X)
+    vm = p[P_VPL] + vacf_p  # eq. (27)
+    n_m = qa_out + qb_out - q_ac - q_m - q_bp  # eq. (26)
+
+    # Forces: F_h = P_A A_A - P_B A_B replaces the damper of eq. (3), minus its static value
+    if passive:
+        f_d = p[P_C] * rate  # eq. (3) damper
+    else:
+        f_d = pa * aa - pb * ab - p[P_FH0]
+    ms, mus = p[P_MS], p[P_MUS]
+    acc_s = (-p[P_KS] * defl - f_d - f_es) / ms  # eq. (3), body
+    acc_us = (p[P_KS] * defl + f_d + f_es + f_tyre - p[P_MG]) / mus  # eq. (3), wheel, unilateral tyre
+
+    cur = x[CURRENT]
+    f[X_S] = vs
+    f[V_S] = acc_s
+    f[X_US] = vus
+    f[V_US] = acc_us
+    tauv = p[P_TAUV]
+    if passive:
+        for i in range(Z_A, N_STATE):
+            f[i] = 0.0
+    else:
+        f[Z_A] = ka * n_a / va
+        f[Z_B] = kb * n_b / vb
+        f[Z_M] = km * n_m / vm
+        f[V_ACF] = q_ac  # eq. (13) in volume form: dV_acf/dt = Q_ac
+        f[OMEGA] = (t_m - p[P_CVISC] * om - p[P_KG] * cur) / p[P_J]  # eqs. (19), (20), (29)
+        if open_circuit:
+            f[CURRENT] = 0.0
+        else:
+            f[CURRENT] = (p[P_KG] * om - cur * (p[P_RIN] + rl)) / p[P_LIN]  # eqs. (30), (31)
+        f[VALVE] = (u[U_VALVE] - x[VALVE]) / tauv
+        f[BYPASS] = (u[U_BYPASS] - x[BYPASS]) / tauv
+
+    # --- Power flows [W] ---------------------------------------------------------------------------------------
+    for i in range(N_POWER):
+        pw[i] = 0.0
+    pw[E_ROAD] = (f_tyre - p[P_MG]) * wd
+    pw[E_BUMP] = cb * (de + dc) * rate * rate
+    if passive:
+        pw[E_PASSIVE] = p[P_C] * rate * rate
+    else:
+        rl_eff = 0.0 if open_circuit else rl
+        pw[E_REGEN] = cur * cur * rl_eff  # eq. (33)
+        pw[E_COPPER] = cur * cur * p[P_RIN]
+        pw[E_FRICTION] = p[P_CVISC] * om * om
+        pw[E_MOTOR_MECH] = ph * cf * thm
+        pw[E_LEAKAGE] = klk * dpmot * dpmot
+        pw[E_PIPE] = rpl * q_m * q_m
+        pw[E_CHECK_VALVES] = (pr - pa) * qa_in + (pa - pm) * qa_out + (pr - pb) * qb_in + (pb - pm) * qb_out
+        pw[E_ACC_PORT] = dp_ac * q_ac
+        pw[E_BYPASS] = dpr * q_bp
+        pw[E_COMPRESSIBILITY] = (pa - pr) * n_a + (pb - pr) * n_b + (pm - pr) * n_m
+
+    if want_jac:
+        d = np.zeros((N_STATE, _NB))
+        dq = np.zeros((N_POWER, _NB))
+        kc = p[P_KT] if contact else 0.0
+        # mechanics
+        if passive:
+            dfd_dxd = p[P_C]
+            dfd_dpa = 0.0
+            dfd_dpb = 0.0
+        else:
+            dfd_dxd = 0.0
+            dfd_dpa = aa
+            dfd_dpb = -ab
+        d[V_S, _B_X] = (-p[P_KS] - dfes_dx) / ms
+        d[V_S, _B_XD] = (-dfd_dxd - dfes_dxd) / ms
+        d[V_S, _B_PA] = -dfd_dpa / ms
+        d[V_S, _B_PB] = -dfd_dpb / ms
+        d[V_US, _B_X] = (p[P_KS] + dfes_dx) / mus
+        d[V_US, _B_XD] = (dfd_dxd + dfes_dxd) / mus
+        d[V_US, _B_XUS] = -kc / mus
+        d[V_US, _B_PA] = dfd_dpa / mus
+        d[V_US, _B_PB] = dfd_dpb / mus
+        if not passive:
+            # chamber A (partials of dg/dt; scaled to dz/dt below)
+            d[Z_A, _B_PA] = (-dqa_in - dqa_out) / va
+            d[Z_A, _B_PM] = dqa_out / va
+            d[Z_A, _B_X] = -n_a * dva / (va * va)
+            d[Z_A, _B_XD] = aa / va
+            # chamber B
+            d[Z_B, _B_PB] = (-dqb_in - dqb_out) / vb
+            d[Z_B, _B_PM] = dqb_out / vb
+            d[Z_B, _B_X] = -n_b * dvb / (vb * vb)
+            d[Z_B, _B_XD] = -ab / vb
+            # motor line
+            dnm_dpm = -dqa_out - dqb_out - dqac_dpm - dqm_dpm - bp * dh_bp
+            dnm_dv = -dqac_dv
+            d[Z_M, _B_PA] = dqa_out / vm
+            d[Z_M, _B_PB] = dqb_out / vm
+            d[Z_M, _B_PM] = dnm_dpm / vm
+            d[Z_M, _B_VACF] = dnm_dv / vm - (n_m / (vm * vm) if vacf > 0.0 else 0.0)
+            d[Z_M, _B_OM] = -dqm_dom / vm
+            d[Z_M, _B_AV] = -dqac_dav / vm
+            d[Z_M, _B_BP] = -h_bp / vm
+            # accumulator
+            d[V_ACF, _B_PM] = dqac_dpm
+            d[V_ACF, _B_VACF] = dqac_dv
+            d[V_ACF, _B_AV] = dqac_dav
+            # shaft and generator
+            d[OMEGA, _B_PM] = dtm_dpm / p[P_J]
+            d[OMEGA, _B_OM] = (dtm_dom - p[P_CVISC]) / p[P_J]
+            d[OMEGA, _B_I] = -p[P_KG] / p[P_J]
+            if not open_circuit:
+                d[CURRENT, _B_OM] = p[P_KG] / p[P_LIN]
+                d[CURRENT, _B_I] = -(p[P_RIN] + rl) / p[P_LIN]
+            d[VALVE, _B_AV] = -1.0 / tauv
+            d[BYPASS, _B_BP] = -1.0 / tauv
+
+            # power flows
+            if not open_circuit:
+                dq[E_REGEN, _B_I] = 2.0 * cur * rl
+            dq[E_COPPER, _B_I] = 2.0 * cur * p[P_RIN]
+            dq[E_FRICTION, _B_OM] = 2.0 * p[P_CVISC] * om
+            dphi_dph = cf * (thm + xm * sech2)
+            dq[E_MOTOR_MECH, _B_PM] = dphi_dph * dr * om * ddp_dpm
+            dq[E_MOTOR_MECH, _B_OM] = dphi_dph * dr * (dpmot + om * ddp_dom)
+            dq[E_LEAKAGE, _B_PM] = 2.0 * klk * dpmot * ddp_dpm
+            dq[E_LEAKAGE, _B_OM] = 2.0 * klk * dpmot * ddp_dom
+            dq[E_PIPE, _B_PM] = 2.0 * rpl * q_m * dqm_dpm
+            dq[E_PIPE, _B_OM] = 2.0 * rpl * q_m * dqm_dom
+            dq[E_CHECK_VALVES, _B_PA] = -qa_in - (pr - pa) * dqa_in + qa_out + (pa - pm) * dqa_out
+            dq[E_CHECK_VALVES, _B_PB] = -qb_in - (pr - pb) * dqb_in + qb_out + (pb - pm) * dqb_out
+            dq[E_CHECK_VALVES, _B_PM] = -qa_out - (pa - pm) * dqa_out - qb_out - (pb - pm) * dqb_out
+            dq[E_ACC_PORT, _B_PM] = q_ac + dp_ac * dqac_dpm
+            dq[E_ACC_PORT, _B_VACF] = -dpac * q_ac + dp_ac * dqac_dv
+            dq[E_ACC_PORT, _B_AV] = dp_ac * dqac_dav
+            dq[E_BYPASS, _B_PM] = q_bp + dpr * bp * dh_bp
+            dq[E_BYPASS, _B_BP] = dpr * h_bp
+            # compressibility: sum (P_i - P_r) N_i
+            dna_dpa = -dqa_in - dqa_out
+            dnb_dpb = -dqb_in - dqb_out
+            dq[E_COMPRESSIBILITY, _B_PA] = n_a + (pa - pr) * dna_dpa + (pm - pr) * dqa_out
+            dq[E_COMPRESSIBILITY, _B_PB] = n_b + (pb - pr) * dnb_dpb + (pm - pr) * dqb_out
+            dq[E_COMPRESSIBILITY, _B_PM] = (pa - pr) * dqa_out + (pb - pr) * dqb_out + n_m + (pm - pr) * dnm_dpm
+            dq[E_COMPRESSIBILITY, _B_XD] = (pa - pr) * aa - (pb - pr) * ab
+            dq[E_COMPRESSIBILITY, _B_VACF] = (pm - pr) * dnm_dv
+            dq[E_COMPRESSIBILITY, _B_OM] = -(pm - pr) * dqm_dom
+            dq[E_COMPRESSIBILITY, _B_AV] = -(pm - pr) * dqac_dav
+            dq[E_COMPRESSIBILITY, _B_BP] = -(pm - pr) * h_bp
+        else:
+            dq[E_PASSIVE, _B_XD] = 2.0 * p[P_C] * rate
+        dq[E_ROAD, _B_XUS] = -kc * wd
+        dq[E_BUMP, _B_X] = cb * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0)) * rate * rate
+        dq[E_BUMP, _B_XD] = 2.0 * cb * (de + dc) * rate
+
+        # map the basis onto the state: dP_i/dz_i = beta_i K e^y_i
+        sa, sb, sm = ba / ka, bb / kb, bm / km
+        for r in range(N_STATE):
+            _map_row(d, r, jac, sa, sb, sm)
+        if not passive:
+            for j in range(N_STATE):
+                jac[Z_A, j] *= ka
+                jac[Z_B, j] *= kb
+                jac[Z_M, j] *= km
+            jac[Z_A, Z_A] -= f[Z_A] * ya  # d/dz of the 1/(K e^y) factor
+            jac[Z_B, Z_B] -= f[Z_B] * yb
+            jac[Z_M, Z_M] -= f[Z_M] * ym
+        jac[X_S, V_S] = 1.0
+        jac[X_US, V_US] = 1.0
+        for r in range(N_POWER):
+            _map_row(dq, r, jq, sa, sb, sm)
+        # explicit time dependence through the road w(t)
+        for i in range(N_STATE):
+            ft[i] = 0.0
+        for i in range(N_POWER):
+            qt[i] = 0.0
+        ft[V_US] = kc * wd / mus
+        qt[E_ROAD] = kc * wd * wd + (f_tyre - p[P_MG]) * wdd
+
+    pen = de if de > dc else dc
+    return acc_s, f_d, pen
+
+
+@njit(cache=True, error_model="numpy")
+def _map_row(d, r, out, ba, bb, bm):
+    out[r, X_S] = d[r, _B_X]
+    out[r, X_US] = -d[r, _B_X] + d[r, _B_XUS]
+    out[r, V_S] = d[r, _B_XD]
+    out[r, V_US] = -d[r, _B_XD]
+    out[r, Z_A] = d[r, _B_PA] * ba
+    out[r, Z_B] = d[r, _B_PB] * bb
+    out[r, Z_M] = d[r, _B_PM] * bm
+    out[r, V_ACF] = d[r, _B_VACF]
+    out[r, OMEGA] = d[r, _B_OM]
+    out[r, CURRENT] = d[r, _B_I]
+    out[r, VALVE] = d[r, _B_AV]
+    out[r, BYPASS] = d[r, _B_BP]
+
+
+@njit(cache=True, error_model="numpy")
+def stored_energy(x, w, p, out):
+    """Stored energies [J] (STORED_NAMES) of state ``x`` on road height ``w`` [m]."""
+    defl = x[X_S] - x[X_US]
+    out[S_KE_BODY] = 0.5 * p[P_MS] * x[V_S] ** 2
+    out[S_KE_WHEEL] = 0.5 * p[P_MUS] * x[V_US] ** 2
+    out[S_SPRING] = 0.5 * p[P_KS] * defl * defl
+    dt = p[P_DT0] + w - x[X_US]
+    # tyre spring plus gravity relative to the road: in contact this is k_t (w - x_us)^2 / 2 + const
+    out[S_TYRE] = (0.5 * p[P_KT] * dt * dt if dt > 0.0 else 0.0) + p[P_MG] * (x[X_US] - w)
+    de = defl - p[P_XEXT]
+    de = de if de > 0.0 else 0.0
+    dc = p[P_XCOMP] - defl
+    dc = dc if dc > 0.0 else 0.0
+    out[S_BUMP] = 0.5 * p[P_KBUMP] * (de * de + dc * dc)
+    vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
+    vgas = p[P_V0] - vacf
+    pac = p[P_PPC] * (p[P_V0] / vgas) ** p[P_KAPPA]
+    # adiabatic gas (eqs. 12-14) net of the return pressure acting on the fluid it displaced
+    out[S_GAS] = (pac * vgas - p[P_PPC] * p[P_V0]) / (p[P_KAPPA] - 1.0) - p[P_PR] * vacf
+    out[S_SHAFT] = 0.5 * p[P_J] * x[OMEGA] ** 2
+    out[S_INDUCTOR] = 0.5 * p[P_LIN] * x[CURRENT] ** 2
+
+
+def initial_state(params_vec: np.ndarray, valve: float = 1.0, bypass: float = 0.0) -> np.ndarray:
+    """The rest start of docs/MODEL.md: at rest on the road, every pressure at the return pressure,
+    accumulator empty at its pre-charge, shaft and current at zero, valves at their held openings."""
+    x = np.zeros(N_STATE)
+    x[Z_A] = x[Z_B] = x[Z_M] = z_of_pressure(params_vec[P_PR], params_vec)
+    x[VALVE] = valve
+    x[BYPASS] = bypass
+    return x
+
+
+def rhs(t: float, x: np.ndarray, u: np.ndarray, params: RHESParams | np.ndarray, damper: str = "rhes"):
+    """Right-hand side dx/dt of the RHES model (python-control's ``updfcn(t, x, u, params)`` convention).
+
+    Args:
+        t: time [s] (the model is time-invariant; the road enters through ``u``).
+        x: state, laid out as ``STATE_NAMES``.
+        u: inputs ``[w, dw/dt, d2w/dt2, R_L, valve_cmd, bypass_cmd]`` in m, m/s, m/s^2, ohm, -, -.
+        params: an ``RHESParams`` or a vector from ``pack``.
+        damper: ``"rhes"`` or ``"passive"`` (ignored when ``params`` is already packed).
+    """
+    p = pack(params, damper) if isinstance(params, RHESParams) else np.asarray(params, float)
+    f = np.empty(N_STATE)
+    pw = np.empty(N_POWER)
+    dummy = np.empty((1, 1))
+    evaluate(np.asarray(x, float), np.asarray(u, float), p, f, pw, False, dummy, dummy, f, pw)
+    return f

@@ -1,0 +1,272 @@
+"""``simulate``: drive the RHES (or the passive damper) over a road and return a ``Trajectory``.
+
+Inputs that a controller would set (load, accumulator valve, bypass) are a constant or a callable of time;
+a callable is sampled at the start of every control interval (10 ms by default, the env's) and held, so a
+controller's schedule replays offline exactly as the env applied it.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from . import model as M
+from .params import RHESParams
+from .road import Road
+from .solvers import make_solver
+
+SAMPLE_FIELDS = (
+    ("t", "s"), ("w", "m"), ("x_s", "m"), ("v_s", "m/s"), ("x_us", "m"), ("v_us", "m/s"), ("a_s", "m/s^2"),
+    ("travel", "m"), ("p_a", "Pa"), ("p_b", "Pa"), ("p_m", "Pa"), ("p_ac", "Pa"), ("v_acf", "m^3"),
+    ("omega", "rad/s"), ("current", "A"), ("damping_force", "N"), ("power", "W"), ("tyre_load", "N"),
+    ("load", "ohm"), ("valve", "-"), ("bypass", "-"), ("penetration", "m"),
+)  # fmt: skip
+
+
+@dataclass
+class Trajectory:
+    """Samples of one run (arrays named as ``SAMPLE_FIELDS``, SI units) and its energy ledger.
+
+    ``damping_force`` is the suspension force beyond its static value, positive when it resists extension
+    (F_h - F_h0 for the RHES, c dX/dt for the passive damper). ``tyre_load`` is the dynamic tyre load
+    F_t - (m_s + m_us) g. ``power`` is the regenerated power I^2 R_L (eq. 33).
+    """
+
+    data: dict
+    energy: dict
+    damper: str
+    solver: str
+    speed: float
+    road_power_bound_w: float | None
+    stats: dict = field(default_factory=dict)
+    wall_time_s: float = 0.0
+
+    def __getattr__(self, name):
+        data = self.__dict__.get("data")
+        if data is not None and name in data:
+            return data[name]
+        raise AttributeError(name)
+
+    @property
+    def duration(self) -> float:
+        """Simulated time [s]."""
+        return float(self.data["t"][-1] - self.data["t"][0])
+
+    def summary(self) -> dict:
+        """Scalar results: powers in W, accelerations in m/s^2, forces in N, travel in m, energies in J."""
+        d = self.data
+        t = d["t"]
+        dur = self.duration
+
+        def mean(a):
+            return float(np.trapezoid(a, t) / dur) if dur > 0 else float(a[0])
+
+        def rms(a):
+            return math.sqrt(max(mean(a * a), 0.0))
+
+        road = self.energy["road_work"]
+        out = {
+            "duration_s": dur,
+            "mean_power_w": self.energy["regenerated"] / dur if dur > 0 else 0.0,
+            "peak_power_w": float(np.max(d["power"])),
+            "rms_body_accel_mps2": rms(d["a_s"]),
+            "mean_abs_damping_force_n": mean(np.abs(d["damping_force"])),
+            "rms_travel_m": rms(d["travel"] - d["travel"][0]),
+            "rms_dynamic_tyre_load_n": rms(d["tyre_load"]),
+            "max_penetration_m": float(np.max(d["penetration"])),
+            "road_work_j": road,
+            "road_power_w": road / dur if dur > 0 else 0.0,
+            "regenerated_j": self.energy["regenerated"],
+            "harvest_share": self.energy["regenerated"] / road if road > 0 else 0.0,
+            "ledger_residual_j": self.energy["residual"],
+            "ledger_residual_rel": self.energy["residual"] / road if road > 0 else abs(self.energy["residual"]),
+        }
+        if self.road_power_bound_w is not None:
+            out["road_power_bound_w"] = self.road_power_bound_w
+        return out
+
+
+def _as_schedule(name: str, value, lo: float, hi: float, allow_inf: bool = False):
+    """Validate a held input: a number in [lo, hi] (or inf where allowed), or a callable of time."""
+    if callable(value):
+        return value, None
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} = {value!r} must be a number or a callable t -> value") from None
+    if allow_inf and v == math.inf:
+        return None, v
+    if not (math.isfinite(v) and lo <= v <= hi) or (name == "load" and v <= 0.0):
+        rng = "(0, inf]" if allow_inf else f"[{lo:g}, {hi:g}]"
+        raise ValueError(f"{name} = {value!r} is outside its valid range {rng}")
+    return None, v
+
+
+def _sample_schedule(name, fn, t, lo, hi):
+    v = fn(t)
+    try:
+        v = float(v)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name}({t:.4f}) returned {v!r}, not a number") from None
+    if not (math.isfinite(v) and lo <= v <= hi) or (name == "load" and v <= 0.0):
+        rng = "(0, 1e6]" if name == "load" else f"[{lo:g}, {hi:g}]"
+        raise ValueError(f"{name}({t:.4f}) = {v!r} is outside its valid range {rng} (an open circuit only as a constant)")
+    return v
+
+
+def simulate(
+    params: RHESParams | None = None,
+    road: Road | None = None,
+    speed: float = 10.0,
+    load=20.0,
+    duration: float | None = None,
+    damper: str = "rhes",
+    solver: str = "reference",
+    valve=1.0,
+    bypass=0.0,
+    control_interval: float = 0.01,
+    sample_interval: float = 0.001,
+    rtol: float | None = None,
+    progress: bool = False,
+) -> Trajectory:
+    """Simulate the quarter car with the RHES (or the passive damper) over a road at a constant speed.
+
+    Args:
+        params: the parameter set (defaults of docs/MODEL.md if None).
+        road: a ``Road`` (a 100 m class C ISO road with seed 0 if None).
+        speed: vehicle speed [m/s], > 0.
+        load: electrical load R_L [ohm] in (0, 1e6], ``math.inf`` for an open circuit, or a callable t -> ohm.
+        duration: simulated time [s]; None drives the whole road.
+        damper: ``"rhes"`` or ``"passive"`` (the conventional damper c of Table 2; hydraulics frozen).
+        solver: ``"reference"`` (scipy Radau, tight) or ``"fast"`` (compiled RODAS4, the env's).
+        valve: accumulator-port valve opening in [0, 1] (1 = the paper's open port), or a callable.
+        bypass: bypass-valve opening in [0, 1] (0 = the paper's system), or a callable.
+        control_interval: how often callables are sampled [s]; a whole multiple of ``sample_interval``.
+        sample_interval: output spacing [s].
+        rtol: solver tolerance (defaults: 1e-9 reference, 1e-4 fast).
+        progress: show a progress bar.
+    """
+    params = RHESParams() if params is None else params
+    if not isinstance(params, RHESParams):
+        raise ValueError(f"params = {params!r} must be an RHESParams")
+    road = Road.iso8608("C", 100.0, seed=0) if road is None else road
+    if not isinstance(road, Road):
+        raise ValueError(f"road = {road!r} must be a Road")
+    try:
+        speed = float(speed)
+    except (TypeError, ValueError):
+        raise ValueError(f"speed = {speed!r} must be a number in m/s") from None
+    if not (math.isfinite(speed) and 0.0 < speed <= 60.0):
+        raise ValueError(f"speed = {speed!r} m/s is outside its valid range (0, 60]")
+    load_fn, load_c = _as_schedule("load", load, 0.0, 1e6, allow_inf=True)
+    valve_fn, valve_c = _as_schedule("valve", valve, 0.0, 1.0)
+    bypass_fn, bypass_c = _as_schedule("bypass", bypass, 0.0, 1.0)
+    for name, v in (("control_interval", control_interval), ("sample_interval", sample_interval)):
+        if not (isinstance(v, (int, float)) and math.isfinite(v) and 1e-5 <= v <= 1.0):
+            raise ValueError(f"{name} = {v!r} s is outside its valid range [1e-5, 1]")
+    ratio = control_interval / sample_interval
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise ValueError(
+            f"control_interval = {control_interval!r} s must be a whole multiple of sample_interval = "
+            f"{sample_interval!r} s"
+        )
+    per_control = int(round(ratio))
+    max_duration = road.length / speed
+    if duration is None:
+        duration = max_duration
+    try:
+        duration = float(duration)
+    except (TypeError, ValueError):
+        raise ValueError(f"duration = {duration!r} must be a number in s") from None
+    if not (math.isfinite(duration) and 0.0 < duration <= max_duration * (1 + 1e-12)):
+        raise ValueError(
+            f"duration = {duration!r} s is outside its valid range (0, {max_duration:g}] "
+            f"(the road's {road.length:g} m at {speed:g} m/s)"
+        )
+    if solver not in ("reference", "fast"):
+        raise ValueError(f"solver = {solver!r} is not valid; choose 'reference' or 'fast'")
+    p = M.pack(params, damper)
+
+    n = int(math.floor(duration / sample_interval + 1e-9))
+    times = np.arange(n + 1) * sample_interval
+    if times[-1] < duration - 1e-12:
+        times = np.append(times, duration)
+    nt = times.size
+    data = {name: np.zeros(nt) for name, _ in SAMPLE_FIELDS}
+    data["t"] = times
+
+    sol = make_solver(solver, p, road, speed, rtol)
+    x = M.initial_state(p, valve=valve_c if valve_c is not None else float(valve_fn(0.0)), bypass=0.0)
+    x[M.BYPASS] = bypass_c if bypass_c is not None else float(bypass_fn(0.0))
+    sol.reset(x, 0.0)
+    stored0 = np.empty(M.N_STORED)
+    w0 = road.in_time(0.0, speed)[0]
+    M.stored_energy(x, float(w0), p, stored0)
+
+    f = np.empty(M.N_STATE)
+    pw = np.empty(M.N_POWER)
+    dummy = np.empty((1, 1))
+    u = np.zeros(M.N_INPUT)
+    cmd = [0.0, 0.0, 0.0]
+
+    def record(i, xs):
+        from .solvers.fast import road_inputs
+
+        road_inputs(times[i], road.knots, road.z, road.dz, road.x_start, speed, u)
+        u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
+        acc_s, f_d, pen = M.evaluate(xs, u, p, f, pw, False, dummy, dummy, f, pw)
+        pa = M.eos_pressure(xs[M.Z_A], p)[0]
+        pb = M.eos_pressure(xs[M.Z_B], p)[0]
+        pm = M.eos_pressure(xs[M.Z_M], p)[0]
+        vacf = max(xs[M.V_ACF], 0.0)
+        row = (
+            times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], acc_s, xs[M.X_S] - xs[M.X_US],
+            pa, pb, pm, p[M.P_PPC] * (p[M.P_V0] / (p[M.P_V0] - vacf)) ** p[M.P_KAPPA], vacf, xs[M.OMEGA],
+            xs[M.CURRENT], f_d, pw[M.E_REGEN], max(p[M.P_KT] * (p[M.P_DT0] + u[M.U_W] - xs[M.X_US]), 0.0) - p[M.P_MG],
+            cmd[0], xs[M.VALVE], xs[M.BYPASS], pen,
+        )  # fmt: skip
+        for (name, _), v in zip(SAMPLE_FIELDS, row):
+            if not math.isfinite(v):
+                raise FloatingPointError(f"simulate: {name} = {v!r} at t = {times[i]:.4f} s (state {xs!r})")
+            data[name][i] = v
+
+    def command(t):
+        cmd[0] = load_c if load_fn is None else _sample_schedule("load", load_fn, t, 0.0, 1e6)
+        cmd[1] = valve_c if valve_fn is None else _sample_schedule("valve", valve_fn, t, 0.0, 1.0)
+        cmd[2] = bypass_c if bypass_fn is None else _sample_schedule("bypass", bypass_fn, t, 0.0, 1.0)
+
+    import time as _time
+
+    start = _time.perf_counter()
+    command(0.0)
+    record(0, x)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=nt - 1, desc=f"simulate ({solver})", unit="ms", unit_scale=sample_interval * 1e3)
+    for i in range(1, nt):
+        if (i - 1) % per_control == 0:
+            command(times[i - 1])
+        xs = sol.advance(times[i], cmd[0], cmd[1], cmd[2])
+        record(i, xs)
+        if bar is not None:
+            bar.update(1)
+    if bar is not None:
+        bar.close()
+    wall = _time.perf_counter() - start
+
+    stored1 = np.empty(M.N_STORED)
+    M.stored_energy(sol.x, float(data["w"][-1]), p, stored1)
+    energy = {name: float(v) for name, v in zip(M.POWER_NAMES, sol.q)}
+    for name, a, b in zip(M.STORED_NAMES, stored0, stored1):
+        energy["delta_" + name] = float(b - a)
+    out = sum(v for k, v in energy.items() if k != "road_work")
+    energy["residual"] = energy["road_work"] - out
+    bound = None
+    if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
+        bound = road.input_power(speed, params.car.k_t)
+    stats = sol.stats_dict() if hasattr(sol, "stats_dict") else dict(getattr(sol, "stats", {}))
+    return Trajectory(data, energy, damper, solver, speed, bound, stats, wall)

@@ -1,0 +1,424 @@
+"""The fast solver: an adaptive, L-stable Rosenbrock method (RODAS4) compiled with numba.
+
+Why this method: the chambers and the motor line relax in tens of microseconds and the check valves switch
+inside every wheel cycle, so explicit or fixed-step schemes are either unstable or wrong. A Rosenbrock
+method needs no Newton iteration: one LU of ``I/(h gamma) - J`` per step with the model's analytic Jacobian
+(``model.evaluate``), six right-hand sides, and an embedded third-order error estimate. Everything runs in
+compiled code; the road is a Hermite table evaluated in place, not a harmonic sum.
+
+The energy ledger's power flows are integrated as extra (quadrature) components of the same method, with
+their own analytic Jacobian rows, so they keep the method's order. Their error is controlled on each
+``advance`` call's own increment (never against a running total, which would let the current transient
+after a load change slip through).
+
+Coefficients: Hairer & Wanner, Solving ODEs II, RODAS (METH = 1), in the form of their ``rodas.f``.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .. import model as M
+from ..road import hermite
+
+# RODAS4 coefficients (Hairer & Wanner, rodas.f, METH = 1)
+_C2, _C3, _C4 = 0.386, 0.21, 0.63
+_GAMMA = 0.25
+_D1, _D2, _D3, _D4 = 0.25, -0.1043, 0.1035, -0.3620000000000023e-01
+_A21 = 0.1544000000000000e01
+_A31, _A32 = 0.9466785280815826e00, 0.2557011698983284e00
+_A41, _A42, _A43 = 0.3314825187068521e01, 0.2896124015972201e01, 0.9986419139977817e00
+_A51, _A52, _A53, _A54 = 0.1221224509226641e01, 0.6019134481288629e01, 0.1253708332932087e02, -0.6878860361058950e00
+_C21 = -0.5668800000000000e01
+_C31, _C32 = -0.2430093356833875e01, -0.2063599157091915e00
+_C41, _C42, _C43 = -0.1073529058151375e00, -0.9594562251023355e01, -0.2047028614809616e02
+_C51, _C52, _C53, _C54 = 0.7496443313967647e01, -0.1024680431464352e02, -0.3399990352819905e02, 0.1170890893206160e02
+_C61, _C62, _C63, _C64, _C65 = (
+    0.8083246795921522e01, -0.7981132988064893e01, -0.3152159432874371e02, 0.1631930543123136e02,
+    -0.6058818238834054e01,
+)  # fmt: skip
+
+NS = M.N_STATE
+NQ = M.N_POWER
+# statistics slots
+ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN = range(5)
+N_STATS = 5
+
+# Typical magnitudes of the state: absolute tolerances are rtol times these (x in m, v in m/s, z in -,
+# V_acf in m^3, omega in rad/s, I in A, valves in -). The pressure coordinates z are controlled in absolute
+# terms only (STATE_RELATIVE = 0): an error dz is a relative pressure error of about dz, whatever z is.
+STATE_SCALE = np.array([1e-2, 1e-1, 1e-2, 1e-1, 1.0, 1.0, 1.0, 1e-5, 1e2, 1.0, 1.0, 1.0])
+STATE_RELATIVE = np.array([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0])
+ENERGY_ATOL = 1e-6  # [J] absolute floor of the per-step energy error
+H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constants
+
+
+@njit(cache=True, error_model="numpy")
+def road_inputs(t, knots, z, dz, x_start, speed, u):
+    """Fill u[U_W], u[U_WD], u[U_WDD] with the road height, its rate and its second rate at time t."""
+    val, d1, d2 = hermite(x_start + speed * t, knots, z, dz)
+    u[M.U_W] = val
+    u[M.U_WD] = speed * d1
+    u[M.U_WDD] = speed * speed * d2
+
+
+@njit(cache=True, error_model="numpy")
+def _lu(a, piv):
+    n = a.shape[0]
+    for k in range(n):
+        m = k
+        big = abs(a[k, k])
+        for i in range(k + 1, n):
+            if abs(a[i, k]) > big:
+                big = abs(a[i, k])
+                m = i
+        piv[k] = m
+        if big == 0.0:
+            return False
+        if m != k:
+            for j in range(n):
+                tmp = a[k, j]
+                a[k, j] = a[m, j]
+                a[m, j] = tmp
+        inv = 1.0 / a[k, k]
+        for i in range(k + 1, n):
+            a[i, k] *= inv
+            lik = a[i, k]
+            if lik != 0.0:
+                for j in range(k + 1, n):
+                    a[i, j] -= lik * a[k, j]
+    return True
+
+
+@njit(cache=True, error_model="numpy")
+def _lu_solve(a, piv, b):
+    n = a.shape[0]
+    for k in range(n):
+        m = piv[k]
+        if m != k:
+            tmp = b[k]
+            b[k] = b[m]
+            b[m] = tmp
+    for i in range(1, n):
+        s = b[i]
+        for j in range(i):
+            s -= a[i, j] * b[j]
+        b[i] = s
+    for i in range(n - 1, -1, -1):
+        s = b[i]
+        for j in range(i + 1, n):
+            s -= a[i, j] * b[j]
+        b[i] = s / a[i, i]
+
+
+# The stage matrix I/(h gamma) - J is solved by eliminating the rows that are trivially decoupled (the
+# kinematic rows x' = v, the first-order valves, and the current, which couples to omega alone), which
+# leaves a dense 7 x 7 block (v_s, v_us, z_A, z_B, z_M, V_acf, omega) factored with partial pivoting.
+# Their pivots fac, fac + 1/tau and fac + (R_in + R_L)/L_in are positive for every step size.
+_CORE = np.array([M.V_S, M.V_US, M.Z_A, M.Z_B, M.Z_M, M.V_ACF, M.OMEGA])
+NC = 7
+
+
+@njit(cache=True, error_model="numpy")
+def _factor(jac, fac, r, piv, aux):
+    """Reduced 7 x 7 matrix of I*fac - J, LU-factored in ``r``; ``aux`` keeps the eliminated pivots."""
+    dv = fac - jac[M.VALVE, M.VALVE]
+    db = fac - jac[M.BYPASS, M.BYPASS]
+    di = fac - jac[M.CURRENT, M.CURRENT]
+    aux[0], aux[1], aux[2] = dv, db, di
+    for a in range(NC):
+        ia = _CORE[a]
+        for b in range(NC):
+            ib = _CORE[b]
+            r[a, b] = -jac[ia, ib]
+        r[a, a] += fac
+        # k_xs = (b_xs + k_vs) / fac, k_xus = (b_xus + k_vus) / fac, k_I = (b_I + J_Iw k_w) / di
+        r[a, 0] += -jac[ia, M.X_S] / fac
+        r[a, 1] += -jac[ia, M.X_US] / fac
+        r[a, 6] += -jac[ia, M.CURRENT] * jac[M.CURRENT, M.OMEGA] / di
+    return _lu(r, piv)
+
+
+@njit(cache=True, error_model="numpy")
+def _solve(jac, fac, r, piv, aux, rhs, k, w):
+    """Solve (I*fac - J) k = rhs with the factors of ``_factor``; ``w`` is a 7-vector workspace."""
+    dv, db, di = aux[0], aux[1], aux[2]
+    kv = rhs[M.VALVE] / dv
+    kb = rhs[M.BYPASS] / db
+    bxs = rhs[M.X_S] / fac
+    bxus = rhs[M.X_US] / fac
+    bi = rhs[M.CURRENT] / di
+    for a in range(NC):
+        ia = _CORE[a]
+        w[a] = (
+            rhs[ia] + jac[ia, M.X_S] * bxs + jac[ia, M.X_US] * bxus + jac[ia, M.VALVE] * kv
+            + jac[ia, M.BYPASS] * kb + jac[ia, M.CURRENT] * bi
+        )  # fmt: skip
+    _lu_solve(r, piv, w)
+    for a in range(NC):
+        k[_CORE[a]] = w[a]
+    k[M.VALVE] = kv
+    k[M.BYPASS] = kb
+    k[M.X_S] = bxs + w[0] / fac
+    k[M.X_US] = bxus + w[1] / fac
+    k[M.CURRENT] = bi + jac[M.CURRENT, M.OMEGA] * w[6] / di
+
+
+@njit(cache=True, error_model="numpy")
+def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
+    """One Rosenbrock stage: solve for the state part, then the quadrature part k_q = h g (rhs_q + J_q k_p)."""
+    _solve(jac, fac, r, piv, aux, rhs_p, kp, w)
+    for q in range(NQ):
+        s = rhs_q[q]
+        for j in range(NS):
+            s += jq[q, j] * kp[j]
+        kq[q] = hg * s
+
+
+@njit(cache=True, error_model="numpy")
+def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hmax):
+    """Integrate the model from t0 to t1 in place: ``x`` (state) and ``q`` (energy integrals, added to).
+
+    ``u`` holds the held inputs (load, valve and bypass commands); its road entries are overwritten.
+    Returns the step size to try next, or a negative number if the step size collapsed (failure).
+    """
+    f = np.empty(NS)
+    pw = np.empty(NQ)
+    jac = np.empty((NS, NS))
+    jq = np.empty((NQ, NS))
+    ft = np.empty(NS)
+    qt = np.empty(NQ)
+    e = np.empty((NC, NC))
+    piv = np.empty(NC, dtype=np.int64)
+    aux = np.empty(3)
+    wv = np.empty(NC)
+    k1 = np.empty(NS)
+    k2 = np.empty(NS)
+    k3 = np.empty(NS)
+    k4 = np.empty(NS)
+    k5 = np.empty(NS)
+    k6 = np.empty(NS)
+    q1 = np.empty(NQ)
+    q2 = np.empty(NQ)
+    q3 = np.empty(NQ)
+    q4 = np.empty(NQ)
+    q5 = np.empty(NQ)
+    q6 = np.empty(NQ)
+    y = np.empty(NS)
+    dy = np.empty(NS)
+    dq = np.empty(NQ)
+    rp = np.empty(NS)
+    rq = np.empty(NQ)
+    sk = np.empty(NS)
+    dummy = np.empty((1, 1))
+    qacc = np.zeros(NQ)  # this call's increments, for error control
+
+    t = t0
+    if h <= 0.0:
+        h = 1e-5
+    last = False
+    need_jac = True
+    hmin = 1e-14 * max(1.0, abs(t1))
+    while True:
+        if t + h * 1.0001 >= t1:
+            h = t1 - t
+            last = True
+        if h < hmin:
+            return -1.0
+        if need_jac:
+            road_inputs(t, knots, z, dz, x_start, speed, u)
+            M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt)
+            stats[ST_JEVALS] += 1.0
+            stats[ST_FEVALS] += 1.0
+            need_jac = False
+        fac = 1.0 / (h * _GAMMA)
+        hg = h * _GAMMA
+        if not _factor(jac, fac, e, piv, aux):
+            h *= 0.25
+            last = False
+            stats[ST_REJECTED] += 1.0
+            continue
+        hd1, hd2, hd3, hd4 = h * _D1, h * _D2, h * _D3, h * _D4
+        hc21 = _C21 / h
+        hc31, hc32 = _C31 / h, _C32 / h
+        hc41, hc42, hc43 = _C41 / h, _C42 / h, _C43 / h
+        hc51, hc52, hc53, hc54 = _C51 / h, _C52 / h, _C53 / h, _C54 / h
+        hc61, hc62, hc63, hc64, hc65 = _C61 / h, _C62 / h, _C63 / h, _C64 / h, _C65 / h
+
+        # stage 1
+        for i in range(NS):
+            rp[i] = f[i] + hd1 * ft[i]
+        for r in range(NQ):
+            rq[r] = pw[r] + hd1 * qt[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k1, q1)
+        # stage 2
+        for i in range(NS):
+            y[i] = x[i] + _A21 * k1[i]
+        road_inputs(t + _C2 * h, knots, z, dz, x_start, speed, u)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        for i in range(NS):
+            rp[i] = dy[i] + hc21 * k1[i] + hd2 * ft[i]
+        for r in range(NQ):
+            rq[r] = dq[r] + hc21 * q1[r] + hd2 * qt[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k2, q2)
+        # stage 3
+        for i in range(NS):
+            y[i] = x[i] + _A31 * k1[i] + _A32 * k2[i]
+        road_inputs(t + _C3 * h, knots, z, dz, x_start, speed, u)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        for i in range(NS):
+            rp[i] = dy[i] + hc31 * k1[i] + hc32 * k2[i] + hd3 * ft[i]
+        for r in range(NQ):
+            rq[r] = dq[r] + hc31 * q1[r] + hc32 * q2[r] + hd3 * qt[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k3, q3)
+        # stage 4
+        for i in range(NS):
+            y[i] = x[i] + _A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i]
+        road_inputs(t + _C4 * h, knots, z, dz, x_start, speed, u)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        for i in range(NS):
+            rp[i] = dy[i] + hc41 * k1[i] + hc42 * k2[i] + hc43 * k3[i] + hd4 * ft[i]
+        for r in range(NQ):
+            rq[r] = dq[r] + hc41 * q1[r] + hc42 * q2[r] + hc43 * q3[r] + hd4 * qt[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k4, q4)
+        # stage 5
+        for i in range(NS):
+            y[i] = x[i] + _A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i]
+        road_inputs(t + h, knots, z, dz, x_start, speed, u)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        for i in range(NS):
+            rp[i] = dy[i] + hc51 * k1[i] + hc52 * k2[i] + hc53 * k3[i] + hc54 * k4[i]
+        for r in range(NQ):
+            rq[r] = dq[r] + hc51 * q1[r] + hc52 * q2[r] + hc53 * q3[r] + hc54 * q4[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k5, q5)
+        # embedded solution and stage 6
+        for i in range(NS):
+            y[i] += k5[i]
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        for i in range(NS):
+            rp[i] = dy[i] + hc61 * k1[i] + hc62 * k2[i] + hc63 * k3[i] + hc64 * k4[i] + hc65 * k5[i]
+        for r in range(NQ):
+            rq[r] = dq[r] + hc61 * q1[r] + hc62 * q2[r] + hc63 * q3[r] + hc64 * q4[r] + hc65 * q5[r]
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k6, q6)
+        stats[ST_FEVALS] += 5.0
+
+        # error estimate: the last stage is the difference of the two solutions
+        err = 0.0
+        finite = True
+        for i in range(NS):
+            ynew = y[i] + k6[i]
+            if not math.isfinite(ynew):
+                finite = False
+            a = abs(x[i])
+            b = abs(ynew)
+            sk[i] = rtol * (M_STATE_SCALE[i] + M_STATE_RELATIVE[i] * (a if a > b else b))
+            err += (k6[i] / sk[i]) ** 2
+        for r in range(NQ):
+            # quadrature increment of this step: A5j combination + q5 + q6
+            inc = _A51 * q1[r] + _A52 * q2[r] + _A53 * q3[r] + _A54 * q4[r] + q5[r] + q6[r]
+            if not math.isfinite(inc):
+                finite = False
+            a = abs(qacc[r])
+            b = abs(qacc[r] + inc)
+            skq = ENERGY_ATOL_R * rtol + rtol * (a if a > b else b)
+            err += (q6[r] / skq) ** 2
+        err = math.sqrt(err / (NS + NQ))
+        if not finite:
+            err = 1e10
+        fac_h = (err ** 0.25) / 0.9
+        if fac_h > 5.0:
+            fac_h = 5.0
+        if fac_h < 1.0 / 6.0:
+            fac_h = 1.0 / 6.0
+        hnew = h / fac_h
+        if hnew > hmax:
+            hnew = hmax
+        if err <= 1.0:
+            for i in range(NS):
+                x[i] = y[i] + k6[i]
+            for r in range(NQ):
+                inc = _A51 * q1[r] + _A52 * q2[r] + _A53 * q3[r] + _A54 * q4[r] + q5[r] + q6[r]
+                qacc[r] += inc
+            t += h
+            stats[ST_STEPS] += 1.0
+            if h < stats[ST_HMIN]:
+                stats[ST_HMIN] = h
+            need_jac = True
+            if last:
+                for r in range(NQ):
+                    q[r] += qacc[r]
+                return hnew
+            h = hnew
+        else:
+            stats[ST_REJECTED] += 1.0
+            last = False
+            h = hnew if hnew < h else 0.5 * h
+
+
+M_STATE_SCALE = STATE_SCALE
+M_STATE_RELATIVE = STATE_RELATIVE
+ENERGY_ATOL_R = ENERGY_ATOL / 1e-4  # so that at rtol 1e-4 the absolute energy floor is ENERGY_ATOL
+
+
+class FastSolver:
+    """Compiled RODAS4 behind the solver interface: ``reset(x, t)``, ``advance(t1, u) -> x``.
+
+    Args:
+        params_vec: packed parameters (``model.pack``).
+        road: the ``Road`` to drive; ``speed`` in m/s.
+        rtol: relative tolerance; absolute tolerances are ``rtol * STATE_SCALE``.
+        hmax: largest step [s].
+    """
+
+    name = "fast"
+
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-4, hmax: float = 2e-3):
+        self.p = np.ascontiguousarray(params_vec, dtype=float)
+        self.knots, self.z, self.dz = road.knots, road.z, road.dz
+        self.x_start = road.x_start
+        self.speed = float(speed)
+        self.rtol = float(rtol)
+        self.hmax = float(hmax)
+        self.stats = np.zeros(N_STATS)
+        self.stats[ST_HMIN] = np.inf
+        self.u = np.zeros(M.N_INPUT)
+        self.x = None
+        self.q = np.zeros(NQ)
+        self.t = 0.0
+        self.h = 1e-5
+
+    def reset(self, x0, t0: float = 0.0) -> None:
+        """Start from state ``x0`` at time ``t0`` [s], with the energy integrals at zero."""
+        self.x = np.array(x0, dtype=float)
+        self.t = float(t0)
+        self.q[:] = 0.0
+        self.h = 1e-5
+
+    def stats_dict(self) -> dict:
+        """Accepted and rejected steps, right-hand sides, Jacobians, smallest step [s]."""
+        s = self.stats
+        return {"steps": int(s[ST_STEPS]), "rejected": int(s[ST_REJECTED]), "nfev": int(s[ST_FEVALS]),
+                "njev": int(s[ST_JEVALS]), "hmin": float(s[ST_HMIN])}
+
+    def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
+        """Integrate to ``t1`` [s] with the load [ohm] and the valve/bypass commands held."""
+        if load != self.u[M.U_RL]:
+            # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
+            # high loads): start on its scale instead of being rejected down to it from the last step size.
+            tau_e = self.p[M.P_LIN] / (self.p[M.P_RIN] + load)
+            self.h = min(self.h, H_JUMP_FACTOR * tau_e)
+        self.u[M.U_RL] = load
+        self.u[M.U_VALVE] = valve
+        self.u[M.U_BYPASS] = bypass
+        h = advance(
+            self.x, self.q, self.t, t1, self.h, self.p, self.u, self.knots, self.z, self.dz, self.x_start,
+            self.speed, self.rtol, self.stats, self.hmax,
+        )  # fmt: skip
+        if h < 0.0:
+            raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
+        self.h = h
+        self.t = float(t1)
+        return self.x

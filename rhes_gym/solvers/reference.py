@@ -1,0 +1,89 @@
+"""The reference solver: scipy's Radau IIA (order 5, L-stable, adaptive) at tight tolerance.
+
+The yardstick the fast solver is measured against, so it is chosen for accuracy, not speed: an independent
+implicit collocation method (not a Rosenbrock method), the model's analytic Jacobian, and the energy ledger's
+power flows integrated as quadrature components of the same ODE. It restarts at every call, so held inputs
+that jump between calls (a load schedule) never sit inside a step.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from .. import model as M
+from .fast import STATE_SCALE, road_inputs
+
+NS, NQ = M.N_STATE, M.N_POWER
+
+
+class ReferenceSolver:
+    """scipy Radau behind the solver interface: ``reset(x, t)``, ``advance(t1, load, valve, bypass)``.
+
+    Args:
+        params_vec: packed parameters (``model.pack``).
+        road: the ``Road`` to drive; ``speed`` in m/s.
+        rtol: relative tolerance; absolute tolerances are ``rtol * STATE_SCALE`` (and 1e-12 J for energies).
+    """
+
+    name = "reference"
+
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-9, max_step: float = 1e-3):
+        self.p = np.ascontiguousarray(params_vec, dtype=float)
+        self.road = road
+        self.speed = float(speed)
+        self.rtol = float(rtol)
+        self.max_step = float(max_step)
+        self.atol = np.concatenate([self.rtol * STATE_SCALE, np.full(NQ, 1e-12)])
+        self.u = np.zeros(M.N_INPUT)
+        self.stats = {"steps": 0, "nfev": 0, "njev": 0, "nlu": 0}
+        self._f = np.empty(NS)
+        self._pw = np.empty(NQ)
+        self._jac = np.zeros((NS, NS))
+        self._jq = np.zeros((NQ, NS))
+        self._ft = np.empty(NS)
+        self._qt = np.empty(NQ)
+        self._dummy = np.empty((1, 1))
+        self.x = None
+        self.q = np.zeros(NQ)
+        self.t = 0.0
+
+    def reset(self, x0, t0: float = 0.0) -> None:
+        """Start from state ``x0`` at time ``t0`` [s], with the energy integrals at zero."""
+        self.x = np.array(x0, dtype=float)
+        self.t = float(t0)
+        self.q[:] = 0.0
+
+    def _fun(self, t, ya):
+        road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
+        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._dummy, self._dummy, self._ft, self._qt)
+        return np.concatenate([self._f, self._pw])
+
+    def _jacobian(self, t, ya):
+        road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
+        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt)
+        full = np.zeros((NS + NQ, NS + NQ))
+        full[:NS, :NS] = self._jac
+        full[NS:, :NS] = self._jq
+        return full
+
+    def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
+        """Integrate to ``t1`` [s] with the load [ohm] and the valve/bypass commands held."""
+        self.u[M.U_RL] = load
+        self.u[M.U_VALVE] = valve
+        self.u[M.U_BYPASS] = bypass
+        y0 = np.concatenate([self.x, np.zeros(NQ)])
+        sol = solve_ivp(
+            self._fun, (self.t, t1), y0, method="Radau", rtol=self.rtol, atol=self.atol, jac=self._jacobian,
+            max_step=self.max_step, first_step=min(1e-6, t1 - self.t),
+        )  # fmt: skip
+        if sol.status != 0:
+            raise FloatingPointError(f"reference solver failed at t = {self.t:.6f} s: {sol.message}")
+        self.stats["steps"] += len(sol.t) - 1
+        self.stats["nfev"] += sol.nfev
+        self.stats["njev"] += sol.njev
+        self.stats["nlu"] += sol.nlu
+        self.x = sol.y[:NS, -1].copy()
+        self.q += sol.y[NS:, -1]
+        self.t = float(t1)
+        return self.x
