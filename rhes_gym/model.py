@@ -138,7 +138,7 @@ def _eos_s(y):
     return total
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def eos_pressure(z, p):
     """Pressure [Pa], Boes bulk modulus [Pa] (eq. 11) and y = e^z at the log-pressure coordinate ``z``.
 
@@ -165,7 +165,7 @@ def z_of_pressure(pressure: float, params_vec: np.ndarray) -> float:
 # Orifice law (eqs. 8, 9, 15) regularised near zero pressure drop (docs/MODEL.md)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _orifice(dp, k, plam):
     """Two-way orifice Q = k dp / (dp^2 + plam^2)^(1/4) [m^3/s] and dQ/d(dp)."""
     r = dp * dp + plam * plam
@@ -173,11 +173,24 @@ def _orifice(dp, k, plam):
     return k * dp * r14, k * r14 * (1.0 - dp * dp / (2.0 * r))
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
+def _tanh(a):
+    """tanh, with the saturated tails (|a| > 20, where tanh is 1 to double precision) short-cut."""
+    if a > 20.0:
+        return 1.0
+    if a < -20.0:
+        return -1.0
+    return math.tanh(a)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _check_valve(dp, k, plam, psw):
     """Check valve: the orifice law times the opening factor (1 + tanh(dp / p_sw)) / 2, and its slope."""
+    a = dp / psw
+    if a < -20.0:  # closed to double precision: no flow, no slope
+        return 0.0, 0.0
     q, dq = _orifice(dp, k, plam)
-    th = math.tanh(dp / psw)
+    th = _tanh(a)
     s = 0.5 * (1.0 + th)
     ds = 0.5 * (1.0 - th * th) / psw
     return q * s, dq * s + q * ds
@@ -190,11 +203,12 @@ _NB = 11
 
 
 @njit(cache=True, error_model="numpy")
-def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
+def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     """Derivatives ``f`` (N_STATE), power flows ``pw`` (N_POWER) and, if ``want_jac``, their Jacobians.
 
     ``jac`` (N_STATE x N_STATE) and ``jq`` (N_POWER x N_STATE) are d/dx of ``f`` and ``pw``; ``ft`` and
-    ``qt`` their explicit time derivatives through the road (for the Rosenbrock solver). Returns the body
+    ``qt`` their explicit time derivatives through the road (for the Rosenbrock solver); ``wk`` is a
+    (N_STATE + N_POWER) x 11 workspace (``jacobian_workspace()``). Returns the body
     acceleration [m/s^2], the damping force [N] and the end-stop penetration [m].
     """
     passive = p[P_PASSIVE] > 0.5
@@ -253,13 +267,14 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
     vacf_p = vacf if vacf > 0.0 else 0.0
     vgas = v0 - vacf_p  # eq. (14)
     kap = p[P_KAPPA]
-    pac = p[P_PPC] * (v0 / vgas) ** kap  # eq. (12) inverted: V_acf = V0 [1 - (P_pc/P_ac)^(1/k)]
+    # eq. (12) inverted: V_acf = V0 [1 - (P_pc/P_ac)^(1/k)]
+    pac = p[P_PPC] * (v0 / vgas) ** kap if vacf_p > 0.0 else p[P_PPC]
     dpac = kap * pac / vgas  # dP_ac/dV_acf, eq. (13)
     av = x[VALVE]
     av = 0.0 if av < 0.0 else (1.0 if av > 1.0 else av)
     dp_ac = pm - pac
     h_ac, dh_ac = _orifice(dp_ac, p[P_KAC], plam)  # eq. (15), regularised
-    th = math.tanh(dp_ac / psw)
+    th = _tanh(dp_ac / psw)
     s_ac = 0.5 * (1.0 + th)
     ds_ac = 0.5 * (1.0 - th * th) / psw
     ve = p[P_VEMPTY]
@@ -284,7 +299,7 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
     # 1/eta_m when the shaft drives the fluid, blended over p_mech_blend watts of hydraulic power.
     ph = dr * dpmot * om
     xm = ph / p[P_PMB]
-    thm = math.tanh(xm)
+    thm = _tanh(xm)
     eta = p[P_ETAM]
     cf = (1.0 - eta) if xm >= 0.0 else (1.0 / eta - 1.0)
     t_m = dr * dpmot * (1.0 - cf * thm)
@@ -358,8 +373,9 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
         pw[E_COMPRESSIBILITY] = (pa - pr) * n_a + (pb - pr) * n_b + (pm - pr) * n_m
 
     if want_jac:
-        d = np.zeros((N_STATE, _NB))
-        dq = np.zeros((N_POWER, _NB))
+        wk[:, :] = 0.0
+        d = wk[:N_STATE]
+        dq = wk[N_STATE:]
         kc = p[P_KT] if contact else 0.0
         # mechanics
         if passive:
@@ -479,7 +495,12 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt):
     return acc_s, f_d, pen
 
 
-@njit(cache=True, error_model="numpy")
+def jacobian_workspace() -> np.ndarray:
+    """Scratch array for ``evaluate``'s Jacobian."""
+    return np.zeros((N_STATE + N_POWER, _NB))
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _map_row(d, r, out, ba, bb, bm):
     out[r, X_S] = d[r, _B_X]
     out[r, X_US] = -d[r, _B_X] + d[r, _B_XUS]
@@ -543,5 +564,5 @@ def rhs(t: float, x: np.ndarray, u: np.ndarray, params: RHESParams | np.ndarray,
     f = np.empty(N_STATE)
     pw = np.empty(N_POWER)
     dummy = np.empty((1, 1))
-    evaluate(np.asarray(x, float), np.asarray(u, float), p, f, pw, False, dummy, dummy, f, pw)
+    evaluate(np.asarray(x, float), np.asarray(u, float), p, f, pw, False, dummy, dummy, f, pw, dummy)
     return f

@@ -325,20 +325,31 @@ def _crossfade(x, joints, blend):
     return [(steps[i][0] - steps[i + 1][0], steps[i][1] - steps[i + 1][1]) for i in range(len(joints) + 1)]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def hermite(xq, knots, z, dz):
-    """Cubic Hermite value, first and second derivative at ``xq`` on the table (knots, z, dz)."""
+    """Cubic Hermite value, first and second derivative at ``xq`` on the table (knots, z, dz).
+
+    Uniform tables (ISO and mixed roads) are indexed directly; others by binary search.
+    """
     n = knots.size
-    if xq <= knots[0]:
+    x0 = knots[0]
+    step = (knots[n - 1] - x0) / (n - 1)
+    i = int((xq - x0) / step)
+    if i < 0:
         i = 0
-    elif xq >= knots[n - 1]:
+    if i > n - 2:
         i = n - 2
-    else:
-        i = np.searchsorted(knots, xq) - 1
-        if i < 0:
+    if not (knots[i] <= xq <= knots[i + 1]):
+        if xq <= x0:
             i = 0
-        if i > n - 2:
+        elif xq >= knots[n - 1]:
             i = n - 2
+        else:
+            i = np.searchsorted(knots, xq) - 1
+            if i < 0:
+                i = 0
+            if i > n - 2:
+                i = n - 2
     h = knots[i + 1] - knots[i]
     s = (xq - knots[i]) / h
     y0, y1 = z[i], z[i + 1]

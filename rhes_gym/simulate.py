@@ -216,7 +216,7 @@ def simulate(
 
         road_inputs(times[i], road.knots, road.z, road.dz, road.x_start, speed, u)
         u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
-        acc_s, f_d, pen = M.evaluate(xs, u, p, f, pw, False, dummy, dummy, f, pw)
+        acc_s, f_d, pen = M.evaluate(xs, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
         pa = M.eos_pressure(xs[M.Z_A], p)[0]
         pb = M.eos_pressure(xs[M.Z_B], p)[0]
         pm = M.eos_pressure(xs[M.Z_M], p)[0]

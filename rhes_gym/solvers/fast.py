@@ -54,9 +54,10 @@ STATE_SCALE = np.array([1e-2, 1e-1, 1e-2, 1e-1, 1.0, 1.0, 1.0, 1e-5, 1e2, 1.0, 1
 STATE_RELATIVE = np.array([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0])
 ENERGY_ATOL = 1e-6  # [J] absolute floor of the per-step energy error
 H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constants
+MAX_GROWTH = 10.0  # largest step-size increase per accepted step (Hairer's rodas.f default)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def road_inputs(t, knots, z, dz, x_start, speed, u):
     """Fill u[U_W], u[U_WD], u[U_WDD] with the road height, its rate and its second rate at time t."""
     val, d1, d2 = hermite(x_start + speed * t, knots, z, dz)
@@ -93,7 +94,7 @@ def _lu(a, piv):
     return True
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _lu_solve(a, piv, b):
     n = a.shape[0]
     for k in range(n):
@@ -142,7 +143,7 @@ def _factor(jac, fac, r, piv, aux):
     return _lu(r, piv)
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _solve(jac, fac, r, piv, aux, rhs, k, w):
     """Solve (I*fac - J) k = rhs with the factors of ``_factor``; ``w`` is a 7-vector workspace."""
     dv, db, di = aux[0], aux[1], aux[2]
@@ -167,7 +168,7 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
     k[M.CURRENT] = bi + jac[M.CURRENT, M.OMEGA] * w[6] / di
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
     """One Rosenbrock stage: solve for the state part, then the quadrature part k_q = h g (rhs_q + J_q k_p)."""
     _solve(jac, fac, r, piv, aux, rhs_p, kp, w)
@@ -214,6 +215,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
     rq = np.empty(NQ)
     sk = np.empty(NS)
     dummy = np.empty((1, 1))
+    wk = np.empty((NS + NQ, 11))
     qacc = np.zeros(NQ)  # this call's increments, for error control
 
     t = t0
@@ -230,7 +232,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             return -1.0
         if need_jac:
             road_inputs(t, knots, z, dz, x_start, speed, u)
-            M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt)
+            M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, wk)
             stats[ST_JEVALS] += 1.0
             stats[ST_FEVALS] += 1.0
             need_jac = False
@@ -258,7 +260,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         for i in range(NS):
             y[i] = x[i] + _A21 * k1[i]
         road_inputs(t + _C2 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         for i in range(NS):
             rp[i] = dy[i] + hc21 * k1[i] + hd2 * ft[i]
         for r in range(NQ):
@@ -268,7 +270,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         for i in range(NS):
             y[i] = x[i] + _A31 * k1[i] + _A32 * k2[i]
         road_inputs(t + _C3 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         for i in range(NS):
             rp[i] = dy[i] + hc31 * k1[i] + hc32 * k2[i] + hd3 * ft[i]
         for r in range(NQ):
@@ -278,7 +280,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         for i in range(NS):
             y[i] = x[i] + _A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i]
         road_inputs(t + _C4 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         for i in range(NS):
             rp[i] = dy[i] + hc41 * k1[i] + hc42 * k2[i] + hc43 * k3[i] + hd4 * ft[i]
         for r in range(NQ):
@@ -288,7 +290,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         for i in range(NS):
             y[i] = x[i] + _A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i]
         road_inputs(t + h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         for i in range(NS):
             rp[i] = dy[i] + hc51 * k1[i] + hc52 * k2[i] + hc53 * k3[i] + hc54 * k4[i]
         for r in range(NQ):
@@ -297,7 +299,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         # embedded solution and stage 6
         for i in range(NS):
             y[i] += k5[i]
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt)
+        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         for i in range(NS):
             rp[i] = dy[i] + hc61 * k1[i] + hc62 * k2[i] + hc63 * k3[i] + hc64 * k4[i] + hc65 * k5[i]
         for r in range(NQ):
@@ -331,8 +333,8 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         fac_h = (err ** 0.25) / 0.9
         if fac_h > 5.0:
             fac_h = 5.0
-        if fac_h < 1.0 / 6.0:
-            fac_h = 1.0 / 6.0
+        if fac_h < 1.0 / MAX_GROWTH:
+            fac_h = 1.0 / MAX_GROWTH
         hnew = h / fac_h
         if hnew > hmax:
             hnew = hmax

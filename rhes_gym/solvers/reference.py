@@ -44,6 +44,7 @@ class ReferenceSolver:
         self._ft = np.empty(NS)
         self._qt = np.empty(NQ)
         self._dummy = np.empty((1, 1))
+        self._wk = M.jacobian_workspace()
         self.x = None
         self.q = np.zeros(NQ)
         self.t = 0.0
@@ -56,12 +57,12 @@ class ReferenceSolver:
 
     def _fun(self, t, ya):
         road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
-        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._dummy, self._dummy, self._ft, self._qt)
+        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._dummy, self._dummy, self._ft, self._qt, self._dummy)
         return np.concatenate([self._f, self._pw])
 
     def _jacobian(self, t, ya):
         road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
-        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt)
+        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt, self._wk)
         full = np.zeros((NS + NQ, NS + NQ))
         full[:NS, :NS] = self._jac
         full[NS:, :NS] = self._jq
