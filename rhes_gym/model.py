@@ -55,7 +55,7 @@ STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", 
 
 # Packed parameter vector (compiled code takes one float array)
 _PNAMES = (
-    "MS", "MUS", "KS", "KT", "C", "KBUMP", "CBUMP", "LBUMP", "XEXT", "XCOMP", "DT0", "MG",
+    "MS", "MUS", "KS", "KT", "C", "KBUMP", "KEND", "CBUMP", "LBUMP", "XEXT", "XCOMP", "DT0", "MG",
     "AA", "AB", "X0", "XB0", "VDEAD", "BREF", "PREF", "EOSK", "EOSC0",
     "KCV", "PLAM", "PSW", "PR", "RPL", "VPL", "KBP", "TAUV",
     "V0", "PPC", "KAPPA", "KAC", "VEMPTY",
@@ -90,11 +90,11 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p = np.zeros(N_PARAM)
     sqrt_2_rho = math.sqrt(2.0 / cyl.rho)
     p[P_MS], p[P_MUS], p[P_KS], p[P_KT], p[P_C] = car.m_s, car.m_us, car.k_s, car.k_t, car.c
-    p[P_KBUMP], p[P_CBUMP], p[P_LBUMP] = car.k_bump, car.c_bump, car.bump_length
+    p[P_KBUMP], p[P_KEND], p[P_CBUMP], p[P_LBUMP] = car.k_bump, car.k_end, car.c_bump, car.bump_length
     p[P_XEXT] = cyl.x0 - car.bump_length  # bump stop engages in extension beyond this deflection [m]
     p[P_XCOMP] = -(cyl.stroke - cyl.x0) + car.bump_length  # ... and in compression below this one [m]
     p[P_DT0] = params.static_tyre_deflection
-    p[P_MG] = (car.m_s + car.m_us) * G
+    p[P_MG] = p[P_KT] * p[P_DT0]  # = (m_s + m_us) g, written so that the rest state balances exactly
     p[P_AA], p[P_AB] = cyl.area_a, cyl.area_b
     p[P_X0], p[P_XB0], p[P_VDEAD] = cyl.x0, cyl.stroke - cyl.x0, cyl.dead_volume
     p[P_BREF], p[P_PREF] = cyl.beta_ref, cyl.p_ref
@@ -116,7 +116,10 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p[P_J], p[P_CVISC], p[P_PMB] = mot.inertia, mot.c_visc, mot.p_mech_blend
     p[P_KG], p[P_RIN], p[P_LIN] = gen.k_g, gen.r_in, gen.l_in
     p[P_PASSIVE] = 1.0 if damper == "passive" else 0.0
-    p[P_FH0] = val.p_return * (cyl.area_a - cyl.area_b)  # F_h at the initial pressures, on the spring preload
+    # The return pressure as the EOS returns it from its own coordinate (equal to 1 bar within 1e-15), and
+    # F_h at the initial pressures (carried by the spring preload), so that the rest state is exactly at rest.
+    p[P_PR] = eos_pressure(z_of_pressure(val.p_return, p), p)[0]
+    p[P_FH0] = p[P_PR] * cyl.area_a - p[P_PR] * cyl.area_b
     return p
 
 
@@ -174,6 +177,16 @@ def _orifice(dp, k, plam):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _stop_spring(pen, k_bump, k_end, length):
+    """End-stop force [N] and stiffness [N/m] at penetration ``pen``: bump stop, then the metal end."""
+    if pen <= 0.0:
+        return 0.0, 0.0
+    if pen <= length:
+        return k_bump * pen, k_bump
+    return k_bump * pen + k_end * (pen - length), k_bump + k_end
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _tanh(a):
     """tanh, with the saturated tails (|a| > 20, where tanh is 1 to double precision) short-cut."""
     if a > 20.0:
@@ -225,16 +238,17 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     contact = dt > 0.0
     f_tyre = p[P_KT] * dt if contact else 0.0
 
-    # --- End stops (bump stops at both ends of the stroke) -------------------------------------------------
+    # --- End stops: elastomer bump stops at both ends of the stroke, then the metal end ------------------
     de = defl - p[P_XEXT]
     de = de if de > 0.0 else 0.0
     dc = p[P_XCOMP] - defl
     dc = dc if dc > 0.0 else 0.0
-    cb = p[P_CBUMP] / p[P_LBUMP]
-    f_es = p[P_KBUMP] * (de - dc) + cb * (de + dc) * rate
-    dfes_dx = p[P_KBUMP] * ((1.0 if de > 0.0 else 0.0) + (1.0 if dc > 0.0 else 0.0)) + cb * rate * (
-        (1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0)
-    )
+    lb = p[P_LBUMP]
+    cb = p[P_CBUMP] / lb
+    f_el_e, k_el_e = _stop_spring(de, p[P_KBUMP], p[P_KEND], lb)
+    f_el_c, k_el_c = _stop_spring(dc, p[P_KBUMP], p[P_KEND], lb)
+    f_es = f_el_e - f_el_c + cb * (de + dc) * rate
+    dfes_dx = k_el_e + k_el_c + cb * rate * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0))
     dfes_dxd = cb * (de + dc)
 
     # --- Hydraulics ------------------------------------------------------------------------------------------
@@ -530,7 +544,10 @@ def stored_energy(x, w, p, out):
     de = de if de > 0.0 else 0.0
     dc = p[P_XCOMP] - defl
     dc = dc if dc > 0.0 else 0.0
-    out[S_BUMP] = 0.5 * p[P_KBUMP] * (de * de + dc * dc)
+    lb = p[P_LBUMP]
+    me = de - lb if de > lb else 0.0
+    mc = dc - lb if dc > lb else 0.0
+    out[S_BUMP] = 0.5 * p[P_KBUMP] * (de * de + dc * dc) + 0.5 * p[P_KEND] * (me * me + mc * mc)
     vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
     vgas = p[P_V0] - vacf
     pac = p[P_PPC] * (p[P_V0] / vgas) ** p[P_KAPPA]

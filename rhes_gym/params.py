@@ -69,7 +69,8 @@ class QuarterCar(_Validated):
     c: float = _p(1400.0, "N s/m")  # passive damper (Table 2), used in damper="passive"
     # End stops: elastomer bump stops at both ends of the stroke (not in the paper, see docs/MODEL.md).
     bump_length: float = _p(0.010, "m")  # free length of each bump stop, inside the stroke
-    k_bump: float = _p(5.0e5, "N/m")  # bump-stop stiffness
+    k_bump: float = _p(5.0e5, "N/m")  # elastomer bump-stop stiffness
+    k_end: float = _p(5.0e8, "N/m")  # metal end of stroke, beyond a fully compressed bump stop
     c_bump: float = _p(2000.0, "N s/m")  # bump-stop damping at full compression (scales with penetration)
     hard_penetration: float = _p(0.008, "m")  # penetration that counts as a hard end-stop impact
 
@@ -94,7 +95,7 @@ class Cylinder(_Validated):
     rod: float = _p(0.028, "m")  # rod diameter d (Table 3)
     stroke: float = _p(0.250, "m")  # cylinder stroke S (Table 3)
     x0: float = _p(0.125, "m")  # piston start position X0 = S/2 (eq. 5, docs/MODEL.md)
-    dead_volume: float = _p(2.0 * CC, "m^3")  # per chamber, so that no chamber volume reaches zero
+    dead_volume: float = _p(10.0 * CC, "m^3")  # per chamber (ports, passages): no chamber volume reaches zero
 
     def __post_init__(self) -> None:
         super().__post_init__()
