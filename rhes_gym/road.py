@@ -137,8 +137,9 @@ class Road:
         elif not isinstance(rng, np.random.Generator):
             raise ValueError(f"rng = {rng!r} must be a numpy.random.Generator")
         d_omega = 2.0 * math.pi / length
-        k_lo = max(1, math.ceil(OMEGA_MIN / d_omega - 0.5))
-        k_hi = math.floor(OMEGA_MAX / d_omega + 0.5)
+        # every harmonic whose bin [(k - 1/2), (k + 1/2)] d_omega overlaps the band carries that overlap's power
+        k_lo = max(1, math.floor(OMEGA_MIN / d_omega - 0.5) + 1)
+        k_hi = math.ceil(OMEGA_MAX / d_omega + 0.5) - 1
         k = np.arange(k_lo, k_hi + 1)
         if k.size == 0:
             raise ValueError(f"length = {length!r} m is too short for the band [{OMEGA_MIN:.4g}, {OMEGA_MAX:.4g}] rad/m")

@@ -228,7 +228,7 @@ def simulate(
             cmd[0], xs[M.VALVE], xs[M.BYPASS], pen,
         )  # fmt: skip
         for (name, _), v in zip(SAMPLE_FIELDS, row):
-            if not math.isfinite(v):
+            if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
                 raise FloatingPointError(f"simulate: {name} = {v!r} at t = {times[i]:.4f} s (state {xs!r})")
             data[name][i] = v
 
@@ -247,13 +247,17 @@ def simulate(
         from tqdm import tqdm
 
         bar = tqdm(total=nt - 1, desc=f"simulate ({solver})", unit="ms", unit_scale=sample_interval * 1e3)
-    for i in range(1, nt):
-        if (i - 1) % per_control == 0:
+    i = 1
+    while i < nt:
+        if i > 1:
             command(times[i - 1])
-        xs = sol.advance(times[i], cmd[0], cmd[1], cmd[2])
-        record(i, xs)
+        j = min(i + per_control, nt)  # samples i .. j-1 lie in this control interval
+        states = sol.advance_many(times[i:j], cmd[0], cmd[1], cmd[2])
+        for k in range(i, j):
+            record(k, states[k - i])
         if bar is not None:
-            bar.update(1)
+            bar.update(j - i)
+        i = j
     if bar is not None:
         bar.close()
     wall = _time.perf_counter() - start

@@ -43,6 +43,23 @@ _C61, _C62, _C63, _C64, _C65 = (
 
 NS = M.N_STATE
 NQ = M.N_POWER
+# The tableau as arrays: stage points (a), stage couplings (c), stage times (alpha), time derivatives (d).
+# The sixth stage sits at the embedded (third-order) solution, Y_6 = Y_5 + k_5, and the fourth-order
+# solution is Y_6 + k_6: k_6 is also the error estimate.
+_TA = np.zeros((6, 6))
+_TA[1, 0] = _A21
+_TA[2, :2] = (_A31, _A32)
+_TA[3, :3] = (_A41, _A42, _A43)
+_TA[4, :4] = (_A51, _A52, _A53, _A54)
+_TA[5, :5] = (_A51, _A52, _A53, _A54, 1.0)
+_TC = np.zeros((6, 6))
+_TC[1, 0] = _C21
+_TC[2, :2] = (_C31, _C32)
+_TC[3, :3] = (_C41, _C42, _C43)
+_TC[4, :4] = (_C51, _C52, _C53, _C54)
+_TC[5, :5] = (_C61, _C62, _C63, _C64, _C65)
+_TALPHA = np.array([0.0, _C2, _C3, _C4, 1.0, 1.0])
+_TD = np.array([_D1, _D2, _D3, _D4, 0.0, 0.0])
 # statistics slots
 ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN = range(5)
 N_STATS = 5
@@ -179,6 +196,14 @@ def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
         kq[q] = hg * s
 
 
+@njit(cache=True, error_model="numpy", inline="always")
+def _quad_increment(qk, r):
+    acc = qk[5, r]
+    for j in range(5):
+        acc += _TA[5, j] * qk[j, r]
+    return acc
+
+
 @njit(cache=True, error_model="numpy")
 def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hmax):
     """Integrate the model from t0 to t1 in place: ``x`` (state) and ``q`` (energy integrals, added to).
@@ -196,23 +221,15 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
     piv = np.empty(NC, dtype=np.int64)
     aux = np.empty(3)
     wv = np.empty(NC)
-    k1 = np.empty(NS)
-    k2 = np.empty(NS)
-    k3 = np.empty(NS)
-    k4 = np.empty(NS)
-    k5 = np.empty(NS)
-    k6 = np.empty(NS)
-    q1 = np.empty(NQ)
-    q2 = np.empty(NQ)
-    q3 = np.empty(NQ)
-    q4 = np.empty(NQ)
-    q5 = np.empty(NQ)
-    q6 = np.empty(NQ)
+    kk = np.empty((6, NS))  # stage increments of the state
+    qk = np.empty((6, NQ))  # ... and of the energy integrals
     y = np.empty(NS)
     dy = np.empty(NS)
     dq = np.empty(NQ)
     rp = np.empty(NS)
     rq = np.empty(NQ)
+    kp = np.empty(NS)
+    kq = np.empty(NQ)
     sk = np.empty(NS)
     dummy = np.empty((1, 1))
     wk = np.empty((NS + NQ, 11))
@@ -243,69 +260,42 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             last = False
             stats[ST_REJECTED] += 1.0
             continue
-        hd1, hd2, hd3, hd4 = h * _D1, h * _D2, h * _D3, h * _D4
-        hc21 = _C21 / h
-        hc31, hc32 = _C31 / h, _C32 / h
-        hc41, hc42, hc43 = _C41 / h, _C42 / h, _C43 / h
-        hc51, hc52, hc53, hc54 = _C51 / h, _C52 / h, _C53 / h, _C54 / h
-        hc61, hc62, hc63, hc64, hc65 = _C61 / h, _C62 / h, _C63 / h, _C64 / h, _C65 / h
-
-        # stage 1
-        for i in range(NS):
-            rp[i] = f[i] + hd1 * ft[i]
-        for r in range(NQ):
-            rq[r] = pw[r] + hd1 * qt[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k1, q1)
-        # stage 2
-        for i in range(NS):
-            y[i] = x[i] + _A21 * k1[i]
-        road_inputs(t + _C2 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-        for i in range(NS):
-            rp[i] = dy[i] + hc21 * k1[i] + hd2 * ft[i]
-        for r in range(NQ):
-            rq[r] = dq[r] + hc21 * q1[r] + hd2 * qt[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k2, q2)
-        # stage 3
-        for i in range(NS):
-            y[i] = x[i] + _A31 * k1[i] + _A32 * k2[i]
-        road_inputs(t + _C3 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-        for i in range(NS):
-            rp[i] = dy[i] + hc31 * k1[i] + hc32 * k2[i] + hd3 * ft[i]
-        for r in range(NQ):
-            rq[r] = dq[r] + hc31 * q1[r] + hc32 * q2[r] + hd3 * qt[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k3, q3)
-        # stage 4
-        for i in range(NS):
-            y[i] = x[i] + _A41 * k1[i] + _A42 * k2[i] + _A43 * k3[i]
-        road_inputs(t + _C4 * h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-        for i in range(NS):
-            rp[i] = dy[i] + hc41 * k1[i] + hc42 * k2[i] + hc43 * k3[i] + hd4 * ft[i]
-        for r in range(NQ):
-            rq[r] = dq[r] + hc41 * q1[r] + hc42 * q2[r] + hc43 * q3[r] + hd4 * qt[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k4, q4)
-        # stage 5
-        for i in range(NS):
-            y[i] = x[i] + _A51 * k1[i] + _A52 * k2[i] + _A53 * k3[i] + _A54 * k4[i]
-        road_inputs(t + h, knots, z, dz, x_start, speed, u)
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-        for i in range(NS):
-            rp[i] = dy[i] + hc51 * k1[i] + hc52 * k2[i] + hc53 * k3[i] + hc54 * k4[i]
-        for r in range(NQ):
-            rq[r] = dq[r] + hc51 * q1[r] + hc52 * q2[r] + hc53 * q3[r] + hc54 * q4[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k5, q5)
-        # embedded solution and stage 6
-        for i in range(NS):
-            y[i] += k5[i]
-        M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-        for i in range(NS):
-            rp[i] = dy[i] + hc61 * k1[i] + hc62 * k2[i] + hc63 * k3[i] + hc64 * k4[i] + hc65 * k5[i]
-        for r in range(NQ):
-            rq[r] = dq[r] + hc61 * q1[r] + hc62 * q2[r] + hc63 * q3[r] + hc64 * q4[r] + hc65 * q5[r]
-        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, k6, q6)
+        # the six stages: Y_i = x + sum_j a_ij k_j; (I/(h gamma) - J) k_i = f(t + alpha_i h, Y_i)
+        #   + sum_j (c_ij / h) k_j + h d_i f_t   (rodas.f's transformed form)
+        for i in range(6):
+            if i == 0:
+                for n in range(NS):
+                    dy[n] = f[n]
+                for r in range(NQ):
+                    dq[r] = pw[r]
+            else:
+                for n in range(NS):
+                    acc = x[n]
+                    for j in range(i):
+                        acc += _TA[i, j] * kk[j, n]
+                    y[n] = acc
+                if _TALPHA[i] != _TALPHA[i - 1]:
+                    road_inputs(t + _TALPHA[i] * h, knots, z, dz, x_start, speed, u)
+                M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
+            hd = h * _TD[i]
+            for n in range(NS):
+                acc = dy[n] + hd * ft[n]
+                for j in range(i):
+                    acc += _TC[i, j] / h * kk[j, n]
+                rp[n] = acc
+            for r in range(NQ):
+                acc = dq[r] + hd * qt[r]
+                for j in range(i):
+                    acc += _TC[i, j] / h * qk[j, r]
+                rq[r] = acc
+            _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, kp, kq)
+            for n in range(NS):
+                kk[i, n] = kp[n]
+            for r in range(NQ):
+                qk[i, r] = kq[r]
         stats[ST_FEVALS] += 5.0
+        k6 = kk[5]
+        q6 = qk[5]
 
         # error estimate: the last stage is the difference of the two solutions
         err = 0.0
@@ -319,8 +309,8 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             sk[i] = rtol * (M_STATE_SCALE[i] + M_STATE_RELATIVE[i] * (a if a > b else b))
             err += (k6[i] / sk[i]) ** 2
         for r in range(NQ):
-            # quadrature increment of this step: A5j combination + q5 + q6
-            inc = _A51 * q1[r] + _A52 * q2[r] + _A53 * q3[r] + _A54 * q4[r] + q5[r] + q6[r]
+            # quadrature increment of this step: the sixth stage point plus its increment
+            inc = _quad_increment(qk, r)
             if not math.isfinite(inc):
                 finite = False
             a = abs(qacc[r])
@@ -342,8 +332,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             for i in range(NS):
                 x[i] = y[i] + k6[i]
             for r in range(NQ):
-                inc = _A51 * q1[r] + _A52 * q2[r] + _A53 * q3[r] + _A54 * q4[r] + q5[r] + q6[r]
-                qacc[r] += inc
+                qacc[r] += _quad_increment(qk, r)
             t += h
             stats[ST_STEPS] += 1.0
             if h < stats[ST_HMIN]:
@@ -398,6 +387,13 @@ class FastSolver:
         self.t = float(t0)
         self.q[:] = 0.0
         self.h = 1e-5
+
+    def advance_many(self, times, load: float, valve: float, bypass: float) -> np.ndarray:
+        """Integrate through increasing ``times`` [s] with the inputs held; the states there, one row each."""
+        out = np.empty((len(times), NS))
+        for k, t in enumerate(times):
+            out[k] = self.advance(t, load, valve, bypass)
+        return out
 
     def stats_dict(self) -> dict:
         """Accepted and rejected steps, right-hand sides, Jacobians, smallest step [s]."""

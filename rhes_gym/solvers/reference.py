@@ -24,11 +24,12 @@ class ReferenceSolver:
         params_vec: packed parameters (``model.pack``).
         road: the ``Road`` to drive; ``speed`` in m/s.
         rtol: relative tolerance; absolute tolerances are ``rtol * STATE_SCALE`` (and 1e-12 J for energies).
+        max_step: largest step [s] (each call is one control interval at most anyway).
     """
 
     name = "reference"
 
-    def __init__(self, params_vec, road, speed, rtol: float = 1e-9, max_step: float = 1e-3):
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-9, max_step: float = np.inf):
         self.p = np.ascontiguousarray(params_vec, dtype=float)
         self.road = road
         self.speed = float(speed)
@@ -36,7 +37,7 @@ class ReferenceSolver:
         self.max_step = float(max_step)
         self.atol = np.concatenate([self.rtol * STATE_SCALE, np.full(NQ, 1e-12)])
         self.u = np.zeros(M.N_INPUT)
-        self.stats = {"steps": 0, "nfev": 0, "njev": 0, "nlu": 0}
+        self.stats = {"nfev": 0, "njev": 0, "nlu": 0}
         self._f = np.empty(NS)
         self._pw = np.empty(NQ)
         self._jac = np.zeros((NS, NS))
@@ -70,21 +71,27 @@ class ReferenceSolver:
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve/bypass commands held."""
+        return self.advance_many([t1], load, valve, bypass)[-1]
+
+    def advance_many(self, times, load: float, valve: float, bypass: float) -> np.ndarray:
+        """Integrate through increasing ``times`` [s] with the inputs held, in one solve (one restart);
+        the states there (Radau's dense output at intermediate times), one row each."""
         self.u[M.U_RL] = load
         self.u[M.U_VALVE] = valve
         self.u[M.U_BYPASS] = bypass
+        times = np.asarray(times, dtype=float)
+        t1 = float(times[-1])
         y0 = np.concatenate([self.x, np.zeros(NQ)])
         sol = solve_ivp(
             self._fun, (self.t, t1), y0, method="Radau", rtol=self.rtol, atol=self.atol, jac=self._jacobian,
-            max_step=self.max_step, first_step=min(1e-6, t1 - self.t),
+            max_step=self.max_step, first_step=min(1e-6, t1 - self.t), t_eval=times,
         )  # fmt: skip
         if sol.status != 0:
             raise FloatingPointError(f"reference solver failed at t = {self.t:.6f} s: {sol.message}")
-        self.stats["steps"] += len(sol.t) - 1
         self.stats["nfev"] += sol.nfev
         self.stats["njev"] += sol.njev
         self.stats["nlu"] += sol.nlu
         self.x = sol.y[:NS, -1].copy()
         self.q += sol.y[NS:, -1]
-        self.t = float(t1)
-        return self.x
+        self.t = t1
+        return sol.y[:NS].T

@@ -1,0 +1,116 @@
+"""The model kernel: equation of state, analytic Jacobians against finite differences, loss signs."""
+
+import math
+
+import numpy as np
+import pytest
+
+from rhes_gym import RHESParams
+from rhes_gym import model as M
+
+
+def random_state(rng, p):
+    x = np.zeros(M.N_STATE)
+    x[M.X_S] = rng.normal(0, 0.03)
+    x[M.X_US] = rng.normal(0, 0.02)
+    x[M.V_S] = rng.normal(0, 0.3)
+    x[M.V_US] = rng.normal(0, 0.8)
+    for k in (M.Z_A, M.Z_B, M.Z_M):
+        x[k] = M.z_of_pressure(rng.uniform(0.05e5, 40e5), p)
+    x[M.V_ACF] = rng.uniform(0, 2e-4)
+    x[M.OMEGA] = rng.normal(150, 200)  # back-driven too
+    x[M.CURRENT] = rng.normal(1, 3)
+    x[M.VALVE] = rng.uniform(0.1, 1)
+    x[M.BYPASS] = rng.uniform(0, 1)
+    return x
+
+
+def eval_all(x, u, p):
+    f, pw = np.empty(M.N_STATE), np.empty(M.N_POWER)
+    jac, jq = np.empty((M.N_STATE, M.N_STATE)), np.empty((M.N_POWER, M.N_STATE))
+    ft, qt = np.empty(M.N_STATE), np.empty(M.N_POWER)
+    M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, M.jacobian_workspace())
+    return f, pw, jac, jq, ft, qt
+
+
+def test_eos_is_boes_with_log10():
+    p = M.pack(RHESParams())
+    for pressure in (1e3, 1e5, 5e5, 3e6, 1e7, 3e7):
+        z = M.z_of_pressure(pressure, p)
+        got, beta, _ = M.eos_pressure(z, p)
+        assert got == pytest.approx(pressure, rel=1e-13)
+        # eq. (11): beta = beta_ref / 2 log10(99 P / P_ref + 1); beta(P_ref) = beta_ref
+        assert beta == pytest.approx(0.5 * 12670e5 * math.log10(99 * pressure / 1000e5 + 1), rel=1e-12)
+    assert M.eos_pressure(M.z_of_pressure(1000e5, p), p)[1] == pytest.approx(12670e5)
+
+
+def test_fluid_content_is_the_integral_of_dp_over_beta():
+    p = M.pack(RHESParams())
+    assert M.fluid_content(M.z_of_pressure(1e5, p), p) == pytest.approx(0.0, abs=1e-15)
+    for pressure in (0.2e5, 2e5, 20e5):
+        z = M.z_of_pressure(pressure, p)
+        dp = pressure * 1e-6
+        dg = M.fluid_content(M.z_of_pressure(pressure + dp, p), p) - M.fluid_content(M.z_of_pressure(pressure - dp, p), p)
+        beta = M.eos_pressure(z, p)[1]
+        assert dg / (2 * dp) == pytest.approx(1.0 / beta, rel=1e-6)
+    # a cavitated chamber: pressure near zero, the content keeps counting the void
+    g = M.fluid_content(-150.0, p)
+    assert M.eos_pressure(-150.0, p)[0] < 1e-50 and g < -0.3
+
+
+@pytest.mark.parametrize("damper", ["rhes", "passive"])
+def test_jacobians_match_finite_differences(damper, rng):
+    p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5), damper)
+    steps = np.array([1e-7, 1e-6, 1e-7, 1e-6, 1e-6, 1e-6, 1e-6, 1e-11, 1e-4, 1e-6, 1e-7, 1e-7])
+    for _ in range(12):
+        x = random_state(rng, p)
+        u = np.array([rng.normal(0, 0.01), rng.normal(0, 0.2), rng.normal(0, 5), 10 ** rng.uniform(0.3, 2.7), 0.5, 0.3])
+        f, pw, jac, jq, ft, qt = eval_all(x, u, p)
+        for j in range(M.N_STATE):
+            xp, xm = x.copy(), x.copy()
+            xp[j] += steps[j]
+            xm[j] -= steps[j]
+            fp, pwp = eval_all(xp, u, p)[:2]
+            fm, pwm = eval_all(xm, u, p)[:2]
+            for exact, fd in ((jac[:, j], (fp - fm) / (2 * steps[j])), (jq[:, j], (pwp - pwm) / (2 * steps[j]))):
+                scale = np.abs(fd) + np.abs(exact) + 1e-9
+                assert np.all(np.abs(exact - fd) <= 2e-4 * scale + 1e-7 * np.max(scale)), (j, exact, fd)
+        # explicit time derivative through the road: d/dt of (w, w', w'') is (w', w'', 0)
+        eps = 1e-6
+        up, um = u.copy(), u.copy()
+        up[:2] += eps * u[1:3]
+        um[:2] -= eps * u[1:3]
+        fp, pwp = eval_all(x, up, p)[:2]
+        fm, pwm = eval_all(x, um, p)[:2]
+        np.testing.assert_allclose(ft, (fp - fm) / (2 * eps), rtol=1e-5, atol=1e-6)
+        np.testing.assert_allclose(qt, (pwp - pwm) / (2 * eps), rtol=1e-5, atol=1e-6)
+
+
+def test_every_loss_is_non_negative(rng):
+    """No dissipation term may create energy: valves, port, bypass, motor (back-driven too), shaft, copper."""
+    p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5))
+    losses = [
+        M.E_COPPER, M.E_FRICTION, M.E_MOTOR_MECH, M.E_LEAKAGE, M.E_PIPE, M.E_CHECK_VALVES, M.E_ACC_PORT,
+        M.E_BYPASS, M.E_PASSIVE, M.E_BUMP, M.E_REGEN,
+    ]  # fmt: skip
+    backdriven = 0
+    for _ in range(3000):
+        x = random_state(rng, p)
+        x[M.X_S] = rng.normal(0, 0.08)
+        u = np.array([0.0, 0.0, 0.0, 10 ** rng.uniform(0.3, 2.7), 1.0, 0.5])
+        _, pw = eval_all(x, u, p)[:2]
+        assert np.all(pw[losses] >= 0.0), dict(zip(M.POWER_NAMES, pw))
+        pm = M.eos_pressure(x[M.Z_M], p)[0]
+        backdriven += (pm - 1e5) * x[M.OMEGA] < 0
+    assert backdriven > 300  # the back-driven motor was exercised
+
+
+def test_rhs_wrapper_and_rest_state():
+    params = RHESParams()
+    p = M.pack(params)
+    x0 = M.initial_state(p)
+    f = M.rhs(0.0, x0, [0.0, 0.0, 0.0, 20.0, 1.0, 0.0], params)
+    assert f.shape == (M.N_STATE,)
+    assert np.all(f == 0.0)  # exactly at rest on a flat road
+    with pytest.raises(ValueError, match="damper = 'semi'"):
+        M.pack(params, "semi")

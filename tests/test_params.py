@@ -1,0 +1,84 @@
+"""Parameter sets: defaults from the paper, validation of every field, replace()."""
+
+import dataclasses
+import math
+
+import pytest
+
+from rhes_gym.params import (
+    Accumulator,
+    Cylinder,
+    Generator,
+    Motor,
+    QuarterCar,
+    RHESParams,
+    Valves,
+)
+
+SUBSYSTEMS = [QuarterCar, Cylinder, Valves, Accumulator, Motor, Generator]
+
+
+def test_paper_values():
+    p = RHESParams()
+    assert (p.car.m_s, p.car.m_us, p.car.k_s, p.car.k_t, p.car.c) == (360.0, 40.0, 20000.0, 180000.0, 1400.0)
+    assert p.cylinder.rho == 872.0 and p.cylinder.nu == 22e-6
+    assert p.cylinder.beta_ref == pytest.approx(12670e5) and p.cylinder.p_ref == pytest.approx(1000e5)
+    assert p.cylinder.area_a == pytest.approx(math.pi / 4 * 0.05**2)
+    assert p.cylinder.area_b == pytest.approx(math.pi / 4 * (0.05**2 - 0.028**2))
+    assert p.accumulator.v0 == pytest.approx(0.63e-3) and p.accumulator.p_precharge == pytest.approx(20e5)
+    assert p.motor.displacement == pytest.approx(5.7e-6)
+    # the inerter the closed line reflects onto the piston (docs/MODEL.md: roughly 900 kg at 5.7 cc)
+    assert 850 < p.reflected_inertia < 1000
+
+
+@pytest.mark.parametrize("cls", SUBSYSTEMS, ids=lambda c: c.__name__)
+def test_every_field_rejects_non_physical_values(cls):
+    for f in dataclasses.fields(cls):
+        lo, hi, lo_inc, hi_inc = f.metadata["range"]
+        bad = [math.nan, math.inf, -math.inf, "abc", None]
+        bad.append(lo if not lo_inc else lo - 1.0)
+        if math.isfinite(hi):
+            bad.append(hi * 1.5 + 1.0 if hi > 0 else hi + 1.0)
+        for value in bad:
+            with pytest.raises(ValueError) as err:
+                cls(**{f.name: value})
+            msg = str(err.value)
+            assert f"{cls.__name__}.{f.name}" in msg, msg
+            assert repr(value) in msg, msg
+
+
+def test_error_names_range():
+    with pytest.raises(ValueError, match=r"Motor.eta_m = 1.2 is outside its valid range \(0, 1\]"):
+        Motor(eta_m=1.2)
+    with pytest.raises(ValueError, match=r"QuarterCar.m_s = -1.0 kg is outside its valid range \(0, inf\)"):
+        QuarterCar(m_s=-1.0)
+    with pytest.raises(ValueError, match="Generator.r_in = 0.0 ohm"):
+        Generator(r_in=0.0)
+
+
+def test_cross_field_checks():
+    with pytest.raises(ValueError, match="Cylinder.rod"):
+        Cylinder(rod=0.06)
+    with pytest.raises(ValueError, match="Cylinder.x0"):
+        Cylinder(x0=0.3)
+    with pytest.raises(ValueError, match="hard_penetration"):
+        QuarterCar(hard_penetration=0.02)
+
+
+def test_replace_by_subsystem_field():
+    p = RHESParams().replace(motor__displacement=8e-6, accumulator__p_precharge=3e5)
+    assert p.motor.displacement == 8e-6 and p.accumulator.p_precharge == 3e5
+    assert RHESParams().motor.displacement == pytest.approx(5.7e-6)  # frozen original untouched
+    with pytest.raises(ValueError, match="unknown parameter 'motor__displacment'"):
+        RHESParams().replace(motor__displacment=8e-6)
+    with pytest.raises(ValueError, match="unknown subsystem 'engine'"):
+        RHESParams().replace(engine__power=1.0)
+    with pytest.raises(ValueError, match="Motor.eta_v"):
+        RHESParams().replace(motor__eta_v=0.0)
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        RHESParams().motor.displacement = 1.0
+
+
+def test_subsystem_type_checked():
+    with pytest.raises(ValueError, match="RHESParams.motor must be a Motor"):
+        RHESParams(motor=Generator())
