@@ -43,6 +43,9 @@ N_INPUT = 6
 (E_ROAD, E_REGEN, E_COPPER, E_FRICTION, E_MOTOR_MECH, E_LEAKAGE, E_PIPE, E_CHECK_VALVES, E_ACC_PORT,
  E_BYPASS, E_COMPRESSIBILITY, E_PASSIVE, E_BUMP) = range(13)  # fmt: skip
 N_POWER = 13
+# Two more quadratures the solvers integrate beside the ledger: ride comfort and road holding
+Q_ACC2, Q_TYRE2 = 13, 14  # integrands a_s^2 [m^2/s^4] and (F_t - (m_s + m_us) g)^2 [N^2]
+N_QUAD = 15
 POWER_NAMES = (
     "road_work", "regenerated", "copper", "shaft_friction", "motor_mechanical", "motor_leakage", "pipe",
     "check_valves", "accumulator_port", "bypass", "compressibility", "passive_damper", "bump_stop_damping",
@@ -217,9 +220,10 @@ _NB = 11
 
 @njit(cache=True, error_model="numpy")
 def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
-    """Derivatives ``f`` (N_STATE), power flows ``pw`` (N_POWER) and, if ``want_jac``, their Jacobians.
+    """Derivatives ``f`` (N_STATE), quadrature integrands ``pw`` (N_QUAD: the N_POWER power flows of the
+    ledger, then ``a_s^2`` and the squared dynamic tyre load) and, if ``want_jac``, their Jacobians.
 
-    ``jac`` (N_STATE x N_STATE) and ``jq`` (N_POWER x N_STATE) are d/dx of ``f`` and ``pw``; ``ft`` and
+    ``jac`` (N_STATE x N_STATE) and ``jq`` (N_QUAD x N_STATE) are d/dx of ``f`` and ``pw``; ``ft`` and
     ``qt`` their explicit time derivatives through the road (for the Rosenbrock solver); ``wk`` is a
     (N_STATE + N_POWER) x 11 workspace (``jacobian_workspace()``). Returns the body
     acceleration [m/s^2], the damping force [N] and the end-stop penetration [m].
@@ -366,9 +370,12 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
         f[VALVE] = (u[U_VALVE] - x[VALVE]) / tauv
         f[BYPASS] = (u[U_BYPASS] - x[BYPASS]) / tauv
 
-    # --- Power flows [W] ---------------------------------------------------------------------------------------
-    for i in range(N_POWER):
+    # --- Power flows [W] and the comfort / road-holding integrands ------------------------------------------
+    for i in range(N_QUAD):
         pw[i] = 0.0
+    f_dyn = f_tyre - p[P_MG]
+    pw[Q_ACC2] = acc_s * acc_s
+    pw[Q_TYRE2] = f_dyn * f_dyn
     pw[E_ROAD] = (f_tyre - p[P_MG]) * wd
     pw[E_BUMP] = cb * (de + dc) * rate * rate
     if passive:
@@ -497,16 +504,51 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
         jac[X_US, V_US] = 1.0
         for r in range(N_POWER):
             _map_row(dq, r, jq, sa, sb, sm)
+        for j in range(N_STATE):
+            jq[Q_ACC2, j] = 2.0 * acc_s * jac[V_S, j]
+            jq[Q_TYRE2, j] = 0.0
+        jq[Q_TYRE2, X_US] = -2.0 * f_dyn * kc
         # explicit time dependence through the road w(t)
         for i in range(N_STATE):
             ft[i] = 0.0
-        for i in range(N_POWER):
+        for i in range(N_QUAD):
             qt[i] = 0.0
         ft[V_US] = kc * wd / mus
-        qt[E_ROAD] = kc * wd * wd + (f_tyre - p[P_MG]) * wdd
+        qt[E_ROAD] = kc * wd * wd + f_dyn * wdd
+        qt[Q_TYRE2] = 2.0 * f_dyn * kc * wd
 
     pen = de if de > dc else dc
     return acc_s, f_d, pen
+
+
+# Physical outputs of a state (``outputs``)
+(O_ACC, O_FORCE, O_PEN, O_PA, O_PB, O_PM, O_PAC, O_TYRE, O_TRAVEL, O_POWER) = range(10)
+N_OUT = 10
+OUTPUT_NAMES = (
+    "body_accel [m/s^2]", "damping_force [N]", "penetration [m]", "p_a [Pa]", "p_b [Pa]", "p_m [Pa]",
+    "p_ac [Pa]", "dynamic_tyre_load [N]", "travel [m]", "power [W]",
+)  # fmt: skip
+
+
+@njit(cache=True, error_model="numpy")
+def outputs(x, u, p, out):
+    """Physical outputs (OUTPUT_NAMES) of state ``x`` under inputs ``u``, in one compiled call."""
+    f = np.empty(N_STATE)
+    pw = np.empty(N_QUAD)
+    dummy = np.empty((1, 1))
+    acc, force, pen = evaluate(x, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
+    out[O_ACC] = acc
+    out[O_FORCE] = force
+    out[O_PEN] = pen
+    out[O_PA] = eos_pressure(x[Z_A], p)[0]
+    out[O_PB] = eos_pressure(x[Z_B], p)[0]
+    out[O_PM] = eos_pressure(x[Z_M], p)[0]
+    vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
+    out[O_PAC] = p[P_PPC] * (p[P_V0] / (p[P_V0] - vacf)) ** p[P_KAPPA]
+    dt = p[P_DT0] + u[U_W] - x[X_US]
+    out[O_TYRE] = (p[P_KT] * dt if dt > 0.0 else 0.0) - p[P_MG]
+    out[O_TRAVEL] = x[X_S] - x[X_US]
+    out[O_POWER] = pw[E_REGEN]
 
 
 def jacobian_workspace() -> np.ndarray:
@@ -579,7 +621,7 @@ def rhs(t: float, x: np.ndarray, u: np.ndarray, params: RHESParams | np.ndarray,
     """
     p = pack(params, damper) if isinstance(params, RHESParams) else np.asarray(params, float)
     f = np.empty(N_STATE)
-    pw = np.empty(N_POWER)
+    pw = np.empty(N_QUAD)
     dummy = np.empty((1, 1))
     evaluate(np.asarray(x, float), np.asarray(u, float), p, f, pw, False, dummy, dummy, f, pw, dummy)
     return f

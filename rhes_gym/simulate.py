@@ -16,6 +16,7 @@ from . import model as M
 from .params import RHESParams
 from .road import Road
 from .solvers import make_solver
+from .solvers.fast import road_inputs
 
 SAMPLE_FIELDS = (
     ("t", "s"), ("w", "m"), ("x_s", "m"), ("v_s", "m/s"), ("x_us", "m"), ("v_us", "m/s"), ("a_s", "m/s^2"),
@@ -42,6 +43,7 @@ class Trajectory:
     road_power_bound_w: float | None
     stats: dict = field(default_factory=dict)
     wall_time_s: float = 0.0
+    integrals: dict = field(default_factory=dict)  # time integrals of a_s^2 [m^2/s^3] and tyre load^2 [N^2 s]
 
     def __getattr__(self, name):
         data = self.__dict__.get("data")
@@ -71,10 +73,13 @@ class Trajectory:
             "duration_s": dur,
             "mean_power_w": self.energy["regenerated"] / dur if dur > 0 else 0.0,
             "peak_power_w": float(np.max(d["power"])),
-            "rms_body_accel_mps2": rms(d["a_s"]),
+            # exact time integrals from the solver where it provides them, else the samples
+            "rms_body_accel_mps2": math.sqrt(self.integrals["body_accel_sq"] / dur) if self.integrals else rms(d["a_s"]),
             "mean_abs_damping_force_n": mean(np.abs(d["damping_force"])),
             "rms_travel_m": rms(d["travel"] - d["travel"][0]),
-            "rms_dynamic_tyre_load_n": rms(d["tyre_load"]),
+            "rms_dynamic_tyre_load_n": (
+                math.sqrt(self.integrals["tyre_load_sq"] / dur) if self.integrals else rms(d["tyre_load"])
+            ),
             "max_penetration_m": float(np.max(d["penetration"])),
             "road_work_j": road,
             "road_power_w": road / dur if dur > 0 else 0.0,
@@ -205,27 +210,20 @@ def simulate(
     w0 = road.in_time(0.0, speed)[0]
     M.stored_energy(x, float(w0), p, stored0)
 
-    f = np.empty(M.N_STATE)
-    pw = np.empty(M.N_POWER)
-    dummy = np.empty((1, 1))
     u = np.zeros(M.N_INPUT)
     cmd = [0.0, 0.0, 0.0]
 
-    def record(i, xs):
-        from .solvers.fast import road_inputs
+    out = np.empty(M.N_OUT)
 
+    def record(i, xs):
         road_inputs(times[i], road.knots, road.z, road.dz, road.x_start, speed, u)
         u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
-        acc_s, f_d, pen = M.evaluate(xs, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
-        pa = M.eos_pressure(xs[M.Z_A], p)[0]
-        pb = M.eos_pressure(xs[M.Z_B], p)[0]
-        pm = M.eos_pressure(xs[M.Z_M], p)[0]
-        vacf = max(xs[M.V_ACF], 0.0)
+        M.outputs(xs, u, p, out)
         row = (
-            times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], acc_s, xs[M.X_S] - xs[M.X_US],
-            pa, pb, pm, p[M.P_PPC] * (p[M.P_V0] / (p[M.P_V0] - vacf)) ** p[M.P_KAPPA], vacf, xs[M.OMEGA],
-            xs[M.CURRENT], f_d, pw[M.E_REGEN], max(p[M.P_KT] * (p[M.P_DT0] + u[M.U_W] - xs[M.X_US]), 0.0) - p[M.P_MG],
-            cmd[0], xs[M.VALVE], xs[M.BYPASS], pen,
+            times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], out[M.O_ACC], out[M.O_TRAVEL],
+            out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
+            xs[M.CURRENT], out[M.O_FORCE], out[M.O_POWER], out[M.O_TYRE], cmd[0], xs[M.VALVE], xs[M.BYPASS],
+            out[M.O_PEN],
         )  # fmt: skip
         for (name, _), v in zip(SAMPLE_FIELDS, row):
             if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
@@ -264,7 +262,7 @@ def simulate(
 
     stored1 = np.empty(M.N_STORED)
     M.stored_energy(sol.x, float(data["w"][-1]), p, stored1)
-    energy = {name: float(v) for name, v in zip(M.POWER_NAMES, sol.q)}
+    energy = {name: float(v) for name, v in zip(M.POWER_NAMES, sol.q[: M.N_POWER])}
     for name, a, b in zip(M.STORED_NAMES, stored0, stored1):
         energy["delta_" + name] = float(b - a)
     out = sum(v for k, v in energy.items() if k != "road_work")
@@ -273,4 +271,5 @@ def simulate(
     if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
         bound = road.input_power(speed, params.car.k_t)
     stats = sol.stats_dict() if hasattr(sol, "stats_dict") else dict(getattr(sol, "stats", {}))
-    return Trajectory(data, energy, damper, solver, speed, bound, stats, wall)
+    integrals = {"body_accel_sq": float(sol.q[M.Q_ACC2]), "tyre_load_sq": float(sol.q[M.Q_TYRE2])}
+    return Trajectory(data, energy, damper, solver, speed, bound, stats, wall, integrals)

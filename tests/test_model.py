@@ -26,9 +26,9 @@ def random_state(rng, p):
 
 
 def eval_all(x, u, p):
-    f, pw = np.empty(M.N_STATE), np.empty(M.N_POWER)
-    jac, jq = np.empty((M.N_STATE, M.N_STATE)), np.empty((M.N_POWER, M.N_STATE))
-    ft, qt = np.empty(M.N_STATE), np.empty(M.N_POWER)
+    f, pw = np.empty(M.N_STATE), np.empty(M.N_QUAD)
+    jac, jq = np.empty((M.N_STATE, M.N_STATE)), np.empty((M.N_QUAD, M.N_STATE))
+    ft, qt = np.empty(M.N_STATE), np.empty(M.N_QUAD)
     M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, M.jacobian_workspace())
     return f, pw, jac, jq, ft, qt
 

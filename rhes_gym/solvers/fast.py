@@ -42,7 +42,7 @@ _C61, _C62, _C63, _C64, _C65 = (
 )  # fmt: skip
 
 NS = M.N_STATE
-NQ = M.N_POWER
+NQ = M.N_QUAD
 # The tableau as arrays: stage points (a), stage couplings (c), stage times (alpha), time derivatives (d).
 # The sixth stage sits at the embedded (third-order) solution, Y_6 = Y_5 + k_5, and the fourth-order
 # solution is Y_6 + k_6: k_6 is also the error estimate.

@@ -14,7 +14,7 @@ from scipy.integrate import solve_ivp
 from .. import model as M
 from .fast import STATE_SCALE, road_inputs
 
-NS, NQ = M.N_STATE, M.N_POWER
+NS, NQ = M.N_STATE, M.N_QUAD
 
 
 class ReferenceSolver:
