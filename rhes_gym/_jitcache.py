@@ -12,7 +12,7 @@ import hashlib
 import os
 from pathlib import Path
 
-_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py")
+_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "env.py")
 _STAMP = "rhes_gym_jit.sha256"
 
 

@@ -58,3 +58,58 @@ def four_panel(trajectories, labels=None, title: str | None = None, path=None):
     if path is not None:
         fig.savefig(path, dpi=120)
     return fig
+
+
+def env_frame(env, fig=None):
+    """One frame of the env: the quarter car on its road (left), live power and acceleration (right).
+
+    Returns ``(rgb array, figure)``; the figure is reused between frames.
+    """
+    import numpy as np
+
+    plt = _plt()
+    if fig is None:
+        fig = plt.figure(figsize=(8, 4), dpi=80)
+    fig.clf()
+    ax_car = fig.add_axes([0.04, 0.1, 0.32, 0.85])
+    ax_p = fig.add_axes([0.45, 0.57, 0.52, 0.38])
+    ax_a = fig.add_axes([0.45, 0.12, 0.52, 0.38], sharex=ax_p)
+    solver = env._solver
+    x = solver.x
+    t = solver.t
+    road = env.road
+    # road profile around the car, 2 m either side, drawn at 20x vertical exaggeration
+    pos = road.x_start + env.speed * t
+    xs = np.linspace(max(road.x_start, pos - 2.0), min(road.x_start + road.length, pos + 2.0), 200)
+    zs = road.table_height(xs)
+    k = 20.0
+    ax_car.plot(xs - pos, k * zs, color="0.3")
+    ax_car.fill_between(xs - pos, k * zs, -1.5, color="0.85")
+    from . import model as M
+
+    wheel = k * x[M.X_US] + 0.35
+    body = k * x[M.X_S] + 1.2
+    ax_car.add_patch(plt.Circle((0.0, wheel), 0.3, color="0.2"))
+    ax_car.add_patch(plt.Rectangle((-0.8, body), 1.6, 0.5, color="tab:blue"))
+    ax_car.plot([-0.2, -0.2], [wheel + 0.3, body], color="tab:orange", lw=3, label="spring")
+    ax_car.plot([0.2, 0.2], [wheel + 0.3, body], color="tab:green", lw=6, label="RHES cylinder")
+    ax_car.set_xlim(-2, 2)
+    ax_car.set_ylim(-1.5, 2.5)
+    ax_car.set_aspect("equal")
+    ax_car.axis("off")
+    ax_car.set_title(f"t = {t:5.2f} s, {env.speed:.1f} m/s, class {env.road_class}", fontsize=9)
+    hist = env._history or {"t": [], "power": [], "accel": []}
+    ht = np.asarray(hist["t"][-500:])
+    ax_p.plot(ht, hist["power"][-500:], color="tab:green", lw=0.8)
+    ax_p.set_ylabel("power [W]", fontsize=8)
+    ax_a.plot(ht, hist["accel"][-500:], color="tab:blue", lw=0.8)
+    ax_a.set_ylabel("body accel [m/s$^2$]", fontsize=8)
+    ax_a.set_xlabel("time [s]", fontsize=8)
+    for ax in (ax_p, ax_a):
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+    fig.canvas.draw()
+    frame = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
+    if env.render_mode == "human":
+        plt.pause(0.001)
+    return frame, fig

@@ -61,8 +61,8 @@ _TC[5, :5] = (_C61, _C62, _C63, _C64, _C65)
 _TALPHA = np.array([0.0, _C2, _C3, _C4, 1.0, 1.0])
 _TD = np.array([_D1, _D2, _D3, _D4, 0.0, 0.0])
 # statistics slots
-ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN = range(5)
-N_STATS = 5
+ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN, ST_MAXPEN = range(6)
+N_STATS = 6
 
 # Typical magnitudes of the state: absolute tolerances are rtol times these (x in m, v in m/s, z in -,
 # V_acf in m^3, omega in rad/s, I in A, valves in -). The pressure coordinates z are controlled in absolute
@@ -335,6 +335,13 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
                 qacc[r] += _quad_increment(qk, r)
             t += h
             stats[ST_STEPS] += 1.0
+            # deepest end-stop penetration at an accepted step (the env's hard-impact check)
+            defl = x[M.X_S] - x[M.X_US]
+            pen = defl - p[M.P_XEXT]
+            if p[M.P_XCOMP] - defl > pen:
+                pen = p[M.P_XCOMP] - defl
+            if pen > stats[ST_MAXPEN]:
+                stats[ST_MAXPEN] = pen
             if h < stats[ST_HMIN]:
                 stats[ST_HMIN] = h
             need_jac = True
@@ -375,6 +382,7 @@ class FastSolver:
         self.hmax = float(hmax)
         self.stats = np.zeros(N_STATS)
         self.stats[ST_HMIN] = np.inf
+        self.stats[ST_MAXPEN] = -np.inf
         self.u = np.zeros(M.N_INPUT)
         self.x = None
         self.q = np.zeros(NQ)
@@ -400,6 +408,12 @@ class FastSolver:
         s = self.stats
         return {"steps": int(s[ST_STEPS]), "rejected": int(s[ST_REJECTED]), "nfev": int(s[ST_FEVALS]),
                 "njev": int(s[ST_JEVALS]), "hmin": float(s[ST_HMIN])}
+
+    def take_max_penetration(self) -> float:
+        """Deepest end-stop penetration [m] at a step since the last call (0 if none), then reset."""
+        pen = max(float(self.stats[ST_MAXPEN]), 0.0)
+        self.stats[ST_MAXPEN] = -np.inf
+        return pen
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve/bypass commands held."""

@@ -1,0 +1,48 @@
+"""The fast solver's errors against the stored reference, per case, at several tolerances, with its speed.
+
+    python benchmarks/accuracy.py [--rtol 1e-3 1e-4]
+
+Reads tests/data/reference_runs.json (regenerate with benchmarks/make_reference_data.py).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case
+
+DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.json"
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--rtol", type=float, nargs="*", default=[1e-3, 1e-4])
+    args = ap.parse_args()
+    ref = json.loads(DATA.read_text())["cases"]
+    budget = ", ".join(f"{k} {100 * v:g} %" for k, v in BUDGET.items())
+    print(f"budget: {budget}, ledger residual {LEDGER_BUDGET:g} of the road work")
+    for rtol in args.rtol:
+        print(f"\nfast solver at rtol {rtol:g}: error against the reference [%], ledger residual, wall time")
+        print(f"  {'case':26s} {'power':>8s} {'rms acc':>8s} {'|force|':>8s} {'ledger':>9s} {'wall s':>7s} "
+              f"{'ref s':>7s}")  # fmt: skip
+        worst = {k: 0.0 for k in BUDGET}
+        worst_ledger = 0.0
+        for name, spec in cases():
+            fast = run_case(spec, "fast", rtol=rtol)
+            err = relative_errors(fast, ref[name]["summary"])
+            for k in BUDGET:
+                worst[k] = max(worst[k], abs(err[k]))
+            worst_ledger = max(worst_ledger, abs(err["ledger_residual_rel"]))
+            print(f"  {name:26s} {100 * err['mean_power_w']:+8.4f} {100 * err['rms_body_accel_mps2']:+8.4f} "
+                  f"{100 * err['mean_abs_damping_force_n']:+8.4f} {err['ledger_residual_rel']:9.1e} "
+                  f"{fast['wall_time_s']:7.2f} {ref[name]['summary']['wall_time_s']:7.1f}")  # fmt: skip
+        ok = all(worst[k] <= BUDGET[k] for k in BUDGET) and worst_ledger <= LEDGER_BUDGET
+        print(f"  worst: power {100 * worst['mean_power_w']:.4f} %, rms accel {100 * worst['rms_body_accel_mps2']:.4f} %, "
+              f"|force| {100 * worst['mean_abs_damping_force_n']:.4f} %, ledger {worst_ledger:.1e}: "
+              f"{'within' if ok else 'OUTSIDE'} the budget")  # fmt: skip
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,47 @@
+"""Regenerate tests/data/reference_runs.json: the reference solver on every accuracy-budget case.
+
+    python benchmarks/make_reference_data.py [--jobs 2]
+
+About 20 runs of 10 s each with scipy Radau at rtol 1e-9 (roughly a minute each on this machine); both
+cores by default.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from rhes_gym.accuracy import cases, run_case
+
+OUT = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.json"
+
+
+def _one(item):
+    name, spec = item
+    t0 = time.perf_counter()
+    summary = run_case(spec, "reference")
+    return name, spec, summary, time.perf_counter() - t0
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    from tqdm import tqdm
+
+    records = {}
+    items = cases()
+    with ProcessPoolExecutor(args.jobs) as pool:
+        for name, spec, summary, wall in tqdm(pool.map(_one, items), total=len(items), desc="reference runs"):
+            records[name] = {"spec": spec, "summary": summary}
+            tqdm.write(f"{name}: {wall:.1f} s, mean power {summary['mean_power_w']:.4f} W")
+    OUT.parent.mkdir(parents=True, exist_ok=True)
+    OUT.write_text(json.dumps({"solver": "reference (scipy Radau, rtol 1e-9)", "cases": records}, indent=1))
+    print(f"wrote {OUT}")
+
+
+if __name__ == "__main__":
+    main()

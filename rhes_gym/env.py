@@ -1,0 +1,471 @@
+"""RHESEnv: the Gymnasium environment. Maps the action, advances the solver, computes the reward terms and
+builds the observation, in that order; the physics lives in ``model`` and the integrators in ``solvers``."""
+
+from __future__ import annotations
+
+import math
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numba import njit
+
+from . import model as M
+from .params import BAR, RHESParams
+from .rewards import REWARD_TERMS, Normalisers, step_terms
+from .road import ISO_CLASSES, Road
+from .solvers import make_solver
+from .solvers.fast import road_inputs
+
+ACTION_INPUTS = ("load", "valve", "bypass")
+
+# Observation entries: name, scale (the value that maps to 1), unit
+FULL_SENSORS = (
+    ("travel", 0.05, "m"), ("travel_rate", 0.5, "m/s"), ("body_velocity", 0.5, "m/s"),
+    ("wheel_velocity", 1.0, "m/s"), ("body_accel", 5.0, "m/s^2"), ("p_a", 20 * BAR, "Pa gauge"),
+    ("p_b", 20 * BAR, "Pa gauge"), ("p_m", 20 * BAR, "Pa gauge"), ("p_ac", 20 * BAR, "Pa gauge"),
+    ("shaft_speed", 300.0, "rad/s"), ("current", 5.0, "A"),
+)  # fmt: skip
+CAR_SENSORS = ("travel", "travel_rate", "body_accel", "p_m", "current")
+OBS_CLIP = 10.0  # observations saturate at +-10 scale units (far outside any valid state)
+P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
+
+
+@njit(cache=True, error_model="numpy")
+def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, u, out, raw):
+    """Physical outputs of the state (``model.outputs``) and the raw sensor values of FULL_SENSORS."""
+    road_inputs(t, knots, z, dz, x_start, speed, u)
+    u[M.U_RL] = load
+    u[M.U_VALVE] = valve
+    u[M.U_BYPASS] = bypass
+    M.outputs(x, u, p, out)
+    pr = p[M.P_PR]
+    raw[0] = out[M.O_TRAVEL]
+    raw[1] = x[M.V_S] - x[M.V_US]
+    raw[2] = x[M.V_S]
+    raw[3] = x[M.V_US]
+    raw[4] = out[M.O_ACC]
+    raw[5] = out[M.O_PA] - pr
+    raw[6] = out[M.O_PB] - pr
+    raw[7] = out[M.O_PM] - pr
+    raw[8] = out[M.O_PAC] - pr
+    raw[9] = x[M.OMEGA]
+    raw[10] = x[M.CURRENT]
+
+
+class RHESEnv(gym.Env):
+    """Semi-active control of the regenerative hydraulic electric suspension (Zheng & Gao 2019).
+
+    ## Description
+    A quarter car drives a random ISO 8608 road. Its suspension is a hydraulic cylinder whose two chambers are
+    rectified by check valves into a motor line with a gas accumulator; a hydraulic motor turns a DC generator
+    feeding an electrical load. The agent sets the load (the paper's control input), and optionally the
+    opening of a valve at the accumulator port and of a bypass valve from the motor line to the return (an
+    extension beyond the paper). The reward trades the regenerated power against ride comfort. The model is
+    ``docs/MODEL.md``; the env integrates it with the compiled RODAS4 solver (``solver="fast"``) within a
+    stated accuracy of the scipy Radau reference (``solver="reference"``).
+
+    ## Action Space
+    ``Box(-1, 1, (n,), float32)``, one entry per input of ``action_mode`` (``"load"``, ``"valve"``,
+    ``"bypass"`` or combinations with ``+`` such as ``"load+bypass"``), in that order:
+    - load: ``R_L = R_min (R_max / R_min)^((a + 1) / 2)``, log scale over ``load_range`` (default 2-500 ohm);
+    - valve / bypass: opening ``(a + 1) / 2`` in [0, 1]; the valves follow with a 3 ms first-order lag.
+    Inputs that are not actions are held at the ``load``, ``valve`` and ``bypass`` kwargs. Actions outside
+    [-1, 1] are clipped to it; a NaN or inf action raises ``ValueError``.
+
+    ## Observation Space
+    ``Box(-10, 10, (n,), float32)``: physical quantities divided by their scale (value mapped to 1), clipped
+    to +-10. ``sensors="full"``: travel (0.05 m), travel rate (0.5 m/s), body velocity (0.5 m/s), wheel
+    velocity (1 m/s), body acceleration (5 m/s^2), gauge pressures P_A, P_B, P_m, P_ac (20 bar), shaft speed
+    (300 rad/s), current (5 A), then the last action, then the speed (20 m/s). ``sensors="car"``: what a car
+    can measure: travel, travel rate, body acceleration, P_m, current, last action, speed.
+    ``obs_noise`` adds Gaussian noise of that standard deviation (in scale units) to the sensor entries.
+
+    ## Rewards
+    Per control step, ``r = power_weight * power + comfort_weight * comfort + travel_weight * travel +
+    end_stop`` with the terms of ``rhes_gym.rewards``: ``power = P / P_road`` (regenerated power net of valve
+    actuation, over the road's input power), ``comfort = -(a_rms / a_passive)^2`` (the step's mean squared body
+    acceleration over the passive damper's on the same road), ``travel = -(X / 5 cm)^2``, ``end_stop =
+    -end_stop_penalty`` on a hard impact. ``reward_mode="constrained"``: ``r = power - constraint_penalty *
+    max(0, (a_rms / a_passive)^2 - comfort_limit^2)``: harvest as much as possible while the ride stays
+    within ``comfort_limit`` times the passive damper's RMS acceleration. Each term is in
+    ``info["rewards"]``.
+
+    ## Starting State
+    At rest on a new road drawn from ``self.np_random`` (class from ``road_classes``; ``"mixed"`` is a road of
+    ``mixed_segment`` m segments of random classes), every pressure at 1 bar, accumulator empty. The first
+    ``warmup_distance`` metres are simulated with the held inputs before the first observation, so the
+    rest-start transient is not scored. ``reset(options={"road_class": "C", "speed": 12.0, "road": road})``
+    fixes the road class, the speed, or the whole road (a ``Road``, a measured profile included).
+
+    ## Episode End
+    Truncated when the road ends (``episode_length`` metres after the warm-up, at any speed). Terminated on a
+    hard end-stop impact (penetration beyond ``QuarterCar.hard_penetration``) or when the state leaves the
+    model's validity (a pressure above 400 bar, a non-finite state, a solver failure); ``info["termination"]``
+    says which. A ``TimeLimit`` of ``max_episode_steps`` is registered as a safety cap only.
+
+    ## Arguments
+    ``params`` (RHESParams), ``precharge`` (Pa, absolute; overrides the accumulator's), ``action_mode``, ``load_range`` (ohm), ``load`` (ohm), ``valve``, ``bypass``,
+    ``road_classes``, ``speed`` (m/s, or a (low, high) range), ``episode_length`` and ``warmup_distance``
+    (m), ``mixed_segment`` (m), ``control_interval`` (s), ``power_weight``, ``comfort_weight``,
+    ``travel_weight``, ``end_stop_penalty``, ``reward_mode``, ``comfort_limit``, ``constraint_penalty``,
+    ``sensors``, ``obs_noise``, ``actuation_power`` (W per valve at full opening), ``damper`` ("rhes" or
+    "passive", the comfort reference), ``solver`` and ``rtol``, ``render_mode``.
+
+    ## Version History
+    - v0: initial release.
+    """
+
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 25}
+
+    def __init__(
+        self,
+        params: RHESParams | None = None,
+        precharge: float | None = None,
+        action_mode: str = "load",
+        load_range: tuple = (2.0, 500.0),
+        load: float = 20.0,
+        valve: float = 1.0,
+        bypass: float = 0.0,
+        road_classes="ABCD",
+        speed=10.0,
+        episode_length: float = 100.0,
+        warmup_distance: float = 10.0,
+        mixed_segment: float = 25.0,
+        control_interval: float = 0.01,
+        power_weight: float = 1.0,
+        comfort_weight: float = 0.02,
+        travel_weight: float = 0.0,
+        end_stop_penalty: float = 10.0,
+        reward_mode: str = "weighted",
+        comfort_limit: float = 1.0,
+        constraint_penalty: float = 1.0,
+        sensors: str = "full",
+        obs_noise: float = 0.0,
+        actuation_power: float = 0.0,
+        damper: str = "rhes",
+        solver: str = "fast",
+        rtol: float | None = None,
+        render_mode: str | None = None,
+    ):
+        self.params = RHESParams() if params is None else params
+        if not isinstance(self.params, RHESParams):
+            raise ValueError(f"params = {params!r} must be an RHESParams")
+        if precharge is not None:
+            self.params = self.params.replace(accumulator__p_precharge=self._check_number("precharge", precharge, 1.05e5, 300e5))
+        self.action_inputs = self._parse_action_mode(action_mode)
+        self.action_mode = action_mode
+        lo, hi = self._check_range("load_range", load_range, 1e-3, 1e6)
+        self.load_range = (lo, hi)
+        self.load = self._check_number("load", load, lo, hi)
+        self.valve = self._check_number("valve", valve, 0.0, 1.0)
+        self.bypass = self._check_number("bypass", bypass, 0.0, 1.0)
+        self.road_classes = self._parse_classes(road_classes)
+        if isinstance(speed, (tuple, list)):
+            self.speed_range = self._check_range("speed", speed, 1.0, 60.0)
+        else:
+            s = self._check_number("speed", speed, 1.0, 60.0)
+            self.speed_range = (s, s)
+        self.episode_length = self._check_number("episode_length", episode_length, 1.0, 1e5)
+        self.warmup_distance = self._check_number("warmup_distance", warmup_distance, 0.0, 1e4)
+        self.mixed_segment = self._check_number("mixed_segment", mixed_segment, 5.0, 1e4)
+        self.dt = self._check_number("control_interval", control_interval, 1e-3, 0.1)
+        self.weights = {
+            "power": self._check_number("power_weight", power_weight, 0.0, 1e6),
+            "comfort": self._check_number("comfort_weight", comfort_weight, 0.0, 1e6),
+            "travel": self._check_number("travel_weight", travel_weight, 0.0, 1e6),
+            "end_stop": 1.0,
+        }
+        self.end_stop_penalty = self._check_number("end_stop_penalty", end_stop_penalty, 0.0, 1e6)
+        if reward_mode not in ("weighted", "constrained"):
+            raise ValueError(f"reward_mode = {reward_mode!r} is not valid; choose 'weighted' or 'constrained'")
+        self.reward_mode = reward_mode
+        self.comfort_limit = self._check_number("comfort_limit", comfort_limit, 0.01, 100.0)
+        self.constraint_penalty = self._check_number("constraint_penalty", constraint_penalty, 0.0, 1e6)
+        if sensors not in ("full", "car"):
+            raise ValueError(f"sensors = {sensors!r} is not valid; choose 'full' or 'car'")
+        self.sensors = sensors
+        self.obs_noise = self._check_number("obs_noise", obs_noise, 0.0, 10.0)
+        self.actuation_power = self._check_number("actuation_power", actuation_power, 0.0, 1e4)
+        if damper not in ("rhes", "passive"):
+            raise ValueError(f"damper = {damper!r} is not valid; choose 'rhes' or 'passive'")
+        self.damper = damper
+        if solver not in ("fast", "reference"):
+            raise ValueError(f"solver = {solver!r} is not valid; choose 'fast' or 'reference'")
+        self.solver_name = solver
+        self.rtol = rtol
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(f"render_mode = {render_mode!r} is not valid; choose one of {self.metadata['render_modes']}")
+        self.render_mode = render_mode
+
+        self._p = M.pack(self.params, damper)
+        names = [n for n, _, _ in FULL_SENSORS] if sensors == "full" else list(CAR_SENSORS)
+        scale = {n: s for n, s, _ in FULL_SENSORS}
+        self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
+        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names])
+        self._sensor_scale = np.array([scale[n] for n in names])
+        n_act = len(self.action_inputs)
+        self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
+        n_obs = len(self.observation_names)
+        self.observation_space = spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), dtype=np.float32)
+
+        self._raw = np.zeros(len(FULL_SENSORS))
+        self._obs = np.zeros(n_obs)
+        self._out = np.empty(M.N_OUT)
+        self._u = np.zeros(M.N_INPUT)
+        self._last_action = np.zeros(n_act, dtype=np.float32)
+        self._solver = None
+        self.road: Road | None = None
+        self.speed = self.speed_range[0]
+        self._history = None
+        self._fig = None
+
+    # ------------------------------------------------------------------------------------------ validation
+    @staticmethod
+    def _check_number(name, value, lo, hi):
+        try:
+            v = float(value)
+        except (TypeError, ValueError):
+            raise ValueError(f"{name} = {value!r} must be a number") from None
+        if not (math.isfinite(v) and lo <= v <= hi):
+            raise ValueError(f"{name} = {value!r} is outside its valid range [{lo:g}, {hi:g}]")
+        return v
+
+    @classmethod
+    def _check_range(cls, name, value, lo, hi):
+        if not isinstance(value, (tuple, list)) or len(value) != 2:
+            raise ValueError(f"{name} = {value!r} must be a (low, high) pair")
+        a = cls._check_number(f"{name}[0]", value[0], lo, hi)
+        b = cls._check_number(f"{name}[1]", value[1], lo, hi)
+        if not a <= b:
+            raise ValueError(f"{name} = {value!r} must have low <= high")
+        return a, b
+
+    @staticmethod
+    def _parse_action_mode(mode):
+        if not isinstance(mode, str) or not mode:
+            raise ValueError(f"action_mode = {mode!r} must be a string such as 'load' or 'load+bypass'")
+        parts = mode.split("+")
+        if any(p not in ACTION_INPUTS for p in parts) or len(set(parts)) != len(parts):
+            raise ValueError(
+                f"action_mode = {mode!r} is not valid; combine {', '.join(ACTION_INPUTS)} with '+' (each once)"
+            )
+        return tuple(p for p in ACTION_INPUTS if p in parts)
+
+    @staticmethod
+    def _parse_classes(classes):
+        items = list(classes) if not isinstance(classes, str) else (["mixed"] if classes == "mixed" else list(classes))
+        out = []
+        for c in items:
+            c = c if c == "mixed" else str(c).upper()
+            if c != "mixed" and c not in ISO_CLASSES:
+                raise ValueError(f"road_classes entry {c!r} is not valid; use ISO classes A-H or 'mixed'")
+            out.append(c)
+        if not out:
+            raise ValueError("road_classes must name at least one class")
+        return tuple(out)
+
+    # ------------------------------------------------------------------------------------------- episodes
+    def _make_road(self, road_class: str, length: float) -> Road:
+        rng = self.np_random
+        if road_class == "mixed":
+            iso = [c for c in self.road_classes if c != "mixed"] or list("ABCD")
+            n = max(2, math.ceil(length / self.mixed_segment))
+            seq = [iso[int(i)] for i in rng.integers(0, len(iso), size=n)]
+            return Road.mixed(seq, segment_length=length / n, rng=rng, blend=min(2.0, 0.2 * length / n))
+        return Road.iso8608(road_class, length, rng=rng)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = set(options) - {"road_class", "speed", "road"}
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: road_class, speed, road")
+        if "speed" in options:
+            self.speed = self._check_number("speed", options["speed"], 1.0, 60.0)
+        else:
+            lo, hi = self.speed_range
+            self.speed = float(self.np_random.uniform(lo, hi)) if hi > lo else lo
+        needed = self.warmup_distance + self.episode_length + 2.0 * self.speed * self.dt
+        if "road" in options:
+            road = options["road"]
+            if not isinstance(road, Road):
+                raise ValueError(f"options['road'] = {road!r} must be a Road")
+            if road.length < self.warmup_distance + self.speed * self.dt:
+                raise ValueError(f"options['road'] is {road.length:g} m long, shorter than the warm-up plus one step")
+            self.road_class = road.road_class or road.kind
+        else:
+            cls = options.get("road_class")
+            if cls is None:
+                cls = self.road_classes[int(self.np_random.integers(len(self.road_classes)))]
+            elif cls != "mixed":
+                cls = self._parse_classes([cls])[0]
+            road = self._make_road(cls, needed)
+            self.road_class = cls
+        self.road = road
+        self._norm = Normalisers(road, self.speed, self.params.car)
+        # episode ends when the car reaches the end of the road, or episode_length after the warm-up
+        self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
+                          road.x_start + self.warmup_distance + self.episode_length)  # fmt: skip
+        self._solver = make_solver(self.solver_name, self._p, road, self.speed, self.rtol)
+        self._t = 0.0
+        x0 = M.initial_state(self._p, valve=self.valve, bypass=self.bypass)
+        self._solver.reset(x0, 0.0)
+        self._cmd = [self.load, self.valve, self.bypass]
+        self._last_action = self._inputs_to_action()
+        if self.warmup_distance > 0:
+            t_w = self.warmup_distance / self.speed
+            n = max(1, int(round(t_w / self.dt)))
+            for k in range(n):
+                self._solver.advance((k + 1) * t_w / n, *self._cmd)
+            self._t = t_w
+        self._solver.q[:] = 0.0
+        self._take_penetration()
+        self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
+        obs = self._observe()
+        info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": road.length}
+        return obs, info
+
+    def _take_penetration(self):
+        take = getattr(self._solver, "take_max_penetration", None)
+        if take is not None:
+            return take()
+        return max(self._out[M.O_PEN], 0.0) if self._solver.t > 0 else 0.0
+
+    def _inputs_to_action(self):
+        a = np.zeros(len(self.action_inputs), dtype=np.float32)
+        lo, hi = self.load_range
+        for i, name in enumerate(self.action_inputs):
+            if name == "load":
+                a[i] = 2.0 * math.log(self._cmd[0] / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
+            else:
+                a[i] = 2.0 * self._cmd[ACTION_INPUTS.index(name)] - 1.0
+        return a
+
+    def _apply_action(self, action):
+        a = np.asarray(action, dtype=np.float64).reshape(-1)
+        if a.shape[0] != len(self.action_inputs):
+            raise ValueError(f"action has {a.shape[0]} entries; action_mode {self.action_mode!r} takes "
+                             f"{len(self.action_inputs)} in [-1, 1]")  # fmt: skip
+        lo, hi = self.load_range
+        for i, name in enumerate(self.action_inputs):
+            v = float(a[i])
+            if not math.isfinite(v):
+                raise ValueError(f"action = {a.tolist()!r} contains NaN or inf; valid range is [-1, 1]")
+            v = -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)  # documented: out-of-range actions are clipped
+            self._last_action[i] = v
+            if name == "load":
+                self._cmd[0] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
+            else:
+                self._cmd[ACTION_INPUTS.index(name)] = (v + 1.0) / 2.0
+
+    def step(self, action):
+        if self._solver is None:
+            raise RuntimeError("call reset() before step()")
+        self._apply_action(action)
+        t1 = self._t + self.dt
+        q = self._solver.q
+        q[:] = 0.0
+        termination = None
+        try:
+            x = self._solver.advance(t1, *self._cmd)
+        except FloatingPointError as exc:
+            termination = f"solver failure: {exc}"
+            x = self._solver.x
+        self._t = t1
+        x_pos = self.road.x_start + self.speed * t1
+        p_road, a_ref = self._norm.at(x_pos)
+        energy_reg = float(q[M.E_REGEN])
+        actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
+                                            + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip
+        power = energy_reg / self.dt - actuation
+        accel_ms = max(float(q[M.Q_ACC2]) / self.dt, 0.0)
+        pen = self._take_penetration()
+        obs = self._observe()
+        if termination is None:
+            if not np.all(np.isfinite(x)):
+                termination = "non-finite state"
+            elif max(self._out[M.O_PA], self._out[M.O_PB], self._out[M.O_PM]) > P_MAX_VALID:
+                termination = "pressure above 400 bar (outside the model's validity)"
+            elif pen > self.params.car.hard_penetration:
+                termination = "hard end-stop impact"
+        hard = termination == "hard end-stop impact"
+        terms = step_terms(power, accel_ms, self._out[M.O_TRAVEL], hard, p_road, a_ref, self.end_stop_penalty)
+        if not math.isfinite(power) or not math.isfinite(accel_ms):
+            terms = {k: 0.0 for k in REWARD_TERMS}
+            terms["end_stop"] = -self.end_stop_penalty
+        if self.reward_mode == "weighted":
+            reward = sum(self.weights[k] * v for k, v in terms.items())
+        else:
+            excess = max(0.0, -terms["comfort"] - self.comfort_limit**2)
+            terms["comfort_excess"] = -excess
+            reward = terms["power"] - self.constraint_penalty * excess + terms["end_stop"]
+        terminated = termination is not None
+        truncated = (not terminated) and x_pos >= self._x_end - 1e-9
+        info = {
+            "rewards": terms,
+            "power_w": power,
+            "regenerated_power_w": energy_reg / self.dt,
+            "body_accel_rms_mps2": math.sqrt(accel_ms),
+            "damping_force_n": float(self._out[M.O_FORCE]),
+            "dynamic_tyre_load_n": float(self._out[M.O_TYRE]),
+            "travel_m": float(self._out[M.O_TRAVEL]),
+            "penetration_m": pen,
+            "load_ohm": self._cmd[0],
+            "valve": self._cmd[1],
+            "bypass": self._cmd[2],
+            "road_power_w": p_road,
+            "passive_accel_rms_mps2": a_ref,
+            "road_class": self.road.class_at(x_pos) if self.road.kind == "mixed" else self.road_class,
+            "speed_mps": self.speed,
+        }
+        if terminated:
+            info["termination"] = termination
+        if self._history is not None:
+            self._history["t"].append(t1)
+            self._history["power"].append(power)
+            self._history["accel"].append(float(self._out[M.O_ACC]))
+            if self.render_mode == "human":
+                self.render()
+        return obs, float(reward), terminated, truncated, info
+
+    def _observe(self):
+        _observe_kernel(
+            self._solver.x, self._solver.t, self.road.knots, self.road.z, self.road.dz, self.road.x_start,
+            self.speed, self._cmd[0], self._cmd[1], self._cmd[2], self._p, self._u, self._out, self._raw,
+        )  # fmt: skip
+        sens = self._raw[self._sensor_idx] / self._sensor_scale
+        if self.obs_noise > 0:
+            sens += self.obs_noise * self.np_random.standard_normal(sens.size)
+        obs = self._obs
+        n = sens.size
+        obs[:n] = sens
+        obs[n : n + self._last_action.size] = self._last_action
+        obs[-1] = self.speed / 20.0
+        np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
+        obs[np.isnan(obs)] = OBS_CLIP  # only outside the model's validity; the step then terminates
+        return obs.astype(np.float32)
+
+    # ------------------------------------------------------------------------------------------- rendering
+    def render(self):
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
+            return None
+        from .render import env_frame
+
+        frame, self._fig = env_frame(self, self._fig)
+        if self.render_mode == "rgb_array":
+            return frame
+        return None
+
+    def close(self):
+        if self._fig is not None:
+            import matplotlib.pyplot as plt
+
+            plt.close(self._fig)
+            self._fig = None
+
+    def __getstate__(self):
+        state = self.__dict__.copy()
+        state["_fig"] = None
+        return state

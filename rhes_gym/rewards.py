@@ -1,0 +1,87 @@
+"""Named reward terms and the normalisers that make them comparable across roads and speeds.
+
+- ``power``: regenerated power (net of valve actuation) over the road's input power, ``P / P_road``.
+  ``P_road = (pi/2) k_t Phi_eq v`` is the mean power the road puts into any quarter car (docs/MODEL.md); the
+  regeneration cannot exceed it on average, so the term lies in [0, 1) on average.
+- ``comfort``: minus the step's mean squared body acceleration over the passive damper's on the same road,
+  ``-(a_rms / a_passive)^2``. ``a_passive`` is the linear quarter car of eq. 3 with c = 1400 N s/m, from its
+  transfer function and the road's spectrum (no simulation needed, so it is defined for every road).
+- ``travel``: minus the squared suspension travel over ``travel_scale`` (5 cm).
+- ``end_stop``: minus ``end_stop_penalty`` on a hard end-stop impact (the episode then terminates).
+
+``Phi_eq`` is the class's ``Phi(Omega_0)`` for ISO roads (the current segment's class on a mixed road) and,
+for a measured profile, the value with the same input power (``Road.input_power``).
+"""
+
+from __future__ import annotations
+
+import functools
+import math
+
+import numpy as np
+
+from .params import QuarterCar
+from .road import OMEGA_MAX, OMEGA_MIN, Road, iso_phi0
+
+TRAVEL_SCALE = 0.05  # [m]
+REWARD_TERMS = ("power", "comfort", "travel", "end_stop")
+
+
+@functools.lru_cache(maxsize=256)
+def _passive_accel_sq_per_phi0(speed: float, m_s: float, m_us: float, k_s: float, k_t: float, c: float) -> float:
+    """Mean squared body acceleration [m^2/s^4] of the passive quarter car per unit Phi(Omega_0) [m^3],
+    for a waviness-2 road band-limited to [0.02 pi, 6 pi] rad/m at ``speed``."""
+    # Displacement PSD in time (one-sided, per rad/s): Phi(w / v) / v = Phi0 v / w^2 for waviness 2.
+    w = np.geomspace(speed * OMEGA_MIN, speed * OMEGA_MAX, 20001)
+    s = 1j * w
+    # eq. (3): body and wheel; transfer from road height to body acceleration
+    den = (m_s * s**2 + c * s + k_s) * (m_us * s**2 + c * s + k_s + k_t) - (c * s + k_s) ** 2
+    h_x = (c * s + k_s) * k_t / den
+    h_a = s**2 * h_x
+    integrand = np.abs(h_a) ** 2 * speed / w**2
+    return float(np.trapezoid(integrand, w))
+
+
+def passive_accel_rms(car: QuarterCar, road_class: str | None, speed: float, phi0: float | None = None) -> float:
+    """RMS body acceleration [m/s^2] of the passive damper on an ISO class (or an equivalent ``phi0``)."""
+    phi0 = iso_phi0(road_class) if phi0 is None else phi0
+    unit = _passive_accel_sq_per_phi0(float(speed), car.m_s, car.m_us, car.k_s, car.k_t, car.c)
+    return math.sqrt(unit * phi0)
+
+
+def equivalent_phi0(road: Road, speed: float, k_t: float, x: float | None = None) -> float:
+    """Phi(Omega_0) [m^3] of the road where the car is (the ISO class, or one with the same input power)."""
+    if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
+        return iso_phi0(road.road_class)
+    if road.kind == "mixed":
+        return iso_phi0(road.class_at(road.x_start if x is None else x))
+    return 2.0 * road.input_power(speed, k_t) / (math.pi * k_t * speed)
+
+
+class Normalisers:
+    """Per-road reference values of the reward terms: road input power [W] and passive RMS accel [m/s^2]."""
+
+    def __init__(self, road: Road, speed: float, car: QuarterCar):
+        self.road, self.speed, self.car = road, float(speed), car
+        self._cache: dict = {}
+
+    def at(self, x: float) -> tuple[float, float]:
+        """(P_road [W], a_passive [m/s^2]) at road position ``x`` [m]."""
+        phi0 = equivalent_phi0(self.road, self.speed, self.car.k_t, x)
+        hit = self._cache.get(phi0)
+        if hit is None:
+            p_road = 0.5 * math.pi * self.car.k_t * phi0 * self.speed
+            a_ref = passive_accel_rms(self.car, None, self.speed, phi0)
+            hit = (max(p_road, 1e-9), max(a_ref, 1e-9))
+            self._cache[phi0] = hit
+        return hit
+
+
+def step_terms(power_w, accel_ms, travel_m, hard_impact, p_road, a_ref, end_stop_penalty):
+    """The unweighted reward terms of one control step (see the module docstring)."""
+    return {
+        "power": power_w / p_road,
+        "comfort": -accel_ms / (a_ref * a_ref),
+        "travel": -((travel_m / TRAVEL_SCALE) ** 2),
+        "end_stop": -end_stop_penalty if hard_impact else 0.0,
+    }

@@ -1,0 +1,40 @@
+"""The fast solver holds its accuracy budget against the stored reference results on every case.
+
+The reference results come from ``benchmarks/make_reference_data.py`` (scipy Radau at rtol 1e-9); the fast
+solver runs here at its default tolerance, the one the env uses.
+"""
+
+import json
+from pathlib import Path
+
+import pytest
+
+from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case
+
+DATA = json.loads((Path(__file__).parent / "data" / "reference_runs.json").read_text())["cases"]
+CASES = cases()
+
+
+def test_stored_reference_covers_every_case():
+    assert sorted(DATA) == sorted(name for name, _ in CASES)
+    for name, spec in CASES:
+        assert DATA[name]["spec"] == json.loads(json.dumps(spec)), name  # same recipe as stored
+        assert abs(DATA[name]["summary"]["ledger_residual_rel"]) < 1e-6  # the yardstick itself closes
+
+
+@pytest.mark.parametrize("name, spec", CASES, ids=[n for n, _ in CASES])
+def test_fast_solver_within_budget(name, spec):
+    fast = run_case(spec, "fast")
+    err = relative_errors(fast, DATA[name]["summary"])
+    for key, bound in BUDGET.items():
+        assert abs(err[key]) <= bound, (key, err)
+    assert abs(err["ledger_residual_rel"]) <= LEDGER_BUDGET, err
+
+
+def test_a_loose_solver_would_fail_the_budget():
+    """Anti-test: the budget is tight enough to catch a solver run far too loosely."""
+    name, spec = "D-random-load", dict(CASES)["D-random-load"]
+    loose = run_case(spec, "fast", rtol=1e-2)
+    err = relative_errors(loose, DATA[name]["summary"])
+    tight = relative_errors(run_case(spec, "fast"), DATA[name]["summary"])
+    assert max(abs(err[k]) for k in BUDGET) > 3 * max(abs(tight[k]) for k in BUDGET)
