@@ -6,6 +6,7 @@ import argparse
 import json
 import math
 import sys
+import time
 
 
 def _load(value: str) -> float:
@@ -64,6 +65,61 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def cmd_paper(args) -> int:
+    from pathlib import Path
+
+    from . import paper
+
+    records = paper.main_section4(Path(args.out), Path(args.json) if args.json else None, args.jobs, args.duration)
+    by = {(r["study"], r["value"]): r for r in records}
+    classes = [by[("road", c)]["mean_power_w"] for c in "ABCD"]
+    print("\ntrends: power ratio between consecutive road classes "
+          + ", ".join(f"{b / a:.2f}" for a, b in zip(classes, classes[1:])))
+    motor = {cc: by[("motor", cc)]["mean_power_w"] for cc in (5.0, 8.0, 10.0, 12.0)}
+    print(f"  motor sweep peaks at {max(motor, key=motor.get):g} cc (paper: 10 cc)")
+    if args.seeds:
+        t0 = time.perf_counter()
+        rob = paper.peak_displacement_robustness(range(args.seeds), args.duration, args.jobs)
+        peaks = {seed: max(v, key=v.get) for seed, v in rob.items()}
+        print(f"  over {args.seeds} other road seeds (fast solver) the motor sweep peaks at: "
+              + ", ".join(f"{p:g} cc" for p in peaks.values()) + f" ({time.perf_counter() - t0:.0f} s)")
+    return 0
+
+
+def cmd_sensitivity(args) -> int:
+    from . import paper
+
+    t0 = time.perf_counter()
+    results = paper.run_cases(paper.sensitivity_cases(), args.duration, "reference", args.jobs,
+                              desc="sensitivity (reference solver)")  # fmt: skip
+    base = results[0][0]
+    print(f"{'reading':14s} {'':28s} {'mean P [W]':>10s} {'vs base':>8s} {'|F| [N]':>8s} {'P_road [W]':>10s}")
+    for r, _ in results:
+        print(f"{r['study']:14s} {str(r['value']):28s} {r['mean_power_w']:10.2f} "
+              f"{100 * (r['mean_power_w'] / base['mean_power_w'] - 1):+7.1f}% {r['mean_abs_damping_force_n']:8.0f} "
+              f"{r['road_power_w']:10.2f}")  # fmt: skip
+    print(f"run time {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
+def cmd_precharge(args) -> int:
+    from . import paper
+
+    t0 = time.perf_counter()
+    cases = paper.precharge_cases()
+    results = paper.run_cases(cases, args.duration, args.solver, args.jobs, desc=f"pre-charge ({args.solver} solver)")
+    passive = {c: paper.passive_accel(c, args.duration) for c in "BC"}
+    print(f"{'class':5s} {'load':>5s} {'P_pc bar':>8s} {'mean P [W]':>10s} {'share':>6s} {'a/a_passive':>11s} "
+          f"{'max P_m bar':>11s} {'max V_acf cc':>12s}")  # fmt: skip
+    for r, tr in results:
+        print(f"{r['road_class']:5s} {r['load_ohm']:5.0f} {r['precharge_bar']:8.1f} {r['mean_power_w']:10.2f} "
+              f"{r['harvest_share']:6.3f} {r['rms_body_accel_mps2'] / passive[r['road_class']]:11.2f} "
+              f"{tr.p_m.max() / 1e5:11.1f} {tr.v_acf.max() * 1e6:12.1f}")  # fmt: skip
+    print(f"passive damper RMS body acceleration: " + ", ".join(f"class {c} {a:.3f} m/s^2" for c, a in passive.items()))
+    print(f"run time {time.perf_counter() - t0:.0f} s")
+    return 0
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(prog="python -m rhes_gym", description=__doc__)
     sub = parser.add_subparsers(dest="command", required=True)
@@ -85,6 +141,25 @@ def main(argv=None) -> int:
     s.add_argument("--json", default=None, help="write summary, ledger and solver statistics here")
     s.add_argument("--quiet", action="store_true", help="no progress bar")
     s.set_defaults(func=cmd_simulate)
+
+    pa = sub.add_parser("paper", help="reproduce the four studies of Section 4 (reference solver, both cores)")
+    pa.add_argument("--json", default=None, help="write one record per case here")
+    pa.add_argument("--out", default="paper_out", help="folder for the figures (default paper_out)")
+    pa.add_argument("--jobs", type=int, default=2, help="worker processes (default 2)")
+    pa.add_argument("--duration", type=float, default=None, help="shorten every run to this many seconds")
+    pa.add_argument("--seeds", type=int, default=0, help="also check the 10 cc peak on this many other road seeds")
+    pa.set_defaults(func=cmd_paper)
+
+    se = sub.add_parser("sensitivity", help="the paper's literal readings: eq. 24 as printed, eq. 2 with w2 = 1.5")
+    se.add_argument("--jobs", type=int, default=2)
+    se.add_argument("--duration", type=float, default=None)
+    se.set_defaults(func=cmd_sensitivity)
+
+    pc = sub.add_parser("precharge", help="beyond the paper: pre-charge 1.5-20 bar against ride and harvest")
+    pc.add_argument("--jobs", type=int, default=2)
+    pc.add_argument("--duration", type=float, default=None)
+    pc.add_argument("--solver", choices=("reference", "fast"), default="fast")
+    pc.set_defaults(func=cmd_precharge)
 
     args = parser.parse_args(argv)
     try:

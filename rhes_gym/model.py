@@ -62,7 +62,7 @@ _PNAMES = (
     "AA", "AB", "X0", "XB0", "VDEAD", "BREF", "PREF", "EOSK", "EOSC0",
     "KCV", "PLAM", "PSW", "PR", "RPL", "VPL", "KBP", "TAUV",
     "V0", "PPC", "KAPPA", "KAC", "VEMPTY",
-    "DR", "ETAM", "KLK", "J", "CVISC", "PMB",
+    "DR", "ETAM", "KLK", "J", "CVISC", "PMB", "KVOL",
     "KG", "RIN", "LIN", "PASSIVE", "FH0",
 )  # fmt: skip
 for _i, _n in enumerate(_PNAMES):
@@ -117,6 +117,7 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p[P_DR], p[P_ETAM] = mot.d_rad, mot.eta_m
     p[P_KLK] = mot.leakage_coefficient(cyl.nu)
     p[P_J], p[P_CVISC], p[P_PMB] = mot.inertia, mot.c_visc, mot.p_mech_blend
+    p[P_KVOL] = 1.0 / mot.eta_v if mot.literal_eq24 else 1.0  # displacement flow factor of eq. (24)
     p[P_KG], p[P_RIN], p[P_LIN] = gen.k_g, gen.r_in, gen.l_in
     p[P_PASSIVE] = 1.0 if damper == "passive" else 0.0
     # The return pressure as the EOS returns it from its own coordinate (equal to 1 bar within 1e-15), and
@@ -307,12 +308,13 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     # Motor and pipe (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot, dP_mot = P_m - P_r - R_pl Q_m
     dr, klk, rpl = p[P_DR], p[P_KLK], p[P_RPL]
     om = x[OMEGA]
+    kvol = p[P_KVOL]  # 1, or 1 / eta_v for eq. (24) read literally (a sensitivity run)
     den = 1.0 + klk * rpl
     dpr = pm - pr
-    q_m = (dr * om + klk * dpr) / den
+    q_m = (kvol * dr * om + klk * dpr) / den
     dpmot = dpr - rpl * q_m
-    dqm_dpm, dqm_dom = klk / den, dr / den
-    ddp_dpm, ddp_dom = 1.0 / den, -rpl * dr / den
+    dqm_dpm, dqm_dom = klk / den, kvol * dr / den
+    ddp_dpm, ddp_dom = 1.0 / den, -rpl * kvol * dr / den
     # eq. (21) with a loss that never creates energy: eta_m when the fluid drives the shaft,
     # 1/eta_m when the shaft drives the fluid, blended over p_mech_blend watts of hydraulic power.
     ph = dr * dpmot * om
@@ -386,7 +388,8 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
         pw[E_COPPER] = cur * cur * p[P_RIN]
         pw[E_FRICTION] = p[P_CVISC] * om * om
         pw[E_MOTOR_MECH] = ph * cf * thm
-        pw[E_LEAKAGE] = klk * dpmot * dpmot
+        # leakage (eq. 22 through K_lk of eq. 23), plus the displacement flow eq. (24) literally adds
+        pw[E_LEAKAGE] = klk * dpmot * dpmot + (kvol - 1.0) * dr * om * dpmot
         pw[E_PIPE] = rpl * q_m * q_m
         pw[E_CHECK_VALVES] = (pr - pa) * qa_in + (pa - pm) * qa_out + (pr - pb) * qb_in + (pb - pm) * qb_out
         pw[E_ACC_PORT] = dp_ac * q_ac
@@ -459,8 +462,8 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
             dphi_dph = cf * (thm + xm * sech2)
             dq[E_MOTOR_MECH, _B_PM] = dphi_dph * dr * om * ddp_dpm
             dq[E_MOTOR_MECH, _B_OM] = dphi_dph * dr * (dpmot + om * ddp_dom)
-            dq[E_LEAKAGE, _B_PM] = 2.0 * klk * dpmot * ddp_dpm
-            dq[E_LEAKAGE, _B_OM] = 2.0 * klk * dpmot * ddp_dom
+            dq[E_LEAKAGE, _B_PM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dpm
+            dq[E_LEAKAGE, _B_OM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dom + (kvol - 1.0) * dr * dpmot
             dq[E_PIPE, _B_PM] = 2.0 * rpl * q_m * dqm_dpm
             dq[E_PIPE, _B_OM] = 2.0 * rpl * q_m * dqm_dom
             dq[E_CHECK_VALVES, _B_PA] = -qa_in - (pr - pa) * dqa_in + qa_out + (pa - pm) * dqa_out

@@ -180,6 +180,14 @@ class Motor(_Validated):
     inertia: float = _p(2e-4, "kg m^2")  # J: motor, coupling and generator rotor (unstated)
     c_visc: float = _p(1e-4, "N m s/rad")  # C_v viscous shaft friction (eq. 19; unstated, ~10 W at 3000 rpm)
     p_mech_blend: float = _p(0.1, "W")  # hydraulic power over which eta_m turns into 1/eta_m (back-driving)
+    # eq. (24) as printed divides the displacement flow by eta_v on top of the leakage of eq. (25), counting
+    # the volumetric loss twice; False (default) is the corrected reading of docs/MODEL.md.
+    literal_eq24: bool = field(default=False, metadata={"unit": "-"})
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        if not isinstance(self.literal_eq24, bool):
+            raise ValueError(f"Motor.literal_eq24 = {self.literal_eq24!r} must be True or False")
 
     @property
     def d_rad(self) -> float:

@@ -58,9 +58,10 @@ def test_fluid_content_is_the_integral_of_dp_over_beta():
     assert M.eos_pressure(-150.0, p)[0] < 1e-50 and g < -0.3
 
 
-@pytest.mark.parametrize("damper", ["rhes", "passive"])
-def test_jacobians_match_finite_differences(damper, rng):
-    p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5), damper)
+@pytest.mark.parametrize("damper, literal", [("rhes", False), ("passive", False), ("rhes", True)])
+def test_jacobians_match_finite_differences(damper, literal, rng):
+    params = RHESParams().replace(accumulator__p_precharge=3e5, motor__literal_eq24=literal)
+    p = M.pack(params, damper)
     steps = np.array([1e-7, 1e-6, 1e-7, 1e-6, 1e-6, 1e-6, 1e-6, 1e-11, 1e-4, 1e-6, 1e-7, 1e-7])
     for _ in range(12):
         x = random_state(rng, p)
