@@ -1,9 +1,10 @@
 """Keep numba's on-disk cache consistent across the package's compiled modules.
 
-numba caches each jitted function next to its source and invalidates it when *that* file changes, but not
-when a function it calls, in another file, changes: the solver compiled against an older model would then
-run with the old layout. So the cache of all the package's jitted modules is dropped together whenever any
-of their sources changes (a digest of their text is kept beside the cache).
+numba caches each jitted function and invalidates it when *that* file changes, but not when a function it
+calls, in another file, changes: the solver compiled against an older model would then run with the old
+state layout. So every cache folder of the package's jitted modules (``__pycache__`` beside the sources,
+and the folder under ``NUMBA_CACHE_DIR`` when that is set) keeps a digest of all their sources, and is
+emptied of numba's files whenever the digest changes.
 """
 
 from __future__ import annotations
@@ -16,6 +17,21 @@ _JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "env.py")
 _STAMP = "rhes_gym_jit.sha256"
 
 
+def _cache_dirs(root: Path) -> set[Path]:
+    dirs = {(root / rel).parent / "__pycache__" for rel in _JIT_SOURCES}
+    try:
+        from numba.core import config
+        from numba.core.caching import UserProvidedCacheLocator
+
+        if config.CACHE_DIR:
+            for rel in _JIT_SOURCES:
+                sub = UserProvidedCacheLocator.get_suitable_cache_subpath(str(root / rel))
+                dirs.add(Path(config.CACHE_DIR) / sub)
+    except Exception:  # an older or newer numba without these internals: the __pycache__ folders still work
+        pass
+    return dirs
+
+
 def ensure_consistent_cache() -> None:
     """Remove stale numba cache files of the package's jitted modules (never raises)."""
     try:
@@ -24,18 +40,20 @@ def ensure_consistent_cache() -> None:
         for rel in _JIT_SOURCES:
             digest.update((root / rel).read_bytes())
         digest = digest.hexdigest()
-        dirs = {(root / rel).parent / "__pycache__" for rel in _JIT_SOURCES}
-        stamp = root / "__pycache__" / _STAMP
-        if stamp.exists() and stamp.read_text().strip() == digest:
-            return
-        for d in dirs:
+    except OSError:
+        return
+    for d in _cache_dirs(root):
+        try:
+            stamp = d / _STAMP
+            if stamp.exists() and stamp.read_text().strip() == digest:
+                continue
             if d.is_dir():
                 for f in d.iterdir():
                     if f.suffix in (".nbi", ".nbc"):
                         f.unlink(missing_ok=True)
-        stamp.parent.mkdir(exist_ok=True)
-        tmp = stamp.with_suffix(f".{os.getpid()}.tmp")
-        tmp.write_text(digest)
-        os.replace(tmp, stamp)
-    except OSError:  # read-only install: numba then caches elsewhere or not at all
-        pass
+            d.mkdir(parents=True, exist_ok=True)
+            tmp = d / f"{_STAMP}.{os.getpid()}.tmp"
+            tmp.write_text(digest)
+            os.replace(tmp, stamp)
+        except OSError:  # read-only install: numba then caches elsewhere or not at all
+            continue

@@ -25,20 +25,26 @@ def four_panel(trajectories, labels=None, title: str | None = None, path=None):
         title: figure title.
         path: where to save (PNG, PDF ...); the figure is returned either way.
     """
+    import numpy as np
+
     plt = _plt()
     if not isinstance(trajectories, (list, tuple)):
         trajectories = [trajectories]
     labels = labels or [None] * len(trajectories)
     fig, axes = plt.subplots(4, 1, figsize=(8, 9), sharex=True)
-    for tr, lab in zip(trajectories, labels):
+    many = len(trajectories) > 1
+    for k, (tr, lab) in enumerate(zip(trajectories, labels)):
         d = tr.data
-        axes[0].plot(d["t"], d["w"] * 1e3, lw=0.8, label=lab)
-        axes[1].plot(d["t"], d["x_s"] * 1e3, lw=0.8, label=(f"{lab}: " if lab else "") + "body $x_s$")
-        axes[1].plot(d["t"], d["x_us"] * 1e3, lw=0.6, alpha=0.7, label=(f"{lab}: " if lab else "") + "wheel $x_{us}$")
-        axes[2].plot(d["t"], d["damping_force"] / 1e3, lw=0.6, label=lab)
-        axes[3].plot(d["t"], d["power"], lw=0.6, label=lab)
+        color = f"C{k % 10}"
+        if k == 0 or not np.array_equal(d["w"], trajectories[0].data["w"]):
+            axes[0].plot(d["t"], d["w"] * 1e3, lw=0.8, color="0.3" if many else color)
+        axes[1].plot(d["t"], d["x_s"] * 1e3, lw=0.8, color=color, label="body $x_s$" if not many else lab)
+        axes[1].plot(d["t"], d["x_us"] * 1e3, lw=0.5, ls="--" if many else "-", alpha=0.7,
+                     color=color if many else "C1", label=None if many else "wheel $x_{us}$")  # fmt: skip
+        axes[2].plot(d["t"], d["damping_force"] / 1e3, lw=0.6, color=color, label=lab)
+        axes[3].plot(d["t"], d["power"], lw=0.6, color=color, label=lab)
     axes[0].set_ylabel("road $w$ [mm]")
-    axes[1].set_ylabel("displacement [mm]")
+    axes[1].set_ylabel("displacement [mm]" if not many else "body (solid), wheel (dashed) [mm]")
     axes[2].set_ylabel("damping force [kN]")
     axes[3].set_ylabel("regenerated power [W]")
     axes[3].set_xlabel("time [s]")

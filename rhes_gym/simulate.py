@@ -150,7 +150,7 @@ def simulate(
         bypass: bypass-valve opening in [0, 1] (0 = the paper's system), or a callable.
         control_interval: how often callables are sampled [s]; a whole multiple of ``sample_interval``.
         sample_interval: output spacing [s].
-        rtol: solver tolerance (defaults: 1e-9 reference, 1e-4 fast).
+        rtol: solver tolerance (defaults: 1e-9 reference, 1e-3 fast, the env's; see rhes_gym.accuracy).
         progress: show a progress bar.
     """
     params = RHESParams() if params is None else params

@@ -15,10 +15,13 @@ from rhes_gym.road import Road, hermite
 @pytest.mark.parametrize("road_class", list("ABCD"))
 def test_ledger_closes_on_10_s_runs_fast_solver(params, road_class, damper):
     road = Road.iso8608(road_class, 100.0, seed=1)
-    tr = simulate(params, road, 10.0, 20.0, duration=10.0, damper=damper, solver="fast")
+    tr = simulate(params, road, 10.0, 20.0, duration=10.0, damper=damper, solver="fast", rtol=1e-4)
     s = tr.summary()
     assert s["road_work_j"] > 0
     assert abs(s["ledger_residual_rel"]) < 1e-5, tr.energy
+    # at the env's default tolerance the ledger still closes well inside the accuracy budget's 1e-3
+    loose = simulate(params, road, 10.0, 20.0, duration=10.0, damper=damper, solver="fast")
+    assert abs(loose.summary()["ledger_residual_rel"]) < 1e-4, loose.energy
     if damper == "passive":
         assert tr.energy["regenerated"] == 0.0 and tr.energy["passive_damper"] > 0
     else:

@@ -10,7 +10,7 @@ from .fast import FastSolver
 from .reference import ReferenceSolver
 
 SOLVERS = {"reference": ReferenceSolver, "fast": FastSolver}
-DEFAULT_RTOL = {"reference": 1e-9, "fast": 1e-4}
+DEFAULT_RTOL = {"reference": 1e-9, "fast": 1e-3}
 
 
 def make_solver(name: str, params_vec, road, speed: float, rtol: float | None = None):

@@ -373,7 +373,7 @@ class FastSolver:
 
     name = "fast"
 
-    def __init__(self, params_vec, road, speed, rtol: float = 1e-4, hmax: float = 2e-3):
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3):
         self.p = np.ascontiguousarray(params_vec, dtype=float)
         self.knots, self.z, self.dz = road.knots, road.z, road.dz
         self.x_start = road.x_start
