@@ -32,8 +32,11 @@ P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the epi
 
 
 @njit(cache=True, error_model="numpy")
-def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, u, out, raw):
-    """Physical outputs of the state (``model.outputs``) and the raw sensor values of FULL_SENSORS."""
+def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, u, out, raw, idx, scale, last,
+                    obs):  # fmt: skip
+    """Physical outputs of the state (``model.outputs``), the raw sensor values of FULL_SENSORS and the
+    observation: the chosen sensors over their scales, the last action, the speed; clipped to +-OBS_CLIP
+    (NaN, only outside the model's validity where the step terminates, maps to +OBS_CLIP)."""
     road_inputs(t, knots, z, dz, x_start, speed, u)
     u[M.U_RL] = load
     u[M.U_VALVE] = valve
@@ -51,6 +54,18 @@ def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, 
     raw[8] = out[M.O_PAC] - pr
     raw[9] = x[M.OMEGA]
     raw[10] = x[M.CURRENT]
+    n = idx.size
+    for i in range(n):
+        obs[i] = raw[idx[i]] / scale[i]
+    for i in range(last.size):
+        obs[n + i] = last[i]
+    obs[obs.size - 1] = speed / 20.0
+    for i in range(obs.size):
+        v = obs[i]
+        if not (v <= OBS_CLIP):  # also NaN
+            obs[i] = OBS_CLIP
+        elif v < -OBS_CLIP:
+            obs[i] = -OBS_CLIP
 
 
 class RHESEnv(gym.Env):
@@ -202,8 +217,8 @@ class RHESEnv(gym.Env):
         names = [n for n, _, _ in FULL_SENSORS] if sensors == "full" else list(CAR_SENSORS)
         scale = {n: s for n, s, _ in FULL_SENSORS}
         self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
-        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names])
-        self._sensor_scale = np.array([scale[n] for n in names])
+        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names], dtype=np.int64)
+        self._sensor_scale = np.array([scale[n] for n in names], dtype=np.float64)
         n_act = len(self.action_inputs)
         self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
         n_obs = len(self.observation_names)
@@ -213,7 +228,7 @@ class RHESEnv(gym.Env):
         self._obs = np.zeros(n_obs)
         self._out = np.empty(M.N_OUT)
         self._u = np.zeros(M.N_INPUT)
-        self._last_action = np.zeros(n_act, dtype=np.float32)
+        self._last_action = np.zeros(n_act, dtype=np.float64)
         self._solver = None
         self.road: Road | None = None
         self.speed = self.speed_range[0]
@@ -304,6 +319,8 @@ class RHESEnv(gym.Env):
             self.road_class = cls
         self.road = road
         self._norm = Normalisers(road, self.speed, self.params.car)
+        # one normaliser pair per road, except on mixed roads, where it follows the segment's class
+        self._fixed_norm = None if road.kind == "mixed" else self._norm.at(road.x_start)
         # episode ends when the car reaches the end of the road, or episode_length after the warm-up
         self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
                           road.x_start + self.warmup_distance + self.episode_length)  # fmt: skip
@@ -333,7 +350,7 @@ class RHESEnv(gym.Env):
         return max(self._out[M.O_PEN], 0.0) if self._solver.t > 0 else 0.0
 
     def _inputs_to_action(self):
-        a = np.zeros(len(self.action_inputs), dtype=np.float32)
+        a = np.zeros(len(self.action_inputs), dtype=np.float64)
         lo, hi = self.load_range
         for i, name in enumerate(self.action_inputs):
             if name == "load":
@@ -365,7 +382,7 @@ class RHESEnv(gym.Env):
         self._apply_action(action)
         t1 = self._t + self.dt
         q = self._solver.q
-        q[:] = 0.0
+        q.fill(0.0)
         termination = None
         try:
             x = self._solver.advance(t1, *self._cmd)
@@ -374,7 +391,7 @@ class RHESEnv(gym.Env):
             x = self._solver.x
         self._t = t1
         x_pos = self.road.x_start + self.speed * t1
-        p_road, a_ref = self._norm.at(x_pos)
+        p_road, a_ref = self._fixed_norm or self._norm.at(x_pos)
         energy_reg = float(q[M.E_REGEN])
         actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
                                             + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip
@@ -430,20 +447,16 @@ class RHESEnv(gym.Env):
         return obs, float(reward), terminated, truncated, info
 
     def _observe(self):
+        obs = self._obs
         _observe_kernel(
             self._solver.x, self._solver.t, self.road.knots, self.road.z, self.road.dz, self.road.x_start,
             self.speed, self._cmd[0], self._cmd[1], self._cmd[2], self._p, self._u, self._out, self._raw,
+            self._sensor_idx, self._sensor_scale, self._last_action, obs,
         )  # fmt: skip
-        sens = self._raw[self._sensor_idx] / self._sensor_scale
         if self.obs_noise > 0:
-            sens += self.obs_noise * self.np_random.standard_normal(sens.size)
-        obs = self._obs
-        n = sens.size
-        obs[:n] = sens
-        obs[n : n + self._last_action.size] = self._last_action
-        obs[-1] = self.speed / 20.0
-        np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
-        obs[np.isnan(obs)] = OBS_CLIP  # only outside the model's validity; the step then terminates
+            n = self._sensor_idx.size
+            obs[:n] += self.obs_noise * self.np_random.standard_normal(n)
+            np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
         return obs.astype(np.float32)
 
     # ------------------------------------------------------------------------------------------- rendering
