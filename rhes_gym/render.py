@@ -36,8 +36,10 @@ def four_panel(trajectories, labels=None, title: str | None = None, path=None):
     for k, (tr, lab) in enumerate(zip(trajectories, labels)):
         d = tr.data
         color = f"C{k % 10}"
-        if k == 0 or not np.array_equal(d["w"], trajectories[0].data["w"]):
-            axes[0].plot(d["t"], d["w"] * 1e3, lw=0.8, color="0.3" if many else color)
+        same_road = np.array_equal(d["w"], trajectories[0].data["w"])
+        if k == 0 or not same_road:
+            one_road = many and all(np.array_equal(t.data["w"], trajectories[0].data["w"]) for t in trajectories)
+            axes[0].plot(d["t"], d["w"] * 1e3, lw=0.8, color="0.3" if one_road else color, label=lab)
         axes[1].plot(d["t"], d["x_s"] * 1e3, lw=0.8, color=color, label="body $x_s$" if not many else lab)
         axes[1].plot(d["t"], d["x_us"] * 1e3, lw=0.5, ls="--" if many else "-", alpha=0.7,
                      color=color if many else "C1", label=None if many else "wheel $x_{us}$")  # fmt: skip
@@ -84,17 +86,17 @@ def env_frame(env, fig=None):
     x = solver.x
     t = solver.t
     road = env.road
-    # road profile around the car, 2 m either side, drawn at 20x vertical exaggeration
+    # road profile around the car, 2 m either side, drawn at 8x vertical exaggeration
     pos = road.x_start + env.speed * t
     xs = np.linspace(max(road.x_start, pos - 2.0), min(road.x_start + road.length, pos + 2.0), 200)
     zs = road.table_height(xs)
-    k = 20.0
+    k = 8.0
     ax_car.plot(xs - pos, k * zs, color="0.3")
     ax_car.fill_between(xs - pos, k * zs, -1.5, color="0.85")
     from . import model as M
 
-    wheel = k * x[M.X_US] + 0.35
-    body = k * x[M.X_S] + 1.2
+    wheel = k * x[M.X_US] + 0.3
+    body = k * x[M.X_S] + 1.4
     ax_car.add_patch(plt.Circle((0.0, wheel), 0.3, color="0.2"))
     ax_car.add_patch(plt.Rectangle((-0.8, body), 1.6, 0.5, color="tab:blue"))
     ax_car.plot([-0.2, -0.2], [wheel + 0.3, body], color="tab:orange", lw=3, label="spring")

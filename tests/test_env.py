@@ -245,3 +245,20 @@ def test_rgb_array_render():
     frame = env.render()
     assert frame.ndim == 3 and frame.shape[2] == 3 and frame.dtype == np.uint8 and frame.std() > 0
     env.close()
+
+
+def test_default_weights_make_a_real_trade_off():
+    """Fixed-load sweep (benchmarks/reward_tradeoff.py): the best load is inside the range on class C, and
+    differs between classes B and D."""
+    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1] / "benchmarks"))
+    from reward_tradeoff import sweep
+
+    loads = np.geomspace(2.0, 500.0, 13)
+    w = gym.make("RHES-v0").unwrapped.weights["comfort"]
+    best = {}
+    for cls in "BCD":
+        terms = sweep(cls, loads, seeds=[10_000, 10_001])
+        reward = terms[:, 0] + w * terms[:, 1]
+        best[cls] = int(np.argmax(reward))
+    assert 0 < best["C"] < len(loads) - 1
+    assert best["B"] != best["D"], best

@@ -34,6 +34,8 @@ def test_paper_values():
 @pytest.mark.parametrize("cls", SUBSYSTEMS, ids=lambda c: c.__name__)
 def test_every_field_rejects_non_physical_values(cls):
     for f in dataclasses.fields(cls):
+        if "range" not in f.metadata:  # the one switch, Motor.literal_eq24, is checked below
+            continue
         lo, hi, lo_inc, hi_inc = f.metadata["range"]
         bad = [math.nan, math.inf, -math.inf, "abc", None]
         bad.append(lo if not lo_inc else lo - 1.0)
@@ -54,6 +56,11 @@ def test_error_names_range():
         QuarterCar(m_s=-1.0)
     with pytest.raises(ValueError, match="Generator.r_in = 0.0 ohm"):
         Generator(r_in=0.0)
+
+
+def test_switch_must_be_a_bool():
+    with pytest.raises(ValueError, match="Motor.literal_eq24 = 'yes' must be True or False"):
+        Motor(literal_eq24="yes")
 
 
 def test_cross_field_checks():
