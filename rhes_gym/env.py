@@ -344,6 +344,8 @@ class RHESEnv(gym.Env):
         return obs, info
 
     def _take_penetration(self):
+        """Deepest end-stop penetration [m] in the last interval: at every step of the fast solver; at the
+        interval's end (after ``_observe``) for the reference solver."""
         take = getattr(self._solver, "take_max_penetration", None)
         if take is not None:
             return take()
@@ -397,8 +399,8 @@ class RHESEnv(gym.Env):
                                             + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip
         power = energy_reg / self.dt - actuation
         accel_ms = max(float(q[M.Q_ACC2]) / self.dt, 0.0)
-        pen = self._take_penetration()
         obs = self._observe()
+        pen = self._take_penetration()
         if termination is None:
             if not np.all(np.isfinite(x)):
                 termination = "non-finite state"

@@ -233,12 +233,7 @@ class Road:
         xq = np.asarray(x, dtype=float)
         self._check_inside(xq)
         if self.kind == "iso8608":
-            out = np.empty(xq.size)
-            flat = xq.ravel() - self.x_start
-            for i in range(0, flat.size, 2048):
-                chunk = flat[i : i + 2048]
-                out[i : i + 2048] = np.cos(np.outer(chunk, self.omegas) + self.phases) @ self.amplitudes
-            return out.reshape(xq.shape)
+            return self._harmonic_sum(xq, np.cos, self.amplitudes)
         return self.table_height(xq)
 
     def slope(self, x) -> np.ndarray:
@@ -246,15 +241,16 @@ class Road:
         xq = np.asarray(x, dtype=float)
         self._check_inside(xq)
         if self.kind == "iso8608":
-            out = np.empty(xq.size)
-            flat = xq.ravel() - self.x_start
-            for i in range(0, flat.size, 2048):
-                chunk = flat[i : i + 2048]
-                out[i : i + 2048] = -np.sin(np.outer(chunk, self.omegas) + self.phases) @ (
-                    self.amplitudes * self.omegas
-                )
-            return out.reshape(xq.shape)
+            return self._harmonic_sum(xq, np.sin, -self.amplitudes * self.omegas)
         return _hermite_many(xq, self.knots, self.z, self.dz)[1]
+
+    def _harmonic_sum(self, xq, wave, weights, chunk: int = 2048) -> np.ndarray:
+        """sum_k weights_k wave(Omega_k x + phi_k) at ``xq``, in chunks to bound the memory."""
+        flat = xq.ravel() - self.x_start
+        out = np.empty(flat.size)
+        for i in range(0, flat.size, chunk):
+            out[i : i + chunk] = wave(np.outer(flat[i : i + chunk], self.omegas) + self.phases) @ weights
+        return out.reshape(xq.shape)
 
     def table_height(self, x) -> np.ndarray:
         """Height [m] from the simulator's Hermite table (what the solvers see)."""

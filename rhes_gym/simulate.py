@@ -8,6 +8,7 @@ controller's schedule replays offline exactly as the env applied it.
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -203,15 +204,20 @@ def simulate(
     data["t"] = times
 
     sol = make_solver(solver, p, road, speed, rtol)
-    x = M.initial_state(p, valve=valve_c if valve_c is not None else float(valve_fn(0.0)), bypass=0.0)
-    x[M.BYPASS] = bypass_c if bypass_c is not None else float(bypass_fn(0.0))
+    u = np.zeros(M.N_INPUT)
+    cmd = [0.0, 0.0, 0.0]
+
+    def command(t):
+        cmd[0] = load_c if load_fn is None else _sample_schedule("load", load_fn, t, 0.0, 1e6)
+        cmd[1] = valve_c if valve_fn is None else _sample_schedule("valve", valve_fn, t, 0.0, 1.0)
+        cmd[2] = bypass_c if bypass_fn is None else _sample_schedule("bypass", bypass_fn, t, 0.0, 1.0)
+
+    command(0.0)
+    x = M.initial_state(p, valve=cmd[1], bypass=cmd[2])  # the valves start where they are commanded
     sol.reset(x, 0.0)
     stored0 = np.empty(M.N_STORED)
     w0 = road.in_time(0.0, speed)[0]
     M.stored_energy(x, float(w0), p, stored0)
-
-    u = np.zeros(M.N_INPUT)
-    cmd = [0.0, 0.0, 0.0]
 
     out = np.empty(M.N_OUT)
 
@@ -230,15 +236,7 @@ def simulate(
                 raise FloatingPointError(f"simulate: {name} = {v!r} at t = {times[i]:.4f} s (state {xs!r})")
             data[name][i] = v
 
-    def command(t):
-        cmd[0] = load_c if load_fn is None else _sample_schedule("load", load_fn, t, 0.0, 1e6)
-        cmd[1] = valve_c if valve_fn is None else _sample_schedule("valve", valve_fn, t, 0.0, 1.0)
-        cmd[2] = bypass_c if bypass_fn is None else _sample_schedule("bypass", bypass_fn, t, 0.0, 1.0)
-
-    import time as _time
-
-    start = _time.perf_counter()
-    command(0.0)
+    start = time.perf_counter()
     record(0, x)
     bar = None
     if progress:
@@ -258,7 +256,7 @@ def simulate(
         i = j
     if bar is not None:
         bar.close()
-    wall = _time.perf_counter() - start
+    wall = time.perf_counter() - start
 
     stored1 = np.empty(M.N_STORED)
     M.stored_energy(sol.x, float(data["w"][-1]), p, stored1)
