@@ -89,6 +89,11 @@ class Trajectory:
             "ledger_residual_j": self.energy["residual"],
             "ledger_residual_rel": self.energy["residual"] / road if road > 0 else abs(self.energy["residual"]),
         }
+        fs = 1.0 / (t[1] - t[0]) if t.size > 1 else 0.0
+        if fs > 2 * 100.0 and t.size > 2:  # ISO 2631-1 W_k reaches 100 Hz: needs samples faster than 200 Hz
+            from .comfort import wk_weighted_rms
+
+            out["wk_rms_body_accel_mps2"] = wk_weighted_rms(d["a_s"], fs)
         if self.road_power_bound_w is not None:
             out["road_power_bound_w"] = self.road_power_bound_w
         return out
