@@ -115,7 +115,7 @@ def cmd_precharge(args) -> int:
         print(f"{r['road_class']:5s} {r['load_ohm']:5.0f} {r['precharge_bar']:8.1f} {r['mean_power_w']:10.2f} "
               f"{r['harvest_share']:6.3f} {r['rms_body_accel_mps2'] / passive[r['road_class']]:11.2f} "
               f"{tr.p_m.max() / 1e5:11.1f} {tr.v_acf.max() * 1e6:12.1f}")  # fmt: skip
-    print(f"passive damper RMS body acceleration: " + ", ".join(f"class {c} {a:.3f} m/s^2" for c, a in passive.items()))
+    print("passive damper RMS body acceleration: " + ", ".join(f"class {c} {a:.3f} m/s^2" for c, a in passive.items()))
     print(f"run time {time.perf_counter() - t0:.0f} s")
     return 0
 

@@ -51,9 +51,10 @@ def cases():
     return out
 
 
-def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float = DURATION):
-    """Simulate one case with ``solver``; returns its ``summary()``."""
-    params = RHESParams()
+def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float = DURATION, changes=None):
+    """Simulate one case with ``solver``; returns its ``summary()``. ``changes`` (``subsystem__field``
+    keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect."""
+    params = RHESParams().replace(**(changes or {}))
     if "precharge" in spec:
         params = params.replace(accumulator__p_precharge=spec["precharge"])
     road = Road.iso8608(spec["road"]["road_class"], SPEED * DURATION, seed=spec["road"]["seed"])

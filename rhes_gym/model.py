@@ -24,7 +24,7 @@ import math
 import numpy as np
 from numba import njit
 
-from .params import G, RHESParams
+from .params import RHESParams
 
 # ---------------------------------------------------------------------------------------------------------
 # State layout
@@ -56,18 +56,12 @@ POWER_NAMES = (
 N_STORED = 8
 STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", "gas", "shaft", "inductor")
 
-# Packed parameter vector (compiled code takes one float array)
-_PNAMES = (
-    "MS", "MUS", "KS", "KT", "C", "KBUMP", "KEND", "CBUMP", "LBUMP", "XEXT", "XCOMP", "DT0", "MG",
-    "AA", "AB", "X0", "XB0", "VDEAD", "BREF", "PREF", "EOSK", "EOSC0",
-    "KCV", "PLAM", "PSW", "PR", "RPL", "VPL", "KBP", "TAUV",
-    "V0", "PPC", "KAPPA", "KAC", "VEMPTY",
-    "DR", "ETAM", "KLK", "J", "CVISC", "PMB", "KVOL",
-    "KG", "RIN", "LIN", "PASSIVE", "FH0",
-)  # fmt: skip
-for _i, _n in enumerate(_PNAMES):
-    globals()["P_" + _n] = _i
-N_PARAM = len(_PNAMES)
+# Packed parameter vector (compiled code takes one float array); ``pack`` fills it
+(P_MS, P_MUS, P_KS, P_KT, P_C, P_KBUMP, P_KEND, P_CBUMP, P_LBUMP, P_XEXT, P_XCOMP, P_DT0, P_MG, P_AA, P_AB,
+ P_X0, P_XB0, P_VDEAD, P_BREF, P_PREF, P_EOSK, P_EOSC0, P_KCV, P_PLAM, P_PSW, P_PR, P_RPL, P_VPL, P_KBP,
+ P_TAUV, P_V0, P_PPC, P_KAPPA, P_KAC, P_VEMPTY, P_DR, P_ETAM, P_KLK, P_J, P_CVISC, P_PMB, P_KVOL, P_KG, P_RIN,
+ P_LIN, P_PASSIVE, P_FH0) = range(47)  # fmt: skip
+N_PARAM = 47
 
 _EULER_GAMMA = 0.5772156649015329
 _LN10 = math.log(10.0)

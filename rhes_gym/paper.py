@@ -8,7 +8,6 @@ paper's figures stand beside ours; where they exceed what the road can put into 
 from __future__ import annotations
 
 import json
-import math
 import time
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
@@ -218,10 +217,3 @@ def peak_displacement_robustness(seeds=range(5), duration: float | None = None, 
         out.setdefault(c.seed, {})[c.value] = r["mean_power_w"]
     return out
 
-
-def write_json(path, records):
-    Path(path).write_text(json.dumps(records, indent=1))
-
-
-def fmt_share(x: float) -> str:
-    return f"{100 * x:.1f} %" if math.isfinite(x) else "-"

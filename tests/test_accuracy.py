@@ -31,10 +31,9 @@ def test_fast_solver_within_budget(name, spec):
     assert abs(err["ledger_residual_rel"]) <= LEDGER_BUDGET, err
 
 
-def test_a_loose_solver_would_fail_the_budget():
-    """Anti-test: the budget is tight enough to catch a solver run far too loosely."""
-    name, spec = "D-random-load", dict(CASES)["D-random-load"]
-    loose = run_case(spec, "fast", rtol=1e-2)
-    err = relative_errors(loose, DATA[name]["summary"])
-    tight = relative_errors(run_case(spec, "fast"), DATA[name]["summary"])
-    assert max(abs(err[k]) for k in BUDGET) > 3 * max(abs(tight[k]) for k in BUDGET)
+def test_the_budget_catches_a_small_model_difference():
+    """Anti-test: the comparison is sharp enough to fail a model that differs from the reference's by a
+    6 % change of the motor's mechanical efficiency (0.85 -> 0.80)."""
+    name, spec = "C-20ohm", dict(CASES)["C-20ohm"]
+    err = relative_errors(run_case(spec, "fast", changes={"motor__eta_m": 0.80}), DATA[name]["summary"])
+    assert abs(err["mean_power_w"]) > BUDGET["mean_power_w"], err

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
-from rhes_gym import RHESParams, simulate
+from rhes_gym import simulate
 from rhes_gym import model as M
 from rhes_gym.road import Road, hermite
 

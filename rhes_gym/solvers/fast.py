@@ -69,7 +69,9 @@ N_STATS = 6
 # terms only (STATE_RELATIVE = 0): an error dz is a relative pressure error of about dz, whatever z is.
 STATE_SCALE = np.array([1e-2, 1e-1, 1e-2, 1e-1, 1.0, 1.0, 1.0, 1e-5, 1e2, 1.0, 1.0, 1.0])
 STATE_RELATIVE = np.array([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0])
-ENERGY_ATOL = 1e-6  # [J] absolute floor of the per-step energy error
+# Absolute tolerance of the quadratures (energies in J, the comfort integrals in m^2/s^3 and N^2 s) is rtol
+# times this; the relative part is taken on the increment of the current call, not a running total.
+QUAD_SCALE = 1e-2
 H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constants
 MAX_GROWTH = 10.0  # largest step-size increase per accepted step (Hairer's rodas.f default)
 
@@ -306,7 +308,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
                 finite = False
             a = abs(x[i])
             b = abs(ynew)
-            sk[i] = rtol * (M_STATE_SCALE[i] + M_STATE_RELATIVE[i] * (a if a > b else b))
+            sk[i] = rtol * (STATE_SCALE[i] + STATE_RELATIVE[i] * (a if a > b else b))
             err += (k6[i] / sk[i]) ** 2
         for r in range(NQ):
             # quadrature increment of this step: the sixth stage point plus its increment
@@ -315,7 +317,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
                 finite = False
             a = abs(qacc[r])
             b = abs(qacc[r] + inc)
-            skq = ENERGY_ATOL_R * rtol + rtol * (a if a > b else b)
+            skq = rtol * (QUAD_SCALE + (a if a > b else b))
             err += (q6[r] / skq) ** 2
         err = math.sqrt(err / (NS + NQ))
         if not finite:
@@ -356,9 +358,6 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             h = hnew if hnew < h else 0.5 * h
 
 
-M_STATE_SCALE = STATE_SCALE
-M_STATE_RELATIVE = STATE_RELATIVE
-ENERGY_ATOL_R = ENERGY_ATOL / 1e-4  # so that at rtol 1e-4 the absolute energy floor is ENERGY_ATOL
 
 
 class FastSolver:
