@@ -1,0 +1,9 @@
+"""Controllers for the RHES environments: baselines with stable-baselines3's ``predict`` protocol.
+
+Importable from the repository root (``import agents``); deliberately not installed into site-packages,
+where other packages use the name ``agents``.
+"""
+
+from .baselines import FixedSetting, GroundhookRule, PressureRule, SkyhookRule, action_for
+
+__all__ = ["FixedSetting", "SkyhookRule", "GroundhookRule", "PressureRule", "action_for"]

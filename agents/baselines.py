@@ -1,0 +1,147 @@
+"""Baseline controllers that follow stable-baselines3's ``predict(obs, state, episode_start, deterministic)``.
+
+Each is built from the env it drives (``env.unwrapped`` of ``gym.make``), from which it reads the action
+inputs, the load range and the observation layout; ``predict`` accepts one observation or a batch (a
+vector env's), and returns ``(actions, state)`` like an SB3 policy, so one evaluation routine scores SB3
+models and baselines alike.
+
+- ``FixedSetting``: a constant load (ohm) and valve / bypass openings.
+- ``SkyhookRule``: on/off skyhook. Where the body's absolute velocity and the suspension's rate have the
+  same sign, a damper force opposing the rate also opposes the body's motion: damp hard (low load, bypass
+  closed). Elsewhere it would push the body: go soft (high load, bypass open).
+- ``GroundhookRule``: the same with the wheel's velocity (road holding rather than comfort).
+- ``PressureRule``: open the bypass when the motor-line pressure exceeds a threshold (force limiting).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def _layout(env):
+    env = getattr(env, "unwrapped", env)
+    for attr in ("action_inputs", "load_range", "observation_names"):
+        if not hasattr(env, attr):
+            raise ValueError(f"env {env!r} is not an RHES env (it has no {attr!r})")
+    return env
+
+
+def action_for(env, load: float | None = None, valve: float | None = None, bypass: float | None = None):
+    """The action in [-1, 1] of ``env`` that commands this load [ohm] and these openings [0-1]."""
+    env = _layout(env)
+    lo, hi = env.load_range
+    values = {"load": load, "valve": valve, "bypass": bypass}
+    out = np.zeros(len(env.action_inputs), dtype=np.float32)
+    for i, name in enumerate(env.action_inputs):
+        v = values[name]
+        if v is None:
+            v = getattr(env, name)  # the env's held value
+        if name == "load":
+            if not (math.isfinite(v) and lo <= v <= hi):
+                raise ValueError(f"load = {v!r} ohm is outside the env's range [{lo:g}, {hi:g}]")
+            out[i] = 2.0 * math.log(v / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
+        else:
+            if not (math.isfinite(v) and 0.0 <= v <= 1.0):
+                raise ValueError(f"{name} = {v!r} is outside its valid range [0, 1]")
+            out[i] = 2.0 * v - 1.0
+    return out
+
+
+class _Baseline:
+    kind = "heuristic"
+
+    def __init__(self, env):
+        self.env = _layout(env)
+        self.names = list(self.env.observation_names)
+
+    def _index(self, name):
+        if name not in self.names:
+            raise ValueError(f"{type(self).__name__} needs the observation {name!r}; the env has {self.names}")
+        return self.names.index(name)
+
+    def _actions(self, obs):  # obs: (n, n_obs) -> (n, n_act)
+        raise NotImplementedError
+
+    def predict(self, observation, state=None, episode_start=None, deterministic=True):
+        obs = np.asarray(observation, dtype=np.float32)
+        single = obs.ndim == 1
+        batch = obs[None, :] if single else obs
+        actions = self._actions(batch).astype(np.float32)
+        return (actions[0] if single else actions), state
+
+
+class FixedSetting(_Baseline):
+    """A fixed load [ohm] and valve / bypass openings (the engineer's choice without feedback)."""
+
+    kind = "fixed"
+
+    def __init__(self, env, load: float | None = None, valve: float | None = None, bypass: float | None = None):
+        super().__init__(env)
+        self.load, self.valve, self.bypass = load, valve, bypass
+        self._action = action_for(self.env, load, valve, bypass)
+
+    def _actions(self, obs):
+        return np.repeat(self._action[None, :], obs.shape[0], axis=0)
+
+    def __repr__(self):
+        parts = [f"{k}={v:g}" for k, v in (("load", self.load), ("valve", self.valve), ("bypass", self.bypass))
+                 if v is not None]  # fmt: skip
+        return f"FixedSetting({', '.join(parts)})"
+
+
+class _TwoState(_Baseline):
+    """Switch between a hard and a soft setting on a sign condition of two observations."""
+
+    velocity = "body_velocity"
+
+    def __init__(self, env, hard_load: float = 10.0, soft_load: float = 500.0, hard_bypass: float = 0.0,
+                 soft_bypass: float = 1.0):  # fmt: skip
+        super().__init__(env)
+        self._hard = action_for(self.env, hard_load, None, hard_bypass)
+        self._soft = action_for(self.env, soft_load, None, soft_bypass)
+        self._iv = self._index(self.velocity)
+        self._ir = self._index("travel_rate")
+
+    def _actions(self, obs):
+        hard = self._hard_condition(obs[:, self._iv], obs[:, self._ir])
+        return np.where(hard[:, None], self._hard[None, :], self._soft[None, :])
+
+
+class SkyhookRule(_TwoState):
+    """On/off skyhook: hard when body velocity and suspension rate have the same sign."""
+
+    velocity = "body_velocity"
+
+    @staticmethod
+    def _hard_condition(v, rate):
+        return v * rate > 0.0
+
+
+class GroundhookRule(_TwoState):
+    """On/off groundhook: hard when wheel velocity and suspension rate have opposite signs."""
+
+    velocity = "wheel_velocity"
+
+    @staticmethod
+    def _hard_condition(v, rate):
+        return v * rate < 0.0
+
+
+class PressureRule(_Baseline):
+    """Open the bypass when the motor-line gauge pressure exceeds ``threshold`` [Pa]."""
+
+    def __init__(self, env, threshold: float = 5e5, load: float = 20.0):
+        super().__init__(env)
+        if "bypass" not in self.env.action_inputs:
+            raise ValueError("PressureRule drives the bypass: use an action mode with 'bypass'")
+        scale = 20e5  # the observation scale of p_m (rhes_gym.env.FULL_SENSORS)
+        self._threshold = threshold / scale
+        self._ip = self._index("p_m")
+        self._closed = action_for(self.env, load, None, 0.0)
+        self._open = action_for(self.env, load, None, 1.0)
+
+    def _actions(self, obs):
+        relieve = obs[:, self._ip] > self._threshold
+        return np.where(relieve[:, None], self._open[None, :], self._closed[None, :])
