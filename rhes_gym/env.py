@@ -319,8 +319,6 @@ class RHESEnv(gym.Env):
             self.road_class = cls
         self.road = road
         self._norm = Normalisers(road, self.speed, self.params.car)
-        # one normaliser pair per road, except on mixed roads, where it follows the segment's class
-        self._fixed_norm = None if road.kind == "mixed" else self._norm.at(road.x_start)
         # episode ends when the car reaches the end of the road, or episode_length after the warm-up
         self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
                           road.x_start + self.warmup_distance + self.episode_length)  # fmt: skip
@@ -393,7 +391,7 @@ class RHESEnv(gym.Env):
             x = self._solver.x
         self._t = t1
         x_pos = self.road.x_start + self.speed * t1
-        p_road, a_ref = self._fixed_norm or self._norm.at(x_pos)
+        p_road, a_ref = self._norm.at(x_pos)
         energy_reg = float(q[M.E_REGEN])
         actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
                                             + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip

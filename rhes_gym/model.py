@@ -185,6 +185,16 @@ def _stop_spring(pen, k_bump, k_end, length):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _accumulator(vacf, p):
+    """Gas volume [m^3] and pressure [Pa] of the accumulator holding ``vacf`` of fluid: eq. (14), and
+    eq. (12) inverted with the adiabatic law of eq. (13), V_acf = V0 [1 - (P_pc/P_ac)^(1/k)]."""
+    vacf_p = vacf if vacf > 0.0 else 0.0
+    vgas = p[P_V0] - vacf_p
+    pac = p[P_PPC] * (p[P_V0] / vgas) ** p[P_KAPPA] if vacf_p > 0.0 else p[P_PPC]
+    return vgas, pac
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _tanh(a):
     """tanh, with the saturated tails (|a| > 20, where tanh is 1 to double precision) short-cut."""
     if a > 20.0:
@@ -275,13 +285,10 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     qb_out, dqb_out = _check_valve(pb - pm, kcv, plam, psw)  # eq. (8)
 
     # Accumulator (eqs. 12-15): state V_acf; P_ac from the adiabatic law consistent with eq. (13)
-    v0 = p[P_V0]
     vacf = x[V_ACF]
     vacf_p = vacf if vacf > 0.0 else 0.0
-    vgas = v0 - vacf_p  # eq. (14)
+    vgas, pac = _accumulator(vacf, p)
     kap = p[P_KAPPA]
-    # eq. (12) inverted: V_acf = V0 [1 - (P_pc/P_ac)^(1/k)]
-    pac = p[P_PPC] * (v0 / vgas) ** kap if vacf_p > 0.0 else p[P_PPC]
     dpac = kap * pac / vgas  # dP_ac/dV_acf, eq. (13)
     av = x[VALVE]
     av = 0.0 if av < 0.0 else (1.0 if av > 1.0 else av)
@@ -540,8 +547,7 @@ def outputs(x, u, p, out):
     out[O_PA] = eos_pressure(x[Z_A], p)[0]
     out[O_PB] = eos_pressure(x[Z_B], p)[0]
     out[O_PM] = eos_pressure(x[Z_M], p)[0]
-    vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
-    out[O_PAC] = p[P_PPC] * (p[P_V0] / (p[P_V0] - vacf)) ** p[P_KAPPA]
+    out[O_PAC] = _accumulator(x[V_ACF], p)[1]
     dt = p[P_DT0] + u[U_W] - x[X_US]
     out[O_TYRE] = (p[P_KT] * dt if dt > 0.0 else 0.0) - p[P_MG]
     out[O_TRAVEL] = x[X_S] - x[X_US]
@@ -588,8 +594,7 @@ def stored_energy(x, w, p, out):
     mc = dc - lb if dc > lb else 0.0
     out[S_BUMP] = 0.5 * p[P_KBUMP] * (de * de + dc * dc) + 0.5 * p[P_KEND] * (me * me + mc * mc)
     vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
-    vgas = p[P_V0] - vacf
-    pac = p[P_PPC] * (p[P_V0] / vgas) ** p[P_KAPPA]
+    vgas, pac = _accumulator(vacf, p)
     # adiabatic gas (eqs. 12-14) net of the return pressure acting on the fluid it displaced
     out[S_GAS] = (pac * vgas - p[P_PPC] * p[P_V0]) / (p[P_KAPPA] - 1.0) - p[P_PR] * vacf
     out[S_SHAFT] = 0.5 * p[P_J] * x[OMEGA] ** 2

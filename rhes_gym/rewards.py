@@ -64,9 +64,14 @@ class Normalisers:
     def __init__(self, road: Road, speed: float, car: QuarterCar):
         self.road, self.speed, self.car = road, float(speed), car
         self._cache: dict = {}
+        # one pair for the whole road, except on a mixed road, where it follows the segment's class
+        self._fixed = None if road.kind == "mixed" else self._pair(road.x_start)
 
     def at(self, x: float) -> tuple[float, float]:
         """(P_road [W], a_passive [m/s^2]) at road position ``x`` [m]."""
+        return self._fixed or self._pair(x)
+
+    def _pair(self, x: float) -> tuple[float, float]:
         phi0 = equivalent_phi0(self.road, self.speed, self.car.k_t, x)
         hit = self._cache.get(phi0)
         if hit is None:
