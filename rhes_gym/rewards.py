@@ -9,8 +9,15 @@
 - ``travel``: minus the squared suspension travel over ``travel_scale`` (5 cm).
 - ``end_stop``: minus ``end_stop_penalty`` on a hard end-stop impact (the episode then terminates).
 
-``Phi_eq`` is the class's ``Phi(Omega_0)`` for ISO roads (the current segment's class on a mixed road) and,
-for a measured profile, the value with the same input power (``Road.input_power``).
+``Phi_eq`` is the class's ``Phi(Omega_0)`` for ISO roads, the length-weighted mean of its segments' values
+on a mixed road, and, for a measured profile, the value with the same input power (``Road.input_power``).
+
+Why one pair per mixed road rather than the current segment's: the body carries a rough segment's motion
+for about a second into the next one, and dividing it by a smoother class's ``a_passive^2`` (up to 64 times
+smaller from D to A) made the transitions dominate the episode's comfort term (a passive damper scored
+-4.6 per step instead of -1). Both ``P_road`` and ``a_passive^2`` are linear in ``Phi(Omega_0)``, so the
+mean value makes the episode's terms the ratios of its mean power and mean squared acceleration to the
+passive damper's on the same road.
 """
 
 from __future__ import annotations
@@ -53,8 +60,9 @@ def equivalent_phi0(road: Road, speed: float, k_t: float, x: float | None = None
     """Phi(Omega_0) [m^3] of the road where the car is (the ISO class, or one with the same input power)."""
     if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
         return iso_phi0(road.road_class)
-    if road.kind == "mixed":
-        return iso_phi0(road.class_at(road.x_start if x is None else x))
+    if road.kind == "mixed":  # the road's mean (module docstring); x is accepted for other kinds' sake
+        total = sum(b - a for a, b, _ in road.segments)
+        return sum((b - a) * iso_phi0(c) for a, b, c in road.segments) / total
     return 2.0 * road.input_power(speed, k_t) / (math.pi * k_t * speed)
 
 
@@ -64,8 +72,8 @@ class Normalisers:
     def __init__(self, road: Road, speed: float, car: QuarterCar):
         self.road, self.speed, self.car = road, float(speed), car
         self._cache: dict = {}
-        # one pair for the whole road, except on a mixed road, where it follows the segment's class
-        self._fixed = None if road.kind == "mixed" else self._pair(road.x_start)
+        # one pair for the whole road (a mixed road's is its mean: see the module docstring)
+        self._fixed = self._pair(road.x_start)
 
     def at(self, x: float) -> tuple[float, float]:
         """(P_road [W], a_passive [m/s^2]) at road position ``x`` [m]."""

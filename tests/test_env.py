@@ -262,3 +262,20 @@ def test_default_weights_make_a_real_trade_off():
         best[cls] = int(np.argmax(reward))
     assert 0 < best["C"] < len(loads) - 1
     assert best["B"] != best["D"], best
+
+
+def test_mixed_roads_are_normalised_by_their_mean_roughness():
+    """A passive damper scores about -1 per step on a mixed road too (the transitions do not dominate)."""
+    env = gym.make("RHES-v0", damper="passive").unwrapped
+    means = []
+    for seed in range(3):
+        env.reset(seed=seed, options={"road_class": "mixed"})
+        pairs, comfort, done = set(), [], False
+        while not done:
+            _, _, term, trunc, info = env.step(env.action_space.sample())
+            pairs.add((info["road_power_w"], info["passive_accel_rms_mps2"]))
+            comfort.append(info["rewards"]["comfort"])
+            done = term or trunc
+        assert len(pairs) == 1  # one normaliser pair for the whole road
+        means.append(np.mean(comfort))
+    assert -1.6 < np.mean(means) < -0.6, means
