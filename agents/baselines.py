@@ -92,15 +92,19 @@ class FixedSetting(_Baseline):
 
 
 class _TwoState(_Baseline):
-    """Switch between a hard and a soft setting on a sign condition of two observations."""
+    """Switch between a hard and a soft setting on a sign condition of two observations.
+
+    The defaults are the best on/off skyhook on the bypass of the authority study (docs/CONTROL.md): load
+    200 ohm, bypass 25 % open when hard and fully open when soft. Inputs that are not actions of the env's
+    mode are ignored (the env holds them)."""
 
     velocity = "body_velocity"
 
-    def __init__(self, env, hard_load: float = 10.0, soft_load: float = 500.0, hard_bypass: float = 0.0,
-                 soft_bypass: float = 1.0):  # fmt: skip
+    def __init__(self, env, hard_load: float = 200.0, soft_load: float = 500.0, hard_bypass: float = 0.25,
+                 soft_bypass: float = 1.0, hard_valve: float | None = None, soft_valve: float | None = None):  # fmt: skip
         super().__init__(env)
-        self._hard = action_for(self.env, hard_load, None, hard_bypass)
-        self._soft = action_for(self.env, soft_load, None, soft_bypass)
+        self._hard = action_for(self.env, hard_load, hard_valve, hard_bypass)
+        self._soft = action_for(self.env, soft_load, soft_valve, soft_bypass)
         self._iv = self._index(self.velocity)
         self._ir = self._index("travel_rate")
 

@@ -32,7 +32,8 @@ def test_fixed_setting_commands_its_load_and_opening(env):
 
 
 def test_skyhook_and_groundhook_switch_on_the_sign_rules(env):
-    sky, ground = SkyhookRule(env, hard_bypass=0.0, soft_bypass=1.0), GroundhookRule(env)
+    sky = SkyhookRule(env, hard_bypass=0.0, soft_bypass=1.0)
+    ground = GroundhookRule(env, hard_bypass=0.0, soft_bypass=1.0)
     names = env.unwrapped.observation_names
     iv, iw, ir = names.index("body_velocity"), names.index("wheel_velocity"), names.index("travel_rate")
     obs = np.zeros((2, len(names)), dtype=np.float32)
