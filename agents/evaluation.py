@@ -1,0 +1,299 @@
+"""Score controllers on a fixed held-out set of roads (the logic behind ``evaluate.py``).
+
+For each env id: the fixed-setting sweep of its action mode, the best fixed setting for the training
+distribution and the per-class oracle (both picked from the sweep on training roads, ``TRAIN_SEED``), the
+heuristics, the passive damper and the RL controllers are driven on the same held-out roads
+(``HELD_OUT_SEED``): ISO classes A-D with ``seeds`` roads each at 10 m/s and ``fast_seeds`` at 20 m/s, and
+``mixed_seeds`` mixed roads (25 m segments of random classes A-D) at 10 m/s. Every episode is scored by the
+env's own reward; the W_k-weighted acceleration comes from a 1 kHz replay (``agents.harness``).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .authority import fixed_grid
+from .harness import HELD_OUT_SEED, TRAIN_SEED, Controller, Episode, ci95, run_episodes
+
+ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
+PRETRAINED = Path(__file__).resolve().parent / "pretrained"
+CLASSES = "ABCD"
+SPEEDS = (10.0, 20.0)  # [m/s]
+
+
+def env_mode(env_id: str) -> str:
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    env = gym.make(env_id)
+    mode = env.unwrapped.action_mode
+    env.close()
+    return mode
+
+
+def shipped_models(env_id: str) -> list[Path]:
+    """The shipped controllers of an env id: ``agents/pretrained/<env_id>/<algo>/model.zip``."""
+    base = PRETRAINED / env_id
+    return sorted(base.glob("*/model.zip")) if base.exists() else []
+
+
+def rl_controller(path) -> Controller:
+    path = Path(path)
+    if not path.exists():
+        raise FileNotFoundError(f"--model {str(path)!r} does not exist")
+    from .harness import _algo_of
+
+    algo = _algo_of(str(path))
+    name = f"{algo.upper()} ({path.parent.name}/{path.name})" if path.parent.name != algo else algo.upper()
+    return Controller.make(name, "rl", "sb3", path=str(path.resolve()))
+
+
+def heuristics(mode: str) -> list[Controller]:
+    """The heuristics worth scoring in a mode: the best of each family in the authority study."""
+    if mode == "load":
+        return [Controller.make("skyhook load 50/500", "heuristic", "SkyhookRule", hard_load=50.0, soft_load=500.0,
+                                hard_bypass=None, soft_bypass=None),
+                Controller.make("groundhook load 50/500", "heuristic", "GroundhookRule", hard_load=50.0,
+                                soft_load=500.0, hard_bypass=None, soft_bypass=None)]  # fmt: skip
+    out = []
+    if "bypass" in mode:
+        out.append(Controller.make("skyhook bypass 0.25/1 load 200", "heuristic", "SkyhookRule"))
+        out.append(Controller.make("groundhook bypass 0.25/1 load 200", "heuristic", "GroundhookRule"))
+        out.append(Controller.make("pressure 5 bar load 200", "heuristic", "PressureRule", threshold=5e5, load=200.0))
+    return out
+
+
+def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, base=HELD_OUT_SEED):
+    """(class, speed, seed) of the held-out set."""
+    out = [(c, SPEEDS[0], base + k) for c in classes for k in range(seeds)]
+    out += [(c, SPEEDS[1], base + k) for c in classes for k in range(fast_seeds)]
+    out += [("mixed", SPEEDS[0], base + k) for k in range(mixed_seeds)]
+    return out
+
+
+def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
+             mixed_seeds: int = 20, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
+             trace_road=("C", 10.0, HELD_OUT_SEED)) -> dict:  # fmt: skip
+    """Evaluate every controller of each env id; returns {"records": [...], "traces": {...}, "sets": {...}}.
+
+    ``models``: {env_id: [model paths]}; None means the shipped ones."""
+    records, traces = [], {}
+    test_roads = road_set(seeds, fast_seeds, mixed_seeds, classes)
+    train_roads = road_set(train_seeds, train_seeds, train_seeds, classes, base=TRAIN_SEED)
+    for env_id in env_ids:
+        mode = env_mode(env_id)
+        sweep = fixed_grid(mode)
+        paths = (models or {}).get(env_id) if models is not None else shipped_models(env_id)
+        rl = [rl_controller(p) for p in (paths or [])]
+        others = heuristics(mode) + [Controller.make("passive damper", "passive", "passive")] + rl
+        # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle
+        train_eps = [Episode(env_id, c, cls, v, s) for c in sweep for cls, v, s in train_roads]
+        train_recs = run_episodes(train_eps, n_workers, progress, desc=f"{env_id}: fixed sweep, training roads")
+        best, oracle = _select(train_recs)
+        # 2. everything on the held-out roads (W_k from the replay; traces on one road)
+        test_eps = [Episode(env_id, c, cls, v, s, wk=True, trace=(cls, v, s) == tuple(trace_road))
+                    for c in sweep + others for cls, v, s in test_roads]  # fmt: skip
+        test_recs = run_episodes(test_eps, n_workers, progress, desc=f"{env_id}: held-out roads")
+        for r in test_recs:
+            tr = r.pop("trace", None)
+            if tr is not None:
+                traces.setdefault(env_id, {})[r["controller"]] = tr
+        records += summarise(env_id, test_recs, best, oracle)
+    return {"records": records, "traces": traces,
+            "sets": {"held_out": {"seeds": seeds, "fast_seeds": fast_seeds, "mixed_seeds": mixed_seeds,
+                                  "classes": classes, "seed_base": HELD_OUT_SEED, "speeds": list(SPEEDS)},
+                     "training": {"seeds": train_seeds, "seed_base": TRAIN_SEED}}}  # fmt: skip
+
+
+def _select(train_recs):
+    """Best fixed setting over the whole training set, and per (class, speed) (the oracle)."""
+    by, by_cls = {}, {}
+    for r in train_recs:
+        by.setdefault(r["controller"], []).append(r["reward"])
+        by_cls.setdefault((r["road_class"], r["speed"]), {}).setdefault(r["controller"], []).append(r["reward"])
+    best = max(by, key=lambda c: np.mean(by[c]))
+    oracle = {k: max(v, key=lambda c: np.mean(v[c])) for k, v in by_cls.items()}
+    return best, oracle
+
+
+METRICS = ("mean_power_w", "road_power_w", "rms_body_accel_mps2", "wk_rms_body_accel_mps2", "rms_travel_m",
+           "rms_tyre_load_n")  # fmt: skip
+
+
+def _row(env_id, name, kind, cls, speed, recs, passive):
+    rewards = [r["reward"] for r in recs]
+    row = {"env_id": env_id, "controller": name, "kind": kind, "road_class": cls, "speed": speed,
+           "episodes": len(recs), "mean_reward": float(np.mean(rewards)), "ci95_reward": ci95(rewards)}  # fmt: skip
+    for m in METRICS:
+        row[m] = float(np.mean([r[m] for r in recs]))
+    row["ci95_power_w"] = ci95([r["mean_power_w"] for r in recs])
+    row["ci95_rms_body_accel_mps2"] = ci95([r["rms_body_accel_mps2"] for r in recs])
+    row["harvest_share"] = row["mean_power_w"] / row["road_power_w"] if row["road_power_w"] > 0 else 0.0
+    if passive:
+        row["accel_vs_passive"] = row["rms_body_accel_mps2"] / passive["rms_body_accel_mps2"]
+        row["wk_vs_passive"] = row["wk_rms_body_accel_mps2"] / passive["wk_rms_body_accel_mps2"]
+    row["end_stop_hits"] = int(sum(r["end_stop_hits"] for r in recs))
+    row["terminated"] = int(sum(r["terminated"] for r in recs))
+    row["seeds"] = [r["seed"] for r in recs]
+    return row
+
+
+def summarise(env_id, recs, best, oracle) -> list[dict]:
+    """One record per controller, class and speed; the best fixed and the oracle as their own rows."""
+    groups = {}
+    for r in recs:
+        groups.setdefault((r["controller"], r["kind"], r["road_class"], r["speed"]), []).append(r)
+    passive = {}
+    for (c, k, cls, v), rs in groups.items():
+        if k == "passive":
+            passive[(cls, v)] = {m: float(np.mean([r[m] for r in rs])) for m in METRICS}
+    rows = []
+    for (c, k, cls, v), rs in sorted(groups.items(), key=lambda kv: (kv[0][2], kv[0][3], KIND_ORDER[kv[0][1]], kv[0][0])):
+        rows.append(_row(env_id, c, k, cls, v, rs, passive.get((cls, v))))
+        if k == "fixed" and c == best:
+            rows.append({**_row(env_id, f"best fixed ({c[6:]})", "fixed", cls, v, rs, passive.get((cls, v))),
+                         "best_fixed": True})  # fmt: skip
+        o = oracle.get((cls, v))
+        if k == "fixed" and c == o:
+            rows.append(_row(env_id, f"oracle ({c[6:]})", "oracle", cls, v, rs, passive.get((cls, v))))
+    return rows
+
+
+KIND_ORDER = {"rl": 0, "oracle": 1, "fixed": 2, "heuristic": 3, "passive": 4}
+
+
+# --------------------------------------------------------------------------------------------- reporting
+def headline(rows) -> list[dict]:
+    """Rows worth printing: everything but the bare sweep points."""
+    return [r for r in rows if r["kind"] != "fixed" or r.get("best_fixed")]
+
+
+def format_table(rows, env_id) -> str:
+    lines = [f"\n{env_id}", "class speed | controller                         | reward (±95%)     | power W | share | "
+             "a_rms m/s² | a/a_p | W_k m/s² | W_k/W_k,p | travel mm | tyre N | end-stop hits"]  # fmt: skip
+    for r in headline([r for r in rows if r["env_id"] == env_id]):
+        lines.append(
+            f"{r['road_class']:>5} {r['speed']:5.0f} | {r['controller'][:34]:34s} | {r['mean_reward']:8.1f} ± "
+            f"{r['ci95_reward']:6.1f} | {r['mean_power_w']:7.2f} | {r['harvest_share']:5.3f} | "
+            f"{r['rms_body_accel_mps2']:10.3f} | {r.get('accel_vs_passive', math.nan):5.3f} | "
+            f"{r['wk_rms_body_accel_mps2']:8.3f} | {r.get('wk_vs_passive', math.nan):9.3f} | "
+            f"{1e3 * r['rms_travel_m']:9.2f} | {r['rms_tyre_load_n']:6.0f} | {r['end_stop_hits']}"
+        )  # fmt: skip
+    return "\n".join(lines)
+
+
+def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -> str:
+    """The README table: one env id, 10 m/s, the headline controllers."""
+    out = ["| class | controller | kind | reward (± 95 %) | power [W] | RMS accel / passive | W_k / passive |",
+           "|---|---|---|---|---|---|---|"]  # fmt: skip
+    for cls in classes:
+        for r in headline([r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]):
+            out.append(f"| {cls} | {r['controller']} | {r['kind']} | {r['mean_reward']:.1f} ± {r['ci95_reward']:.1f} | "
+                       f"{r['mean_power_w']:.2f} | {r.get('accel_vs_passive', math.nan):.3f} | "
+                       f"{r.get('wk_vs_passive', math.nan):.3f} |")  # fmt: skip
+    return "\n".join(out)
+
+
+def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed"), speed=10.0):
+    """Power against RMS body acceleration: the fixed sweep (its front as a curve), each controller a point,
+    the passive damper marked; one panel per class at ``speed``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from .authority import pareto_front
+
+    fig, axes = plt.subplots(1, len(classes), figsize=(3.3 * len(classes), 3.3), squeeze=False)
+    marks = {"rl": ("o", "tab:green"), "oracle": ("D", "k"), "heuristic": ("^", "tab:red"), "passive": ("*", "tab:blue")}
+    for ax, cls in zip(axes[0], classes):
+        rs = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]
+        sweep = {r["controller"]: {"power_w": r["mean_power_w"], "accel_mps2": r["rms_body_accel_mps2"]}
+                 for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}  # fmt: skip
+        if sweep:
+            ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=9,
+                       c="0.65", label="fixed settings")  # fmt: skip
+            fr = [sweep[n] for n in pareto_front(sweep)]
+            ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.35", lw=1.2, label="fixed front")
+        for r in rs:
+            if r["kind"] == "fixed" and not r.get("best_fixed"):
+                continue
+            m, col = marks.get(r["kind"], ("s", "tab:orange"))
+            if r.get("best_fixed"):
+                m, col = "s", "tab:orange"
+            ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r["ci95_power_w"],
+                        yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=col, ms=6 if m != "*" else 11,
+                        label=r["controller"][:28], capsize=2)  # fmt: skip
+        ax.set_title(f"class {cls}, {speed:g} m/s", fontsize=9)
+        ax.set_xlabel("mean regenerated power [W]", fontsize=8)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=7)
+    axes[0][0].set_ylabel("RMS body acceleration [m/s²]", fontsize=8)
+    h, labels = axes[0][-1].get_legend_handles_labels()
+    fig.legend(h, labels, loc="lower center", ncol=min(5, len(labels)), fontsize=7, frameon=False)
+    fig.suptitle(f"{env_id}: power against comfort on held-out roads (bars: 95 % CI)", fontsize=10)
+    fig.tight_layout(rect=(0, 0.14, 1, 0.95))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def plot_traces(traces: dict, env_id, path, names, seconds: float = 3.0):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
+    for name in names:
+        tr = traces.get(name)
+        if tr is None:
+            continue
+        t = np.asarray(tr["t"])
+        keep = t <= t[0] + seconds
+        axes[0].plot(t[keep], np.asarray(tr["a_s"])[keep], lw=0.8, label=name)
+        axes[1].plot(t[keep], np.asarray(tr["power"])[keep], lw=0.8)
+        axes[2].plot(t[keep], 1e3 * np.asarray(tr["travel"])[keep], lw=0.8)
+    axes[0].set_ylabel("body accel [m/s²]")
+    axes[1].set_ylabel("power [W]")
+    axes[2].set_ylabel("travel [mm]")
+    axes[2].set_xlabel("time [s]")
+    axes[0].legend(fontsize=7, ncol=2)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+    fig.suptitle(f"{env_id}: one held-out class C road at 10 m/s (1 kHz replay)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def best_of(rows, env_id, kind, cls="C", speed=10.0):
+    rs = [r for r in rows if r["env_id"] == env_id and r["kind"] == kind and r["road_class"] == cls and r["speed"] == speed]
+    return max(rs, key=lambda r: r["mean_reward"]) if rs else None
+
+
+def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None) -> list[Path]:
+    out_dir.mkdir(parents=True, exist_ok=True)
+    rows = result["records"]
+    paths = []
+    for env_id in dict.fromkeys(r["env_id"] for r in rows):
+        paths.append(plot_power_comfort(rows, env_id, out_dir / f"eval_{env_id}_power_comfort.png"))
+        # the traces of the best RL controller, the best fixed setting, the best heuristic and the passive damper
+        names = [r["controller"] for r in (best_of(rows, env_id, k) for k in ("rl", "heuristic", "passive")) if r]
+        bf = next((r for r in rows if r["env_id"] == env_id and r.get("best_fixed")), None)
+        if bf:
+            names.insert(1, "fixed " + bf["controller"][len("best fixed ("):-1])
+        paths.append(plot_traces(result["traces"].get(env_id, {}), env_id, out_dir / f"eval_{env_id}_traces.png", names))
+    if json_path is not None:
+        json_path.parent.mkdir(parents=True, exist_ok=True)
+        json_path.write_text(json.dumps(rows, indent=1))
+        paths.append(json_path)
+    return paths
+
+

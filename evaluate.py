@@ -1,0 +1,61 @@
+"""Score RL controllers against fixed settings, heuristics and the passive damper: ``python evaluate.py --help``.
+
+    python evaluate.py                                # the shipped controllers, on both env ids
+    python evaluate.py --env RHESSemiActive-v0 --model runs/RHESSemiActive-v0_ppo_s0/best_model.zip
+    python evaluate.py --json results.json --out figures/
+
+Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
+20 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
+class and speed; draws power against comfort and time traces; ``--json`` writes every record. The logic
+lives in ``agents/evaluation.py``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+def main(argv=None) -> int:
+    from agents import evaluation as E
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--env", nargs="+", default=list(E.ENV_IDS), help="env ids (default: both)")
+    ap.add_argument("--model", nargs="+", default=None, metavar="PATH",
+                    help="SB3 models saved by train.py (default: the shipped ones under agents/pretrained/)")
+    ap.add_argument("--json", default=None, metavar="PATH", help="write every record here")
+    ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
+    ap.add_argument("--seeds", type=int, default=20, help="held-out roads per class at 10 m/s (default 20)")
+    ap.add_argument("--fast-seeds", type=int, default=5, help="held-out roads per class at 20 m/s (default 5)")
+    ap.add_argument("--mixed-seeds", type=int, default=20, help="held-out mixed roads at 10 m/s (default 20)")
+    ap.add_argument("--train-seeds", type=int, default=5, help="training roads per class for the fixed sweep")
+    ap.add_argument("--classes", default="ABCD")
+    ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    ap.add_argument("--no-progress", action="store_true")
+    args = ap.parse_args(argv)
+    for name in ("seeds", "fast_seeds", "mixed_seeds", "train_seeds"):
+        v = getattr(args, name)
+        lo = 1 if name in ("seeds", "train_seeds") else 0
+        if v < lo:
+            ap.error(f"--{name.replace('_', '-')} = {v} is outside its valid range [{lo}, inf)")
+    models = None
+    if args.model is not None:
+        if len(args.env) != 1:
+            ap.error("--model needs exactly one --env (the env the models were trained on)")
+        models = {args.env[0]: args.model}
+    try:
+        result = E.evaluate(args.env, models, args.seeds, args.fast_seeds, args.mixed_seeds, args.train_seeds,
+                            args.classes, args.workers, not args.no_progress)  # fmt: skip
+    except (ValueError, FileNotFoundError) as exc:
+        print(f"evaluate.py: error: {exc}", file=sys.stderr)
+        return 2
+    for env_id in args.env:
+        print(E.format_table(result["records"], env_id))
+    paths = E.write_outputs(result, Path(args.out), Path(args.json) if args.json else None)
+    print("\nwrote " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,156 @@
+"""train.py, evaluate.py and the authority study as users run them (subprocesses, tiny sets), and the
+shipped controllers reproducing their recorded episode rewards."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+REQUIRED_KEYS = ("env_id", "controller", "kind", "road_class", "speed", "episodes", "mean_reward", "ci95_reward",
+                 "mean_power_w", "rms_body_accel_mps2")  # fmt: skip
+
+
+def run(*args, cwd=ROOT, timeout=600):
+    proc = subprocess.run([sys.executable, *args], cwd=cwd, env=ENV, capture_output=True, text=True, timeout=timeout)
+    return proc
+
+
+@pytest.fixture(scope="module")
+def trained(tmp_path_factory):
+    """A few hundred steps of each algorithm through train.py; returns {algo: run dir}."""
+    out = tmp_path_factory.mktemp("runs")
+    dirs = {}
+    for algo, hp in (("ppo", ["n_steps=64", "batch_size=32", "n_epochs=1", "eval_freq=256", "eval_roads=1"]),
+                     ("sac", ["learning_starts=100", "batch_size=32", "eval_freq=200", "eval_roads=1"])):  # fmt: skip
+        proc = run("train.py", "--algo", algo, "--timesteps", "300", "--n-envs", "2", "--seed", "3", "--log-dir",
+                   str(out), "--no-progress", "--road-classes", "C", "--hyperparams", *hp)  # fmt: skip
+        assert proc.returncode == 0, proc.stderr[-3000:]
+        dirs[algo] = out / f"RHESSemiActive-v0_{algo}_s3"
+    return dirs
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+def test_train_writes_models_and_the_resolved_config(trained, algo):
+    d = trained[algo]
+    for name in ("best_model.zip", "final_model.zip", "final_model.vecnormalize.pkl", "config.yml", "evaluations.csv"):
+        assert (d / name).is_file(), name
+    assert any((d / "tb").rglob("events.out.tfevents*"))
+    cfg = yaml.safe_load((d / "config.yml").read_text())
+    assert cfg["algo"] == algo and cfg["env_id"] == "RHESSemiActive-v0" and cfg["seed"] == 3
+    assert cfg["env_kwargs"] == {"road_classes": "C"} and cfg["n_envs"] == 2
+    assert cfg["hyperparams"]["eval_roads"] == 1 and cfg["hyperparams"]["gamma"] == 0.95  # from the yml
+    rows = (d / "evaluations.csv").read_text().splitlines()
+    assert len(rows) >= 2 and rows[0].startswith("mean_reward")
+
+
+def test_train_rejects_bad_input_clearly(tmp_path):
+    proc = run("train.py", "--timesteps", "0", "--log-dir", str(tmp_path))
+    assert proc.returncode == 2 and "timesteps = 0 is outside its valid range" in proc.stderr
+    proc = run("train.py", "--env-kwarg", "comfort_weight=-1", "--log-dir", str(tmp_path))
+    assert proc.returncode == 2 and "comfort_weight = -1 is outside its valid range" in proc.stderr
+    assert not any(tmp_path.iterdir())  # nothing written
+
+
+def test_hyperparams_are_keyed_by_env_id_over_a_default():
+    from agents.training import load_hyperparams
+
+    for algo in ("ppo", "sac"):
+        table = yaml.safe_load((ROOT / "agents" / "hyperparams" / f"{algo}.yml").read_text())
+        assert "default" in table and "RHES-v0" in table and "RHESSemiActive-v0" in table
+        hp = load_hyperparams(algo, "RHESSemiActive-v0")
+        assert hp["policy"] == "MlpPolicy" and hp["normalize"]["norm_obs"] is True
+        assert load_hyperparams(algo, "SomeOther-v0") == table["default"]
+    with pytest.raises(ValueError, match="algo = 'a2c' is not valid"):
+        load_hyperparams("a2c", "RHES-v0")
+
+
+def test_a_trained_model_is_scored_like_a_baseline(trained):
+    """SB3Controller follows the same predict protocol and applies the saved observation normaliser."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+    from agents.harness import SB3Controller
+
+    ctrl = SB3Controller(str(trained["ppo"] / "final_model.zip"))
+    env = gym.make("RHESSemiActive-v0")
+    obs, _ = env.reset(seed=0)
+    action, state = ctrl.predict(obs, episode_start=np.array([True]), deterministic=True)
+    assert env.action_space.shape == action.shape and state is None
+    batch, _ = ctrl.predict(np.stack([obs, obs]))
+    assert batch.shape == (2,) + env.action_space.shape
+    assert ctrl._norm is not None  # the VecNormalize statistics were found next to the model
+
+
+def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
+    model = trained["ppo"] / "best_model.zip"
+    proc = run("evaluate.py", "--env", "RHESSemiActive-v0", "--model", str(model), "--seeds", "2", "--fast-seeds",
+               "1", "--mixed-seeds", "1", "--train-seeds", "1", "--classes", "C", "--out", str(tmp_path),
+               "--json", str(tmp_path / "r.json"), "--no-progress")  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    rows = json.loads((tmp_path / "r.json").read_text())
+    for r in rows:
+        assert all(k in r for k in REQUIRED_KEYS), r
+        assert np.isfinite(r["mean_reward"]) and np.isfinite(r["wk_rms_body_accel_mps2"])
+    kinds = {r["kind"] for r in rows}
+    assert kinds == {"rl", "fixed", "oracle", "heuristic", "passive"}
+    c10 = [r for r in rows if r["road_class"] == "C" and r["speed"] == 10.0]
+    assert len([r for r in c10 if r["kind"] == "fixed" and not r.get("best_fixed")]) == 25  # the whole sweep
+    assert all(r["episodes"] == 2 for r in c10)
+    assert {r["road_class"] for r in rows} == {"C", "mixed"} and {r["speed"] for r in rows} == {10.0, 20.0}
+    passive = next(r for r in c10 if r["kind"] == "passive")
+    assert passive["mean_power_w"] == 0.0 and passive["accel_vs_passive"] == 1.0
+    for name in ("eval_RHESSemiActive-v0_power_comfort.png", "eval_RHESSemiActive-v0_traces.png"):
+        assert (tmp_path / name).stat().st_size > 10_000
+    assert "reward (±95%)" in proc.stdout and "skyhook" in proc.stdout
+
+
+def test_evaluate_names_a_missing_model(tmp_path):
+    proc = run("evaluate.py", "--env", "RHES-v0", "--model", str(tmp_path / "nope.zip"), "--seeds", "1")
+    assert proc.returncode == 2 and "nope.zip" in proc.stderr and "does not exist" in proc.stderr
+
+
+def test_the_authority_study_on_a_tiny_set(tmp_path):
+    proc = run("-m", "agents.authority", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
+               "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--out",
+               str(tmp_path), "--no-progress")  # fmt: skip
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    study = json.loads((tmp_path / "control_study.json").read_text())
+    assert [c["action_mode"] for c in study["configurations"]] == ["load", "load+bypass"]
+    res = study["configurations"][1]["classes"]["C"]
+    assert len([p for p in res["points"].values() if p["kind"] == "fixed"]) == 25 and res["front"]
+    assert set(res["margins"]) == {"0.02", "1"}
+    md = (tmp_path / "CONTROL.md").read_text()
+    assert "3 bar, load+bypass" in md and "control_front_3bar.png" in md
+    assert (tmp_path / "figures" / "control_front_3bar.png").stat().st_size > 10_000
+
+
+def test_pareto_front_and_front_interpolation():
+    from agents.authority import front_accel_at, pareto_front
+
+    pts = {"a": {"power_w": 0.0, "accel_mps2": 1.0}, "b": {"power_w": 2.0, "accel_mps2": 1.2},
+           "c": {"power_w": 1.0, "accel_mps2": 1.5}, "d": {"power_w": 4.0, "accel_mps2": 2.0}}  # fmt: skip
+    front = pareto_front(pts)
+    assert front == ["a", "b", "d"]  # c is dominated by b
+    assert front_accel_at(pts, front, 3.0) == pytest.approx(1.6)
+    assert np.isnan(front_accel_at(pts, front, 5.0))
+
+
+@pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])
+def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
+    from agents.evaluation import shipped_models
+    from agents.harness import Controller, Episode, run_episode
+
+    models = shipped_models(env_id)
+    assert {m.parent.name for m in models} == {"ppo", "sac"}
+    for path in models:
+        rec = yaml.safe_load((path.parent / "record.yml").read_text())
+        ep = Episode(env_id, Controller.make(path.parent.name, "rl", "sb3", path=str(path)), rec["road_class"],
+                     rec["speed"], rec["seed"])  # fmt: skip
+        assert run_episode(ep)["reward"] == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), path
