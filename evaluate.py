@@ -5,7 +5,7 @@
     python evaluate.py --json results.json --out figures/
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
-20 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
+40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
 class and speed; draws power against comfort and time traces; ``--json`` writes every record. The logic
 lives in ``agents/evaluation.py``.
 """
@@ -28,7 +28,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
     ap.add_argument("--seeds", type=int, default=20, help="held-out roads per class at 10 m/s (default 20)")
     ap.add_argument("--fast-seeds", type=int, default=5, help="held-out roads per class at 20 m/s (default 5)")
-    ap.add_argument("--mixed-seeds", type=int, default=20, help="held-out mixed roads at 10 m/s (default 20)")
+    ap.add_argument("--mixed-seeds", type=int, default=40, help="held-out mixed roads at 10 m/s (default 40)")
     ap.add_argument("--train-seeds", type=int, default=5, help="training roads per class for the fixed sweep")
     ap.add_argument("--classes", default="ABCD")
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
@@ -52,7 +52,9 @@ def main(argv=None) -> int:
         return 2
     for env_id in args.env:
         print(E.format_table(result["records"], env_id))
-    paths = E.write_outputs(result, Path(args.out), Path(args.json) if args.json else None)
+    print("\n".join(E.checks(result["records"])))
+    command = "python evaluate.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    paths = E.write_outputs(result, Path(args.out), Path(args.json) if args.json else None, command.strip())
     print("\nwrote " + ", ".join(str(p) for p in paths))
     return 0
 

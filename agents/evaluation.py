@@ -77,7 +77,7 @@ def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, bas
 
 
 def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
-             mixed_seeds: int = 20, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
+             mixed_seeds: int = 40, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
              trace_road=("C", 10.0, HELD_OUT_SEED)) -> dict:  # fmt: skip
     """Evaluate every controller of each env id; returns {"records": [...], "traces": {...}, "sets": {...}}.
 
@@ -200,8 +200,9 @@ def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -
 
 
 def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed"), speed=10.0):
-    """Power against RMS body acceleration: the fixed sweep (its front as a curve), each controller a point,
-    the passive damper marked; one panel per class at ``speed``."""
+    """Power against RMS body acceleration: the fixed sweep (its front as a curve), each controller a point
+    with its 95 % intervals, the passive damper marked; one panel per class at ``speed``. The power axis is
+    linear below 1 W and logarithmic above, where the controllers and the sweep's far end both show."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -209,35 +210,44 @@ def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed")
 
     from .authority import pareto_front
 
-    fig, axes = plt.subplots(1, len(classes), figsize=(3.3 * len(classes), 3.3), squeeze=False)
-    marks = {"rl": ("o", "tab:green"), "oracle": ("D", "k"), "heuristic": ("^", "tab:red"), "passive": ("*", "tab:blue")}
-    for ax, cls in zip(axes[0], classes):
+    here = [c for c in classes if any(r["env_id"] == env_id and r["road_class"] == c and r["speed"] == speed
+                                      for r in rows)]  # fmt: skip
+    fig, axes = plt.subplots(1, len(here), figsize=(3.4 * len(here), 3.6), squeeze=False)
+    named = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] != "fixed"} |
+                   {r["controller"] for r in rows if r["env_id"] == env_id and r.get("best_fixed")},
+                   key=lambda n: n)  # fmt: skip
+    colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(named)}
+    marks = {"rl": "o", "oracle": "D", "heuristic": "^", "passive": "*", "fixed": "s"}
+    for ax, cls in zip(axes[0], here):
         rs = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]
         sweep = {r["controller"]: {"power_w": r["mean_power_w"], "accel_mps2": r["rms_body_accel_mps2"]}
                  for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}  # fmt: skip
         if sweep:
             ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=9,
-                       c="0.65", label="fixed settings")  # fmt: skip
+                       c="0.7", label="fixed settings", zorder=1)  # fmt: skip
             fr = [sweep[n] for n in pareto_front(sweep)]
-            ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.35", lw=1.2, label="fixed front")
+            ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.4", lw=1.2,
+                    label="fixed front", zorder=2)  # fmt: skip
         for r in rs:
             if r["kind"] == "fixed" and not r.get("best_fixed"):
                 continue
-            m, col = marks.get(r["kind"], ("s", "tab:orange"))
-            if r.get("best_fixed"):
-                m, col = "s", "tab:orange"
+            m = marks.get(r["kind"], "s")
             ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r["ci95_power_w"],
-                        yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=col, ms=6 if m != "*" else 11,
-                        label=r["controller"][:28], capsize=2)  # fmt: skip
-        ax.set_title(f"class {cls}, {speed:g} m/s", fontsize=9)
+                        yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=colours[r["controller"]],
+                        ms=12 if m == "*" else 6, label=r["controller"], capsize=2, zorder=3)  # fmt: skip
+        ax.set_xscale("symlog", linthresh=1.0)
+        ax.set_title(f"class {cls}, {speed:g} m/s" if cls != "mixed" else f"mixed roads, {speed:g} m/s", fontsize=9)
         ax.set_xlabel("mean regenerated power [W]", fontsize=8)
         ax.grid(alpha=0.3)
         ax.tick_params(labelsize=7)
     axes[0][0].set_ylabel("RMS body acceleration [m/s²]", fontsize=8)
-    h, labels = axes[0][-1].get_legend_handles_labels()
-    fig.legend(h, labels, loc="lower center", ncol=min(5, len(labels)), fontsize=7, frameon=False)
+    handles = {}
+    for ax in axes[0]:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=7, frameon=False)
     fig.suptitle(f"{env_id}: power against comfort on held-out roads (bars: 95 % CI)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.14, 1, 0.95))
+    fig.tight_layout(rect=(0, 0.2, 1, 0.95))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
@@ -278,7 +288,7 @@ def best_of(rows, env_id, kind, cls="C", speed=10.0):
     return max(rs, key=lambda r: r["mean_reward"]) if rs else None
 
 
-def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None) -> list[Path]:
+def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None, command: str = "python evaluate.py") -> list[Path]:
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = result["records"]
     paths = []
@@ -290,6 +300,9 @@ def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None) ->
         if bf:
             names.insert(1, "fixed " + bf["controller"][len("best fixed ("):-1])
         paths.append(plot_traces(result["traces"].get(env_id, {}), env_id, out_dir / f"eval_{env_id}_traces.png", names))
+    md = out_dir / "EVALUATION.md"
+    md.write_text(report_markdown(result, paths, out_dir, command))
+    paths.append(md)
     if json_path is not None:
         json_path.parent.mkdir(parents=True, exist_ok=True)
         json_path.write_text(json.dumps(rows, indent=1))
@@ -297,3 +310,81 @@ def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None) ->
     return paths
 
 
+
+
+def _at(rows, env_id, controller=None, kind=None, cls="C", speed=10.0, best_fixed=False):
+    for r in rows:
+        if (r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
+                and (controller is None or r["controller"] == controller) and (kind is None or r["kind"] == kind)
+                and (not best_fixed or r.get("best_fixed"))):  # fmt: skip
+            return r
+    return None
+
+
+def beyond_front(rows, env_id, row, cls="C", speed=10.0) -> bool:
+    """No fixed setting of the sweep has both at least this row's power and at most its RMS acceleration."""
+    sweep = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
+             and r["kind"] == "fixed" and not r.get("best_fixed")]  # fmt: skip
+    return not any(f["mean_power_w"] >= row["mean_power_w"] and f["rms_body_accel_mps2"] <= row["rms_body_accel_mps2"]
+                   for f in sweep)  # fmt: skip
+
+
+def checks(rows) -> list[str]:
+    """The comparisons the issue's acceptance asks for, in words, from the records (10 m/s)."""
+    out = []
+    ids = list(dict.fromkeys(r["env_id"] for r in rows))
+    for env_id in ids:
+        rl_names = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] == "rl"})
+        if not rl_names:
+            continue
+        out.append(f"\n{env_id} (10 m/s):")
+        for name in rl_names:
+            for cls in ("B", "C", "D", "mixed"):
+                rl = _at(rows, env_id, name, "rl", cls)
+                if rl is None:
+                    continue
+                for label, ref in (("best fixed", _at(rows, env_id, kind="fixed", cls=cls, best_fixed=True)),
+                                   ("oracle", _at(rows, env_id, kind="oracle", cls=cls) if cls != "mixed" else None),
+                                   ("best heuristic", max((r for r in rows if r["env_id"] == env_id and r["kind"] == "heuristic"
+                                                           and r["road_class"] == cls and r["speed"] == 10.0),
+                                                          key=lambda r: r["mean_reward"], default=None))):  # fmt: skip
+                    if ref is None:
+                        continue
+                    d = rl["mean_reward"] - ref["mean_reward"]
+                    ci = rl["ci95_reward"] + ref["ci95_reward"]
+                    verdict = ("beats it" if d > ci else "loses to it" if d < -ci else "within the half-widths")
+                    who = ref["controller"] if ref["controller"].startswith(label) else f"{label} {ref['controller']}"
+                    out.append(f"  {name} on {cls}: {rl['mean_reward']:.1f} ± {rl['ci95_reward']:.1f} vs {who} "
+                               f"{ref['mean_reward']:.1f} ± {ref['ci95_reward']:.1f}: "
+                               f"{d:+.1f} against {ci:.1f} together, {verdict}")  # fmt: skip
+                if cls == "C":
+                    out.append(f"  {name} on C: power {rl['mean_power_w']:.2f} W, RMS accel {rl['rms_body_accel_mps2']:.3f} "
+                               f"m/s² ({rl.get('accel_vs_passive', math.nan):.3f} of the passive damper's): "
+                               + ("beyond the fixed front" if beyond_front(rows, env_id, rl) else "not beyond the fixed front"))
+    return out
+
+
+def report_markdown(result: dict, figures: list[Path], out_dir: Path, command: str) -> str:
+    rows = result["records"]
+    sets = result["sets"]["held_out"]
+    L = ["# Evaluation on held-out roads\n",
+         f"Generated by `{command}`. Held-out roads: classes {sets['classes']} with {sets['seeds']} roads each at "
+         f"10 m/s and {sets['fast_seeds']} at 20 m/s, and {sets['mixed_seeds']} mixed roads at 10 m/s (seeds from "
+         f"{sets['seed_base']}; the same roads for every controller). The best fixed setting and the per-class "
+         f"oracle are picked from the fixed sweep on {result['sets']['training']['seeds']} training roads per class "
+         "and speed. Reward: the env's, summed over the episode; ± is the 95 % confidence half-width.\n"]  # fmt: skip
+    for env_id in dict.fromkeys(r["env_id"] for r in rows):
+        L.append(f"## {env_id}\n")
+        L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D", "mixed")))
+        L.append("")
+        fast = [r for r in rows if r["env_id"] == env_id and r["speed"] == 20.0]
+        if fast:
+            L.append("At 20 m/s:\n")
+            L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D"), speed=20.0))
+            L.append("")
+    L.append("## Checks\n")
+    L.append("```\n" + "\n".join(checks(rows)).strip() + "\n```\n")
+    for f in figures:
+        if f.suffix == ".png":
+            L.append(f"![{f.stem}]({f.name})\n")
+    return "\n".join(L)

@@ -154,3 +154,21 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
         ep = Episode(env_id, Controller.make(path.parent.name, "rl", "sb3", path=str(path)), rec["road_class"],
                      rec["speed"], rec["seed"])  # fmt: skip
         assert run_episode(ep)["reward"] == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), path
+
+
+def test_the_acceptance_checks_read_the_records():
+    from agents.evaluation import beyond_front, checks
+
+    def row(name, kind, power, accel, reward, ci, **kw):
+        return {"env_id": "E", "controller": name, "kind": kind, "road_class": "C", "speed": 10.0, "mean_power_w": power,
+                "rms_body_accel_mps2": accel, "mean_reward": reward, "ci95_reward": ci, "accel_vs_passive": accel, **kw}  # fmt: skip
+
+    rows = [row("fixed a", "fixed", 0.0, 1.0, -1000, 20), row("fixed b", "fixed", 5.0, 1.2, -1100, 20),
+            row("best fixed (a)", "fixed", 0.0, 1.0, -1000, 20, best_fixed=True),
+            row("rl", "rl", 1.0, 0.9, -900, 30)]  # fmt: skip
+    assert beyond_front(rows, "E", rows[-1])
+    assert not beyond_front(rows, "E", row("x", "rl", 1.0, 1.3, 0, 0))  # fixed b: more power, less accel
+    text = "\n".join(checks(rows))
+    assert "+100.0 against 50.0 together, beats it" in text and "beyond the fixed front" in text
+    rows[-1]["mean_reward"] = -960
+    assert "within the half-widths" in "\n".join(checks(rows))
