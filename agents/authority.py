@@ -294,6 +294,7 @@ def plot_fronts(study: dict, out_dir: Path) -> list[Path]:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib import ticker
 
     paths = []
     pres = sorted({c["precharge_pa"] for c in study["configurations"]}, reverse=True)
@@ -321,6 +322,8 @@ def plot_fronts(study: dict, out_dir: Path) -> list[Path]:
                 pv = study["passive"][cls]
                 ax.scatter([0.0], [pv["accel_mps2"]], marker="*", s=80, c="tab:blue", label="passive damper")
                 ax.set_yscale("log")
+                ax.yaxis.set_major_formatter(ticker.FormatStrFormatter("%.2g"))
+                ax.yaxis.set_minor_formatter(ticker.FormatStrFormatter("%.2g"))
                 ax.grid(alpha=0.3)
                 if i == 0:
                     ax.set_title(f"{mode}", fontsize=9)

@@ -188,7 +188,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     if normalize:
         norm_kw = normalize if isinstance(normalize, dict) else {}
         venv = VecNormalize(venv, **{"norm_obs": True, "norm_reward": False, **norm_kw})
-    algo_kwargs = {k: v for k, v in hp.items() if k not in META_KEYS}
+    algo_kwargs = copy.deepcopy({k: v for k, v in hp.items() if k not in META_KEYS})  # SB3 edits policy_kwargs
     pk = dict(algo_kwargs.get("policy_kwargs") or {})
     if isinstance(pk.get("activation_fn"), str):  # YAML names the activation: relu, tanh, elu
         names = {"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}

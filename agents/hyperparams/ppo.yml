@@ -5,7 +5,7 @@
 default:
   policy: MlpPolicy
   n_envs: 4
-  n_timesteps: 400000
+  n_timesteps: 1200000   # python train.py: about 10-12 min on this 2-core machine
   normalize: {norm_obs: true, norm_reward: false}
   vec_env: dummy
   n_steps: 1024
@@ -17,9 +17,11 @@ default:
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
-  eval_freq: 40000
+  eval_freq: 100000
   eval_roads: 8
 
-RHES-v0: {}
+RHES-v0:
+  n_timesteps: 300000    # one load per road class to find: the fixed front is the target
+  eval_freq: 30000
 
 RHESSemiActive-v0: {}

@@ -15,9 +15,10 @@ default:
   gamma: 0.95
   tau: 0.01
   policy_kwargs: {net_arch: [64, 64]}
-  eval_freq: 20000
+  eval_freq: 10000
   eval_roads: 8
 
-RHES-v0: {}
+RHES-v0:
+  n_timesteps: 60000
 
 RHESSemiActive-v0: {}
