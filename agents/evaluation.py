@@ -372,7 +372,9 @@ def report_markdown(result: dict, figures: list[Path], out_dir: Path, command: s
          f"10 m/s and {sets['fast_seeds']} at 20 m/s, and {sets['mixed_seeds']} mixed roads at 10 m/s (seeds from "
          f"{sets['seed_base']}; the same roads for every controller). The best fixed setting and the per-class "
          f"oracle are picked from the fixed sweep on {result['sets']['training']['seeds']} training roads per class "
-         "and speed. Reward: the env's, summed over the episode; ± is the 95 % confidence half-width.\n"]  # fmt: skip
+         "and speed (on mixed roads the \"oracle\" is the best fixed setting for mixed training roads: no "
+         "switching per segment). Reward: the env's, summed over the episode; ± is the 95 % confidence "
+         "half-width.\n"]  # fmt: skip
     for env_id in dict.fromkeys(r["env_id"] for r in rows):
         L.append(f"## {env_id}\n")
         L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D", "mixed")))

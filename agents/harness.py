@@ -174,7 +174,8 @@ def run_episode(ep: Episode) -> dict:
             sums[k] += r[k]
         energy += info["power_w"]
         road_energy += info["road_power_w"]
-        acc2 += info["body_accel_rms_mps2"] ** 2
+        acc2 += info["body_accel_rms_mps2"] ** 2  # exact: the step's integral of a^2
+        # tyre load and travel are sampled at the 10 ms step ends (their RMS over 1000 samples)
         tyre2 += info["dynamic_tyre_load_n"] ** 2
         trav2 += info["travel_m"] ** 2
         contact = info["penetration_m"] > 0.0
