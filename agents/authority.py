@@ -15,7 +15,7 @@ Fronts and margins use the same episodes: a grid point's power and comfort terms
 the reward at any w is a sum of recorded terms (``agents.harness.reward_at``). Writes ``docs/CONTROL.md``
 (tables), ``docs/control_study.json`` (every number) and ``docs/figures/control_front_*.png``.
 
-    python -m agents.authority                       # the full study, both cores (about 10 minutes)
+    python -m agents.authority                       # the full study, both cores (13 minutes here)
     python -m agents.authority --train-seeds 1 --test-seeds 2 --modes load --classes C --out /tmp/study
 """
 
