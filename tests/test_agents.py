@@ -118,14 +118,15 @@ def test_evaluate_names_a_missing_model(tmp_path):
 
 def test_the_authority_study_on_a_tiny_set(tmp_path):
     proc = run("-m", "agents.authority", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
-               "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--out",
-               str(tmp_path), "--no-progress")  # fmt: skip
+               "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--confirm-seeds",
+               "2", "--out", str(tmp_path), "--no-progress")  # fmt: skip
     assert proc.returncode == 0, proc.stderr[-3000:]
     study = json.loads((tmp_path / "control_study.json").read_text())
     assert [c["action_mode"] for c in study["configurations"]] == ["load", "load+bypass"]
     res = study["configurations"][1]["classes"]["C"]
     assert len([p for p in res["points"].values() if p["kind"] == "fixed"]) == 25 and res["front"]
     assert set(res["margins"]) == {"0.02", "1"}
+    assert all(c["seeds"] == 2 and set(c["classes"]) == {"C"} for c in study["confirmation"])
     md = (tmp_path / "CONTROL.md").read_text()
     assert "3 bar, load+bypass" in md and "control_front_3bar.png" in md
     assert (tmp_path / "figures" / "control_front_3bar.png").stat().st_size > 10_000
