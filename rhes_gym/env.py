@@ -100,9 +100,9 @@ class RHESEnv(gym.Env):
     Per control step, ``r = power_weight * power + comfort_weight * comfort + travel_weight * travel +
     end_stop`` with the terms of ``rhes_gym.rewards``: ``power = P / P_road`` (regenerated power net of valve
     actuation, over the road's input power), ``comfort = -(a_rms / a_passive)^2`` (the step's mean squared body
-    acceleration over the passive damper's on the same road; on a mixed road, one pair for the whole road from its segments' mean
-    roughness), ``travel = -(X / 5 cm)^2``, ``end_stop =
-    -end_stop_penalty`` on a hard impact. ``reward_mode="constrained"``: ``r = power - constraint_penalty *
+    acceleration over the passive damper's on the same road; on a mixed road, one pair for the whole road
+    from its segments' mean roughness), ``travel = -(X / 5 cm)^2``, ``end_stop = -end_stop_penalty`` on a
+    hard impact. ``reward_mode="constrained"``: ``r = power - constraint_penalty *
     max(0, (a_rms / a_passive)^2 - comfort_limit^2)``: harvest as much as possible while the ride stays
     within ``comfort_limit`` times the passive damper's RMS acceleration. Each term is in
     ``info["rewards"]``.
