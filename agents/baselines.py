@@ -29,24 +29,19 @@ def _layout(env):
 
 
 def action_for(env, load: float | None = None, valve: float | None = None, bypass: float | None = None):
-    """The action in [-1, 1] of ``env`` that commands this load [ohm] and these openings [0-1]."""
+    """The action in [-1, 1] of ``env`` that commands this load [ohm] and these openings [0-1] (None: the
+    env's held value), range-checked, as float32."""
     env = _layout(env)
     lo, hi = env.load_range
-    values = {"load": load, "valve": valve, "bypass": bypass}
-    out = np.zeros(len(env.action_inputs), dtype=np.float32)
-    for i, name in enumerate(env.action_inputs):
+    given = {"load": load, "valve": valve, "bypass": bypass}
+    values = {name: getattr(env, name) if v is None else v for name, v in given.items()}
+    for name in env.action_inputs:
         v = values[name]
-        if v is None:
-            v = getattr(env, name)  # the env's held value
-        if name == "load":
-            if not (math.isfinite(v) and lo <= v <= hi):
-                raise ValueError(f"load = {v!r} ohm is outside the env's range [{lo:g}, {hi:g}]")
-            out[i] = 2.0 * math.log(v / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
-        else:
-            if not (math.isfinite(v) and 0.0 <= v <= 1.0):
-                raise ValueError(f"{name} = {v!r} is outside its valid range [0, 1]")
-            out[i] = 2.0 * v - 1.0
-    return out
+        if name == "load" and not (math.isfinite(v) and lo <= v <= hi):
+            raise ValueError(f"load = {v!r} ohm is outside the env's range [{lo:g}, {hi:g}]")
+        if name != "load" and not (math.isfinite(v) and 0.0 <= v <= 1.0):
+            raise ValueError(f"{name} = {v!r} is outside its valid range [0, 1]")
+    return env.action_of(values["load"], values["valve"], values["bypass"]).astype(np.float32)
 
 
 class _Baseline:

@@ -20,10 +20,9 @@ import rhes_gym  # noqa: F401  (registers the envs)
 def sweep(road_class: str, loads, seeds, env_id: str = "RHES-v0", **kwargs):
     """Mean per-episode sums of the power and comfort terms for each fixed load: arrays (n_loads, 2)."""
     env = gym.make(env_id, **kwargs)
-    lo, hi = env.unwrapped.load_range
     out = np.zeros((len(loads), 2))
     for i, load in enumerate(loads):
-        a = np.array([2.0 * np.log(load / lo) / np.log(hi / lo) - 1.0], dtype=np.float32)
+        a = env.unwrapped.action_of(load, env.unwrapped.valve, env.unwrapped.bypass).astype(np.float32)
         for seed in seeds:
             env.reset(seed=seed, options={"road_class": road_class})
             done = False

@@ -328,7 +328,7 @@ class RHESEnv(gym.Env):
         x0 = M.initial_state(self._p, valve=self.valve, bypass=self.bypass)
         self._solver.reset(x0, 0.0)
         self._cmd = [self.load, self.valve, self.bypass]
-        self._last_action = self._inputs_to_action()
+        self._last_action = self.action_of(*self._cmd)
         if self.warmup_distance > 0:
             t_w = self.warmup_distance / self.speed
             n = max(1, int(round(t_w / self.dt)))
@@ -350,14 +350,18 @@ class RHESEnv(gym.Env):
             return take()
         return max(self._out[M.O_PEN], 0.0) if self._solver.t > 0 else 0.0
 
-    def _inputs_to_action(self):
+    def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:
+        """The action (float64, one entry per input of ``action_mode``) that commands this load [ohm] and
+        these openings [0-1]: the inverse of the action mapping of ``step``. Inputs outside the mode are
+        ignored; values are not range-checked (``agents.action_for`` checks them)."""
+        cmd = (load, valve, bypass)
         a = np.zeros(len(self.action_inputs), dtype=np.float64)
         lo, hi = self.load_range
         for i, name in enumerate(self.action_inputs):
             if name == "load":
-                a[i] = 2.0 * math.log(self._cmd[0] / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
+                a[i] = 2.0 * math.log(load / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
             else:
-                a[i] = 2.0 * self._cmd[ACTION_INPUTS.index(name)] - 1.0
+                a[i] = 2.0 * cmd[ACTION_INPUTS.index(name)] - 1.0
         return a
 
     def _apply_action(self, action):
