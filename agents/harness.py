@@ -103,14 +103,12 @@ class SB3Controller:
             import pickle
 
             with open(stats, "rb") as f:
-                vn = pickle.load(f)
-            self._norm = (vn.obs_rms.mean, np.sqrt(vn.obs_rms.var + vn.epsilon), float(vn.clip_obs))
+                self._norm = pickle.load(f)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         obs = np.asarray(observation, dtype=np.float32)
         if self._norm is not None:
-            mean, std, clip = self._norm
-            obs = np.clip((obs - mean) / std, -clip, clip).astype(np.float32)
+            obs = self._norm.normalize_obs(obs)
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
 
 
@@ -146,21 +144,16 @@ def build(controller: Controller, env):
     return cls(env, **kw)
 
 
-def run_episode(ep: Episode) -> dict:
-    """Run one episode; return its metrics (sums of the reward terms, means of the physical quantities)."""
-    passive = ep.controller.factory == "passive"
-    env = _env(ep.env_id, ep.env_kwargs, passive)
-    key = (ep.controller, ep.env_id, ep.env_kwargs)
-    ctrl = _CONTROLLERS.get(key)
-    if ctrl is None:
-        ctrl = _CONTROLLERS[key] = build(ep.controller, env)
-    obs, info = env.reset(seed=ep.seed, options={"road_class": ep.road_class, "speed": ep.speed})
-    u = env.unwrapped
+def play(env, ctrl, road_class: str, speed: float | None, seed: int, keep_commands: bool = False) -> dict:
+    """One deterministic episode of ``ctrl`` (anything with SB3's ``predict``) on ``env`` (a gym env) on
+    the road of (class, speed, seed); ``speed=None`` draws it from the env's range. Returns the sums of the
+    reward terms and the means of the physical quantities (and the per-step commands if asked)."""
+    options = {"road_class": road_class} if speed is None else {"road_class": road_class, "speed": speed}
+    obs, info = env.reset(seed=seed, options=options)
     sums = dict.fromkeys(("reward", "power", "comfort", "end_stop"), 0.0)
     energy = road_energy = acc2 = tyre2 = trav2 = 0.0
     hits = steps = 0
     in_contact = False
-    replay = ep.wk or ep.trace
     commands = []
     start = True
     done = False
@@ -182,12 +175,11 @@ def run_episode(ep: Episode) -> dict:
         hits += contact and not in_contact
         in_contact = contact
         steps += 1
-        if replay:
+        if keep_commands:
             commands.append((info["load_ohm"], info["valve"], info["bypass"]))
         done = term or trunc
     out = {
-        "env_id": ep.env_id, "controller": ep.controller.name, "kind": ep.controller.kind,
-        "road_class": ep.road_class, "speed": ep.speed, "seed": ep.seed, "steps": steps,
+        "road_class": road_class, "speed": env.unwrapped.speed, "seed": seed, "steps": steps,
         "reward": sums["reward"], "power_term": sums["power"], "comfort_term": sums["comfort"],
         "end_stop_term": sums["end_stop"],
         "mean_power_w": energy / steps, "road_power_w": road_energy / steps,
@@ -195,8 +187,25 @@ def run_episode(ep: Episode) -> dict:
         "rms_travel_m": math.sqrt(trav2 / steps), "end_stop_hits": int(hits),
         "terminated": bool(term), "termination": info.get("termination", ""),
     }  # fmt: skip
+    if keep_commands:
+        out["commands"] = commands
+    return out
+
+
+def run_episode(ep: Episode) -> dict:
+    """Run one episode (``play``) in this process, building and caching its env and controller."""
+    passive = ep.controller.factory == "passive"
+    env = _env(ep.env_id, ep.env_kwargs, passive)
+    key = (ep.controller, ep.env_id, ep.env_kwargs)
+    ctrl = _CONTROLLERS.get(key)
+    if ctrl is None:
+        ctrl = _CONTROLLERS[key] = build(ep.controller, env)
+    replay = ep.wk or ep.trace
+    res = play(env, ctrl, ep.road_class, ep.speed, ep.seed, keep_commands=replay)
+    commands = res.pop("commands", None)
+    out = {"env_id": ep.env_id, "controller": ep.controller.name, "kind": ep.controller.kind, **res}
     if replay:
-        out.update(_replay(u, commands, passive, ep.trace))
+        out.update(_replay(env.unwrapped, commands, passive, ep.trace))
     return out
 
 

@@ -62,32 +62,28 @@ def eval_roads(env, n: int) -> list[tuple[str, int]]:
     return [(classes[k % len(classes)], TRAIN_SEED + 500 + k) for k in range(n)]
 
 
-def _normalise(obs, norm):
-    if norm is None:
-        return obs
-    return np.clip((obs - norm.obs_rms.mean) / np.sqrt(norm.obs_rms.var + norm.epsilon), -norm.clip_obs,
-                   norm.clip_obs).astype(np.float32)  # fmt: skip
+class _Normalised:
+    """A model being trained, behind ``predict`` with the training normaliser's current statistics."""
+
+    def __init__(self, model, norm):
+        self.model, self.norm = model, norm
+
+    def predict(self, obs, state=None, episode_start=None, deterministic=True):
+        if self.norm is not None:
+            obs = self.norm.normalize_obs(obs)
+        return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
 
 
 def evaluate_on_roads(model, norm, env, roads) -> dict:
     """Deterministic episodes of ``model`` on fixed roads: mean reward, power [W], RMS accel [m/s^2]."""
-    rewards, powers, accels = [], [], []
-    for road_class, seed in roads:
-        obs, _ = env.reset(seed=seed, options={"road_class": road_class})
-        done, total, n, p, a2 = False, 0.0, 0, 0.0, 0.0
-        while not done:
-            action, _ = model.predict(_normalise(obs, norm), deterministic=True)
-            obs, r, term, trunc, info = env.step(action)
-            total += r
-            p += info["power_w"]
-            a2 += info["body_accel_rms_mps2"] ** 2
-            n += 1
-            done = term or trunc
-        rewards.append(total)
-        powers.append(p / n)
-        accels.append(math.sqrt(a2 / n))
+    from .harness import play
+
+    ctrl = _Normalised(model, norm)
+    recs = [play(env, ctrl, road_class, None, seed) for road_class, seed in roads]
+    rewards = [r["reward"] for r in recs]
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
-            "mean_power_w": float(np.mean(powers)), "rms_body_accel_mps2": float(np.mean(accels))}  # fmt: skip
+            "mean_power_w": float(np.mean([r["mean_power_w"] for r in recs])),
+            "rms_body_accel_mps2": float(np.mean([r["rms_body_accel_mps2"] for r in recs]))}  # fmt: skip
 
 
 def save_model(model, norm, path: Path) -> None:
