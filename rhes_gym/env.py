@@ -396,7 +396,7 @@ class RHESEnv(gym.Env):
             x = self._solver.x
         self._t = t1
         x_pos = self.road.x_start + self.speed * t1
-        p_road, a_ref = self._norm.at(x_pos)
+        p_road, a_ref = self._norm.road_power, self._norm.passive_accel
         energy_reg = float(q[M.E_REGEN])
         actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
                                             + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip

@@ -56,38 +56,26 @@ def passive_accel_rms(car: QuarterCar, road_class: str | None, speed: float, phi
     return math.sqrt(unit * phi0)
 
 
-def equivalent_phi0(road: Road, speed: float, k_t: float, x: float | None = None) -> float:
-    """Phi(Omega_0) [m^3] of the road where the car is (the ISO class, or one with the same input power)."""
+def equivalent_phi0(road: Road, speed: float, k_t: float) -> float:
+    """Phi(Omega_0) [m^3] of a road: its ISO class's, the length-weighted mean of a mixed road's segments
+    (module docstring), or, for any other profile, the value with the same input power."""
     if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
         return iso_phi0(road.road_class)
-    if road.kind == "mixed":  # the road's mean (module docstring); x is accepted for other kinds' sake
+    if road.kind == "mixed":
         total = sum(b - a for a, b, _ in road.segments)
         return sum((b - a) * iso_phi0(c) for a, b, c in road.segments) / total
     return 2.0 * road.input_power(speed, k_t) / (math.pi * k_t * speed)
 
 
 class Normalisers:
-    """Per-road reference values of the reward terms: road input power [W] and passive RMS accel [m/s^2]."""
+    """Per-road reference values of the reward terms, one pair for the whole road: ``road_power`` [W], the
+    road's input power, and ``passive_accel`` [m/s^2], the passive damper's RMS body acceleration."""
 
     def __init__(self, road: Road, speed: float, car: QuarterCar):
         self.road, self.speed, self.car = road, float(speed), car
-        self._cache: dict = {}
-        # one pair for the whole road (a mixed road's is its mean: see the module docstring)
-        self._fixed = self._pair(road.x_start)
-
-    def at(self, x: float) -> tuple[float, float]:
-        """(P_road [W], a_passive [m/s^2]) at road position ``x`` [m]."""
-        return self._fixed or self._pair(x)
-
-    def _pair(self, x: float) -> tuple[float, float]:
-        phi0 = equivalent_phi0(self.road, self.speed, self.car.k_t, x)
-        hit = self._cache.get(phi0)
-        if hit is None:
-            p_road = 0.5 * math.pi * self.car.k_t * phi0 * self.speed
-            a_ref = passive_accel_rms(self.car, None, self.speed, phi0)
-            hit = (max(p_road, 1e-9), max(a_ref, 1e-9))
-            self._cache[phi0] = hit
-        return hit
+        self.phi0 = equivalent_phi0(road, self.speed, car.k_t)
+        self.road_power = max(0.5 * math.pi * car.k_t * self.phi0 * self.speed, 1e-9)
+        self.passive_accel = max(passive_accel_rms(car, None, self.speed, self.phi0), 1e-9)
 
 
 def step_terms(power_w, accel_ms, travel_m, hard_impact, p_road, a_ref, end_stop_penalty):
