@@ -345,9 +345,7 @@ def checks(rows) -> list[str]:
                     continue
                 for label, ref in (("best fixed", _at(rows, env_id, kind="fixed", cls=cls, best_fixed=True)),
                                    ("oracle", _at(rows, env_id, kind="oracle", cls=cls) if cls != "mixed" else None),
-                                   ("best heuristic", max((r for r in rows if r["env_id"] == env_id and r["kind"] == "heuristic"
-                                                           and r["road_class"] == cls and r["speed"] == 10.0),
-                                                          key=lambda r: r["mean_reward"], default=None))):  # fmt: skip
+                                   ("best heuristic", best_of(rows, env_id, "heuristic", cls))):  # fmt: skip
                     if ref is None:
                         continue
                     d = rl["mean_reward"] - ref["mean_reward"]
