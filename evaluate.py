@@ -46,7 +46,7 @@ def main(argv=None) -> int:
         models = {args.env[0]: args.model}
     try:
         result = E.evaluate(args.env, models, args.seeds, args.fast_seeds, args.mixed_seeds, args.train_seeds,
-                            args.classes, args.workers, not args.no_progress)  # fmt: skip
+                            args.classes, args.workers, not args.no_progress)
     except (ValueError, FileNotFoundError) as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2

@@ -78,7 +78,7 @@ def main(argv=None) -> int:
     try:
         run_dir = train(args.env, args.algo, args.timesteps, args.seed, args.n_envs, args.log_dir,
                         env_kwargs_from(args), _pairs(args.hyperparams, "--hyperparams"),
-                        progress=not args.no_progress, run_name=args.run_name)  # fmt: skip
+                        progress=not args.no_progress, run_name=args.run_name)
     except (ValueError, TypeError) as exc:
         print(f"train.py: error: {exc}", file=sys.stderr)
         return 2

@@ -75,7 +75,7 @@ def heuristic_grid(mode: str) -> list[Controller]:
         if inputs == ["load"]:
             for hard in (5.0, 20.0, 50.0):
                 out.append(Controller.make(f"{short} load {_fmt(hard)}/500", "heuristic", rule, hard_load=hard,
-                                           soft_load=500.0, hard_bypass=None, soft_bypass=None))  # fmt: skip
+                                           soft_load=500.0, hard_bypass=None, soft_bypass=None))
         else:
             other = next(i for i in inputs if i != "load")
             loads = (20.0, 200.0, 500.0) if "load" in inputs else (None,)
@@ -103,7 +103,7 @@ def configurations(modes=MODES, precharges=PRECHARGES):
 
 
 def run_study(modes=MODES, precharges=PRECHARGES, classes="BCD", train_seeds=4, test_seeds=8, weights=WEIGHTS,
-              n_workers=None, progress=True) -> dict:  # fmt: skip
+              n_workers=None, progress=True) -> dict:
     """Run every configuration's episodes and analyse them; returns the study as a JSON-able dict."""
     episodes = []
     configs = list(configurations(modes, precharges))
@@ -125,9 +125,9 @@ def run_study(modes=MODES, precharges=PRECHARGES, classes="BCD", train_seeds=4, 
         rec["precharge_pa"] = dict(ep.env_kwargs).get("precharge")
         rec["action_mode"] = dict(ep.env_kwargs).get("action_mode")
     out = {"classes": list(classes), "weights": list(weights), "train_seeds": train_seeds, "test_seeds": test_seeds,
-           "speed_mps": SPEED, "episodes": len(episodes), "wall_time_s": round(wall, 1), "configurations": []}  # fmt: skip
+           "speed_mps": SPEED, "episodes": len(episodes), "wall_time_s": round(wall, 1), "configurations": []}
     out["passive"] = {cls: _point([r for r in records if r["kind"] == "passive" and r["road_class"] == cls])
-                      for cls in classes}  # fmt: skip
+                      for cls in classes}
     for cfg in configs:
         recs = [r for r in records if r["precharge_pa"] == cfg["precharge_pa"] and r["action_mode"] == cfg["action_mode"]]
         out["configurations"].append({**cfg, "classes": {cls: analyse(recs, cls, weights) for cls in classes}})
@@ -139,7 +139,7 @@ def _point(recs) -> dict:
             "accel_mps2": float(np.mean([r["rms_body_accel_mps2"] for r in recs])),
             "power_term": float(np.mean([r["power_term"] for r in recs])),
             "comfort_term": float(np.mean([r["comfort_term"] for r in recs])),
-            "end_stop_hits": float(np.mean([r["end_stop_hits"] for r in recs])), "episodes": len(recs)}  # fmt: skip
+            "end_stop_hits": float(np.mean([r["end_stop_hits"] for r in recs])), "episodes": len(recs)}
 
 
 def pareto_front(points: dict) -> list[str]:
@@ -149,7 +149,7 @@ def pareto_front(points: dict) -> list[str]:
     for n in names:
         p = points[n]
         if not any(q["power_w"] >= p["power_w"] and q["accel_mps2"] <= p["accel_mps2"] and
-                   (q["power_w"] > p["power_w"] or q["accel_mps2"] < p["accel_mps2"]) for q in points.values()):  # fmt: skip
+                   (q["power_w"] > p["power_w"] or q["accel_mps2"] < p["accel_mps2"]) for q in points.values()):
             front.append(n)
     return front
 
@@ -190,13 +190,13 @@ def analyse(recs, cls, weights) -> dict:
 
         bf, bh = pick("fixed"), pick("heuristic")
         entry = {"best_fixed": bf, "best_heuristic": bh,
-                 "fixed_reward": float(np.mean([reward_at(r, w) for r in test[bf]]))}  # fmt: skip
+                 "fixed_reward": float(np.mean([reward_at(r, w) for r in test[bf]]))}
         if bh is not None:
             d = np.array([reward_at(h, w) - reward_at(f, w) for h, f in zip(test[bh], test[bf])])
             se = float(d.std(ddof=1) / math.sqrt(d.size)) if d.size > 1 else math.nan
             entry.update(heuristic_reward=float(np.mean([reward_at(r, w) for r in test[bh]])),
                          margin=float(d.mean()), margin_se=se,
-                         margin_in_se=float(d.mean() / se) if se and math.isfinite(se) and se > 0 else None)  # fmt: skip
+                         margin_in_se=float(d.mean() / se) if se and math.isfinite(se) and se > 0 else None)
         margins[_fmt(w)] = entry
     return {"points": points, "front": front, "margins": margins}
 
@@ -210,7 +210,7 @@ CONFIRM_SEED = HELD_OUT_SEED + 10_000  # the confirmation roads: disjoint from t
 
 
 def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B", "C"), n_workers=None,
-            progress=True) -> list[dict]:  # fmt: skip
+            progress=True) -> list[dict]:
     """Second stage: every (configuration, weight) whose screening margin is at least ``screen_z`` SE on
     each of ``classes`` is re-run, its best fixed setting against its best heuristic (both as selected on
     the training roads), on ``n_seeds`` fresh held-out roads per class. Fresh roads keep the screening's
@@ -244,7 +244,7 @@ def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B",
     for cfg, w in cands:
         kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"])
         entry = {"configuration": config_name(cfg), "precharge_pa": cfg["precharge_pa"],
-                 "action_mode": cfg["action_mode"], "comfort_weight": w, "seeds": n_seeds, "classes": {}}  # fmt: skip
+                 "action_mode": cfg["action_mode"], "comfort_weight": w, "seeds": n_seeds, "classes": {}}
         for cls in classes:
             m = cfg["classes"][cls]["margins"][_fmt(w)]
             f = sorted(got[(m["best_fixed"], kw, cls)], key=lambda r: r["seed"])
@@ -257,7 +257,7 @@ def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B",
                 "heuristic_reward": float(np.mean([reward_at(r, w) for r in h])),
                 "margin": float(d.mean()), "margin_se": se,
                 "margin_in_se": float(d.mean() / se) if se > 0 else None,
-            }  # fmt: skip
+            }
         out.append(entry)
     study["confirmation"] = out
     study["confirmation_wall_time_s"] = round(wall, 1)
@@ -275,7 +275,7 @@ def choose(study: dict, classes=("B", "C"), min_se: float = 5.0) -> list[dict]:
             zs = [(c["classes"].get(cls) or {}).get("margin_in_se") or -math.inf for cls in classes]
             if min(zs) >= min_se:
                 out.append({k: c[k] for k in ("configuration", "precharge_pa", "action_mode", "comfort_weight")}
-                           | {"min_margin_in_se": min(zs)})  # fmt: skip
+                           | {"min_margin_in_se": min(zs)})
         return sorted(out, key=lambda d: -d["min_margin_in_se"])
     for cfg in study["configurations"]:
         for w in study["weights"]:
@@ -285,7 +285,7 @@ def choose(study: dict, classes=("B", "C"), min_se: float = 5.0) -> list[dict]:
                 zs.append(m.get("margin_in_se") or -math.inf)
             if zs and min(zs) >= min_se:
                 out.append({"configuration": config_name(cfg), "precharge_pa": cfg["precharge_pa"],
-                            "action_mode": cfg["action_mode"], "comfort_weight": w, "min_margin_in_se": min(zs)})  # fmt: skip
+                            "action_mode": cfg["action_mode"], "comfort_weight": w, "min_margin_in_se": min(zs)})
     return sorted(out, key=lambda d: -d["min_margin_in_se"])
 
 
@@ -302,7 +302,7 @@ def plot_fronts(study: dict, out_dir: Path) -> list[Path]:
     classes = study["classes"]
     for pre in pres:
         fig, axes = plt.subplots(len(classes), len(modes), figsize=(3.2 * len(modes), 2.8 * len(classes)),
-                                 squeeze=False)  # fmt: skip
+                                 squeeze=False)
         for j, mode in enumerate(modes):
             cfg = next((c for c in study["configurations"] if c["precharge_pa"] == pre and c["action_mode"] == mode), None)
             for i, cls in enumerate(classes):
@@ -318,7 +318,7 @@ def plot_fronts(study: dict, out_dir: Path) -> list[Path]:
                 ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.3", lw=1, label="fixed front")
                 hs = [p for p in pts.values() if p["kind"] == "heuristic"]
                 ax.scatter([p["power_w"] for p in hs], [p["accel_mps2"] for p in hs], s=14, c="tab:red", marker="^",
-                           label="heuristics")  # fmt: skip
+                           label="heuristics")
                 pv = study["passive"][cls]
                 ax.scatter([0.0], [pv["accel_mps2"]], marker="*", s=80, c="tab:blue", label="passive damper")
                 ax.set_yscale("log")
@@ -368,23 +368,23 @@ def summary(study: dict) -> list[str]:
     L.append(f"Configurations and comfort weights where the best heuristic beats the best fixed setting by at "
              f"least 5 standard errors on classes {' and '.join(cls)} (held-out roads): "
              + "; ".join(f"{c['configuration']} at w = {_fmt(c['comfort_weight'])} ({c['min_margin_in_se']:.1f} SE)"
-                         for c in chosen) + ".\n")  # fmt: skip
+                         for c in chosen) + ".\n")
     match = [c for c in chosen if abs(c["precharge_pa"] - reg["precharge"]) < 1 and c["action_mode"] == reg["action_mode"]
-             and abs(c["comfort_weight"] - reg["comfort_weight"]) < 1e-9]  # fmt: skip
+             and abs(c["comfort_weight"] - reg["comfort_weight"]) < 1e-9]
     cfg = next((c for c in study["configurations"] if abs(c["precharge_pa"] - reg["precharge"]) < 1
-                and c["action_mode"] == reg["action_mode"]), None)  # fmt: skip
+                and c["action_mode"] == reg["action_mode"]), None)
     w = _fmt(reg["comfort_weight"])
     L.append(f"`RHESSemiActive-v0` is registered with pre-charge {reg['precharge'] / 1e5:g} bar, action mode "
              f"`{reg['action_mode']}` and comfort weight {w} "
              + ("- one of these." if match else "- **not** one of these in this run: revisit the registration.") + "\n")
     conf = next((c for c in study.get("confirmation") or [] if abs(c["precharge_pa"] - reg["precharge"]) < 1
-                 and c["action_mode"] == reg["action_mode"] and _fmt(c["comfort_weight"]) == w), None)  # fmt: skip
+                 and c["action_mode"] == reg["action_mode"] and _fmt(c["comfort_weight"]) == w), None)
     if conf is not None:
         L.append(f"On the {conf['seeds']} confirmation roads per class:\n")
         for c, m in conf["classes"].items():
             L.append(f"- class {c}: best heuristic `{m['best_heuristic']}` {m['heuristic_reward']:.1f} against best "
                      f"fixed `{m['best_fixed']}` {m['fixed_reward']:.1f} per episode: margin {m['margin']:+.1f} "
-                     f"({m['margin_in_se']:.1f} SE)")  # fmt: skip
+                     f"({m['margin_in_se']:.1f} SE)")
         L.append("\nOn the screening's held-out roads:\n")
     if cfg is not None:
         for c in study["classes"]:
@@ -393,7 +393,7 @@ def summary(study: dict) -> list[str]:
                 z = m.get("margin_in_se")
                 L.append(f"- class {c}: best heuristic `{m['best_heuristic']}` {m['heuristic_reward']:.1f} against best "
                          f"fixed `{m['best_fixed']}` {m['fixed_reward']:.1f} per episode: margin {m['margin']:+.1f}"
-                         + (f" ({z:.1f} SE)" if z is not None else ""))  # fmt: skip
+                         + (f" ({z:.1f} SE)" if z is not None else ""))
         L.append("")
     return L
 
@@ -407,7 +407,7 @@ def markdown(study: dict, figures: list[Path], doc_dir: Path) -> str:
              f"the best heuristic for each comfort weight, {study['test_seeds']} held-out roads per class score them. "
              "Reward per episode: sum over its 1000 steps of `P/P_road - w (a/a_passive)^2` (so the passive damper "
              "scores about -1000 w). Margins are paired road by road (same roads for both); SE is the standard error "
-             "of the mean paired difference.\n")  # fmt: skip
+             "of the mean paired difference.\n")
     L.append("All configurations are `RHES-v0` with `precharge` and `action_mode` set; inputs outside the mode "
              "are held at 20 ohm, accumulator valve open, bypass closed. The bypass valve is an extension beyond "
              "the paper (docs/MODEL.md).\n")
@@ -458,7 +458,7 @@ def markdown(study: dict, figures: list[Path], doc_dir: Path) -> str:
         for cls in study["classes"]:
             pts = cfg["classes"][cls]["points"]
             hs = sorted((n for n, p in pts.items() if p["kind"] == "heuristic" and p["accel_vs_front"] is not None),
-                        key=lambda n: pts[n]["accel_vs_front"])[:2]  # fmt: skip
+                        key=lambda n: pts[n]["accel_vs_front"])[:2]
             for n in hs:
                 p = pts[n]
                 L.append(f"| {config_name(cfg)} | {cls} | {n} | {p['power_w']:.2f} | {p['accel_mps2']:.3f} | "
@@ -478,7 +478,7 @@ def markdown(study: dict, figures: list[Path], doc_dir: Path) -> str:
                 L.append(f"| {c['configuration']} | {_fmt(c['comfort_weight'])} | {cls} | {m['best_fixed']} | "
                          f"{m['fixed_reward']:.1f} | {m['best_heuristic']} | {m['heuristic_reward']:.1f} | "
                          f"{m['margin']:+.1f} | {m['margin_se']:.1f} | " + (f"**{z:.1f}**" if z and z >= 5 else
-                         (f"{z:.1f}" if z is not None else "-")) + " |")  # fmt: skip
+                         (f"{z:.1f}" if z is not None else "-")) + " |")
         L.append("")
     chosen = choose(study)
     L.append("## Where the best heuristic beats the best fixed setting by at least 5 SE on both B and C\n")
@@ -519,7 +519,7 @@ def main(argv=None) -> int:
     for name in ("train_seeds", "test_seeds"):
         if getattr(args, name) < (0 if name == "train_seeds" else 2):
             ap.error(f"--{name.replace('_', '-')} = {getattr(args, name)} is outside its valid range "
-                     f"[{0 if name == 'train_seeds' else 2}, inf)")  # fmt: skip
+                     f"[{0 if name == 'train_seeds' else 2}, inf)")
     for p in args.precharges:
         if not (1.05 <= p <= 300.0):
             ap.error(f"--precharges entry {p:g} bar is outside its valid range [1.05, 300]")
@@ -535,7 +535,7 @@ def main(argv=None) -> int:
         study = json.loads(Path(args.from_json).read_text())
     else:
         study = run_study(args.modes, [p * 1e5 for p in args.precharges], args.classes, args.train_seeds,
-                          args.test_seeds, args.weights, args.workers, not args.no_progress)  # fmt: skip
+                          args.test_seeds, args.weights, args.workers, not args.no_progress)
     if args.confirm_seeds >= 2:
         confirm(study, args.confirm_seeds, n_workers=args.workers, progress=not args.no_progress)
     figs = plot_fronts(study, out / "figures")

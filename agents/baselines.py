@@ -82,7 +82,7 @@ class FixedSetting(_Baseline):
 
     def __repr__(self):
         parts = [f"{k}={v:g}" for k, v in (("load", self.load), ("valve", self.valve), ("bypass", self.bypass))
-                 if v is not None]  # fmt: skip
+                 if v is not None]
         return f"FixedSetting({', '.join(parts)})"
 
 
@@ -96,7 +96,7 @@ class _TwoState(_Baseline):
     velocity = "body_velocity"
 
     def __init__(self, env, hard_load: float = 200.0, soft_load: float = 500.0, hard_bypass: float = 0.25,
-                 soft_bypass: float = 1.0, hard_valve: float | None = None, soft_valve: float | None = None):  # fmt: skip
+                 soft_bypass: float = 1.0, hard_valve: float | None = None, soft_valve: float | None = None):
         super().__init__(env)
         self._hard = action_for(self.env, hard_load, hard_valve, hard_bypass)
         self._soft = action_for(self.env, soft_load, soft_valve, soft_bypass)

@@ -59,7 +59,7 @@ def heuristics(mode: str) -> list[Controller]:
         return [Controller.make("skyhook load 50/500", "heuristic", "SkyhookRule", hard_load=50.0, soft_load=500.0,
                                 hard_bypass=None, soft_bypass=None),
                 Controller.make("groundhook load 50/500", "heuristic", "GroundhookRule", hard_load=50.0,
-                                soft_load=500.0, hard_bypass=None, soft_bypass=None)]  # fmt: skip
+                                soft_load=500.0, hard_bypass=None, soft_bypass=None)]
     out = []
     if "bypass" in mode:
         out.append(Controller.make("skyhook bypass 0.25/1 load 200", "heuristic", "SkyhookRule"))
@@ -78,7 +78,7 @@ def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, bas
 
 def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
              mixed_seeds: int = 40, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
-             trace_road=("C", 10.0, HELD_OUT_SEED)) -> dict:  # fmt: skip
+             trace_road=("C", 10.0, HELD_OUT_SEED)) -> dict:
     """Evaluate every controller of each env id; returns {"records": [...], "traces": {...}, "sets": {...}}.
 
     ``models``: {env_id: [model paths]}; None means the shipped ones."""
@@ -97,7 +97,7 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
         best, oracle = _select(train_recs)
         # 2. everything on the held-out roads (W_k from the replay; traces on one road)
         test_eps = [Episode(env_id, c, cls, v, s, wk=True, trace=(cls, v, s) == tuple(trace_road))
-                    for c in sweep + others for cls, v, s in test_roads]  # fmt: skip
+                    for c in sweep + others for cls, v, s in test_roads]
         test_recs = run_episodes(test_eps, n_workers, progress, desc=f"{env_id}: held-out roads")
         for r in test_recs:
             tr = r.pop("trace", None)
@@ -107,7 +107,7 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
     return {"records": records, "traces": traces,
             "sets": {"held_out": {"seeds": seeds, "fast_seeds": fast_seeds, "mixed_seeds": mixed_seeds,
                                   "classes": classes, "seed_base": HELD_OUT_SEED, "speeds": list(SPEEDS)},
-                     "training": {"seeds": train_seeds, "seed_base": TRAIN_SEED}}}  # fmt: skip
+                     "training": {"seeds": train_seeds, "seed_base": TRAIN_SEED}}}
 
 
 def _select(train_recs):
@@ -122,13 +122,13 @@ def _select(train_recs):
 
 
 METRICS = ("mean_power_w", "road_power_w", "rms_body_accel_mps2", "wk_rms_body_accel_mps2", "rms_travel_m",
-           "rms_tyre_load_n")  # fmt: skip
+           "rms_tyre_load_n")
 
 
 def _row(env_id, name, kind, cls, speed, recs, passive):
     rewards = [r["reward"] for r in recs]
     row = {"env_id": env_id, "controller": name, "kind": kind, "road_class": cls, "speed": speed,
-           "episodes": len(recs), "mean_reward": float(np.mean(rewards)), "ci95_reward": ci95(rewards)}  # fmt: skip
+           "episodes": len(recs), "mean_reward": float(np.mean(rewards)), "ci95_reward": ci95(rewards)}
     for m in METRICS:
         row[m] = float(np.mean([r[m] for r in recs]))
     row["ci95_power_w"] = ci95([r["mean_power_w"] for r in recs])
@@ -157,7 +157,7 @@ def summarise(env_id, recs, best, oracle) -> list[dict]:
         rows.append(_row(env_id, c, k, cls, v, rs, passive.get((cls, v))))
         if k == "fixed" and c == best:
             rows.append({**_row(env_id, f"best fixed ({c[6:]})", "fixed", cls, v, rs, passive.get((cls, v))),
-                         "best_fixed": True})  # fmt: skip
+                         "best_fixed": True})
         o = oracle.get((cls, v))
         if k == "fixed" and c == o:
             rows.append(_row(env_id, f"oracle ({c[6:]})", "oracle", cls, v, rs, passive.get((cls, v))))
@@ -175,7 +175,7 @@ def headline(rows) -> list[dict]:
 
 def format_table(rows, env_id) -> str:
     lines = [f"\n{env_id}", "class speed | controller                         | reward (±95%)     | power W | share | "
-             "a_rms m/s² | a/a_p | W_k m/s² | W_k/W_k,p | travel mm | tyre N | end-stop hits"]  # fmt: skip
+             "a_rms m/s² | a/a_p | W_k m/s² | W_k/W_k,p | travel mm | tyre N | end-stop hits"]
     for r in headline([r for r in rows if r["env_id"] == env_id]):
         lines.append(
             f"{r['road_class']:>5} {r['speed']:5.0f} | {r['controller'][:34]:34s} | {r['mean_reward']:8.1f} ± "
@@ -183,19 +183,19 @@ def format_table(rows, env_id) -> str:
             f"{r['rms_body_accel_mps2']:10.3f} | {r.get('accel_vs_passive', math.nan):5.3f} | "
             f"{r['wk_rms_body_accel_mps2']:8.3f} | {r.get('wk_vs_passive', math.nan):9.3f} | "
             f"{1e3 * r['rms_travel_m']:9.2f} | {r['rms_tyre_load_n']:6.0f} | {r['end_stop_hits']}"
-        )  # fmt: skip
+        )
     return "\n".join(lines)
 
 
 def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -> str:
     """The README table: one env id, 10 m/s, the headline controllers."""
     out = ["| class | controller | kind | reward (± 95 %) | power [W] | RMS accel / passive | W_k / passive |",
-           "|---|---|---|---|---|---|---|"]  # fmt: skip
+           "|---|---|---|---|---|---|---|"]
     for cls in classes:
         for r in headline([r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]):
             out.append(f"| {cls} | {r['controller']} | {r['kind']} | {r['mean_reward']:.1f} ± {r['ci95_reward']:.1f} | "
                        f"{r['mean_power_w']:.2f} | {r.get('accel_vs_passive', math.nan):.3f} | "
-                       f"{r.get('wk_vs_passive', math.nan):.3f} |")  # fmt: skip
+                       f"{r.get('wk_vs_passive', math.nan):.3f} |")
     return "\n".join(out)
 
 
@@ -211,30 +211,30 @@ def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed")
     from .authority import pareto_front
 
     here = [c for c in classes if any(r["env_id"] == env_id and r["road_class"] == c and r["speed"] == speed
-                                      for r in rows)]  # fmt: skip
+                                      for r in rows)]
     fig, axes = plt.subplots(1, len(here), figsize=(3.4 * len(here), 3.6), squeeze=False)
     named = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] != "fixed"} |
                    {r["controller"] for r in rows if r["env_id"] == env_id and r.get("best_fixed")},
-                   key=lambda n: n)  # fmt: skip
+                   key=lambda n: n)
     colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(named)}
     marks = {"rl": "o", "oracle": "D", "heuristic": "^", "passive": "*", "fixed": "s"}
     for ax, cls in zip(axes[0], here):
         rs = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]
         sweep = {r["controller"]: {"power_w": r["mean_power_w"], "accel_mps2": r["rms_body_accel_mps2"]}
-                 for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}  # fmt: skip
+                 for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}
         if sweep:
             ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=9,
-                       c="0.7", label="fixed settings", zorder=1)  # fmt: skip
+                       c="0.7", label="fixed settings", zorder=1)
             fr = [sweep[n] for n in pareto_front(sweep)]
             ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.4", lw=1.2,
-                    label="fixed front", zorder=2)  # fmt: skip
+                    label="fixed front", zorder=2)
         for r in rs:
             if r["kind"] == "fixed" and not r.get("best_fixed"):
                 continue
             m = marks.get(r["kind"], "s")
             ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r["ci95_power_w"],
                         yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=colours[r["controller"]],
-                        ms=12 if m == "*" else 6, label=r["controller"], capsize=2, zorder=3)  # fmt: skip
+                        ms=12 if m == "*" else 6, label=r["controller"], capsize=2, zorder=3)
         ax.set_xscale("symlog", linthresh=1.0)
         ax.set_title(f"class {cls}, {speed:g} m/s" if cls != "mixed" else f"mixed roads, {speed:g} m/s", fontsize=9)
         ax.set_xlabel("mean regenerated power [W]", fontsize=8)
@@ -316,7 +316,7 @@ def _at(rows, env_id, controller=None, kind=None, cls="C", speed=10.0, best_fixe
     for r in rows:
         if (r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
                 and (controller is None or r["controller"] == controller) and (kind is None or r["kind"] == kind)
-                and (not best_fixed or r.get("best_fixed"))):  # fmt: skip
+                and (not best_fixed or r.get("best_fixed"))):
             return r
     return None
 
@@ -324,9 +324,9 @@ def _at(rows, env_id, controller=None, kind=None, cls="C", speed=10.0, best_fixe
 def beyond_front(rows, env_id, row, cls="C", speed=10.0) -> bool:
     """No fixed setting of the sweep has both at least this row's power and at most its RMS acceleration."""
     sweep = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
-             and r["kind"] == "fixed" and not r.get("best_fixed")]  # fmt: skip
+             and r["kind"] == "fixed" and not r.get("best_fixed")]
     return not any(f["mean_power_w"] >= row["mean_power_w"] and f["rms_body_accel_mps2"] <= row["rms_body_accel_mps2"]
-                   for f in sweep)  # fmt: skip
+                   for f in sweep)
 
 
 def checks(rows) -> list[str]:
@@ -345,7 +345,7 @@ def checks(rows) -> list[str]:
                     continue
                 for label, ref in (("best fixed", _at(rows, env_id, kind="fixed", cls=cls, best_fixed=True)),
                                    ("oracle", _at(rows, env_id, kind="oracle", cls=cls) if cls != "mixed" else None),
-                                   ("best heuristic", best_of(rows, env_id, "heuristic", cls))):  # fmt: skip
+                                   ("best heuristic", best_of(rows, env_id, "heuristic", cls))):
                     if ref is None:
                         continue
                     d = rl["mean_reward"] - ref["mean_reward"]
@@ -354,7 +354,7 @@ def checks(rows) -> list[str]:
                     who = ref["controller"] if ref["controller"].startswith(label) else f"{label} {ref['controller']}"
                     out.append(f"  {name} on {cls}: {rl['mean_reward']:.1f} ± {rl['ci95_reward']:.1f} vs {who} "
                                f"{ref['mean_reward']:.1f} ± {ref['ci95_reward']:.1f}: "
-                               f"{d:+.1f} against {ci:.1f} together, {verdict}")  # fmt: skip
+                               f"{d:+.1f} against {ci:.1f} together, {verdict}")
                 if cls == "C":
                     out.append(f"  {name} on C: power {rl['mean_power_w']:.2f} W, RMS accel {rl['rms_body_accel_mps2']:.3f} "
                                f"m/s² ({rl.get('accel_vs_passive', math.nan):.3f} of the passive damper's): "
@@ -372,7 +372,7 @@ def report_markdown(result: dict, figures: list[Path], out_dir: Path, command: s
          f"oracle are picked from the fixed sweep on {result['sets']['training']['seeds']} training roads per class "
          "and speed (on mixed roads the \"oracle\" is the best fixed setting for mixed training roads: no "
          "switching per segment). Reward: the env's, summed over the episode; ± is the 95 % confidence "
-         "half-width.\n"]  # fmt: skip
+         "half-width.\n"]
     for env_id in dict.fromkeys(r["env_id"] for r in rows):
         L.append(f"## {env_id}\n")
         L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D", "mixed")))

@@ -186,7 +186,7 @@ def play(env, ctrl, road_class: str, speed: float | None, seed: int, keep_comman
         "rms_body_accel_mps2": math.sqrt(acc2 / steps), "rms_tyre_load_n": math.sqrt(tyre2 / steps),
         "rms_travel_m": math.sqrt(trav2 / steps), "end_stop_hits": int(hits),
         "terminated": bool(term), "termination": info.get("termination", ""),
-    }  # fmt: skip
+    }
     if keep_commands:
         out["commands"] = commands
     return out
@@ -229,13 +229,13 @@ def _replay(env, commands, passive: bool, keep_trace: bool) -> dict:
     duration = len(cmds) * dt
     traj = simulate(env.params, env.road, env.speed, load=schedule(0), valve=schedule(1), bypass=schedule(2),
                     duration=duration, damper="passive" if passive else "rhes", solver="fast",
-                    control_interval=dt, sample_interval=dt / 10, rtol=env.rtol)  # fmt: skip
+                    control_interval=dt, sample_interval=dt / 10, rtol=env.rtol)
     d = traj.data
     fs = 10.0 / dt
     wk = signal.sosfilt(wk_sos(fs), d["a_s"])
     scored = d["t"] >= n_w * dt - 1e-9
     out = {"wk_rms_body_accel_mps2": float(np.sqrt(np.mean(wk[scored] ** 2))),
-           "replay_rms_body_accel_mps2": float(np.sqrt(np.mean(d["a_s"][scored] ** 2)))}  # fmt: skip
+           "replay_rms_body_accel_mps2": float(np.sqrt(np.mean(d["a_s"][scored] ** 2)))}
     if keep_trace:
         out["trace"] = {k: d[k][scored].tolist() for k in ("t", "a_s", "power", "load", "bypass", "travel")}
     return out
@@ -253,7 +253,7 @@ def _worker_init():
 
 
 def run_episodes(episodes: list[Episode], n_workers: int | None = None, progress: bool = True,
-                 desc: str = "episodes") -> list[dict]:  # fmt: skip
+                 desc: str = "episodes") -> list[dict]:
     """Run every episode (on ``n_workers`` processes, default all cores) and return the records in order."""
     from tqdm.auto import tqdm
 

@@ -37,7 +37,7 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED) -> Path:
     ep = Episode(cfg["env_id"], Controller.make(cfg["algo"], "rl", "sb3", path=str(dest / "model.zip")), **RECORD_ROAD)
     rec = run_episode(ep)
     record = {**RECORD_ROAD, "episode_reward": rec["reward"], "mean_power_w": rec["mean_power_w"],
-              "rms_body_accel_mps2": rec["rms_body_accel_mps2"]}  # fmt: skip
+              "rms_body_accel_mps2": rec["rms_body_accel_mps2"]}
     (dest / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return dest
 

@@ -83,7 +83,7 @@ def evaluate_on_roads(model, norm, env, roads) -> dict:
     rewards = [r["reward"] for r in recs]
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
             "mean_power_w": float(np.mean([r["mean_power_w"] for r in recs])),
-            "rms_body_accel_mps2": float(np.mean([r["rms_body_accel_mps2"] for r in recs]))}  # fmt: skip
+            "rms_body_accel_mps2": float(np.mean([r["rms_body_accel_mps2"] for r in recs]))}
 
 
 def save_model(model, norm, path: Path) -> None:
@@ -155,7 +155,7 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress):
 
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
-          hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None) -> Path:  # fmt: skip
+          hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None) -> Path:
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring)."""
     import gymnasium as gym
     import torch
@@ -194,7 +194,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         algo_kwargs["policy_kwargs"] = pk
     cls = {"ppo": PPO, "sac": SAC}[algo]
     model = cls(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", verbose=0,
-                tensorboard_log=str(run_dir / "tb"), **algo_kwargs)  # fmt: skip
+                tensorboard_log=str(run_dir / "tb"), **algo_kwargs)
     run_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
     eval_env = gym.make(env_id, **env_kwargs)
@@ -206,7 +206,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         "eval_freq": eval_freq,
         "versions": {"rhes_gym": rhes_gym.__version__, "python": platform.python_version(),
                      "torch": str(torch.__version__), "stable_baselines3": _version("stable_baselines3")},
-    }  # fmt: skip
+    }
     with open(run_dir / "config.yml", "w") as f:
         yaml.safe_dump(config, f, sort_keys=False)
     cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress)

@@ -26,7 +26,7 @@ def main() -> None:
     for rtol in args.rtol:
         print(f"\nfast solver at rtol {rtol:g}: error against the reference [%], ledger residual, wall time")
         print(f"  {'case':26s} {'power':>8s} {'rms acc':>8s} {'|force|':>8s} {'ledger':>9s} {'wall s':>7s} "
-              f"{'ref s':>7s}")  # fmt: skip
+              f"{'ref s':>7s}")
         worst = {k: 0.0 for k in BUDGET}
         worst_ledger = 0.0
         for name, spec in cases():
@@ -37,11 +37,11 @@ def main() -> None:
             worst_ledger = max(worst_ledger, abs(err["ledger_residual_rel"]))
             print(f"  {name:26s} {100 * err['mean_power_w']:+8.4f} {100 * err['rms_body_accel_mps2']:+8.4f} "
                   f"{100 * err['mean_abs_damping_force_n']:+8.4f} {err['ledger_residual_rel']:9.1e} "
-                  f"{fast['wall_time_s']:7.2f} {ref[name]['summary']['wall_time_s']:7.1f}")  # fmt: skip
+                  f"{fast['wall_time_s']:7.2f} {ref[name]['summary']['wall_time_s']:7.1f}")
         ok = all(worst[k] <= BUDGET[k] for k in BUDGET) and worst_ledger <= LEDGER_BUDGET
         print(f"  worst: power {100 * worst['mean_power_w']:.4f} %, rms accel {100 * worst['rms_body_accel_mps2']:.4f} %, "
               f"|force| {100 * worst['mean_abs_damping_force_n']:.4f} %, ledger {worst_ledger:.1e}: "
-              f"{'within' if ok else 'OUTSIDE'} the budget")  # fmt: skip
+              f"{'within' if ok else 'OUTSIDE'} the budget")
 
 
 if __name__ == "__main__":

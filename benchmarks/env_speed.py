@@ -48,7 +48,7 @@ FIRST_STEP = (
 def first_step_seconds(env_id: str, cache_dir: str) -> float:
     env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
     out = subprocess.run([sys.executable, "-c", FIRST_STEP.format(env=env_id)], env=env, capture_output=True,
-                         text=True, check=True)  # fmt: skip
+                         text=True, check=True)
     return float(out.stdout.strip().splitlines()[-1])
 
 

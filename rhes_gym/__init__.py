@@ -27,9 +27,9 @@ SEMI_ACTIVE_KWARGS = {"precharge": 3.0e5, "action_mode": "load+bypass", "comfort
 register(
     id="RHESSemiActive-v0", entry_point="rhes_gym.env:RHESEnv", max_episode_steps=MAX_EPISODE_STEPS,
     kwargs=dict(SEMI_ACTIVE_KWARGS),
-)  # fmt: skip
+)
 
 __all__ = [
     "Accumulator", "Cylinder", "Generator", "Motor", "QuarterCar", "RHESParams", "Valves",
     "Road", "iso_input_power", "iso_psd", "Trajectory", "simulate", "RHESEnv",
-]  # fmt: skip
+]

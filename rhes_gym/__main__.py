@@ -47,7 +47,7 @@ def cmd_simulate(args) -> int:
     tr = simulate(
         params, road, speed=args.speed, load=args.load, duration=args.duration, damper=args.damper,
         solver=args.solver, bypass=args.bypass, progress=not args.quiet,
-    )  # fmt: skip
+    )
     summary = tr.summary()
     print(f"RHES {args.damper} on ISO class {args.road}, {args.length:g} m at {args.speed:g} m/s, "
           f"load {args.load:g} ohm, {args.solver} solver ({tr.wall_time_s:.2f} s wall)")
@@ -91,13 +91,13 @@ def cmd_sensitivity(args) -> int:
 
     t0 = time.perf_counter()
     results = paper.run_cases(paper.sensitivity_cases(), args.duration, "reference", args.jobs,
-                              desc="sensitivity (reference solver)")  # fmt: skip
+                              desc="sensitivity (reference solver)")
     base = results[0][0]
     print(f"{'reading':14s} {'':28s} {'mean P [W]':>10s} {'vs base':>8s} {'|F| [N]':>8s} {'P_road [W]':>10s}")
     for r, _ in results:
         print(f"{r['study']:14s} {str(r['value']):28s} {r['mean_power_w']:10.2f} "
               f"{100 * (r['mean_power_w'] / base['mean_power_w'] - 1):+7.1f}% {r['mean_abs_damping_force_n']:8.0f} "
-              f"{r['road_power_w']:10.2f}")  # fmt: skip
+              f"{r['road_power_w']:10.2f}")
     print(f"run time {time.perf_counter() - t0:.0f} s")
     return 0
 
@@ -110,11 +110,11 @@ def cmd_precharge(args) -> int:
     results = paper.run_cases(cases, args.duration, args.solver, args.jobs, desc=f"pre-charge ({args.solver} solver)")
     passive = {c: paper.passive_accel(c, args.duration) for c in "BC"}
     print(f"{'class':5s} {'load':>5s} {'P_pc bar':>8s} {'mean P [W]':>10s} {'share':>6s} {'a/a_passive':>11s} "
-          f"{'max P_m bar':>11s} {'max V_acf cc':>12s}")  # fmt: skip
+          f"{'max P_m bar':>11s} {'max V_acf cc':>12s}")
     for r, tr in results:
         print(f"{r['road_class']:5s} {r['load_ohm']:5.0f} {r['precharge_bar']:8.1f} {r['mean_power_w']:10.2f} "
               f"{r['harvest_share']:6.3f} {r['rms_body_accel_mps2'] / passive[r['road_class']]:11.2f} "
-              f"{tr.p_m.max() / 1e5:11.1f} {tr.v_acf.max() * 1e6:12.1f}")  # fmt: skip
+              f"{tr.p_m.max() / 1e5:11.1f} {tr.v_acf.max() * 1e6:12.1f}")
     print("passive damper RMS body acceleration: " + ", ".join(f"class {c} {a:.3f} m/s^2" for c, a in passive.items()))
     print(f"run time {time.perf_counter() - t0:.0f} s")
     return 0

@@ -47,7 +47,7 @@ def cases():
             out.append((f"{cls}-{load:g}ohm", dict(road=road, load=load)))
         out.append((f"{cls}-random-load", dict(road=road, load=("random_load", 7))))
         out.append((f"{cls}-random-bypass-3bar", dict(road=road, load=20.0, bypass=("random_bypass", 11),
-                                                       precharge=3e5)))  # fmt: skip
+                                                       precharge=3e5)))
     return out
 
 
@@ -65,7 +65,7 @@ def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float
     if isinstance(bypass, (tuple, list)):
         bypass = schedule(bypass[1], lambda r: float(r.integers(0, 2)))
     tr = simulate(params, road, SPEED, load, duration=duration, solver=solver, rtol=rtol, bypass=bypass,
-                  sample_interval=CONTROL_INTERVAL, control_interval=CONTROL_INTERVAL)  # fmt: skip
+                  sample_interval=CONTROL_INTERVAL, control_interval=CONTROL_INTERVAL)
     out = tr.summary()
     out["wall_time_s"] = tr.wall_time_s
     return out

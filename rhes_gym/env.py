@@ -25,7 +25,7 @@ FULL_SENSORS = (
     ("wheel_velocity", 1.0, "m/s"), ("body_accel", 5.0, "m/s^2"), ("p_a", 20 * BAR, "Pa gauge"),
     ("p_b", 20 * BAR, "Pa gauge"), ("p_m", 20 * BAR, "Pa gauge"), ("p_ac", 20 * BAR, "Pa gauge"),
     ("shaft_speed", 300.0, "rad/s"), ("current", 5.0, "A"),
-)  # fmt: skip
+)
 CAR_SENSORS = ("travel", "travel_rate", "body_accel", "p_m", "current")
 OBS_CLIP = 10.0  # observations saturate at +-10 scale units (far outside any valid state)
 P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
@@ -33,7 +33,7 @@ P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the epi
 
 @njit(cache=True, error_model="numpy")
 def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, u, out, raw, idx, scale, last,
-                    obs):  # fmt: skip
+                    obs):
     """Physical outputs of the state (``model.outputs``), the raw sensor values of FULL_SENSORS and the
     observation: the chosen sensors over their scales, the last action, the speed; clipped to +-OBS_CLIP
     (NaN, only outside the model's validity where the step terminates, maps to +OBS_CLIP)."""
@@ -322,7 +322,7 @@ class RHESEnv(gym.Env):
         self._norm = Normalisers(road, self.speed, self.params.car)
         # episode ends when the car reaches the end of the road, or episode_length after the warm-up
         self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
-                          road.x_start + self.warmup_distance + self.episode_length)  # fmt: skip
+                          road.x_start + self.warmup_distance + self.episode_length)
         self._solver = make_solver(self.solver_name, self._p, road, self.speed, self.rtol)
         self._t = 0.0
         x0 = M.initial_state(self._p, valve=self.valve, bypass=self.bypass)
@@ -368,7 +368,7 @@ class RHESEnv(gym.Env):
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape[0] != len(self.action_inputs):
             raise ValueError(f"action has {a.shape[0]} entries; action_mode {self.action_mode!r} takes "
-                             f"{len(self.action_inputs)} in [-1, 1]")  # fmt: skip
+                             f"{len(self.action_inputs)} in [-1, 1]")
         lo, hi = self.load_range
         for i, name in enumerate(self.action_inputs):
             v = float(a[i])
@@ -399,7 +399,7 @@ class RHESEnv(gym.Env):
         p_road, a_ref = self._norm.road_power, self._norm.passive_accel
         energy_reg = float(q[M.E_REGEN])
         actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
-                                            + self._cmd[2] * ("bypass" in self.action_inputs))  # fmt: skip
+                                            + self._cmd[2] * ("bypass" in self.action_inputs))
         power = energy_reg / self.dt - actuation
         accel_ms = max(float(q[M.Q_ACC2]) / self.dt, 0.0)
         obs = self._observe()
@@ -457,7 +457,7 @@ class RHESEnv(gym.Env):
             self._solver.x, self._solver.t, self.road.knots, self.road.z, self.road.dz, self.road.x_start,
             self.speed, self._cmd[0], self._cmd[1], self._cmd[2], self._p, self._u, self._out, self._raw,
             self._sensor_idx, self._sensor_scale, self._last_action, obs,
-        )  # fmt: skip
+        )
         if self.obs_noise > 0:
             n = self._sensor_idx.size
             obs[:n] += self.obs_noise * self.np_random.standard_normal(n)

@@ -33,7 +33,7 @@ N_STATE = 12
 STATE_NAMES = (
     "x_s [m]", "v_s [m/s]", "x_us [m]", "v_us [m/s]", "z_A [-]", "z_B [-]", "z_m [-]",
     "V_acf [m^3]", "omega [rad/s]", "I [A]", "valve [-]", "bypass [-]",
-)  # fmt: skip
+)
 
 # Inputs u
 U_W, U_WD, U_WDD, U_RL, U_VALVE, U_BYPASS = range(6)
@@ -41,7 +41,7 @@ N_INPUT = 6
 
 # Power flows of the ledger [W]: road input, regenerated, and every loss
 (E_ROAD, E_REGEN, E_COPPER, E_FRICTION, E_MOTOR_MECH, E_LEAKAGE, E_PIPE, E_CHECK_VALVES, E_ACC_PORT,
- E_BYPASS, E_COMPRESSIBILITY, E_PASSIVE, E_BUMP) = range(13)  # fmt: skip
+ E_BYPASS, E_COMPRESSIBILITY, E_PASSIVE, E_BUMP) = range(13)
 N_POWER = 13
 # Two more quadratures the solvers integrate beside the ledger: ride comfort and road holding
 Q_ACC2, Q_TYRE2 = 13, 14  # integrands a_s^2 [m^2/s^4] and (F_t - (m_s + m_us) g)^2 [N^2]
@@ -49,7 +49,7 @@ N_QUAD = 15
 POWER_NAMES = (
     "road_work", "regenerated", "copper", "shaft_friction", "motor_mechanical", "motor_leakage", "pipe",
     "check_valves", "accumulator_port", "bypass", "compressibility", "passive_damper", "bump_stop_damping",
-)  # fmt: skip
+)
 
 # Stored energies [J]
 (S_KE_BODY, S_KE_WHEEL, S_SPRING, S_TYRE, S_BUMP, S_GAS, S_SHAFT, S_INDUCTOR) = range(8)
@@ -60,7 +60,7 @@ STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", 
 (P_MS, P_MUS, P_KS, P_KT, P_C, P_KBUMP, P_KEND, P_CBUMP, P_LBUMP, P_XEXT, P_XCOMP, P_DT0, P_MG, P_AA, P_AB,
  P_X0, P_XB0, P_VDEAD, P_BREF, P_PREF, P_EOSK, P_EOSC0, P_KCV, P_PLAM, P_PSW, P_PR, P_RPL, P_VPL, P_KBP,
  P_TAUV, P_V0, P_PPC, P_KAPPA, P_KAC, P_VEMPTY, P_DR, P_ETAM, P_KLK, P_J, P_CVISC, P_PMB, P_KVOL, P_KG, P_RIN,
- P_LIN, P_PASSIVE, P_FH0) = range(47)  # fmt: skip
+ P_LIN, P_PASSIVE, P_FH0) = range(47)
 N_PARAM = 47
 
 _EULER_GAMMA = 0.5772156649015329
@@ -83,7 +83,7 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
         raise ValueError(f"damper = {damper!r} is not valid; choose 'rhes' or 'passive'")
     car, cyl, val, acc, mot, gen = (
         params.car, params.cylinder, params.valves, params.accumulator, params.motor, params.generator,
-    )  # fmt: skip
+    )
     p = np.zeros(N_PARAM)
     sqrt_2_rho = math.sqrt(2.0 / cyl.rho)
     p[P_MS], p[P_MUS], p[P_KS], p[P_KT], p[P_C] = car.m_s, car.m_us, car.k_s, car.k_t, car.c
@@ -531,7 +531,7 @@ N_OUT = 10
 OUTPUT_NAMES = (
     "body_accel [m/s^2]", "damping_force [N]", "penetration [m]", "p_a [Pa]", "p_b [Pa]", "p_m [Pa]",
     "p_ac [Pa]", "dynamic_tyre_load [N]", "travel [m]", "power [W]",
-)  # fmt: skip
+)
 
 
 @njit(cache=True, error_model="numpy")

@@ -61,7 +61,7 @@ class Case:
         return RHESParams().replace(
             motor__displacement=self.displacement_cc * CC, accumulator__v0=self.accumulator_l * 1e-3,
             accumulator__p_precharge=self.precharge_bar * 1e5, motor__literal_eq24=self.literal_eq24,
-        )  # fmt: skip
+        )
 
     def road(self, length: float) -> Road:
         return Road.iso8608(self.road_class, length, seed=self.seed, waviness=self.waviness)
@@ -82,7 +82,7 @@ def run_case(case: Case, duration: float | None = None, solver: str = "reference
     road = case.road(length)
     t0 = time.perf_counter()
     tr = simulate(case.params(), road, SPEED, case.load_ohm, solver=solver, sample_interval=2e-3,
-                  control_interval=0.01)  # fmt: skip
+                  control_interval=0.01)
     s = tr.summary()
     paper = PAPER.get((case.study, case.value), (None, None, None))
     rec = {
@@ -136,7 +136,7 @@ def _fmt(v, spec=".1f"):
 def table(records) -> str:
     """The Section 4 table: ours beside the paper's."""
     head = (f"{'study':12s} {'value':>6s} | {'mean P':>8s} {'peak P':>8s} {'|F| N':>7s} {'P_road':>7s} {'bound':>7s} "
-            f"{'share':>6s} | {'paper P':>8s} {'paper pk':>8s} {'paper F':>8s} | {'paper P / bound':>15s}")  # fmt: skip
+            f"{'share':>6s} | {'paper P':>8s} {'paper pk':>8s} {'paper F':>8s} | {'paper P / bound':>15s}")
     lines = [head, "-" * len(head)]
     for r in records:
         bound = r["road_power_bound_w"]

@@ -42,7 +42,7 @@ def four_panel(trajectories, labels=None, title: str | None = None, path=None):
             axes[0].plot(d["t"], d["w"] * 1e3, lw=0.8, color="0.3" if one_road else color, label=lab)
         axes[1].plot(d["t"], d["x_s"] * 1e3, lw=0.8, color=color, label="body $x_s$" if not many else lab)
         axes[1].plot(d["t"], d["x_us"] * 1e3, lw=0.5, ls="--" if many else "-", alpha=0.7,
-                     color=color if many else "C1", label=None if many else "wheel $x_{us}$")  # fmt: skip
+                     color=color if many else "C1", label=None if many else "wheel $x_{us}$")
         axes[2].plot(d["t"], d["damping_force"] / 1e3, lw=0.6, color=color, label=lab)
         axes[3].plot(d["t"], d["power"], lw=0.6, color=color, label=lab)
     axes[0].set_ylabel("road $w$ [mm]")

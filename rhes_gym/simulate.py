@@ -24,7 +24,7 @@ SAMPLE_FIELDS = (
     ("travel", "m"), ("p_a", "Pa"), ("p_b", "Pa"), ("p_m", "Pa"), ("p_ac", "Pa"), ("v_acf", "m^3"),
     ("omega", "rad/s"), ("current", "A"), ("damping_force", "N"), ("power", "W"), ("tyre_load", "N"),
     ("load", "ohm"), ("valve", "-"), ("bypass", "-"), ("penetration", "m"),
-)  # fmt: skip
+)
 
 
 @dataclass
@@ -235,7 +235,7 @@ def simulate(
             out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
             xs[M.CURRENT], out[M.O_FORCE], out[M.O_POWER], out[M.O_TYRE], cmd[0], xs[M.VALVE], xs[M.BYPASS],
             out[M.O_PEN],
-        )  # fmt: skip
+        )
         for (name, _), v in zip(SAMPLE_FIELDS, row):
             if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
                 raise FloatingPointError(f"simulate: {name} = {v!r} at t = {times[i]:.4f} s (state {xs!r})")

@@ -14,7 +14,7 @@ import yaml
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
 REQUIRED_KEYS = ("env_id", "controller", "kind", "road_class", "speed", "episodes", "mean_reward", "ci95_reward",
-                 "mean_power_w", "rms_body_accel_mps2")  # fmt: skip
+                 "mean_power_w", "rms_body_accel_mps2")
 
 
 def run(*args, cwd=ROOT, timeout=600):
@@ -28,9 +28,9 @@ def trained(tmp_path_factory):
     out = tmp_path_factory.mktemp("runs")
     dirs = {}
     for algo, hp in (("ppo", ["n_steps=64", "batch_size=32", "n_epochs=1", "eval_freq=256", "eval_roads=1"]),
-                     ("sac", ["learning_starts=100", "batch_size=32", "eval_freq=200", "eval_roads=1"])):  # fmt: skip
+                     ("sac", ["learning_starts=100", "batch_size=32", "eval_freq=200", "eval_roads=1"])):
         proc = run("train.py", "--algo", algo, "--timesteps", "300", "--n-envs", "2", "--seed", "3", "--log-dir",
-                   str(out), "--no-progress", "--road-classes", "C", "--hyperparams", *hp)  # fmt: skip
+                   str(out), "--no-progress", "--road-classes", "C", "--hyperparams", *hp)
         assert proc.returncode == 0, proc.stderr[-3000:]
         dirs[algo] = out / f"RHESSemiActive-v0_{algo}_s3"
     return dirs
@@ -92,7 +92,7 @@ def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     model = trained["ppo"] / "best_model.zip"
     proc = run("evaluate.py", "--env", "RHESSemiActive-v0", "--model", str(model), "--seeds", "2", "--fast-seeds",
                "1", "--mixed-seeds", "1", "--train-seeds", "1", "--classes", "C", "--out", str(tmp_path),
-               "--json", str(tmp_path / "r.json"), "--no-progress")  # fmt: skip
+               "--json", str(tmp_path / "r.json"), "--no-progress")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rows = json.loads((tmp_path / "r.json").read_text())
     for r in rows:
@@ -119,7 +119,7 @@ def test_evaluate_names_a_missing_model(tmp_path):
 def test_the_authority_study_on_a_tiny_set(tmp_path):
     proc = run("-m", "agents.authority", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
                "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--confirm-seeds",
-               "2", "--out", str(tmp_path), "--no-progress")  # fmt: skip
+               "2", "--out", str(tmp_path), "--no-progress")
     assert proc.returncode == 0, proc.stderr[-3000:]
     study = json.loads((tmp_path / "control_study.json").read_text())
     assert [c["action_mode"] for c in study["configurations"]] == ["load", "load+bypass"]
@@ -136,7 +136,7 @@ def test_pareto_front_and_front_interpolation():
     from agents.authority import front_accel_at, pareto_front
 
     pts = {"a": {"power_w": 0.0, "accel_mps2": 1.0}, "b": {"power_w": 2.0, "accel_mps2": 1.2},
-           "c": {"power_w": 1.0, "accel_mps2": 1.5}, "d": {"power_w": 4.0, "accel_mps2": 2.0}}  # fmt: skip
+           "c": {"power_w": 1.0, "accel_mps2": 1.5}, "d": {"power_w": 4.0, "accel_mps2": 2.0}}
     front = pareto_front(pts)
     assert front == ["a", "b", "d"]  # c is dominated by b
     assert front_accel_at(pts, front, 3.0) == pytest.approx(1.6)
@@ -153,7 +153,7 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
     for path in models:
         rec = yaml.safe_load((path.parent / "record.yml").read_text())
         ep = Episode(env_id, Controller.make(path.parent.name, "rl", "sb3", path=str(path)), rec["road_class"],
-                     rec["speed"], rec["seed"])  # fmt: skip
+                     rec["speed"], rec["seed"])
         assert run_episode(ep)["reward"] == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), path
 
 
@@ -162,11 +162,11 @@ def test_the_acceptance_checks_read_the_records():
 
     def row(name, kind, power, accel, reward, ci, **kw):
         return {"env_id": "E", "controller": name, "kind": kind, "road_class": "C", "speed": 10.0, "mean_power_w": power,
-                "rms_body_accel_mps2": accel, "mean_reward": reward, "ci95_reward": ci, "accel_vs_passive": accel, **kw}  # fmt: skip
+                "rms_body_accel_mps2": accel, "mean_reward": reward, "ci95_reward": ci, "accel_vs_passive": accel, **kw}
 
     rows = [row("fixed a", "fixed", 0.0, 1.0, -1000, 20), row("fixed b", "fixed", 5.0, 1.2, -1100, 20),
             row("best fixed (a)", "fixed", 0.0, 1.0, -1000, 20, best_fixed=True),
-            row("rl", "rl", 1.0, 0.9, -900, 30)]  # fmt: skip
+            row("rl", "rl", 1.0, 0.9, -900, 30)]
     assert beyond_front(rows, "E", rows[-1])
     assert not beyond_front(rows, "E", row("x", "rl", 1.0, 1.3, 0, 0))  # fixed b: more power, less accel
     text = "\n".join(checks(rows))

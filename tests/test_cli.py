@@ -12,7 +12,7 @@ def run(*args, timeout=600):
 def test_simulate_prints_summary_and_ledger_and_saves_figure(tmp_path):
     png, js = tmp_path / "run.png", tmp_path / "run.json"
     out = run("simulate", "--road", "C", "--speed", "10", "--load", "20", "--duration", "1", "--plot", str(png),
-              "--json", str(js), "--quiet")  # fmt: skip
+              "--json", str(js), "--quiet")
     assert out.returncode == 0, out.stderr
     assert "mean_power_w" in out.stdout and "residual" in out.stdout and "road_work" in out.stdout
     assert png.stat().st_size > 20_000

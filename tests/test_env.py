@@ -28,7 +28,7 @@ def test_checkers_pass_without_warnings(env_id, mode):
         gym_check_env(gym.make(env_id, action_mode=mode, episode_length=5.0).unwrapped, skip_render_check=True)
         sb3_check_env(gym.make(env_id, action_mode=mode, episode_length=5.0).unwrapped, warn=True)
     messages = [str(w.message) for w in caught if "rhes" in str(w.filename) or "env_checker" in str(w.filename)
-                or "gymnasium" in str(w.filename) or "stable_baselines3" in str(w.filename)]  # fmt: skip
+                or "gymnasium" in str(w.filename) or "stable_baselines3" in str(w.filename)]
     assert messages == []
 
 
@@ -86,7 +86,7 @@ def test_fuzz_no_nan_and_documented_ends(classes, speeds):
     ends = []
     for mode in ("load+bypass", "load+valve"):
         env = gym.make("RHES-v0", action_mode=mode, road_classes=classes, speed=speeds, episode_length=20.0,
-                       warmup_distance=2.0)  # fmt: skip
+                       warmup_distance=2.0)
         for k in range(6):
             ends.append(fuzz_episode(env, rng, extreme=k % 2 == 1))
     if classes == "EFGH":
@@ -219,7 +219,7 @@ def test_module_prefix_make_without_prior_import():
 @pytest.mark.parametrize("mode", ["sync", "async"])
 def test_vector_envs(mode):
     envs = gym.make_vec("RHES-v0", num_envs=2 if mode == "async" else 8, vectorization_mode=mode,
-                        episode_length=5.0)  # fmt: skip
+                        episode_length=5.0)
     obs, _ = envs.reset(seed=0)
     for _ in range(60):
         obs, r, term, trunc, _ = envs.step(envs.action_space.sample())

@@ -93,7 +93,7 @@ def test_every_loss_is_non_negative(rng):
     losses = [
         M.E_COPPER, M.E_FRICTION, M.E_MOTOR_MECH, M.E_LEAKAGE, M.E_PIPE, M.E_CHECK_VALVES, M.E_ACC_PORT,
         M.E_BYPASS, M.E_PASSIVE, M.E_BUMP, M.E_REGEN,
-    ]  # fmt: skip
+    ]
     backdriven = 0
     for _ in range(3000):
         x = random_state(rng, p)

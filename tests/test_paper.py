@@ -38,14 +38,14 @@ def test_paper_command_writes_table_json_and_figures(tmp_path):
         [sys.executable, "-m", "rhes_gym", "paper", "--duration", "0.05", "--jobs", "2", "--out", str(tmp_path),
          "--json", str(tmp_path / "paper.json")],
         capture_output=True, text=True, timeout=600,
-    )  # fmt: skip
+    )
     assert out.returncode == 0, out.stderr
     assert "paper P" in out.stdout
     records = json.loads((tmp_path / "paper.json").read_text())
     assert len(records) == 14
     for r in records:
         for key in ("study", "value", "mean_power_w", "peak_power_w", "mean_abs_damping_force_n", "road_power_w",
-                    "paper_mean_power_w"):  # fmt: skip
+                    "paper_mean_power_w"):
             assert key in r
     assert {r["study"] for r in records} == set(paper.STUDIES)
     for study in paper.STUDIES:

@@ -75,7 +75,7 @@ def linear_quarter_car(params, road, speed, times):
         return a @ x + b * w
 
     sol = solve_ivp(fun, (times[0], times[-1]), np.zeros(4), method="DOP853", t_eval=times, rtol=1e-12, atol=1e-15,
-                    max_step=1e-3)  # fmt: skip
+                    max_step=1e-3)
     return sol.y
 
 
@@ -193,5 +193,5 @@ def test_bad_input(params, road_c, kwargs, match):
 def test_summary_keys(params, road_c):
     s = simulate(params, road_c, 10.0, 20.0, duration=0.5, solver="fast").summary()
     for key in ("mean_power_w", "peak_power_w", "rms_body_accel_mps2", "mean_abs_damping_force_n", "rms_travel_m",
-                "road_work_j", "regenerated_j", "ledger_residual_rel"):  # fmt: skip
+                "road_work_j", "regenerated_j", "ledger_residual_rel"):
         assert key in s and math.isfinite(s[key])

@@ -39,7 +39,7 @@ _C51, _C52, _C53, _C54 = 0.7496443313967647e01, -0.1024680431464352e02, -0.33999
 _C61, _C62, _C63, _C64, _C65 = (
     0.8083246795921522e01, -0.7981132988064893e01, -0.3152159432874371e02, 0.1631930543123136e02,
     -0.6058818238834054e01,
-)  # fmt: skip
+)
 
 NS = M.N_STATE
 NQ = M.N_QUAD
@@ -176,7 +176,7 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
         w[a] = (
             rhs[ia] + jac[ia, M.X_S] * bxs + jac[ia, M.X_US] * bxus + jac[ia, M.VALVE] * kv
             + jac[ia, M.BYPASS] * kb + jac[ia, M.CURRENT] * bi
-        )  # fmt: skip
+        )
     _lu_solve(r, piv, w)
     for a in range(NC):
         k[_CORE[a]] = w[a]
@@ -427,7 +427,7 @@ class FastSolver:
         h = advance(
             self.x, self.q, self.t, t1, self.h, self.p, self.u, self.knots, self.z, self.dz, self.x_start,
             self.speed, self.rtol, self.stats, self.hmax,
-        )  # fmt: skip
+        )
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h

@@ -85,7 +85,7 @@ class ReferenceSolver:
         sol = solve_ivp(
             self._fun, (self.t, t1), y0, method="Radau", rtol=self.rtol, atol=self.atol, jac=self._jacobian,
             max_step=self.max_step, first_step=min(1e-6, t1 - self.t), t_eval=times,
-        )  # fmt: skip
+        )
         if sol.status != 0:
             raise FloatingPointError(f"reference solver failed at t = {self.t:.6f} s: {sol.message}")
         self.stats["nfev"] += sol.nfev
