@@ -1,5 +1,6 @@
 """RHESEnv: the Gymnasium environment. Maps the action, advances the solver, computes the reward terms and
-builds the observation, in that order; the physics lives in ``model`` and the integrators in ``solvers``."""
+builds the observation, in that order; the physics lives in ``model``, the integrators in ``solvers`` and the
+reward's terms and their combination in ``rewards``."""
 
 from __future__ import annotations
 
@@ -11,11 +12,11 @@ from gymnasium import spaces
 from numba import njit
 
 from . import model as M
-from .params import BAR, RHESParams
-from .rewards import REWARD_TERMS, Normalisers, step_terms
-from .road import ISO_CLASSES, Road
-from .solvers import make_solver
-from .solvers.fast import road_inputs
+from . import validation as V
+from .params import BAR, Accumulator, RHESParams, check_field
+from .rewards import REWARD_TERMS, Normalisers, RewardSpec, step_terms
+from .road import ISO_CLASSES, Road, road_inputs
+from .solvers import make_solver, solver_name, solver_rtol
 
 ACTION_INPUTS = ("load", "valve", "bypass")
 
@@ -26,9 +27,16 @@ FULL_SENSORS = (
     ("p_b", 20 * BAR, "Pa gauge"), ("p_m", 20 * BAR, "Pa gauge"), ("p_ac", 20 * BAR, "Pa gauge"),
     ("shaft_speed", 300.0, "rad/s"), ("current", 5.0, "A"),
 )
+SENSOR_SCALE = {name: scale for name, scale, _ in FULL_SENSORS}
 CAR_SENSORS = ("travel", "travel_rate", "body_accel", "p_m", "current")
+SPEED_SCALE = 20.0  # [m/s] the observation's last entry is the speed over this
 OBS_CLIP = 10.0  # observations saturate at +-10 scale units (far outside any valid state)
 P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
+SPEED_RANGE = (1.0, 60.0)  # [m/s]
+MIXED_CLASSES = "ABCD"  # classes of a mixed road's segments when road_classes names no ISO class
+MIXED_BLEND = 2.0  # [m] mixed-road segments cross-fade over this, or MIXED_BLEND_SHARE of a segment if shorter
+MIXED_BLEND_SHARE = 0.2
+RESET_OPTIONS = ("road_class", "speed", "road")
 
 
 @njit(cache=True, error_model="numpy")
@@ -37,7 +45,7 @@ def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, 
     """Physical outputs of the state (``model.outputs``), the raw sensor values of FULL_SENSORS and the
     observation: the chosen sensors over their scales, the last action, the speed; clipped to +-OBS_CLIP
     (NaN, only outside the model's validity where the step terminates, maps to +OBS_CLIP)."""
-    road_inputs(t, knots, z, dz, x_start, speed, u)
+    u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(t, knots, z, dz, x_start, speed)
     u[M.U_RL] = load
     u[M.U_VALVE] = valve
     u[M.U_BYPASS] = bypass
@@ -59,13 +67,42 @@ def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, 
         obs[i] = raw[idx[i]] / scale[i]
     for i in range(last.size):
         obs[n + i] = last[i]
-    obs[obs.size - 1] = speed / 20.0
+    obs[obs.size - 1] = speed / SPEED_SCALE
     for i in range(obs.size):
         v = obs[i]
         if not (v <= OBS_CLIP):  # also NaN
             obs[i] = OBS_CLIP
         elif v < -OBS_CLIP:
             obs[i] = -OBS_CLIP
+
+
+def parse_action_mode(mode) -> tuple:
+    """The inputs an action mode drives, in ACTION_INPUTS order (``"load+bypass"`` -> ("load", "bypass"))."""
+    parts = mode.split("+") if isinstance(mode, str) and mode else None
+    if parts is None or any(p not in ACTION_INPUTS for p in parts) or len(set(parts)) != len(parts):
+        raise ValueError(f"action_mode = {mode!r} is not valid; combine {', '.join(ACTION_INPUTS)} with '+' (each "
+                         "once), such as 'load' or 'load+bypass'")
+    return tuple(p for p in ACTION_INPUTS if p in parts)
+
+
+def parse_road_classes(classes, name: str = "road_classes") -> tuple:
+    """ISO classes A-H and "mixed": a string of letters ("ABCD"), "mixed", or a sequence of them."""
+    if isinstance(classes, str):
+        items = ["mixed"] if classes == "mixed" else list(classes)
+    elif isinstance(classes, (list, tuple)):
+        items = list(classes)
+    else:
+        raise ValueError(f"{name} = {classes!r} must be a string of ISO classes such as 'ABCD', 'mixed', or a list "
+                         "of them")
+    out = []
+    for c in items:
+        c = c if c == "mixed" else str(c).upper()
+        if c != "mixed" and c not in ISO_CLASSES:
+            raise ValueError(f"{name} entry {c!r} is not valid; use ISO classes A-H or 'mixed'")
+        out.append(c)
+    if not out:
+        raise ValueError(f"{name} = {classes!r} must name at least one class")
+    return tuple(out)
 
 
 class RHESEnv(gym.Env):
@@ -164,144 +201,82 @@ class RHESEnv(gym.Env):
         rtol: float | None = None,
         render_mode: str | None = None,
     ):
-        self.params = RHESParams() if params is None else params
-        if not isinstance(self.params, RHESParams):
+        # Validate every argument before anything is built: a refused value leaves no half-made env.
+        if params is not None and not isinstance(params, RHESParams):
             raise ValueError(f"params = {params!r} must be an RHESParams")
-        if precharge is not None:
-            self.params = self.params.replace(accumulator__p_precharge=self._check_number("precharge", precharge, 1.05e5, 300e5))
-        self.action_inputs = self._parse_action_mode(action_mode)
+        self.params = RHESParams() if params is None else params
+        if precharge is not None:  # the field's own check, named as the kwarg
+            pre = check_field(Accumulator, "p_precharge", precharge, self.params.accumulator.unusual, "precharge")
+            self.params = self.params.replace(accumulator__p_precharge=pre)
+        self.action_inputs = parse_action_mode(action_mode)
         self.action_mode = action_mode
-        lo, hi = self._check_range("load_range", load_range, 1e-3, 1e6)
-        self.load_range = (lo, hi)
-        self.load = self._check_number("load", load, lo, hi)
-        self.valve = self._check_number("valve", valve, 0.0, 1.0)
-        self.bypass = self._check_number("bypass", bypass, 0.0, 1.0)
-        self.road_classes = self._parse_classes(road_classes)
+        self.load_range = V.pair("load_range", load_range, 1e-3, 1e6, "ohm")
+        self.load = V.number("load", load, *self.load_range, "ohm")
+        self.valve = V.number("valve", valve, 0.0, 1.0)
+        self.bypass = V.number("bypass", bypass, 0.0, 1.0)
+        self.road_classes = parse_road_classes(road_classes)
         if isinstance(speed, (tuple, list)):
-            self.speed_range = self._check_range("speed", speed, 1.0, 60.0)
+            self.speed_range = V.pair("speed", speed, *SPEED_RANGE, "m/s")
         else:
-            s = self._check_number("speed", speed, 1.0, 60.0)
-            self.speed_range = (s, s)
-        self.episode_length = self._check_number("episode_length", episode_length, 1.0, 1e5)
-        self.warmup_distance = self._check_number("warmup_distance", warmup_distance, 0.0, 1e4)
-        self.mixed_segment = self._check_number("mixed_segment", mixed_segment, 5.0, 1e4)
-        self.dt = self._check_number("control_interval", control_interval, 1e-3, 0.1)
-        self.weights = {
-            "power": self._check_number("power_weight", power_weight, 0.0, 1e6),
-            "comfort": self._check_number("comfort_weight", comfort_weight, 0.0, 1e6),
-            "travel": self._check_number("travel_weight", travel_weight, 0.0, 1e6),
-            "end_stop": 1.0,
-        }
-        self.end_stop_penalty = self._check_number("end_stop_penalty", end_stop_penalty, 0.0, 1e6)
-        if reward_mode not in ("weighted", "constrained"):
-            raise ValueError(f"reward_mode = {reward_mode!r} is not valid; choose 'weighted' or 'constrained'")
-        self.reward_mode = reward_mode
-        self.comfort_limit = self._check_number("comfort_limit", comfort_limit, 0.01, 100.0)
-        self.constraint_penalty = self._check_number("constraint_penalty", constraint_penalty, 0.0, 1e6)
-        if sensors not in ("full", "car"):
-            raise ValueError(f"sensors = {sensors!r} is not valid; choose 'full' or 'car'")
-        self.sensors = sensors
-        self.obs_noise = self._check_number("obs_noise", obs_noise, 0.0, 10.0)
-        self.actuation_power = self._check_number("actuation_power", actuation_power, 0.0, 1e4)
-        if damper not in ("rhes", "passive"):
-            raise ValueError(f"damper = {damper!r} is not valid; choose 'rhes' or 'passive'")
-        self.damper = damper
-        if solver not in ("fast", "reference"):
-            raise ValueError(f"solver = {solver!r} is not valid; choose 'fast' or 'reference'")
-        self.solver_name = solver
-        self.rtol = rtol
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode = {render_mode!r} is not valid; choose one of {self.metadata['render_modes']}")
+            self.speed_range = (V.number("speed", speed, *SPEED_RANGE, "m/s"),) * 2
+        self.episode_length = V.number("episode_length", episode_length, 1.0, 1e5, "m")
+        self.warmup_distance = V.number("warmup_distance", warmup_distance, 0.0, 1e4, "m")
+        self.mixed_segment = V.number("mixed_segment", mixed_segment, 5.0, 1e4, "m")
+        self.dt = V.number("control_interval", control_interval, 1e-3, 0.1, "s")
+        self.reward_spec = RewardSpec(power_weight, comfort_weight, travel_weight, end_stop_penalty, reward_mode,
+                                      comfort_limit, constraint_penalty)
+        self.sensors = V.choice("sensors", sensors, ("full", "car"))
+        self.obs_noise = V.number("obs_noise", obs_noise, 0.0, 10.0)
+        self.actuation_power = V.number("actuation_power", actuation_power, 0.0, 1e4, "W")
+        self.damper = V.choice("damper", damper, M.DAMPERS)
+        self.solver_name = solver_name(solver)
+        self.rtol = None if rtol is None else solver_rtol(solver, rtol)
+        if render_mode is not None:
+            V.choice("render_mode", render_mode, self.metadata["render_modes"])
         self.render_mode = render_mode
-
         self._p = M.pack(self.params, damper)
-        names = [n for n, _, _ in FULL_SENSORS] if sensors == "full" else list(CAR_SENSORS)
-        scale = {n: s for n, s, _ in FULL_SENSORS}
-        self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
-        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names], dtype=np.int64)
-        self._sensor_scale = np.array([scale[n] for n in names], dtype=np.float64)
-        n_act = len(self.action_inputs)
-        self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
-        n_obs = len(self.observation_names)
-        self.observation_space = spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), dtype=np.float32)
-
-        self._raw = np.zeros(len(FULL_SENSORS))
-        self._obs = np.zeros(n_obs)
-        self._out = np.empty(M.N_OUT)
-        self._u = np.zeros(M.N_INPUT)
-        self._last_action = np.zeros(n_act, dtype=np.float64)
+        self._init_spaces()
         self._solver = None
         self.road: Road | None = None
         self.speed = self.speed_range[0]
         self._history = None
         self._fig = None
 
-    # ------------------------------------------------------------------------------------------ validation
-    @staticmethod
-    def _check_number(name, value, lo, hi):
-        try:
-            v = float(value)
-        except (TypeError, ValueError):
-            raise ValueError(f"{name} = {value!r} must be a number") from None
-        if not (math.isfinite(v) and lo <= v <= hi):
-            raise ValueError(f"{name} = {value!r} is outside its valid range [{lo:g}, {hi:g}]")
-        return v
-
-    @classmethod
-    def _check_range(cls, name, value, lo, hi):
-        if not isinstance(value, (tuple, list)) or len(value) != 2:
-            raise ValueError(f"{name} = {value!r} must be a (low, high) pair")
-        a = cls._check_number(f"{name}[0]", value[0], lo, hi)
-        b = cls._check_number(f"{name}[1]", value[1], lo, hi)
-        if not a <= b:
-            raise ValueError(f"{name} = {value!r} must have low <= high")
-        return a, b
-
-    @staticmethod
-    def _parse_action_mode(mode):
-        if not isinstance(mode, str) or not mode:
-            raise ValueError(f"action_mode = {mode!r} must be a string such as 'load' or 'load+bypass'")
-        parts = mode.split("+")
-        if any(p not in ACTION_INPUTS for p in parts) or len(set(parts)) != len(parts):
-            raise ValueError(
-                f"action_mode = {mode!r} is not valid; combine {', '.join(ACTION_INPUTS)} with '+' (each once)"
-            )
-        return tuple(p for p in ACTION_INPUTS if p in parts)
-
-    @staticmethod
-    def _parse_classes(classes):
-        items = list(classes) if not isinstance(classes, str) else (["mixed"] if classes == "mixed" else list(classes))
-        out = []
-        for c in items:
-            c = c if c == "mixed" else str(c).upper()
-            if c != "mixed" and c not in ISO_CLASSES:
-                raise ValueError(f"road_classes entry {c!r} is not valid; use ISO classes A-H or 'mixed'")
-            out.append(c)
-        if not out:
-            raise ValueError("road_classes must name at least one class")
-        return tuple(out)
+    def _init_spaces(self):
+        names = [n for n, _, _ in FULL_SENSORS] if self.sensors == "full" else list(CAR_SENSORS)
+        self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
+        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names], dtype=np.int64)
+        self._sensor_scale = np.array([SENSOR_SCALE[n] for n in names], dtype=np.float64)
+        n_act = len(self.action_inputs)
+        self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
+        n_obs = len(self.observation_names)
+        self.observation_space = spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), dtype=np.float32)
+        self._raw = np.zeros(len(FULL_SENSORS))
+        self._obs = np.zeros(n_obs)
+        self._out = np.empty(M.N_OUT)
+        self._u = np.zeros(M.N_INPUT)
+        self._last_action = np.zeros(n_act, dtype=np.float64)
 
     # ------------------------------------------------------------------------------------------- episodes
     def _make_road(self, road_class: str, length: float) -> Road:
         rng = self.np_random
         if road_class == "mixed":
-            iso = [c for c in self.road_classes if c != "mixed"] or list("ABCD")
+            iso = [c for c in self.road_classes if c != "mixed"] or list(MIXED_CLASSES)
             n = max(2, math.ceil(length / self.mixed_segment))
             seq = [iso[int(i)] for i in rng.integers(0, len(iso), size=n)]
-            return Road.mixed(seq, segment_length=length / n, rng=rng, blend=min(2.0, 0.2 * length / n))
+            seg = length / n
+            return Road.mixed(seq, segment_length=seg, rng=rng, blend=min(MIXED_BLEND, MIXED_BLEND_SHARE * seg))
         return Road.iso8608(road_class, length, rng=rng)
 
-    def reset(self, *, seed=None, options=None):
-        super().reset(seed=seed)
-        options = dict(options or {})
-        unknown = set(options) - {"road_class", "speed", "road"}
-        if unknown:
-            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: road_class, speed, road")
-        if "speed" in options:
-            self.speed = self._check_number("speed", options["speed"], 1.0, 60.0)
-        else:
-            lo, hi = self.speed_range
-            self.speed = float(self.np_random.uniform(lo, hi)) if hi > lo else lo
+    def warmup_schedule(self, speed: float | None = None) -> tuple[int, float]:
+        """The warm-up at ``speed`` [m/s] (default: the current episode's): how many intervals and how long
+        [s] the held inputs drive the car before the first observation (``warmup_distance`` / speed, in
+        intervals of about ``control_interval``)."""
+        speed = self.speed if speed is None else speed
+        t_w = self.warmup_distance / speed
+        return (max(1, int(round(t_w / self.dt))) if t_w > 0 else 0), t_w
+
+    def _episode_road(self, options: dict) -> Road:
         needed = self.warmup_distance + self.episode_length + 2.0 * self.speed * self.dt
         if "road" in options:
             road = options["road"]
@@ -310,45 +285,48 @@ class RHESEnv(gym.Env):
             if road.length < self.warmup_distance + self.speed * self.dt:
                 raise ValueError(f"options['road'] is {road.length:g} m long, shorter than the warm-up plus one step")
             self.road_class = road.road_class or road.kind
+            return road
+        cls = options.get("road_class")
+        if cls is None:
+            cls = self.road_classes[int(self.np_random.integers(len(self.road_classes)))]
+        elif cls != "mixed":
+            cls = parse_road_classes([cls], "options['road_class']")[0]
+        self.road_class = cls
+        return self._make_road(cls, needed)
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        if options is not None and not isinstance(options, dict):
+            raise ValueError(f"options = {options!r} must be a dict with keys among {', '.join(RESET_OPTIONS)}")
+        options = dict(options or {})
+        unknown = set(options) - set(RESET_OPTIONS)
+        if unknown:
+            raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {', '.join(RESET_OPTIONS)}")
+        if "speed" in options:
+            self.speed = V.number("options['speed']", options["speed"], *SPEED_RANGE, "m/s")
         else:
-            cls = options.get("road_class")
-            if cls is None:
-                cls = self.road_classes[int(self.np_random.integers(len(self.road_classes)))]
-            elif cls != "mixed":
-                cls = self._parse_classes([cls])[0]
-            road = self._make_road(cls, needed)
-            self.road_class = cls
+            lo, hi = self.speed_range
+            self.speed = float(self.np_random.uniform(lo, hi)) if hi > lo else lo
+        road = self._episode_road(options)
         self.road = road
         self._norm = Normalisers(road, self.speed, self.params.car)
         # episode ends when the car reaches the end of the road, or episode_length after the warm-up
         self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
                           road.x_start + self.warmup_distance + self.episode_length)
         self._solver = make_solver(self.solver_name, self._p, road, self.speed, self.rtol)
-        self._t = 0.0
-        x0 = M.initial_state(self._p, valve=self.valve, bypass=self.bypass)
-        self._solver.reset(x0, 0.0)
+        self._solver.reset(M.initial_state(self._p, valve=self.valve, bypass=self.bypass), 0.0)
         self._cmd = [self.load, self.valve, self.bypass]
         self._last_action = self.action_of(*self._cmd)
-        if self.warmup_distance > 0:
-            t_w = self.warmup_distance / self.speed
-            n = max(1, int(round(t_w / self.dt)))
-            for k in range(n):
-                self._solver.advance((k + 1) * t_w / n, *self._cmd)
-            self._t = t_w
+        n_w, t_w = self.warmup_schedule()
+        for k in range(n_w):
+            self._solver.advance((k + 1) * t_w / n_w, *self._cmd)
+        self._t = t_w
         self._solver.q[:] = 0.0
-        self._take_penetration()
+        self._solver.max_penetration()
         self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
         obs = self._observe()
         info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": road.length}
         return obs, info
-
-    def _take_penetration(self):
-        """Deepest end-stop penetration [m] in the last interval: at every step of the fast solver; at the
-        interval's end (after ``_observe``) for the reference solver."""
-        take = getattr(self._solver, "take_max_penetration", None)
-        if take is not None:
-            return take()
-        return max(self._out[M.O_PEN], 0.0) if self._solver.t > 0 else 0.0
 
     def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:
         """The action (float64, one entry per input of ``action_mode``) that commands this load [ohm] and
@@ -365,21 +343,55 @@ class RHESEnv(gym.Env):
         return a
 
     def _apply_action(self, action):
+        """Check the whole action before any of it takes effect, then map it onto the commands."""
         a = np.asarray(action, dtype=np.float64).reshape(-1)
         if a.shape[0] != len(self.action_inputs):
             raise ValueError(f"action has {a.shape[0]} entries; action_mode {self.action_mode!r} takes "
                              f"{len(self.action_inputs)} in [-1, 1]")
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"action = {a.tolist()!r} contains NaN or inf; valid range is [-1, 1]")
         lo, hi = self.load_range
         for i, name in enumerate(self.action_inputs):
             v = float(a[i])
-            if not math.isfinite(v):
-                raise ValueError(f"action = {a.tolist()!r} contains NaN or inf; valid range is [-1, 1]")
             v = -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)  # documented: out-of-range actions are clipped
             self._last_action[i] = v
             if name == "load":
                 self._cmd[0] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
             else:
                 self._cmd[ACTION_INPUTS.index(name)] = (v + 1.0) / 2.0
+
+    def _advance(self, t1):
+        """Advance the solver to ``t1`` [s]; the state and, if the solver failed, why."""
+        try:
+            return self._solver.advance(t1, *self._cmd), None
+        except FloatingPointError as exc:
+            return self._solver.x, f"solver failure: {exc}"
+
+    def _termination(self, x, pen, failure):
+        """Why the physics ends the episode at this step, or None."""
+        if failure is not None:
+            return failure
+        if not np.all(np.isfinite(x)):
+            return "non-finite state"
+        if max(self._out[M.O_PA], self._out[M.O_PB], self._out[M.O_PM]) > P_MAX_VALID:
+            return "pressure above 400 bar (outside the model's validity)"
+        if pen > self.params.car.hard_penetration:
+            return "hard end-stop impact"
+        return None
+
+    def _reward(self, power, accel_ms, hard):
+        """The named terms of the step and the reward they make (``rewards.RewardSpec``)."""
+        spec = self.reward_spec
+        if math.isfinite(power) and math.isfinite(accel_ms):
+            terms = step_terms(power_w=power, accel_ms=accel_ms, travel_m=self._out[M.O_TRAVEL], hard_impact=hard,
+                               normalisers=self._norm, end_stop_penalty=spec.end_stop_penalty)
+        else:  # only outside the model's validity, where the step terminates
+            terms = {k: 0.0 for k in REWARD_TERMS}
+            terms["end_stop"] = -spec.end_stop_penalty
+        reward = spec.combine(terms)
+        if spec.mode == "constrained":
+            terms["comfort_excess"] = -spec.comfort_excess(terms)
+        return reward, terms
 
     def step(self, action):
         if self._solver is None:
@@ -388,43 +400,33 @@ class RHESEnv(gym.Env):
         t1 = self._t + self.dt
         q = self._solver.q
         q.fill(0.0)
-        termination = None
-        try:
-            x = self._solver.advance(t1, *self._cmd)
-        except FloatingPointError as exc:
-            termination = f"solver failure: {exc}"
-            x = self._solver.x
+        x, failure = self._advance(t1)
         self._t = t1
         x_pos = self.road.x_start + self.speed * t1
-        p_road, a_ref = self._norm.road_power, self._norm.passive_accel
         energy_reg = float(q[M.E_REGEN])
         actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
                                             + self._cmd[2] * ("bypass" in self.action_inputs))
         power = energy_reg / self.dt - actuation
         accel_ms = max(float(q[M.Q_ACC2]) / self.dt, 0.0)
         obs = self._observe()
-        pen = self._take_penetration()
-        if termination is None:
-            if not np.all(np.isfinite(x)):
-                termination = "non-finite state"
-            elif max(self._out[M.O_PA], self._out[M.O_PB], self._out[M.O_PM]) > P_MAX_VALID:
-                termination = "pressure above 400 bar (outside the model's validity)"
-            elif pen > self.params.car.hard_penetration:
-                termination = "hard end-stop impact"
-        hard = termination == "hard end-stop impact"
-        terms = step_terms(power, accel_ms, self._out[M.O_TRAVEL], hard, p_road, a_ref, self.end_stop_penalty)
-        if not math.isfinite(power) or not math.isfinite(accel_ms):
-            terms = {k: 0.0 for k in REWARD_TERMS}
-            terms["end_stop"] = -self.end_stop_penalty
-        if self.reward_mode == "weighted":
-            reward = sum(self.weights[k] * v for k, v in terms.items())
-        else:
-            excess = max(0.0, -terms["comfort"] - self.comfort_limit**2)
-            terms["comfort_excess"] = -excess
-            reward = terms["power"] - self.constraint_penalty * excess + terms["end_stop"]
+        pen = self._solver.max_penetration()
+        termination = self._termination(x, pen, failure)
+        reward, terms = self._reward(power, accel_ms, termination == "hard end-stop impact")
         terminated = termination is not None
         truncated = (not terminated) and x_pos >= self._x_end - 1e-9
-        info = {
+        info = self._info(terms, power, energy_reg, accel_ms, pen, x_pos)
+        if terminated:
+            info["termination"] = termination
+        if self._history is not None:
+            self._history["t"].append(t1)
+            self._history["power"].append(power)
+            self._history["accel"].append(float(self._out[M.O_ACC]))
+            if self.render_mode == "human":
+                self.render()
+        return obs, float(reward), terminated, truncated, info
+
+    def _info(self, terms, power, energy_reg, accel_ms, pen, x_pos) -> dict:
+        return {
             "rewards": terms,
             "power_w": power,
             "regenerated_power_w": energy_reg / self.dt,
@@ -436,20 +438,11 @@ class RHESEnv(gym.Env):
             "load_ohm": self._cmd[0],
             "valve": self._cmd[1],
             "bypass": self._cmd[2],
-            "road_power_w": p_road,
-            "passive_accel_rms_mps2": a_ref,
+            "road_power_w": self._norm.road_power,
+            "passive_accel_rms_mps2": self._norm.passive_accel,
             "road_class": self.road.class_at(x_pos) if self.road.kind == "mixed" else self.road_class,
             "speed_mps": self.speed,
         }
-        if terminated:
-            info["termination"] = termination
-        if self._history is not None:
-            self._history["t"].append(t1)
-            self._history["power"].append(power)
-            self._history["accel"].append(float(self._out[M.O_ACC]))
-            if self.render_mode == "human":
-                self.render()
-        return obs, float(reward), terminated, truncated, info
 
     def _observe(self):
         obs = self._obs

@@ -24,16 +24,23 @@ import math
 import numpy as np
 from numba import njit
 
+from . import validation
 from .params import RHESParams
 
 # ---------------------------------------------------------------------------------------------------------
 # State layout
 X_S, V_S, X_US, V_US, Z_A, Z_B, Z_M, V_ACF, OMEGA, CURRENT, VALVE, BYPASS = range(12)
 N_STATE = 12
+# Typical magnitudes of the state (x in m, v in m/s, z in -, V_acf in m^3, omega in rad/s, I in A, valves in
+# -): the solvers' absolute tolerances are their rtol times these.
+STATE_SCALE = np.array([1e-2, 1e-1, 1e-2, 1e-1, 1.0, 1.0, 1.0, 1e-5, 1e2, 1.0, 1.0, 1.0])
 STATE_NAMES = (
     "x_s [m]", "v_s [m/s]", "x_us [m]", "v_us [m/s]", "z_A [-]", "z_B [-]", "z_m [-]",
     "V_acf [m^3]", "omega [rad/s]", "I [A]", "valve [-]", "bypass [-]",
 )
+
+# The suspension between body and wheel: the RHES, or the passive damper of Table 2 on the same car
+DAMPERS = ("rhes", "passive")
 
 # Inputs u
 U_W, U_WD, U_WDD, U_RL, U_VALVE, U_BYPASS = range(6)
@@ -79,8 +86,7 @@ def _series_s(y: float) -> float:
 
 def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     """Flatten a parameter set into the float vector the compiled kernel reads (SI units throughout)."""
-    if damper not in ("rhes", "passive"):
-        raise ValueError(f"damper = {damper!r} is not valid; choose 'rhes' or 'passive'")
+    validation.choice("damper", damper, DAMPERS)
     car, cyl, val, acc, mot, gen = (
         params.car, params.cylinder, params.valves, params.accumulator, params.motor, params.generator,
     )
@@ -163,7 +169,8 @@ def z_of_pressure(pressure: float, params_vec: np.ndarray) -> float:
 
 
 # ---------------------------------------------------------------------------------------------------------
-# Orifice law (eqs. 8, 9, 15) regularised near zero pressure drop (docs/MODEL.md)
+# Component laws: orifices and check valves (eqs. 8, 9, 15, regularised near zero pressure drop as in
+# docs/MODEL.md), end stops, the accumulator's gas (eqs. 12-14)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -217,10 +224,317 @@ def _check_valve(dp, k, plam, psw):
     return q * s, dq * s + q * ds
 
 
-# Basis of the analytic Jacobian: partials are first taken with respect to these physical variables,
-# then mapped onto the state (X = x_s - x_us, P_i = P(g_i)).
+@njit(cache=True, error_model="numpy", inline="always")
+def _clip01(a):
+    return 0.0 if a < 0.0 else (1.0 if a > 1.0 else a)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def end_stop_penetrations(defl, p):
+    """Penetrations [m] (>= 0) into the extension and the compression end stop at deflection ``defl`` [m]."""
+    de = defl - p[P_XEXT]
+    de = de if de > 0.0 else 0.0
+    dc = p[P_XCOMP] - defl
+    dc = dc if dc > 0.0 else 0.0
+    return de, dc
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def end_stop_penetration(defl, p):
+    """Deepest end-stop penetration [m] (>= 0) at deflection ``defl`` [m]: what a hard impact is judged by."""
+    de, dc = end_stop_penetrations(defl, p)
+    return de if de > dc else dc
+
+
+# ---------------------------------------------------------------------------------------------------------
+# Subsystems of the right-hand side. Each returns its flows or forces with their partial derivatives, which
+# ``evaluate`` assembles; the partials are taken with respect to this basis of physical variables and then
+# mapped onto the state (X = x_s - x_us, P_i = P(z_i)).
 _B_X, _B_XD, _B_XUS, _B_PA, _B_PB, _B_PM, _B_VACF, _B_OM, _B_I, _B_AV, _B_BP = range(11)
 _NB = 11
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _end_stops(defl, rate, p):
+    """Elastomer bump stops at both ends of the stroke, then the metal end: force [N] resisting extension,
+    its partials in deflection and rate, the two penetrations [m] and the damping per penetration."""
+    de, dc = end_stop_penetrations(defl, p)
+    lb = p[P_LBUMP]
+    cb = p[P_CBUMP] / lb
+    f_el_e, k_el_e = _stop_spring(de, p[P_KBUMP], p[P_KEND], lb)
+    f_el_c, k_el_c = _stop_spring(dc, p[P_KBUMP], p[P_KEND], lb)
+    f_es = f_el_e - f_el_c + cb * (de + dc) * rate
+    dfes_dx = k_el_e + k_el_c + cb * rate * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0))
+    dfes_dxd = cb * (de + dc)
+    return f_es, dfes_dx, dfes_dxd, de, dc, cb
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _chamber_volumes(defl, p):
+    """Chamber volumes [m^3] of eq. (5) plus the dead volume, and their slopes in deflection."""
+    aa, ab = p[P_AA], p[P_AB]
+    va = aa * (p[P_X0] - defl) + p[P_VDEAD]  # eq. (5) plus dead volume
+    vb = ab * (p[P_XB0] + defl) + p[P_VDEAD]  # eq. (5) plus dead volume
+    floor = 0.1 * p[P_VDEAD]  # only reached far outside the documented validity (end stops crushed)
+    dva = -aa
+    dvb = ab
+    if va < floor:
+        va, dva = floor, 0.0
+    if vb < floor:
+        vb, dvb = floor, 0.0
+    return va, dva, vb, dvb
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _valve_flows(pa, pb, pm, p):
+    """The four check valves [m^3/s] and their slopes in their own pressure drop."""
+    kcv, plam, psw, pr = p[P_KCV], p[P_PLAM], p[P_PSW], p[P_PR]
+    qa_in, dqa_in = _check_valve(pr - pa, kcv, plam, psw)  # eq. (9)
+    qa_out, dqa_out = _check_valve(pa - pm, kcv, plam, psw)  # eq. (8)
+    qb_in, dqb_in = _check_valve(pr - pb, kcv, plam, psw)  # eq. (9)
+    qb_out, dqb_out = _check_valve(pb - pm, kcv, plam, psw)  # eq. (8)
+    return qa_in, dqa_in, qa_out, dqa_out, qb_in, dqb_in, qb_out, dqb_out
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _accumulator_port(pm, vacf, av, p):
+    """Flow into the accumulator [m^3/s] through its valve of opening ``av`` (eq. 15, regularised), its
+    partials in P_m, V_acf and the opening; the port's pressure drop [Pa] and dP_ac/dV_acf (eq. 13)."""
+    psw = p[P_PSW]
+    vacf_p = vacf if vacf > 0.0 else 0.0
+    vgas, pac = _accumulator(vacf, p)
+    dpac = p[P_KAPPA] * pac / vgas  # dP_ac/dV_acf, eq. (13)
+    dp_ac = pm - pac
+    h_ac, dh_ac = _orifice(dp_ac, p[P_KAC], p[P_PLAM])  # eq. (15), regularised
+    th = _tanh(dp_ac / psw)
+    s_ac = 0.5 * (1.0 + th)
+    ds_ac = 0.5 * (1.0 - th * th) / psw
+    ve = p[P_VEMPTY]
+    phi = vacf_p / (vacf_p + ve)  # an empty accumulator cannot discharge
+    dphi = ve / ((vacf_p + ve) * (vacf_p + ve)) if vacf > 0.0 else 0.0
+    gate = s_ac + (1.0 - s_ac) * phi
+    q_ac = av * h_ac * gate
+    dqac_dpm = av * (dh_ac * gate + h_ac * ds_ac * (1.0 - phi))
+    dqac_dv = -dqac_dpm * dpac + av * h_ac * (1.0 - s_ac) * dphi
+    dqac_dav = h_ac * gate
+    return q_ac, dqac_dpm, dqac_dv, dqac_dav, dp_ac, dpac
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _motor(pm, om, p):
+    """Motor and pipe in series (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot with
+    dP_mot = P_m - P_r - R_pl Q_m; the torque of eq. (21) with a mechanical loss that never creates energy
+    (eta_m when the fluid drives the shaft, 1/eta_m when the shaft drives the fluid, blended over
+    p_mech_blend watts of hydraulic power). Returns the flow, the pressure drop, the torque, their partials
+    in P_m and omega, and the hydraulic power with its blend (for the loss and its partials)."""
+    dr, klk, rpl, pr = p[P_DR], p[P_KLK], p[P_RPL], p[P_PR]
+    kvol = p[P_KVOL]  # 1, or 1 / eta_v for eq. (24) read literally (a sensitivity run)
+    den = 1.0 + klk * rpl
+    dpr = pm - pr
+    q_m = (kvol * dr * om + klk * dpr) / den
+    dpmot = dpr - rpl * q_m
+    dqm_dpm, dqm_dom = klk / den, kvol * dr / den
+    ddp_dpm, ddp_dom = 1.0 / den, -rpl * kvol * dr / den
+    ph = dr * dpmot * om
+    xm = ph / p[P_PMB]
+    thm = _tanh(xm)
+    eta = p[P_ETAM]
+    cf = (1.0 - eta) if xm >= 0.0 else (1.0 / eta - 1.0)
+    t_m = dr * dpmot * (1.0 - cf * thm)  # eq. (21)
+    sech2 = 1.0 - thm * thm
+    dtm_ddp = dr * (1.0 - cf * thm) - dr * dpmot * cf * sech2 * dr * om / p[P_PMB]
+    dtm_dom_direct = -dr * dpmot * cf * sech2 * dr * dpmot / p[P_PMB]
+    dtm_dpm = dtm_ddp * ddp_dpm
+    dtm_dom = dtm_ddp * ddp_dom + dtm_dom_direct
+    return q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, t_m, dtm_dpm, dtm_dom, ph, cf, thm, xm * sech2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _bypass(pm, opening, p):
+    """Bypass valve (extension beyond the paper), motor line -> return at ``opening`` of its full area: the
+    flow [m^3/s], the full-open orifice's flow and slope, the clipped opening and the pressure drop [Pa]."""
+    dpr = pm - p[P_PR]
+    bp = _clip01(opening)
+    h_bp, dh_bp = _orifice(dpr, p[P_KBP], p[P_PLAM])
+    return bp * h_bp, h_bp, dh_bp, bp, dpr
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _node_balances(rate, vacf, valves, acc, motor, byp, p):
+    """Net inflow minus dV/dt of chambers A, B and the motor line (eqs. 10, 26 with dP = beta dg) and the
+    motor-line volume of eq. (27)."""
+    qa_in, _, qa_out, _, qb_in, _, qb_out, _ = valves
+    n_a = qa_in - qa_out + p[P_AA] * rate  # eq. (10), A: V_A = A_A (X0 - X)
+    n_b = qb_in - qb_out - p[P_AB] * rate  # eq. (10), B: V_B = A_B (X0 + X)
+    vm = p[P_VPL] + (vacf if vacf > 0.0 else 0.0)  # eq. (27)
+    n_m = qa_out + qb_out - acc[0] - motor[0] - byp[0]  # eq. (26)
+    return n_a, n_b, vm, n_m
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _jacobian_mechanics(d, p, passive, kc, stops):
+    """Partials of the body and wheel accelerations of eq. (3) in the basis."""
+    _, dfes_dx, dfes_dxd, _, _, _ = stops
+    ms, mus = p[P_MS], p[P_MUS]
+    dfd_dxd = p[P_C] if passive else 0.0
+    dfd_dpa = 0.0 if passive else p[P_AA]
+    dfd_dpb = 0.0 if passive else -p[P_AB]
+    d[V_S, _B_X] = (-p[P_KS] - dfes_dx) / ms
+    d[V_S, _B_XD] = (-dfd_dxd - dfes_dxd) / ms
+    d[V_S, _B_PA] = -dfd_dpa / ms
+    d[V_S, _B_PB] = -dfd_dpb / ms
+    d[V_US, _B_X] = (p[P_KS] + dfes_dx) / mus
+    d[V_US, _B_XD] = (dfd_dxd + dfes_dxd) / mus
+    d[V_US, _B_XUS] = -kc / mus
+    d[V_US, _B_PA] = dfd_dpa / mus
+    d[V_US, _B_PB] = dfd_dpb / mus
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _jacobian_nodes(d, p, rl, vacf, vols, valves, acc, motor, byp, nodes):
+    """Partials of dg/dt of the chambers and the motor line (``_to_state`` scales them to dz/dt), of the
+    accumulator's volume, the shaft, the current and the two valve lags, in the basis."""
+    va, dva, vb, dvb = vols
+    _, dqa_in, _, dqa_out, _, dqb_in, _, dqb_out = valves
+    _, dqac_dpm, dqac_dv, dqac_dav, _, _ = acc
+    _, _, dqm_dpm, dqm_dom, _, _, _, dtm_dpm, dtm_dom, _, _, _, _ = motor
+    _, h_bp, dh_bp, bp, _ = byp
+    n_a, n_b, vm, n_m = nodes
+    aa, ab, tauv = p[P_AA], p[P_AB], p[P_TAUV]
+    d[Z_A, _B_PA] = (-dqa_in - dqa_out) / va
+    d[Z_A, _B_PM] = dqa_out / va
+    d[Z_A, _B_X] = -n_a * dva / (va * va)
+    d[Z_A, _B_XD] = aa / va
+    d[Z_B, _B_PB] = (-dqb_in - dqb_out) / vb
+    d[Z_B, _B_PM] = dqb_out / vb
+    d[Z_B, _B_X] = -n_b * dvb / (vb * vb)
+    d[Z_B, _B_XD] = -ab / vb
+    dnm_dpm = -dqa_out - dqb_out - dqac_dpm - dqm_dpm - bp * dh_bp
+    d[Z_M, _B_PA] = dqa_out / vm
+    d[Z_M, _B_PB] = dqb_out / vm
+    d[Z_M, _B_PM] = dnm_dpm / vm
+    d[Z_M, _B_VACF] = -dqac_dv / vm - (n_m / (vm * vm) if vacf > 0.0 else 0.0)
+    d[Z_M, _B_OM] = -dqm_dom / vm
+    d[Z_M, _B_AV] = -dqac_dav / vm
+    d[Z_M, _B_BP] = -h_bp / vm
+    d[V_ACF, _B_PM] = dqac_dpm
+    d[V_ACF, _B_VACF] = dqac_dv
+    d[V_ACF, _B_AV] = dqac_dav
+    d[OMEGA, _B_PM] = dtm_dpm / p[P_J]
+    d[OMEGA, _B_OM] = (dtm_dom - p[P_CVISC]) / p[P_J]
+    d[OMEGA, _B_I] = -p[P_KG] / p[P_J]
+    if rl < 1e300:  # an open circuit carries no current
+        d[CURRENT, _B_OM] = p[P_KG] / p[P_LIN]
+        d[CURRENT, _B_I] = -(p[P_RIN] + rl) / p[P_LIN]
+    d[VALVE, _B_AV] = -1.0 / tauv
+    d[BYPASS, _B_BP] = -1.0 / tauv
+    return dnm_dpm
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _jacobian_power(dq, p, rl, om, cur, pressures, valves, acc, motor, byp, nodes, dnm_dpm):
+    """Partials of the RHES's power flows in the basis."""
+    pa, pb, pm = pressures
+    qa_in, dqa_in, qa_out, dqa_out, qb_in, dqb_in, qb_out, dqb_out = valves
+    q_ac, dqac_dpm, dqac_dv, dqac_dav, dp_ac, dpac = acc
+    q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, _, _, _, _, cf, thm, xsech = motor
+    q_bp, h_bp, dh_bp, bp, dpr = byp
+    n_a, n_b, _, n_m = nodes
+    aa, ab, pr, dr, klk, rpl, kvol = p[P_AA], p[P_AB], p[P_PR], p[P_DR], p[P_KLK], p[P_RPL], p[P_KVOL]
+    if rl < 1e300:
+        dq[E_REGEN, _B_I] = 2.0 * cur * rl
+    dq[E_COPPER, _B_I] = 2.0 * cur * p[P_RIN]
+    dq[E_FRICTION, _B_OM] = 2.0 * p[P_CVISC] * om
+    dphi_dph = cf * (thm + xsech)
+    dq[E_MOTOR_MECH, _B_PM] = dphi_dph * dr * om * ddp_dpm
+    dq[E_MOTOR_MECH, _B_OM] = dphi_dph * dr * (dpmot + om * ddp_dom)
+    dq[E_LEAKAGE, _B_PM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dpm
+    dq[E_LEAKAGE, _B_OM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dom + (kvol - 1.0) * dr * dpmot
+    dq[E_PIPE, _B_PM] = 2.0 * rpl * q_m * dqm_dpm
+    dq[E_PIPE, _B_OM] = 2.0 * rpl * q_m * dqm_dom
+    dq[E_CHECK_VALVES, _B_PA] = -qa_in - (pr - pa) * dqa_in + qa_out + (pa - pm) * dqa_out
+    dq[E_CHECK_VALVES, _B_PB] = -qb_in - (pr - pb) * dqb_in + qb_out + (pb - pm) * dqb_out
+    dq[E_CHECK_VALVES, _B_PM] = -qa_out - (pa - pm) * dqa_out - qb_out - (pb - pm) * dqb_out
+    dq[E_ACC_PORT, _B_PM] = q_ac + dp_ac * dqac_dpm
+    dq[E_ACC_PORT, _B_VACF] = -dpac * q_ac + dp_ac * dqac_dv
+    dq[E_ACC_PORT, _B_AV] = dp_ac * dqac_dav
+    dq[E_BYPASS, _B_PM] = q_bp + dpr * bp * dh_bp
+    dq[E_BYPASS, _B_BP] = dpr * h_bp
+    # compressibility: sum (P_i - P_r) N_i
+    dq[E_COMPRESSIBILITY, _B_PA] = n_a + (pa - pr) * (-dqa_in - dqa_out) + (pm - pr) * dqa_out
+    dq[E_COMPRESSIBILITY, _B_PB] = n_b + (pb - pr) * (-dqb_in - dqb_out) + (pm - pr) * dqb_out
+    dq[E_COMPRESSIBILITY, _B_PM] = (pa - pr) * dqa_out + (pb - pr) * dqb_out + n_m + (pm - pr) * dnm_dpm
+    dq[E_COMPRESSIBILITY, _B_XD] = (pa - pr) * aa - (pb - pr) * ab
+    dq[E_COMPRESSIBILITY, _B_VACF] = (pm - pr) * -dqac_dv
+    dq[E_COMPRESSIBILITY, _B_OM] = -(pm - pr) * dqm_dom
+    dq[E_COMPRESSIBILITY, _B_AV] = -(pm - pr) * dqac_dav
+    dq[E_COMPRESSIBILITY, _B_BP] = -(pm - pr) * h_bp
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _map_row(d, r, out, ba, bb, bm):
+    out[r, X_S] = d[r, _B_X]
+    out[r, X_US] = -d[r, _B_X] + d[r, _B_XUS]
+    out[r, V_S] = d[r, _B_XD]
+    out[r, V_US] = -d[r, _B_XD]
+    out[r, Z_A] = d[r, _B_PA] * ba
+    out[r, Z_B] = d[r, _B_PB] * bb
+    out[r, Z_M] = d[r, _B_PM] * bm
+    out[r, V_ACF] = d[r, _B_VACF]
+    out[r, OMEGA] = d[r, _B_OM]
+    out[r, CURRENT] = d[r, _B_I]
+    out[r, VALVE] = d[r, _B_AV]
+    out[r, BYPASS] = d[r, _B_BP]
+
+
+@njit(cache=True, error_model="numpy")
+def _jacobian(wk, jac, jq, ft, qt, f, x, u, p, stops, kc, f_dyn, acc_s, fluid, hyd):
+    """The analytic Jacobians of ``evaluate`` (``jac`` = df/dx, ``jq`` = d(integrands)/dx) and the explicit
+    time derivatives through the road (``ft``, ``qt``): partials in the basis first, then mapped onto the
+    state, dP_i/dz_i = beta_i K e^y_i, with d/dz of the 1/(K e^y) factor of the node equations."""
+    passive = p[P_PASSIVE] > 0.5
+    rate, wd, wdd, rl = x[V_S] - x[V_US], u[U_WD], u[U_WDD], u[U_RL]
+    _, _, _, de, dc, cb = stops
+    pa, ba, ya, pb, bb, yb, pm, bm, ym, ka, kb, km = fluid
+    wk[:, :] = 0.0
+    d = wk[:N_STATE]
+    dq = wk[N_STATE:]
+    _jacobian_mechanics(d, p, passive, kc, stops)
+    if passive:
+        dq[E_PASSIVE, _B_XD] = 2.0 * p[P_C] * rate
+    else:
+        vols, valves, acc, motor, byp, nodes = hyd
+        dnm_dpm = _jacobian_nodes(d, p, rl, x[V_ACF], vols, valves, acc, motor, byp, nodes)
+        _jacobian_power(dq, p, rl, x[OMEGA], x[CURRENT], (pa, pb, pm), valves, acc, motor, byp, nodes, dnm_dpm)
+    dq[E_ROAD, _B_XUS] = -kc * wd
+    dq[E_BUMP, _B_X] = cb * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0)) * rate * rate
+    dq[E_BUMP, _B_XD] = 2.0 * cb * (de + dc) * rate
+    sa, sb, sm = ba / ka, bb / kb, bm / km
+    for r in range(N_STATE):
+        _map_row(d, r, jac, sa, sb, sm)
+    if not passive:
+        for j in range(N_STATE):
+            jac[Z_A, j] *= ka
+            jac[Z_B, j] *= kb
+            jac[Z_M, j] *= km
+        jac[Z_A, Z_A] -= f[Z_A] * ya  # d/dz of the 1/(K e^y) factor
+        jac[Z_B, Z_B] -= f[Z_B] * yb
+        jac[Z_M, Z_M] -= f[Z_M] * ym
+    jac[X_S, V_S] = 1.0
+    jac[X_US, V_US] = 1.0
+    for r in range(N_POWER):
+        _map_row(dq, r, jq, sa, sb, sm)
+    for j in range(N_STATE):
+        jq[Q_ACC2, j] = 2.0 * acc_s * jac[V_S, j]
+        jq[Q_TYRE2, j] = 0.0
+    jq[Q_TYRE2, X_US] = -2.0 * f_dyn * kc
+    for i in range(N_STATE):
+        ft[i] = 0.0
+    for i in range(N_QUAD):
+        qt[i] = 0.0
+    ft[V_US] = kc * wd / p[P_MUS]
+    qt[E_ROAD] = kc * wd * wd + f_dyn * wdd
+    qt[Q_TYRE2] = 2.0 * f_dyn * kc * wd
 
 
 @njit(cache=True, error_model="numpy")
@@ -234,33 +548,17 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     acceleration [m/s^2], the damping force [N] and the end-stop penetration [m].
     """
     passive = p[P_PASSIVE] > 0.5
-    aa, ab, pr = p[P_AA], p[P_AB], p[P_PR]
-    xs, vs, xus, vus = x[X_S], x[V_S], x[X_US], x[V_US]
-    defl = xs - xus  # eq. (4), positive in extension
-    rate = vs - vus
-    w, wd, wdd = u[U_W], u[U_WD], u[U_WDD]
+    defl = x[X_S] - x[X_US]  # eq. (4), positive in extension
+    rate = x[V_S] - x[V_US]
     rl = u[U_RL]
     open_circuit = not (rl < 1e300)
-
-    # --- Tyre: unilateral contact (pushes, never pulls), dynamic load F_t - M g -------------------------
-    dt = p[P_DT0] + w - xus
-    contact = dt > 0.0
-    f_tyre = p[P_KT] * dt if contact else 0.0
-
-    # --- End stops: elastomer bump stops at both ends of the stroke, then the metal end ------------------
-    de = defl - p[P_XEXT]
-    de = de if de > 0.0 else 0.0
-    dc = p[P_XCOMP] - defl
-    dc = dc if dc > 0.0 else 0.0
-    lb = p[P_LBUMP]
-    cb = p[P_CBUMP] / lb
-    f_el_e, k_el_e = _stop_spring(de, p[P_KBUMP], p[P_KEND], lb)
-    f_el_c, k_el_c = _stop_spring(dc, p[P_KBUMP], p[P_KEND], lb)
-    f_es = f_el_e - f_el_c + cb * (de + dc) * rate
-    dfes_dx = k_el_e + k_el_c + cb * rate * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0))
-    dfes_dxd = cb * (de + dc)
-
-    # --- Hydraulics ------------------------------------------------------------------------------------------
+    om, cur, vacf = x[OMEGA], x[CURRENT], x[V_ACF]
+    # Tyre: unilateral contact (pushes, never pulls); the dynamic load F_t - M g
+    dt = p[P_DT0] + u[U_W] - x[X_US]
+    f_tyre = p[P_KT] * dt if dt > 0.0 else 0.0
+    kc = p[P_KT] if dt > 0.0 else 0.0
+    stops = _end_stops(defl, rate, p)
+    f_es, _, _, de, dc, cb = stops
     pa, ba, ya = eos_pressure(x[Z_A], p)
     pb, bb, yb = eos_pressure(x[Z_B], p)
     pm, bm, ym = eos_pressure(x[Z_M], p)
@@ -268,261 +566,64 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     ka = 1.0 / (p[P_EOSK] * math.exp(ya))
     kb = 1.0 / (p[P_EOSK] * math.exp(yb))
     km = 1.0 / (p[P_EOSK] * math.exp(ym))
-    va = aa * (p[P_X0] - defl) + p[P_VDEAD]  # eq. (5) plus dead volume
-    vb = ab * (p[P_XB0] + defl) + p[P_VDEAD]  # eq. (5) plus dead volume
-    floor = 0.1 * p[P_VDEAD]  # only reached far outside the documented validity (end stops crushed)
-    dva = -aa
-    dvb = ab
-    if va < floor:
-        va, dva = floor, 0.0
-    if vb < floor:
-        vb, dvb = floor, 0.0
-
-    kcv, plam, psw = p[P_KCV], p[P_PLAM], p[P_PSW]
-    qa_in, dqa_in = _check_valve(pr - pa, kcv, plam, psw)  # eq. (9)
-    qa_out, dqa_out = _check_valve(pa - pm, kcv, plam, psw)  # eq. (8)
-    qb_in, dqb_in = _check_valve(pr - pb, kcv, plam, psw)  # eq. (9)
-    qb_out, dqb_out = _check_valve(pb - pm, kcv, plam, psw)  # eq. (8)
-
-    # Accumulator (eqs. 12-15): state V_acf; P_ac from the adiabatic law consistent with eq. (13)
-    vacf = x[V_ACF]
-    vacf_p = vacf if vacf > 0.0 else 0.0
-    vgas, pac = _accumulator(vacf, p)
-    kap = p[P_KAPPA]
-    dpac = kap * pac / vgas  # dP_ac/dV_acf, eq. (13)
-    av = x[VALVE]
-    av = 0.0 if av < 0.0 else (1.0 if av > 1.0 else av)
-    dp_ac = pm - pac
-    h_ac, dh_ac = _orifice(dp_ac, p[P_KAC], plam)  # eq. (15), regularised
-    th = _tanh(dp_ac / psw)
-    s_ac = 0.5 * (1.0 + th)
-    ds_ac = 0.5 * (1.0 - th * th) / psw
-    ve = p[P_VEMPTY]
-    phi = vacf_p / (vacf_p + ve)  # an empty accumulator cannot discharge
-    dphi = ve / ((vacf_p + ve) * (vacf_p + ve)) if vacf > 0.0 else 0.0
-    gate = s_ac + (1.0 - s_ac) * phi
-    q_ac = av * h_ac * gate
-    dqac_dpm = av * (dh_ac * gate + h_ac * ds_ac * (1.0 - phi))
-    dqac_dv = -dqac_dpm * dpac + av * h_ac * (1.0 - s_ac) * dphi
-    dqac_dav = h_ac * gate
-
-    # Motor and pipe (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot, dP_mot = P_m - P_r - R_pl Q_m
-    dr, klk, rpl = p[P_DR], p[P_KLK], p[P_RPL]
-    om = x[OMEGA]
-    kvol = p[P_KVOL]  # 1, or 1 / eta_v for eq. (24) read literally (a sensitivity run)
-    den = 1.0 + klk * rpl
-    dpr = pm - pr
-    q_m = (kvol * dr * om + klk * dpr) / den
-    dpmot = dpr - rpl * q_m
-    dqm_dpm, dqm_dom = klk / den, kvol * dr / den
-    ddp_dpm, ddp_dom = 1.0 / den, -rpl * kvol * dr / den
-    # eq. (21) with a loss that never creates energy: eta_m when the fluid drives the shaft,
-    # 1/eta_m when the shaft drives the fluid, blended over p_mech_blend watts of hydraulic power.
-    ph = dr * dpmot * om
-    xm = ph / p[P_PMB]
-    thm = _tanh(xm)
-    eta = p[P_ETAM]
-    cf = (1.0 - eta) if xm >= 0.0 else (1.0 / eta - 1.0)
-    t_m = dr * dpmot * (1.0 - cf * thm)
-    sech2 = 1.0 - thm * thm
-    dtm_ddp = dr * (1.0 - cf * thm) - dr * dpmot * cf * sech2 * dr * om / p[P_PMB]
-    dtm_dom_direct = -dr * dpmot * cf * sech2 * dr * dpmot / p[P_PMB]
-    dtm_dpm = dtm_ddp * ddp_dpm
-    dtm_dom = dtm_ddp * ddp_dom + dtm_dom_direct
-
-    # Bypass valve (extension beyond the paper): motor line -> return, opening b of the full area
-    bp = x[BYPASS]
-    bp = 0.0 if bp < 0.0 else (1.0 if bp > 1.0 else bp)
-    h_bp, dh_bp = _orifice(dpr, p[P_KBP], plam)
-    q_bp = bp * h_bp
-
-    # Node balances: dg/dt = (net inflow - dV/dt) / V, i.e. eq. (10) and eq. (26) with dP = beta dg
-    n_a = qa_in - qa_out + aa * rate  # eq. (10), A: V_A = A_A (X0 - X)
-    n_b = qb_in - qb_out - ab * rate  # eq. (10), B: V_B = A_B (X0 + X)
-    vm = p[P_VPL] + vacf_p  # eq. (27)
-    n_m = qa_out + qb_out - q_ac - q_m - q_bp  # eq. (26)
-
-    # Forces: F_h = P_A A_A - P_B A_B replaces the damper of eq. (3), minus its static value
-    if passive:
-        f_d = p[P_C] * rate  # eq. (3) damper
-    else:
-        f_d = pa * aa - pb * ab - p[P_FH0]
-    ms, mus = p[P_MS], p[P_MUS]
-    acc_s = (-p[P_KS] * defl - f_d - f_es) / ms  # eq. (3), body
-    acc_us = (p[P_KS] * defl + f_d + f_es + f_tyre - p[P_MG]) / mus  # eq. (3), wheel, unilateral tyre
-
-    cur = x[CURRENT]
-    f[X_S] = vs
+    # Damping force: F_h = P_A A_A - P_B A_B replaces the damper of eq. (3), minus its static value
+    f_d = p[P_C] * rate if passive else pa * p[P_AA] - pb * p[P_AB] - p[P_FH0]
+    acc_s = (-p[P_KS] * defl - f_d - f_es) / p[P_MS]  # eq. (3), body
+    acc_us = (p[P_KS] * defl + f_d + f_es + f_tyre - p[P_MG]) / p[P_MUS]  # eq. (3), wheel, unilateral tyre
+    f[X_S] = x[V_S]
     f[V_S] = acc_s
-    f[X_US] = vus
+    f[X_US] = x[V_US]
     f[V_US] = acc_us
-    tauv = p[P_TAUV]
+    for i in range(N_QUAD):
+        pw[i] = 0.0
+    vols = _chamber_volumes(defl, p)
+    valves = _valve_flows(pa, pb, pm, p)
+    acc = _accumulator_port(pm, vacf, _clip01(x[VALVE]), p)
+    motor = _motor(pm, om, p)
+    byp = _bypass(pm, x[BYPASS], p)
+    nodes = _node_balances(rate, vacf, valves, acc, motor, byp, p)
     if passive:
         for i in range(Z_A, N_STATE):
             f[i] = 0.0
+        pw[E_PASSIVE] = p[P_C] * rate * rate
     else:
-        f[Z_A] = ka * n_a / va
-        f[Z_B] = kb * n_b / vb
+        qa_in, _, qa_out, _, qb_in, _, qb_out, _ = valves
+        q_ac, _, _, _, dp_ac, _ = acc
+        q_m, dpmot, _, _, _, _, t_m, _, _, ph, cf, thm, _ = motor
+        q_bp, _, _, _, dpr = byp
+        n_a, n_b, vm, n_m = nodes
+        f[Z_A] = ka * n_a / vols[0]
+        f[Z_B] = kb * n_b / vols[2]
         f[Z_M] = km * n_m / vm
         f[V_ACF] = q_ac  # eq. (13) in volume form: dV_acf/dt = Q_ac
         f[OMEGA] = (t_m - p[P_CVISC] * om - p[P_KG] * cur) / p[P_J]  # eqs. (19), (20), (29)
-        if open_circuit:
-            f[CURRENT] = 0.0
-        else:
-            f[CURRENT] = (p[P_KG] * om - cur * (p[P_RIN] + rl)) / p[P_LIN]  # eqs. (30), (31)
-        f[VALVE] = (u[U_VALVE] - x[VALVE]) / tauv
-        f[BYPASS] = (u[U_BYPASS] - x[BYPASS]) / tauv
-
-    # --- Power flows [W] and the comfort / road-holding integrands ------------------------------------------
-    for i in range(N_QUAD):
-        pw[i] = 0.0
-    f_dyn = f_tyre - p[P_MG]
-    pw[Q_ACC2] = acc_s * acc_s
-    pw[Q_TYRE2] = f_dyn * f_dyn
-    pw[E_ROAD] = (f_tyre - p[P_MG]) * wd
-    pw[E_BUMP] = cb * (de + dc) * rate * rate
-    if passive:
-        pw[E_PASSIVE] = p[P_C] * rate * rate
-    else:
-        rl_eff = 0.0 if open_circuit else rl
-        pw[E_REGEN] = cur * cur * rl_eff  # eq. (33)
+        f[CURRENT] = 0.0 if open_circuit else (p[P_KG] * om - cur * (p[P_RIN] + rl)) / p[P_LIN]  # eqs. (30), (31)
+        f[VALVE] = (u[U_VALVE] - x[VALVE]) / p[P_TAUV]
+        f[BYPASS] = (u[U_BYPASS] - x[BYPASS]) / p[P_TAUV]
+        # Power flows [W] of the ledger
+        dr, klk, kvol, pr = p[P_DR], p[P_KLK], p[P_KVOL], p[P_PR]
+        pw[E_REGEN] = cur * cur * (0.0 if open_circuit else rl)  # eq. (33)
         pw[E_COPPER] = cur * cur * p[P_RIN]
         pw[E_FRICTION] = p[P_CVISC] * om * om
         pw[E_MOTOR_MECH] = ph * cf * thm
         # leakage (eq. 22 through K_lk of eq. 23), plus the displacement flow eq. (24) literally adds
         pw[E_LEAKAGE] = klk * dpmot * dpmot + (kvol - 1.0) * dr * om * dpmot
-        pw[E_PIPE] = rpl * q_m * q_m
+        pw[E_PIPE] = p[P_RPL] * q_m * q_m
         pw[E_CHECK_VALVES] = (pr - pa) * qa_in + (pa - pm) * qa_out + (pr - pb) * qb_in + (pb - pm) * qb_out
         pw[E_ACC_PORT] = dp_ac * q_ac
         pw[E_BYPASS] = dpr * q_bp
         pw[E_COMPRESSIBILITY] = (pa - pr) * n_a + (pb - pr) * n_b + (pm - pr) * n_m
-
+    # Road input, bump-stop damping, comfort and road-holding integrands
+    f_dyn = f_tyre - p[P_MG]
+    pw[Q_ACC2] = acc_s * acc_s
+    pw[Q_TYRE2] = f_dyn * f_dyn
+    pw[E_ROAD] = (f_tyre - p[P_MG]) * u[U_WD]
+    pw[E_BUMP] = cb * (de + dc) * rate * rate
     if want_jac:
-        wk[:, :] = 0.0
-        d = wk[:N_STATE]
-        dq = wk[N_STATE:]
-        kc = p[P_KT] if contact else 0.0
-        # mechanics
-        if passive:
-            dfd_dxd = p[P_C]
-            dfd_dpa = 0.0
-            dfd_dpb = 0.0
-        else:
-            dfd_dxd = 0.0
-            dfd_dpa = aa
-            dfd_dpb = -ab
-        d[V_S, _B_X] = (-p[P_KS] - dfes_dx) / ms
-        d[V_S, _B_XD] = (-dfd_dxd - dfes_dxd) / ms
-        d[V_S, _B_PA] = -dfd_dpa / ms
-        d[V_S, _B_PB] = -dfd_dpb / ms
-        d[V_US, _B_X] = (p[P_KS] + dfes_dx) / mus
-        d[V_US, _B_XD] = (dfd_dxd + dfes_dxd) / mus
-        d[V_US, _B_XUS] = -kc / mus
-        d[V_US, _B_PA] = dfd_dpa / mus
-        d[V_US, _B_PB] = dfd_dpb / mus
-        if not passive:
-            # chamber A (partials of dg/dt; scaled to dz/dt below)
-            d[Z_A, _B_PA] = (-dqa_in - dqa_out) / va
-            d[Z_A, _B_PM] = dqa_out / va
-            d[Z_A, _B_X] = -n_a * dva / (va * va)
-            d[Z_A, _B_XD] = aa / va
-            # chamber B
-            d[Z_B, _B_PB] = (-dqb_in - dqb_out) / vb
-            d[Z_B, _B_PM] = dqb_out / vb
-            d[Z_B, _B_X] = -n_b * dvb / (vb * vb)
-            d[Z_B, _B_XD] = -ab / vb
-            # motor line
-            dnm_dpm = -dqa_out - dqb_out - dqac_dpm - dqm_dpm - bp * dh_bp
-            dnm_dv = -dqac_dv
-            d[Z_M, _B_PA] = dqa_out / vm
-            d[Z_M, _B_PB] = dqb_out / vm
-            d[Z_M, _B_PM] = dnm_dpm / vm
-            d[Z_M, _B_VACF] = dnm_dv / vm - (n_m / (vm * vm) if vacf > 0.0 else 0.0)
-            d[Z_M, _B_OM] = -dqm_dom / vm
-            d[Z_M, _B_AV] = -dqac_dav / vm
-            d[Z_M, _B_BP] = -h_bp / vm
-            # accumulator
-            d[V_ACF, _B_PM] = dqac_dpm
-            d[V_ACF, _B_VACF] = dqac_dv
-            d[V_ACF, _B_AV] = dqac_dav
-            # shaft and generator
-            d[OMEGA, _B_PM] = dtm_dpm / p[P_J]
-            d[OMEGA, _B_OM] = (dtm_dom - p[P_CVISC]) / p[P_J]
-            d[OMEGA, _B_I] = -p[P_KG] / p[P_J]
-            if not open_circuit:
-                d[CURRENT, _B_OM] = p[P_KG] / p[P_LIN]
-                d[CURRENT, _B_I] = -(p[P_RIN] + rl) / p[P_LIN]
-            d[VALVE, _B_AV] = -1.0 / tauv
-            d[BYPASS, _B_BP] = -1.0 / tauv
-
-            # power flows
-            if not open_circuit:
-                dq[E_REGEN, _B_I] = 2.0 * cur * rl
-            dq[E_COPPER, _B_I] = 2.0 * cur * p[P_RIN]
-            dq[E_FRICTION, _B_OM] = 2.0 * p[P_CVISC] * om
-            dphi_dph = cf * (thm + xm * sech2)
-            dq[E_MOTOR_MECH, _B_PM] = dphi_dph * dr * om * ddp_dpm
-            dq[E_MOTOR_MECH, _B_OM] = dphi_dph * dr * (dpmot + om * ddp_dom)
-            dq[E_LEAKAGE, _B_PM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dpm
-            dq[E_LEAKAGE, _B_OM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dom + (kvol - 1.0) * dr * dpmot
-            dq[E_PIPE, _B_PM] = 2.0 * rpl * q_m * dqm_dpm
-            dq[E_PIPE, _B_OM] = 2.0 * rpl * q_m * dqm_dom
-            dq[E_CHECK_VALVES, _B_PA] = -qa_in - (pr - pa) * dqa_in + qa_out + (pa - pm) * dqa_out
-            dq[E_CHECK_VALVES, _B_PB] = -qb_in - (pr - pb) * dqb_in + qb_out + (pb - pm) * dqb_out
-            dq[E_CHECK_VALVES, _B_PM] = -qa_out - (pa - pm) * dqa_out - qb_out - (pb - pm) * dqb_out
-            dq[E_ACC_PORT, _B_PM] = q_ac + dp_ac * dqac_dpm
-            dq[E_ACC_PORT, _B_VACF] = -dpac * q_ac + dp_ac * dqac_dv
-            dq[E_ACC_PORT, _B_AV] = dp_ac * dqac_dav
-            dq[E_BYPASS, _B_PM] = q_bp + dpr * bp * dh_bp
-            dq[E_BYPASS, _B_BP] = dpr * h_bp
-            # compressibility: sum (P_i - P_r) N_i
-            dna_dpa = -dqa_in - dqa_out
-            dnb_dpb = -dqb_in - dqb_out
-            dq[E_COMPRESSIBILITY, _B_PA] = n_a + (pa - pr) * dna_dpa + (pm - pr) * dqa_out
-            dq[E_COMPRESSIBILITY, _B_PB] = n_b + (pb - pr) * dnb_dpb + (pm - pr) * dqb_out
-            dq[E_COMPRESSIBILITY, _B_PM] = (pa - pr) * dqa_out + (pb - pr) * dqb_out + n_m + (pm - pr) * dnm_dpm
-            dq[E_COMPRESSIBILITY, _B_XD] = (pa - pr) * aa - (pb - pr) * ab
-            dq[E_COMPRESSIBILITY, _B_VACF] = (pm - pr) * dnm_dv
-            dq[E_COMPRESSIBILITY, _B_OM] = -(pm - pr) * dqm_dom
-            dq[E_COMPRESSIBILITY, _B_AV] = -(pm - pr) * dqac_dav
-            dq[E_COMPRESSIBILITY, _B_BP] = -(pm - pr) * h_bp
-        else:
-            dq[E_PASSIVE, _B_XD] = 2.0 * p[P_C] * rate
-        dq[E_ROAD, _B_XUS] = -kc * wd
-        dq[E_BUMP, _B_X] = cb * ((1.0 if de > 0.0 else 0.0) - (1.0 if dc > 0.0 else 0.0)) * rate * rate
-        dq[E_BUMP, _B_XD] = 2.0 * cb * (de + dc) * rate
-
-        # map the basis onto the state: dP_i/dz_i = beta_i K e^y_i
-        sa, sb, sm = ba / ka, bb / kb, bm / km
-        for r in range(N_STATE):
-            _map_row(d, r, jac, sa, sb, sm)
-        if not passive:
-            for j in range(N_STATE):
-                jac[Z_A, j] *= ka
-                jac[Z_B, j] *= kb
-                jac[Z_M, j] *= km
-            jac[Z_A, Z_A] -= f[Z_A] * ya  # d/dz of the 1/(K e^y) factor
-            jac[Z_B, Z_B] -= f[Z_B] * yb
-            jac[Z_M, Z_M] -= f[Z_M] * ym
-        jac[X_S, V_S] = 1.0
-        jac[X_US, V_US] = 1.0
-        for r in range(N_POWER):
-            _map_row(dq, r, jq, sa, sb, sm)
-        for j in range(N_STATE):
-            jq[Q_ACC2, j] = 2.0 * acc_s * jac[V_S, j]
-            jq[Q_TYRE2, j] = 0.0
-        jq[Q_TYRE2, X_US] = -2.0 * f_dyn * kc
-        # explicit time dependence through the road w(t)
-        for i in range(N_STATE):
-            ft[i] = 0.0
-        for i in range(N_QUAD):
-            qt[i] = 0.0
-        ft[V_US] = kc * wd / mus
-        qt[E_ROAD] = kc * wd * wd + f_dyn * wdd
-        qt[Q_TYRE2] = 2.0 * f_dyn * kc * wd
-
-    pen = de if de > dc else dc
-    return acc_s, f_d, pen
+        fluid = (pa, ba, ya, pb, bb, yb, pm, bm, ym, ka, kb, km)
+        _jacobian(wk, jac, jq, ft, qt, f, x, u, p, stops, kc, f_dyn, acc_s, fluid,
+                  (vols, valves, acc, motor, byp, nodes))
+    return acc_s, f_d, (de if de > dc else dc)
 
 
 # Physical outputs of a state (``outputs``)
@@ -559,22 +660,6 @@ def jacobian_workspace() -> np.ndarray:
     return np.zeros((N_STATE + N_POWER, _NB))
 
 
-@njit(cache=True, error_model="numpy", inline="always")
-def _map_row(d, r, out, ba, bb, bm):
-    out[r, X_S] = d[r, _B_X]
-    out[r, X_US] = -d[r, _B_X] + d[r, _B_XUS]
-    out[r, V_S] = d[r, _B_XD]
-    out[r, V_US] = -d[r, _B_XD]
-    out[r, Z_A] = d[r, _B_PA] * ba
-    out[r, Z_B] = d[r, _B_PB] * bb
-    out[r, Z_M] = d[r, _B_PM] * bm
-    out[r, V_ACF] = d[r, _B_VACF]
-    out[r, OMEGA] = d[r, _B_OM]
-    out[r, CURRENT] = d[r, _B_I]
-    out[r, VALVE] = d[r, _B_AV]
-    out[r, BYPASS] = d[r, _B_BP]
-
-
 @njit(cache=True, error_model="numpy")
 def stored_energy(x, w, p, out):
     """Stored energies [J] (STORED_NAMES) of state ``x`` on road height ``w`` [m]."""
@@ -585,10 +670,7 @@ def stored_energy(x, w, p, out):
     dt = p[P_DT0] + w - x[X_US]
     # tyre spring plus gravity relative to the road: in contact this is k_t (w - x_us)^2 / 2 + const
     out[S_TYRE] = (0.5 * p[P_KT] * dt * dt if dt > 0.0 else 0.0) + p[P_MG] * (x[X_US] - w)
-    de = defl - p[P_XEXT]
-    de = de if de > 0.0 else 0.0
-    dc = p[P_XCOMP] - defl
-    dc = dc if dc > 0.0 else 0.0
+    de, dc = end_stop_penetrations(defl, p)
     lb = p[P_LBUMP]
     me = de - lb if de > lb else 0.0
     mc = dc - lb if dc > lb else 0.0

@@ -2,8 +2,16 @@
 
 Values are Zheng & Gao 2019, Tables 2 and 3, and the Section 4 defaults; what the paper leaves unstated
 follows ``docs/MODEL.md`` (each such field says why in its comment). Vary a set with
-``dataclasses.replace``; every construction validates every field, so a misspelled or non-physical value
-fails at once with the field, the value and the valid range in the message.
+``RHESParams.replace(motor__displacement=8e-6)``; every construction validates every field, so a misspelled,
+non-physical or implausible value fails at once with the field, the value, its unit and the valid range.
+
+Each field has two ranges. Its *physical* range (a mass is positive, an efficiency at most 1) always holds.
+Its *plausible* range spans what a road vehicle's suspension can have (a quarter car of 20 kg to 5 t, motor
+displacements of 0.5 to 100 cc/rev ...); a value outside it is far more often a unit slip than a design, so
+it is refused with the likely intended value: ``Motor.displacement = 8.0 m^3/rev is outside its valid range
+[5e-07, 0.0001]; did you mean 8e-06 (8 cc/rev)?``. To model something unusual on purpose, set the
+subsystem's ``unusual=True`` (``RHESParams().replace(motor__unusual=True, motor__displacement=2e-4)``):
+only the physical ranges are then checked for that subsystem.
 """
 
 from __future__ import annotations
@@ -12,97 +20,121 @@ import dataclasses
 import math
 from dataclasses import dataclass, field, fields
 
-import numpy as np
+from . import validation
 
 BAR = 1.0e5  # [Pa]
 INCH = 0.0254  # [m]
 CC = 1.0e-6  # [m^3] one cubic centimetre
 G = 9.81  # [m/s^2] gravity
 
-# Validation kinds: (low, high, low_inclusive, high_inclusive)
-_POS = (0.0, math.inf, False, False)
-_NONNEG = (0.0, math.inf, True, False)
-_EFF = (0.0, 1.0, False, True)
-_FRAC = (0.0, 1.0, True, True)
+# Physical ranges: (low, high, low_open, high_open)
+_POS = (0.0, math.inf, True, True)
+_EFF = (0.0, 1.0, True, False)
+
+# Units a value is often given in by mistake: (factor to SI, that unit's name), for the hint of a refusal
+_SLIPS = {
+    "m^3/rev": ((CC, "cc/rev"), (1e-3, "L/rev")),
+    "m^3": ((CC, "cc"), (1e-3, "L")),
+    "Pa": ((BAR, "bar"), (1e6, "MPa"), (1e3, "kPa"), (6894.757, "psi")),
+    "kg": ((1e-3, "g"),),
+    "m": ((1e-3, "mm"), (1e-2, "cm"), (INCH, "inch")),
+    "N/m": ((1e3, "kN/m"),),
+    "N s/m": ((1e3, "kN s/m"),),
+    "m^2/s": ((1e-6, "cSt, mm^2/s"),),
+    "kg/m^3": ((1e3, "g/cm^3"),),
+    "rad/s": ((2.0 * math.pi / 60.0, "rpm"),),
+    "kg m^2": ((1e-4, "kg cm^2"),),
+    "H": ((1e-3, "mH"), (1e-6, "uH")),
+    "s": ((1e-3, "ms"),),
+    "V s/rad": ((60.0 / (2.0 * math.pi * 1000.0), "V/krpm"),),
+    "-": ((1e-2, "%"),),
+}
 
 
-def _range_text(lo: float, hi: float, lo_inc: bool, hi_inc: bool) -> str:
-    return f"{'[' if lo_inc else '('}{lo:g}, {hi:g}{']' if hi_inc else ')'}"
+def _hint(value: float, unit: str, lo: float, hi: float) -> str:
+    for factor, name in _SLIPS.get(unit, ()):
+        if lo <= value * factor <= hi:
+            return f"did you mean {value * factor:.6g} ({value:g} {name})?"
+    return ""
 
 
-def _check(obj: object) -> None:
-    """Validate every float field of a parameter dataclass against its declared range."""
-    for f in fields(obj):
-        kind = f.metadata.get("range")
-        if kind is None:
-            continue
-        value = getattr(obj, f.name)
-        name = f"{type(obj).__name__}.{f.name}"
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise ValueError(f"{name} must be a number, got {value!r}")
-        lo, hi, lo_inc, hi_inc = kind
-        v = float(value)
-        ok = math.isfinite(v) and (v > lo or (lo_inc and v == lo)) and (v < hi or (hi_inc and v == hi))
-        if not ok:
-            unit = f.metadata.get("unit", "-")
-            unit = "" if unit == "-" else f" {unit}"
-            raise ValueError(f"{name} = {value!r}{unit} is outside its valid range {_range_text(*kind)}")
+def check_field(cls, name: str, value, unusual: bool = False, label: str | None = None) -> float:
+    """Validate ``value`` for field ``name`` of the parameter class ``cls``; the message names ``label``
+    (default ``Class.field``). The one check behind every construction and the env's ``precharge=``."""
+    f = next(f for f in fields(cls) if f.name == name)
+    label = label or f"{cls.__name__}.{name}"
+    unit = f.metadata["unit"]
+    lo, hi, lo_open, hi_open = f.metadata["physical"]
+    v = validation.number(label, value, lo, hi, unit, lo_open=lo_open, hi_open=hi_open)
+    plo, phi = f.metadata["plausible"]
+    if not unusual and not plo <= v <= phi:
+        hint = _hint(v, unit, plo, phi)
+        key = next((k for k, c in _SUBSYSTEMS.items() if c is cls), cls.__name__)
+        more = f"to model an unusual one on purpose, set {key}__unusual=True"
+        raise validation.range_error(label, value, plo, phi, unit, hint=f"{hint} ({more})" if hint else more)
+    return v
 
 
-def _p(default: float, unit: str, kind=_POS) -> float:
-    return field(default=default, metadata={"unit": unit, "range": kind})
+def _p(default: float, unit: str, plausible: tuple, physical=_POS) -> float:
+    return field(default=default, metadata={"unit": unit, "plausible": plausible, "physical": physical})
 
 
 class _Validated:
     def __post_init__(self) -> None:
-        _check(self)
+        if not isinstance(self.unusual, bool):
+            raise ValueError(f"{type(self).__name__}.unusual = {self.unusual!r} must be True or False")
+        for f in fields(self):
+            if "physical" in f.metadata:
+                check_field(type(self), f.name, getattr(self, f.name), self.unusual)
 
 
 @dataclass(frozen=True)
 class QuarterCar(_Validated):
     """Quarter-car body, wheel, spring and tyre (Table 2), the passive damper, the end stops."""
 
-    m_s: float = _p(360.0, "kg")  # sprung mass (Table 2)
-    m_us: float = _p(40.0, "kg")  # unsprung mass (Table 2)
-    k_s: float = _p(20_000.0, "N/m")  # suspension spring (Table 2)
-    k_t: float = _p(180_000.0, "N/m")  # tyre stiffness (Table 2); pushes only (lift-off)
-    c: float = _p(1400.0, "N s/m")  # passive damper (Table 2), used in damper="passive"
+    m_s: float = _p(360.0, "kg", (20.0, 5000.0))  # sprung mass (Table 2)
+    m_us: float = _p(40.0, "kg", (5.0, 1000.0))  # unsprung mass (Table 2)
+    k_s: float = _p(20_000.0, "N/m", (1e3, 1e6))  # suspension spring (Table 2)
+    k_t: float = _p(180_000.0, "N/m", (2e4, 5e6))  # tyre stiffness (Table 2); pushes only (lift-off)
+    c: float = _p(1400.0, "N s/m", (50.0, 1e5))  # passive damper (Table 2), used in damper="passive"
     # End stops: elastomer bump stops at both ends of the stroke (not in the paper, see docs/MODEL.md).
-    bump_length: float = _p(0.010, "m")  # free length of each bump stop, inside the stroke
-    k_bump: float = _p(5.0e5, "N/m")  # elastomer bump-stop stiffness
-    k_end: float = _p(5.0e8, "N/m")  # metal end of stroke, beyond a fully compressed bump stop
-    c_bump: float = _p(2000.0, "N s/m")  # bump-stop damping at full compression (scales with penetration)
-    hard_penetration: float = _p(0.008, "m")  # penetration that counts as a hard end-stop impact
+    bump_length: float = _p(0.010, "m", (1e-3, 0.1))  # free length of each bump stop, inside the stroke
+    k_bump: float = _p(5.0e5, "N/m", (1e4, 1e8))  # elastomer bump-stop stiffness
+    k_end: float = _p(5.0e8, "N/m", (1e6, 1e11))  # metal end of stroke, beyond a fully compressed bump stop
+    c_bump: float = _p(2000.0, "N s/m", (1.0, 1e6))  # bump-stop damping at full compression (scales with penetration)
+    hard_penetration: float = _p(0.008, "m", (1e-4, 0.1))  # penetration that counts as a hard end-stop impact
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.hard_penetration > self.bump_length:
-            raise ValueError(
-                f"QuarterCar.hard_penetration = {self.hard_penetration!r} m is outside its valid range "
-                f"(0, bump_length = {self.bump_length:g}]"
-            )
+            raise validation.range_error("QuarterCar.hard_penetration", self.hard_penetration, 0.0,
+                                         self.bump_length, "m", lo_open=True, hint="at most bump_length")
 
 
 @dataclass(frozen=True)
 class Cylinder(_Validated):
     """Hydraulic fluid (Table 3) and the double-acting cylinder (eqs. 5-6, Table 3)."""
 
-    rho: float = _p(872.0, "kg/m^3")  # fluid density (Table 3)
-    nu: float = _p(22e-6, "m^2/s")  # kinematic viscosity at working temperature (Table 3)
-    beta_ref: float = _p(12670.0 * BAR, "Pa")  # Boes reference bulk modulus (eq. 11, Table 3)
-    p_ref: float = _p(1000.0 * BAR, "Pa")  # Boes reference pressure (eq. 11, Table 3)
-    bore: float = _p(0.050, "m")  # piston diameter D (Table 3)
-    rod: float = _p(0.028, "m")  # rod diameter d (Table 3)
-    stroke: float = _p(0.250, "m")  # cylinder stroke S (Table 3)
-    x0: float = _p(0.125, "m")  # piston start position X0 = S/2 (eq. 5, docs/MODEL.md)
-    dead_volume: float = _p(10.0 * CC, "m^3")  # per chamber (ports, passages): no chamber volume reaches zero
+    rho: float = _p(872.0, "kg/m^3", (600.0, 1200.0))  # fluid density (Table 3)
+    nu: float = _p(22e-6, "m^2/s", (1e-6, 1e-3))  # kinematic viscosity at working temperature (Table 3)
+    beta_ref: float = _p(12670.0 * BAR, "Pa", (1e8, 1e10))  # Boes reference bulk modulus (eq. 11, Table 3)
+    p_ref: float = _p(1000.0 * BAR, "Pa", (1e6, 1e9))  # Boes reference pressure (eq. 11, Table 3)
+    bore: float = _p(0.050, "m", (0.01, 0.2))  # piston diameter D (Table 3)
+    rod: float = _p(0.028, "m", (0.003, 0.15))  # rod diameter d (Table 3)
+    stroke: float = _p(0.250, "m", (0.02, 1.0))  # cylinder stroke S (Table 3)
+    x0: float = _p(0.125, "m", (0.005, 1.0))  # piston start position X0 = S/2 (eq. 5, docs/MODEL.md)
+    dead_volume: float = _p(10.0 * CC, "m^3", (0.1 * CC, 1e3 * CC))  # per chamber (ports, passages): no chamber volume reaches zero
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
     def __post_init__(self) -> None:
         super().__post_init__()
         if self.rod >= self.bore:
-            raise ValueError(f"Cylinder.rod = {self.rod!r} m is outside its valid range (0, bore = {self.bore:g})")
+            raise validation.range_error("Cylinder.rod", self.rod, 0.0, self.bore, "m", lo_open=True, hi_open=True,
+                                         hint="below the bore")
         if self.x0 >= self.stroke:
-            raise ValueError(f"Cylinder.x0 = {self.x0!r} m is outside its valid range (0, stroke = {self.stroke:g})")
+            raise validation.range_error("Cylinder.x0", self.x0, 0.0, self.stroke, "m", lo_open=True, hi_open=True,
+                                         hint="inside the stroke")
 
     @property
     def area_a(self) -> float:
@@ -119,16 +151,17 @@ class Cylinder(_Validated):
 class Valves(_Validated):
     """Check valves (eqs. 8-9), the pipeline (eqs. 16-18, 28), the return line, the bypass extension."""
 
-    d_cv: float = _p(0.375 * INCH, "m")  # check-valve port diameter (Table 3)
-    c_cv: float = _p(0.7, "-", _EFF)  # check-valve flow coefficient (Table 3)
-    p_lam: float = _p(1.0e3, "Pa")  # laminar region of the orifice law (docs/MODEL.md regularisation)
-    p_sw: float = _p(100.0, "Pa")  # check-valve opening width (docs/MODEL.md regularisation)
-    pipe_length: float = _p(1.0, "m")  # pipeline length L (Table 3)
-    d_pipe: float = _p(0.375 * INCH, "m")  # pipeline diameter D_pl (Table 3)
-    p_return: float = _p(1.0 * BAR, "Pa")  # return line, absolute (Table 3)
+    d_cv: float = _p(0.375 * INCH, "m", (1e-3, 0.05))  # check-valve port diameter (Table 3)
+    c_cv: float = _p(0.7, "-", (0.3, 1.0), _EFF)  # check-valve flow coefficient (Table 3)
+    p_lam: float = _p(1.0e3, "Pa", (1.0, 1e5))  # laminar region of the orifice law (docs/MODEL.md regularisation)
+    p_sw: float = _p(100.0, "Pa", (1.0, 1e5))  # check-valve opening width (docs/MODEL.md regularisation)
+    pipe_length: float = _p(1.0, "m", (0.05, 20.0))  # pipeline length L (Table 3)
+    d_pipe: float = _p(0.375 * INCH, "m", (1e-3, 0.05))  # pipeline diameter D_pl (Table 3)
+    p_return: float = _p(1.0 * BAR, "Pa", (0.5 * BAR, 20.0 * BAR))  # return line, absolute (Table 3)
     # Beyond the paper: bypass valve motor line -> return; full area = the check-valve port (docs/MODEL.md).
-    d_bypass: float = _p(0.375 * INCH, "m")  # bypass full-open diameter
-    tau_valve: float = _p(0.003, "s")  # first-order time constant of the accumulator and bypass valves
+    d_bypass: float = _p(0.375 * INCH, "m", (1e-3, 0.05))  # bypass full-open diameter
+    tau_valve: float = _p(0.003, "s", (1e-4, 1.0))  # first-order time constant of the accumulator and bypass valves
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
     @property
     def area_cv(self) -> float:
@@ -154,12 +187,13 @@ class Valves(_Validated):
 class Accumulator(_Validated):
     """Gas-charged accumulator (eqs. 12-15, Table 3)."""
 
-    v0: float = _p(0.63e-3, "m^3")  # accumulator capacity V_ac0 (Table 3)
-    d_port: float = _p(0.0127, "m")  # port diameter D_ac (Table 3)
-    p_precharge: float = _p(20.0 * BAR, "Pa")  # pre-charge, absolute (Table 3)
-    kappa: float = field(default=1.4, metadata={"unit": "-", "range": (1.0, 2.0, False, True)})  # k_ac (Table 3)
-    c_ac: float = _p(0.7, "-", _EFF)  # port flow coefficient (unstated: sharp-edged, as the check valves)
-    v_empty: float = _p(1.0e-7, "m^3")  # fluid volume over which discharge fades out (empty cannot discharge)
+    v0: float = _p(0.63e-3, "m^3", (10.0 * CC, 20e-3))  # accumulator capacity V_ac0 (Table 3)
+    d_port: float = _p(0.0127, "m", (1e-3, 0.05))  # port diameter D_ac (Table 3)
+    p_precharge: float = _p(20.0 * BAR, "Pa", (1.05 * BAR, 300.0 * BAR))  # pre-charge, absolute (Table 3)
+    kappa: float = _p(1.4, "-", (1.0, 1.67), (1.0, 2.0, True, False))  # k_ac (Table 3); > 1 (the gas energy)
+    c_ac: float = _p(0.7, "-", (0.3, 1.0), _EFF)  # port flow coefficient (unstated: sharp-edged, as the check valves)
+    v_empty: float = _p(1.0e-7, "m^3", (1e-10, 1e-5))  # fluid volume over which discharge fades out (empty cannot discharge)
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
     @property
     def area_port(self) -> float:
@@ -171,18 +205,19 @@ class Accumulator(_Validated):
 class Motor(_Validated):
     """Hydraulic gear motor (eqs. 19-25); efficiencies and ratings are unstated in the paper."""
 
-    displacement: float = _p(5.7 * CC, "m^3/rev")  # D_m, Section 4 default 5.7 cc/rev
-    eta_m: float = _p(0.85, "-", _EFF)  # mechanical efficiency (unstated: small gear motor 0.80-0.90)
-    eta_v: float = _p(0.90, "-", _EFF)  # volumetric efficiency at the rating (unstated: 0.85-0.93)
-    nu_nom: float = _p(30e-6, "m^2/s")  # rating viscosity (unstated: catalogue, about ISO VG32)
-    omega_nom: float = _p(314.16, "rad/s")  # rated speed, 3000 rpm (unstated: catalogue)
-    p_nom: float = _p(100.0 * BAR, "Pa")  # rated pressure for eta_v (unstated: catalogue)
-    inertia: float = _p(2e-4, "kg m^2")  # J: motor, coupling and generator rotor (unstated)
-    c_visc: float = _p(1e-4, "N m s/rad")  # C_v viscous shaft friction (eq. 19; unstated, ~10 W at 3000 rpm)
-    p_mech_blend: float = _p(0.1, "W")  # hydraulic power over which eta_m turns into 1/eta_m (back-driving)
+    displacement: float = _p(5.7 * CC, "m^3/rev", (0.5 * CC, 100.0 * CC))  # D_m, Section 4 default 5.7 cc/rev
+    eta_m: float = _p(0.85, "-", (0.3, 1.0), _EFF)  # mechanical efficiency (unstated: small gear motor 0.80-0.90)
+    eta_v: float = _p(0.90, "-", (0.3, 1.0), _EFF)  # volumetric efficiency at the rating (unstated: 0.85-0.93)
+    nu_nom: float = _p(30e-6, "m^2/s", (1e-6, 1e-3))  # rating viscosity (unstated: catalogue, about ISO VG32)
+    omega_nom: float = _p(314.16, "rad/s", (10.0, 2000.0))  # rated speed, 3000 rpm (unstated: catalogue)
+    p_nom: float = _p(100.0 * BAR, "Pa", (1.0 * BAR, 1000.0 * BAR))  # rated pressure for eta_v (unstated: catalogue)
+    inertia: float = _p(2e-4, "kg m^2", (1e-6, 0.1))  # J: motor, coupling and generator rotor (unstated)
+    c_visc: float = _p(1e-4, "N m s/rad", (1e-7, 1.0))  # C_v viscous shaft friction (eq. 19; unstated, ~10 W at 3000 rpm)
+    p_mech_blend: float = _p(0.1, "W", (1e-4, 100.0))  # hydraulic power over which eta_m turns into 1/eta_m (back-driving)
     # eq. (24) as printed divides the displacement flow by eta_v on top of the leakage of eq. (25), counting
     # the volumetric loss twice; False (default) is the corrected reading of docs/MODEL.md.
     literal_eq24: bool = field(default=False, metadata={"unit": "-"})
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -203,9 +238,10 @@ class Motor(_Validated):
 class Generator(_Validated):
     """Permanent-magnet DC generator (eqs. 29-33), K_T = K_V = K_g in SI units."""
 
-    k_g: float = _p(0.3, "V s/rad")  # torque and EMF constant (unstated; 94 V at 3000 rpm)
-    r_in: float = _p(0.5, "ohm")  # armature resistance (unstated)
-    l_in: float = _p(1e-3, "H")  # armature inductance (unstated)
+    k_g: float = _p(0.3, "V s/rad", (0.01, 10.0))  # torque and EMF constant (unstated; 94 V at 3000 rpm)
+    r_in: float = _p(0.5, "ohm", (0.01, 100.0))  # armature resistance (unstated)
+    l_in: float = _p(1e-3, "H", (1e-6, 1.0))  # armature inductance (unstated)
+    unusual: bool = False  # True: check only the physical ranges (module docstring)
 
 
 @dataclass(frozen=True)
@@ -226,10 +262,9 @@ class RHESParams:
                 raise ValueError(f"RHESParams.{f.name} must be a {_SUBSYSTEMS[f.name].__name__}, got {value!r}")
         cyl, car = self.cylinder, self.car
         if car.bump_length >= cyl.x0 or car.bump_length >= cyl.stroke - cyl.x0:
-            raise ValueError(
-                f"QuarterCar.bump_length = {car.bump_length!r} m is outside its valid range "
-                f"(0, min(x0, stroke - x0) = {min(cyl.x0, cyl.stroke - cyl.x0):g})"
-            )
+            raise validation.range_error("QuarterCar.bump_length", car.bump_length, 0.0,
+                                         min(cyl.x0, cyl.stroke - cyl.x0), "m", lo_open=True, hi_open=True,
+                                         hint="shorter than the stroke on either side of x0")
 
     def replace(self, **changes) -> "RHESParams":
         """Return a copy with fields changed, either whole subsystems or ``subsystem__field`` names.
@@ -264,10 +299,6 @@ class RHESParams:
     def reflected_inertia(self) -> float:
         """Shaft inertia seen at the piston with a closed line, (A_A / D_rad)^2 J [kg] (docs/MODEL.md)."""
         return (self.cylinder.area_a / self.motor.d_rad) ** 2 * self.motor.inertia
-
-    def as_dict(self) -> dict:
-        """Nested dict of every field, for writing a resolved configuration."""
-        return dataclasses.asdict(self)
 
 
 _SUBSYSTEMS = {

@@ -22,16 +22,66 @@ passive damper's on the same road.
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass
 
 import numpy as np
 
+from . import validation
 from .params import QuarterCar
 from .road import OMEGA_MAX, OMEGA_MIN, Road, iso_phi0
 
 TRAVEL_SCALE = 0.05  # [m]
 REWARD_TERMS = ("power", "comfort", "travel", "end_stop")
+REWARD_MODES = ("weighted", "constrained")
+WEIGHT_MAX = 1e6  # the largest weight or penalty accepted
+
+
+@dataclass(frozen=True)
+class RewardSpec:
+    """How the named terms make the reward (the env's ``power_weight`` ... ``constraint_penalty`` kwargs).
+
+    - ``mode="weighted"``: ``power_weight * power + comfort_weight * comfort + travel_weight * travel +
+      end_stop``.
+    - ``mode="constrained"``: ``power - constraint_penalty * max(0, -comfort - comfort_limit^2) + end_stop``:
+      harvest as much as possible while the step's ride stays within ``comfort_limit`` times the passive
+      damper's RMS acceleration.
+
+    ``end_stop_penalty`` is the size of the ``end_stop`` term on a hard impact (``step_terms``).
+    """
+
+    power_weight: float = 1.0
+    comfort_weight: float = 0.02
+    travel_weight: float = 0.0
+    end_stop_penalty: float = 10.0
+    mode: str = "weighted"
+    comfort_limit: float = 1.0
+    constraint_penalty: float = 1.0
+
+    def __post_init__(self):
+        for name in ("power_weight", "comfort_weight", "travel_weight", "end_stop_penalty", "constraint_penalty"):
+            object.__setattr__(self, name, validation.number(name, getattr(self, name), 0.0, WEIGHT_MAX))
+        object.__setattr__(self, "comfort_limit", validation.number("comfort_limit", self.comfort_limit, 0.01, 100.0))
+        validation.choice("reward_mode", self.mode, REWARD_MODES)
+
+    def replace(self, **changes) -> "RewardSpec":
+        """A copy with some fields changed (validated like the original)."""
+        return dataclasses.replace(self, **changes)
+
+    def comfort_excess(self, terms: Mapping[str, float]) -> float:
+        """How far the step's ride is beyond the limit: max(0, (a / a_passive)^2 - comfort_limit^2)."""
+        return max(0.0, -terms["comfort"] - self.comfort_limit**2)
+
+    def combine(self, terms: Mapping[str, float]) -> float:
+        """The reward of the terms of one step; in the weighted mode also of terms summed over an episode
+        (it is linear in them), which is how episodes are re-scored at other weights."""
+        if self.mode == "weighted":
+            return (self.power_weight * terms["power"] + self.comfort_weight * terms["comfort"]
+                    + self.travel_weight * terms["travel"] + terms["end_stop"])
+        return terms["power"] - self.constraint_penalty * self.comfort_excess(terms) + terms["end_stop"]
 
 
 @functools.lru_cache(maxsize=256)
@@ -59,7 +109,7 @@ def passive_accel_rms(car: QuarterCar, road_class: str | None, speed: float, phi
 def equivalent_phi0(road: Road, speed: float, k_t: float) -> float:
     """Phi(Omega_0) [m^3] of a road: its ISO class's, the length-weighted mean of a mixed road's segments
     (module docstring), or, for any other profile, the value with the same input power."""
-    if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
+    if road.is_standard_iso:
         return iso_phi0(road.road_class)
     if road.kind == "mixed":
         total = sum(b - a for a, b, _ in road.segments)
@@ -78,10 +128,14 @@ class Normalisers:
         self.passive_accel = max(passive_accel_rms(car, None, self.speed, self.phi0), 1e-9)
 
 
-def step_terms(power_w, accel_ms, travel_m, hard_impact, p_road, a_ref, end_stop_penalty):
-    """The unweighted reward terms of one control step (see the module docstring)."""
+def step_terms(*, power_w: float, accel_ms: float, travel_m: float, hard_impact: bool, normalisers: "Normalisers",
+               end_stop_penalty: float) -> dict:
+    """The unweighted reward terms of one control step (see the module docstring): the step's net power [W],
+    its mean squared body acceleration [m^2/s^4], the travel at its end [m], whether it ended in a hard
+    impact, the road's normalisers and the penalty of a hard impact."""
+    a_ref = normalisers.passive_accel
     return {
-        "power": power_w / p_road,
+        "power": power_w / normalisers.road_power,
         "comfort": -accel_ms / (a_ref * a_ref),
         "travel": -((travel_m / TRAVEL_SCALE) ** 2),
         "end_stop": -end_stop_penalty if hard_impact else 0.0,

@@ -104,6 +104,12 @@ class Road:
         """Length [m]."""
         return float(self.knots[-1] - self.knots[0])
 
+    @property
+    def is_standard_iso(self) -> bool:
+        """An ISO 8608 road of its class's definition (waviness 2): its input power and passive ride are the
+        class's analytic values."""
+        return self.kind == "iso8608" and abs(self.waviness - 2.0) < 1e-12
+
     # ----------------------------------------------------------------------------------------------- builders
     @classmethod
     def iso8608(
@@ -274,7 +280,7 @@ class Road:
         by its width (white slope is what a w = 2 road has). Used to normalise rewards across roads.
         """
         speed = _check_positive("speed", speed, "m/s")
-        if self.kind == "iso8608" and abs(self.waviness - 2.0) < 1e-12:
+        if self.is_standard_iso:
             return iso_input_power(self.road_class, speed, k_t)
         if self.kind == "flat":
             return 0.0
@@ -357,6 +363,14 @@ def hermite(xq, knots, z, dz):
     d1 = ((6 * s2 - 6 * s) * y0 + (3 * s2 - 4 * s + 1) * m0 + (-6 * s2 + 6 * s) * y1 + (3 * s2 - 2 * s) * m1) / h
     d2 = ((12 * s - 6) * y0 + (6 * s - 4) * m0 + (-12 * s + 6) * y1 + (6 * s - 2) * m1) / (h * h)
     return val, d1, d2
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def road_inputs(t, knots, z, dz, x_start, speed):
+    """The road as a car driving it at ``speed`` [m/s] from ``x_start`` [m] meets it at time ``t`` [s]:
+    height w [m], its rate dw/dt [m/s] and its second rate [m/s^2] (compiled; ``Road.in_time`` for arrays)."""
+    val, d1, d2 = hermite(x_start + speed * t, knots, z, dz)
+    return val, speed * d1, speed * speed * d2
 
 
 @njit(cache=True, error_model="numpy")

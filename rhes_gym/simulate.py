@@ -14,10 +14,12 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import model as M
+from . import validation as V
 from .params import RHESParams
-from .road import Road
+from .road import Road, road_inputs
 from .solvers import make_solver
-from .solvers.fast import road_inputs
+
+SPEED_MAX = 60.0  # [m/s]
 
 SAMPLE_FIELDS = (
     ("t", "s"), ("w", "m"), ("x_s", "m"), ("v_s", "m/s"), ("x_us", "m"), ("v_us", "m/s"), ("a_s", "m/s^2"),
@@ -99,32 +101,84 @@ class Trajectory:
         return out
 
 
-def _as_schedule(name: str, value, lo: float, hi: float, allow_inf: bool = False):
-    """Validate a held input: a number in [lo, hi] (or inf where allowed), or a callable of time."""
-    if callable(value):
-        return value, None
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} must be a number or a callable t -> value") from None
-    if allow_inf and v == math.inf:
-        return None, v
-    if not (math.isfinite(v) and lo <= v <= hi) or (name == "load" and v <= 0.0):
-        rng = "(0, inf]" if allow_inf else f"[{lo:g}, {hi:g}]"
-        raise ValueError(f"{name} = {value!r} is outside its valid range {rng}")
-    return None, v
+LOAD_MAX = 1e6  # [ohm] the largest finite load; math.inf (a constant) is an open circuit
 
 
-def _sample_schedule(name, fn, t, lo, hi):
-    v = fn(t)
-    try:
-        v = float(v)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name}({t:.4f}) returned {v!r}, not a number") from None
-    if not (math.isfinite(v) and lo <= v <= hi) or (name == "load" and v <= 0.0):
-        rng = "(0, 1e6]" if name == "load" else f"[{lo:g}, {hi:g}]"
-        raise ValueError(f"{name}({t:.4f}) = {v!r} is outside its valid range {rng} (an open circuit only as a constant)")
-    return v
+class _Inputs:
+    """The three held inputs, each a constant or a callable of time sampled once per control interval."""
+
+    RANGES = {"load": (0.0, LOAD_MAX, "ohm"), "valve": (0.0, 1.0, ""), "bypass": (0.0, 1.0, "")}
+
+    def __init__(self, load, valve, bypass):
+        self.given = {"load": load, "valve": valve, "bypass": bypass}
+        for name, value in self.given.items():
+            if not callable(value):
+                self._check(name, value)
+
+    def _check(self, name, value, at=None):
+        lo, hi, unit = self.RANGES[name]
+        label = name if at is None else f"{name}({at:.4f})"
+        if name == "load" and value == math.inf and at is None:
+            return math.inf  # an open circuit
+        hint = "or inf (a constant) for an open circuit" if name == "load" else ""
+        return V.number(label, value, lo, hi, unit, lo_open=name == "load", hint=hint)
+
+    def at(self, t: float) -> list:
+        """The commands [ohm, -, -] held from time ``t`` [s]."""
+        return [self._check(n, v(t), t) if callable(v) else self._check(n, v) for n, v in self.given.items()]
+
+
+def _check_timing(road, speed, duration, control_interval, sample_interval):
+    """Validated speed [m/s], duration [s] and the number of samples per control interval."""
+    speed = V.number("speed", speed, 0.0, SPEED_MAX, "m/s", lo_open=True)
+    for name, v in (("control_interval", control_interval), ("sample_interval", sample_interval)):
+        V.number(name, v, 1e-5, 1.0, "s")
+    ratio = control_interval / sample_interval
+    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
+        raise ValueError(f"control_interval = {control_interval!r} s must be a whole multiple of sample_interval = "
+                         f"{sample_interval!r} s")
+    max_duration = road.length / speed
+    duration = max_duration if duration is None else duration
+    duration = V.number("duration", duration, 0.0, max_duration * (1 + 1e-12), "s", lo_open=True,
+                        hint=f"the road's {road.length:g} m at {speed:g} m/s")
+    return speed, duration, int(round(ratio))
+
+
+class _Recorder:
+    """The samples of a run, one row per output time, in SAMPLE_FIELDS."""
+
+    def __init__(self, times, road, speed, p):
+        self.times, self.road, self.speed, self.p = times, road, speed, p
+        self.data = {name: np.zeros(times.size) for name, _ in SAMPLE_FIELDS}
+        self.data["t"] = times
+        self._u = np.zeros(M.N_INPUT)
+        self._out = np.empty(M.N_OUT)
+
+    def record(self, i, xs, cmd):
+        r, u, out = self.road, self._u, self._out
+        u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(self.times[i], r.knots, r.z, r.dz, r.x_start, self.speed)
+        u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
+        M.outputs(xs, u, self.p, out)
+        row = (
+            self.times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], out[M.O_ACC], out[M.O_TRAVEL],
+            out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
+            xs[M.CURRENT], out[M.O_FORCE], out[M.O_POWER], out[M.O_TYRE], cmd[0], xs[M.VALVE], xs[M.BYPASS],
+            out[M.O_PEN],
+        )
+        for (name, _), v in zip(SAMPLE_FIELDS, row):
+            if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
+                raise FloatingPointError(f"simulate: {name} = {v!r} at t = {self.times[i]:.4f} s (state {xs!r})")
+            self.data[name][i] = v
+
+
+def _ledger(sol, stored0, stored1) -> dict:
+    """Every ledger term [J] (each its own integral or stored-energy change) and the residual."""
+    energy = {name: float(v) for name, v in zip(M.POWER_NAMES, sol.q[: M.N_POWER])}
+    for name, a, b in zip(M.STORED_NAMES, stored0, stored1):
+        energy["delta_" + name] = float(b - a)
+    out = sum(v for k, v in energy.items() if k != "road_work")
+    energy["residual"] = energy["road_work"] - out
+    return energy
 
 
 def simulate(
@@ -147,7 +201,7 @@ def simulate(
     Args:
         params: the parameter set (defaults of docs/MODEL.md if None).
         road: a ``Road`` (a 100 m class C ISO road with seed 0 if None).
-        speed: vehicle speed [m/s], > 0.
+        speed: vehicle speed [m/s], in (0, 60].
         load: electrical load R_L [ohm] in (0, 1e6], ``math.inf`` for an open circuit, or a callable t -> ohm.
         duration: simulated time [s]; None drives the whole road.
         damper: ``"rhes"`` or ``"passive"`` (the conventional damper c of Table 2; hydraulics frozen).
@@ -159,90 +213,30 @@ def simulate(
         rtol: solver tolerance (defaults: 1e-9 reference, 1e-3 fast, the env's; see rhes_gym.accuracy).
         progress: show a progress bar.
     """
-    params = RHESParams() if params is None else params
-    if not isinstance(params, RHESParams):
+    if params is not None and not isinstance(params, RHESParams):
         raise ValueError(f"params = {params!r} must be an RHESParams")
+    params = RHESParams() if params is None else params
     road = Road.iso8608("C", 100.0, seed=0) if road is None else road
     if not isinstance(road, Road):
         raise ValueError(f"road = {road!r} must be a Road")
-    try:
-        speed = float(speed)
-    except (TypeError, ValueError):
-        raise ValueError(f"speed = {speed!r} must be a number in m/s") from None
-    if not (math.isfinite(speed) and 0.0 < speed <= 60.0):
-        raise ValueError(f"speed = {speed!r} m/s is outside its valid range (0, 60]")
-    load_fn, load_c = _as_schedule("load", load, 0.0, 1e6, allow_inf=True)
-    valve_fn, valve_c = _as_schedule("valve", valve, 0.0, 1.0)
-    bypass_fn, bypass_c = _as_schedule("bypass", bypass, 0.0, 1.0)
-    for name, v in (("control_interval", control_interval), ("sample_interval", sample_interval)):
-        if not (isinstance(v, (int, float)) and math.isfinite(v) and 1e-5 <= v <= 1.0):
-            raise ValueError(f"{name} = {v!r} s is outside its valid range [1e-5, 1]")
-    ratio = control_interval / sample_interval
-    if abs(ratio - round(ratio)) > 1e-9 or round(ratio) < 1:
-        raise ValueError(
-            f"control_interval = {control_interval!r} s must be a whole multiple of sample_interval = "
-            f"{sample_interval!r} s"
-        )
-    per_control = int(round(ratio))
-    max_duration = road.length / speed
-    if duration is None:
-        duration = max_duration
-    try:
-        duration = float(duration)
-    except (TypeError, ValueError):
-        raise ValueError(f"duration = {duration!r} must be a number in s") from None
-    if not (math.isfinite(duration) and 0.0 < duration <= max_duration * (1 + 1e-12)):
-        raise ValueError(
-            f"duration = {duration!r} s is outside its valid range (0, {max_duration:g}] "
-            f"(the road's {road.length:g} m at {speed:g} m/s)"
-        )
-    if solver not in ("reference", "fast"):
-        raise ValueError(f"solver = {solver!r} is not valid; choose 'reference' or 'fast'")
-    p = M.pack(params, damper)
-
+    inputs = _Inputs(load, valve, bypass)
+    speed, duration, per_control = _check_timing(road, speed, duration, control_interval, sample_interval)
+    sol = make_solver(solver, M.pack(params, damper), road, speed, rtol)
+    p = sol.p
     n = int(math.floor(duration / sample_interval + 1e-9))
     times = np.arange(n + 1) * sample_interval
     if times[-1] < duration - 1e-12:
         times = np.append(times, duration)
-    nt = times.size
-    data = {name: np.zeros(nt) for name, _ in SAMPLE_FIELDS}
-    data["t"] = times
+    rec = _Recorder(times, road, speed, p)
 
-    sol = make_solver(solver, p, road, speed, rtol)
-    u = np.zeros(M.N_INPUT)
-    cmd = [0.0, 0.0, 0.0]
-
-    def command(t):
-        cmd[0] = load_c if load_fn is None else _sample_schedule("load", load_fn, t, 0.0, 1e6)
-        cmd[1] = valve_c if valve_fn is None else _sample_schedule("valve", valve_fn, t, 0.0, 1.0)
-        cmd[2] = bypass_c if bypass_fn is None else _sample_schedule("bypass", bypass_fn, t, 0.0, 1.0)
-
-    command(0.0)
+    cmd = inputs.at(0.0)
     x = M.initial_state(p, valve=cmd[1], bypass=cmd[2])  # the valves start where they are commanded
     sol.reset(x, 0.0)
     stored0 = np.empty(M.N_STORED)
-    w0 = road.in_time(0.0, speed)[0]
-    M.stored_energy(x, float(w0), p, stored0)
-
-    out = np.empty(M.N_OUT)
-
-    def record(i, xs):
-        road_inputs(times[i], road.knots, road.z, road.dz, road.x_start, speed, u)
-        u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
-        M.outputs(xs, u, p, out)
-        row = (
-            times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], out[M.O_ACC], out[M.O_TRAVEL],
-            out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
-            xs[M.CURRENT], out[M.O_FORCE], out[M.O_POWER], out[M.O_TYRE], cmd[0], xs[M.VALVE], xs[M.BYPASS],
-            out[M.O_PEN],
-        )
-        for (name, _), v in zip(SAMPLE_FIELDS, row):
-            if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
-                raise FloatingPointError(f"simulate: {name} = {v!r} at t = {times[i]:.4f} s (state {xs!r})")
-            data[name][i] = v
-
+    M.stored_energy(x, float(road.in_time(0.0, speed)[0]), p, stored0)
     start = time.perf_counter()
-    record(0, x)
+    rec.record(0, x, cmd)
+    nt = times.size
     bar = None
     if progress:
         from tqdm import tqdm
@@ -251,28 +245,20 @@ def simulate(
     i = 1
     while i < nt:
         if i > 1:
-            command(times[i - 1])
+            cmd = inputs.at(times[i - 1])
         j = min(i + per_control, nt)  # samples i .. j-1 lie in this control interval
-        states = sol.advance_many(times[i:j], cmd[0], cmd[1], cmd[2])
+        states = sol.advance_many(times[i:j], *cmd)
         for k in range(i, j):
-            record(k, states[k - i])
+            rec.record(k, states[k - i], cmd)
         if bar is not None:
             bar.update(j - i)
         i = j
     if bar is not None:
         bar.close()
     wall = time.perf_counter() - start
-
     stored1 = np.empty(M.N_STORED)
-    M.stored_energy(sol.x, float(data["w"][-1]), p, stored1)
-    energy = {name: float(v) for name, v in zip(M.POWER_NAMES, sol.q[: M.N_POWER])}
-    for name, a, b in zip(M.STORED_NAMES, stored0, stored1):
-        energy["delta_" + name] = float(b - a)
-    out = sum(v for k, v in energy.items() if k != "road_work")
-    energy["residual"] = energy["road_work"] - out
-    bound = None
-    if road.kind == "iso8608" and abs(road.waviness - 2.0) < 1e-12:
-        bound = road.input_power(speed, params.car.k_t)
-    stats = sol.stats_dict() if hasattr(sol, "stats_dict") else dict(getattr(sol, "stats", {}))
+    M.stored_energy(sol.x, float(rec.data["w"][-1]), p, stored1)
+    bound = road.input_power(speed, params.car.k_t) if road.is_standard_iso else None
     integrals = {"body_accel_sq": float(sol.q[M.Q_ACC2]), "tyre_load_sq": float(sol.q[M.Q_TYRE2])}
-    return Trajectory(data, energy, damper, solver, speed, bound, stats, wall, integrals)
+    return Trajectory(rec.data, _ledger(sol, stored0, stored1), damper, solver, speed, bound, sol.stats(), wall,
+                      integrals)

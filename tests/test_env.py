@@ -160,7 +160,7 @@ def test_reset_options_and_measured_profile():
     assert env.road.kind == "mixed"
     with pytest.raises(ValueError, match="unknown reset option"):
         env.reset(options={"class": "C"})
-    with pytest.raises(ValueError, match="road_classes entry 'Z'"):
+    with pytest.raises(ValueError, match=r"options\['road_class'\] entry 'Z'"):
         env.reset(options={"road_class": "Z"})
 
 
@@ -183,9 +183,9 @@ def test_sensors_noise_and_passive_damper():
         (dict(action_mode="throttle"), "action_mode = 'throttle'"),
         (dict(action_mode="load+load"), "each once"),
         (dict(load_range=(500.0, 2.0)), "low <= high"),
-        (dict(load=1000.0), r"load = 1000.0 is outside its valid range \[2, 500\]"),
+        (dict(load=1000.0), r"load = 1000.0 ohm is outside its valid range \[2, 500\]"),
         (dict(valve=2.0), "valve = 2.0"),
-        (dict(speed=0.0), r"speed = 0.0 is outside its valid range \[1, 60\]"),
+        (dict(speed=0.0), r"speed = 0.0 m/s is outside its valid range \[1, 60\]"),
         (dict(speed=(5.0, 100.0)), r"speed\[1\] = 100.0"),
         (dict(road_classes="XY"), "road_classes entry 'X'"),
         (dict(control_interval=0.5), "control_interval = 0.5"),
@@ -194,7 +194,7 @@ def test_sensors_noise_and_passive_damper():
         (dict(sensors="lidar"), "sensors = 'lidar'"),
         (dict(damper="active"), "damper = 'active'"),
         (dict(solver="euler"), "solver = 'euler'"),
-        (dict(precharge=0.5e5), "precharge = 50000.0"),
+        (dict(precharge=0.5e5), r"precharge = 50000.0 Pa is outside its valid range \[105000, 3e\+07\]"),
         (dict(render_mode="ascii"), "render_mode = 'ascii'"),
         (dict(episode_length=math.nan), "episode_length = nan"),
     ],
@@ -254,7 +254,7 @@ def test_default_weights_make_a_real_trade_off():
     from reward_tradeoff import sweep
 
     loads = np.geomspace(2.0, 500.0, 13)
-    w = gym.make("RHES-v0").unwrapped.weights["comfort"]
+    w = gym.make("RHES-v0").unwrapped.reward_spec.comfort_weight
     best = {}
     for cls in "BCD":
         terms = sweep(cls, loads, seeds=[10_000, 10_001])

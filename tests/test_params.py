@@ -16,6 +16,7 @@ from rhes_gym.params import (
 )
 
 SUBSYSTEMS = [QuarterCar, Cylinder, Valves, Accumulator, Motor, Generator]
+CROSS_CHECKED = {"bump_length", "hard_penetration", "bore", "rod", "stroke", "x0"}  # bounded by other fields too
 
 
 def test_paper_values():
@@ -34,19 +35,64 @@ def test_paper_values():
 @pytest.mark.parametrize("cls", SUBSYSTEMS, ids=lambda c: c.__name__)
 def test_every_field_rejects_non_physical_values(cls):
     for f in dataclasses.fields(cls):
-        if "range" not in f.metadata:  # the one switch, Motor.literal_eq24, is checked below
+        if "physical" not in f.metadata:  # the switches (literal_eq24, unusual) are checked below
             continue
-        lo, hi, lo_inc, hi_inc = f.metadata["range"]
+        lo, hi, lo_open, hi_open = f.metadata["physical"]
         bad = [math.nan, math.inf, -math.inf, "abc", None]
-        bad.append(lo if not lo_inc else lo - 1.0)
+        bad.append(lo if lo_open else lo - 1.0)
         if math.isfinite(hi):
             bad.append(hi * 1.5 + 1.0 if hi > 0 else hi + 1.0)
         for value in bad:
-            with pytest.raises(ValueError) as err:
+            for unusual in (False, True):  # physical limits hold even for an unusual subsystem
+                with pytest.raises(ValueError) as err:
+                    cls(**{f.name: value, "unusual": unusual})
+                msg = str(err.value)
+                assert f"{cls.__name__}.{f.name}" in msg, msg
+                assert repr(value) in msg, msg
+
+
+@pytest.mark.parametrize("cls", SUBSYSTEMS, ids=lambda c: c.__name__)
+def test_every_field_has_a_plausible_range_around_its_default(cls):
+    default = cls()
+    for f in dataclasses.fields(cls):
+        if "plausible" not in f.metadata:
+            continue
+        lo, hi = f.metadata["plausible"]
+        assert lo <= getattr(default, f.name) <= hi, f.name
+        assert math.isfinite(lo) and math.isfinite(hi) and lo > 0, f.name
+        for value in (lo * 0.5, hi * 2.0):
+            if f.metadata["physical"][1] < value or (value == lo * 0.5 and lo * 0.5 <= f.metadata["physical"][0]):
+                continue
+            with pytest.raises(ValueError, match=rf"{cls.__name__}.{f.name} = .*__unusual=True"):
                 cls(**{f.name: value})
-            msg = str(err.value)
-            assert f"{cls.__name__}.{f.name}" in msg, msg
-            assert repr(value) in msg, msg
+            if f.name not in CROSS_CHECKED:
+                assert getattr(cls(**{f.name: value, "unusual": True}), f.name) == value  # on purpose: taken
+
+
+@pytest.mark.parametrize(
+    "changes, match",
+    [
+        (dict(motor__displacement=8.0), r"Motor.displacement = 8.0 m\^3/rev .*did you mean 8e-06 \(8 cc/rev\)"),
+        (dict(accumulator__p_precharge=20.0), r"Accumulator.p_precharge = 20.0 Pa .*did you mean 2e\+06 \(20 bar\)"),
+        (dict(accumulator__v0=0.63), r"Accumulator.v0 = 0.63 m\^3 .*did you mean 0.00063 \(0.63 L\)"),
+        (dict(car__m_s=360000), r"QuarterCar.m_s = 360000 kg .*did you mean 360 "),
+        (dict(car__k_s=20.0), r"QuarterCar.k_s = 20.0 N/m .*did you mean 20000 \(20 kN/m\)"),
+        (dict(motor__eta_m=85.0), r"Motor.eta_m = 85.0 is outside .*"),
+        (dict(motor__omega_nom=3000.0), r"did you mean 314.159 \(3000 rpm\)"),
+    ],
+)
+def test_unit_slips_are_refused_with_the_likely_value(changes, match):
+    with pytest.raises(ValueError, match=match):
+        RHESParams().replace(**changes)
+
+
+def test_the_ranges_admit_every_value_the_studies_use():
+    from rhes_gym import paper
+
+    for case in paper.section4_cases() + paper.sensitivity_cases() + paper.precharge_cases():
+        case.params()  # 5-12 cc, 0.4-1 L, 1.5-20 bar: no error
+    p = RHESParams().replace(motor__unusual=True, motor__displacement=2e-4)  # beyond the range, on purpose
+    assert p.replace(car__m_s=400.0).motor.displacement == 2e-4  # and it stays so through replace()
 
 
 def test_error_names_range():

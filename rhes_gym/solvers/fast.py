@@ -22,7 +22,7 @@ import numpy as np
 from numba import njit
 
 from .. import model as M
-from ..road import hermite
+from ..road import road_inputs
 
 # RODAS4 coefficients (Hairer & Wanner, rodas.f, METH = 1)
 _C2, _C3, _C4 = 0.386, 0.21, 0.63
@@ -64,25 +64,16 @@ _TD = np.array([_D1, _D2, _D3, _D4, 0.0, 0.0])
 ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN, ST_MAXPEN = range(6)
 N_STATS = 6
 
-# Typical magnitudes of the state: absolute tolerances are rtol times these (x in m, v in m/s, z in -,
-# V_acf in m^3, omega in rad/s, I in A, valves in -). The pressure coordinates z are controlled in absolute
-# terms only (STATE_RELATIVE = 0): an error dz is a relative pressure error of about dz, whatever z is.
-STATE_SCALE = np.array([1e-2, 1e-1, 1e-2, 1e-1, 1.0, 1.0, 1.0, 1e-5, 1e2, 1.0, 1.0, 1.0])
+# Error control: absolute tolerances are rtol times the state's typical magnitudes (``model.STATE_SCALE``).
+# The pressure coordinates z are controlled in absolute terms only (STATE_RELATIVE = 0): an error dz is a
+# relative pressure error of about dz, whatever z is.
 STATE_RELATIVE = np.array([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0])
 # Absolute tolerance of the quadratures (energies in J, the comfort integrals in m^2/s^3 and N^2 s) is rtol
 # times this; the relative part is taken on the increment of the current call, not a running total.
 QUAD_SCALE = 1e-2
 H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constants
-MAX_GROWTH = 10.0  # largest step-size increase per accepted step (Hairer's rodas.f default)
-
-
-@njit(cache=True, error_model="numpy", inline="always")
-def road_inputs(t, knots, z, dz, x_start, speed, u):
-    """Fill u[U_W], u[U_WD], u[U_WDD] with the road height, its rate and its second rate at time t."""
-    val, d1, d2 = hermite(x_start + speed * t, knots, z, dz)
-    u[M.U_W] = val
-    u[M.U_WD] = speed * d1
-    u[M.U_WDD] = speed * speed * d2
+MAX_GROWTH = 10.0  # largest step-size increase per accepted step
+H_START = 1e-5  # [s] first step after a reset (the step control finds its own size within a few steps)
 
 
 @njit(cache=True, error_model="numpy")
@@ -200,10 +191,104 @@ def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _quad_increment(qk, r):
+    """Increment of quadrature ``r`` over the step: the sixth stage point plus its increment."""
     acc = qk[5, r]
     for j in range(5):
         acc += _TA[5, j] * qk[j, r]
     return acc
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _penetration_seen(x, p, stats):
+    """Keep the deepest end-stop penetration at an accepted step (the env's hard-impact check)."""
+    pen = M.end_stop_penetration(x[M.X_S] - x[M.X_US], p)
+    if pen > stats[ST_MAXPEN]:
+        stats[ST_MAXPEN] = pen
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _set_road(u, t, knots, z, dz, x_start, speed):
+    u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(t, knots, z, dz, x_start, speed)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, road, stats):
+    """The six stages of one step: Y_i = x + sum_j a_ij k_j; (I/(h gamma) - J) k_i = f(t + alpha_i h, Y_i)
+    + sum_j (c_ij / h) k_j + h d_i f_t (rodas.f's transformed form), for the state and the quadratures."""
+    e, piv, aux, wv = lu
+    y, dy, dq, rp, rq, kp, kq = tmp
+    knots, z, dz, x_start, speed = road
+    hg = h * _GAMMA
+    for i in range(6):
+        if i == 0:
+            for n in range(NS):
+                dy[n] = f[n]
+            for r in range(NQ):
+                dq[r] = pw[r]
+        else:
+            for n in range(NS):
+                acc = x[n]
+                for j in range(i):
+                    acc += _TA[i, j] * kk[j, n]
+                y[n] = acc
+            if _TALPHA[i] != _TALPHA[i - 1]:
+                _set_road(u, t + _TALPHA[i] * h, knots, z, dz, x_start, speed)
+            M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
+        hd = h * _TD[i]
+        for n in range(NS):
+            acc = dy[n] + hd * ft[n]
+            for j in range(i):
+                acc += _TC[i, j] / h * kk[j, n]
+            rp[n] = acc
+        for r in range(NQ):
+            acc = dq[r] + hd * qt[r]
+            for j in range(i):
+                acc += _TC[i, j] / h * qk[j, r]
+            rq[r] = acc
+        _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, kp, kq)
+        for n in range(NS):
+            kk[i, n] = kp[n]
+        for r in range(NQ):
+            qk[i, r] = kq[r]
+    stats[ST_FEVALS] += 5.0
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _error_norm(x, y, k6, qk, qacc, rtol):
+    """RMS of the embedded error estimate (the last stage, the difference of the two solutions) over the
+    state's and the quadratures' tolerances; 1e10 where the step produced a non-finite value."""
+    err = 0.0
+    finite = True
+    for i in range(NS):
+        ynew = y[i] + k6[i]
+        if not math.isfinite(ynew):
+            finite = False
+        a = abs(x[i])
+        b = abs(ynew)
+        sk = rtol * (M.STATE_SCALE[i] + STATE_RELATIVE[i] * (a if a > b else b))
+        err += (k6[i] / sk) ** 2
+    for r in range(NQ):
+        inc = _quad_increment(qk, r)
+        if not math.isfinite(inc):
+            finite = False
+        a = abs(qacc[r])
+        b = abs(qacc[r] + inc)
+        skq = rtol * (QUAD_SCALE + (a if a > b else b))
+        err += (qk[5, r] / skq) ** 2
+    err = math.sqrt(err / (NS + NQ))
+    return err if finite else 1e10
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _next_step(h, err, hmax):
+    """The step size the error asks for: h (0.9 / err)^(1/4), between h / 5 and MAX_GROWTH h, at most hmax."""
+    fac_h = (err**0.25) / 0.9
+    if fac_h > 5.0:
+        fac_h = 5.0
+    if fac_h < 1.0 / MAX_GROWTH:
+        fac_h = 1.0 / MAX_GROWTH
+    hnew = h / fac_h
+    return hmax if hnew > hmax else hnew
 
 
 @njit(cache=True, error_model="numpy")
@@ -213,33 +298,18 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
     ``u`` holds the held inputs (load, valve and bypass commands); its road entries are overwritten.
     Returns the step size to try next, or a negative number if the step size collapsed (failure).
     """
-    f = np.empty(NS)
-    pw = np.empty(NQ)
-    jac = np.empty((NS, NS))
-    jq = np.empty((NQ, NS))
-    ft = np.empty(NS)
-    qt = np.empty(NQ)
-    e = np.empty((NC, NC))
-    piv = np.empty(NC, dtype=np.int64)
-    aux = np.empty(3)
-    wv = np.empty(NC)
-    kk = np.empty((6, NS))  # stage increments of the state
-    qk = np.empty((6, NQ))  # ... and of the energy integrals
-    y = np.empty(NS)
-    dy = np.empty(NS)
-    dq = np.empty(NQ)
-    rp = np.empty(NS)
-    rq = np.empty(NQ)
-    kp = np.empty(NS)
-    kq = np.empty(NQ)
-    sk = np.empty(NS)
+    f, pw, ft, qt = np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ)
+    jac, jq = np.empty((NS, NS)), np.empty((NQ, NS))
+    lu = (np.empty((NC, NC)), np.empty(NC, dtype=np.int64), np.empty(3), np.empty(NC))
+    kk, qk = np.empty((6, NS)), np.empty((6, NQ))  # stage increments of the state and of the integrals
+    tmp = (np.empty(NS), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ))
+    wk = np.empty((NS + M.N_POWER, 11))
     dummy = np.empty((1, 1))
-    wk = np.empty((NS + NQ, 11))
     qacc = np.zeros(NQ)  # this call's increments, for error control
-
+    road = (knots, z, dz, x_start, speed)
     t = t0
     if h <= 0.0:
-        h = 1e-5
+        h = H_START
     last = False
     need_jac = True
     hmin = 1e-14 * max(1.0, abs(t1))
@@ -250,100 +320,29 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         if h < hmin:
             return -1.0
         if need_jac:
-            road_inputs(t, knots, z, dz, x_start, speed, u)
+            _set_road(u, t, knots, z, dz, x_start, speed)
             M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, wk)
             stats[ST_JEVALS] += 1.0
             stats[ST_FEVALS] += 1.0
             need_jac = False
         fac = 1.0 / (h * _GAMMA)
-        hg = h * _GAMMA
-        if not _factor(jac, fac, e, piv, aux):
+        if not _factor(jac, fac, lu[0], lu[1], lu[2]):
             h *= 0.25
             last = False
             stats[ST_REJECTED] += 1.0
             continue
-        # the six stages: Y_i = x + sum_j a_ij k_j; (I/(h gamma) - J) k_i = f(t + alpha_i h, Y_i)
-        #   + sum_j (c_ij / h) k_j + h d_i f_t   (rodas.f's transformed form)
-        for i in range(6):
-            if i == 0:
-                for n in range(NS):
-                    dy[n] = f[n]
-                for r in range(NQ):
-                    dq[r] = pw[r]
-            else:
-                for n in range(NS):
-                    acc = x[n]
-                    for j in range(i):
-                        acc += _TA[i, j] * kk[j, n]
-                    y[n] = acc
-                if _TALPHA[i] != _TALPHA[i - 1]:
-                    road_inputs(t + _TALPHA[i] * h, knots, z, dz, x_start, speed, u)
-                M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
-            hd = h * _TD[i]
-            for n in range(NS):
-                acc = dy[n] + hd * ft[n]
-                for j in range(i):
-                    acc += _TC[i, j] / h * kk[j, n]
-                rp[n] = acc
-            for r in range(NQ):
-                acc = dq[r] + hd * qt[r]
-                for j in range(i):
-                    acc += _TC[i, j] / h * qk[j, r]
-                rq[r] = acc
-            _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, kp, kq)
-            for n in range(NS):
-                kk[i, n] = kp[n]
-            for r in range(NQ):
-                qk[i, r] = kq[r]
-        stats[ST_FEVALS] += 5.0
-        k6 = kk[5]
-        q6 = qk[5]
-
-        # error estimate: the last stage is the difference of the two solutions
-        err = 0.0
-        finite = True
-        for i in range(NS):
-            ynew = y[i] + k6[i]
-            if not math.isfinite(ynew):
-                finite = False
-            a = abs(x[i])
-            b = abs(ynew)
-            sk[i] = rtol * (STATE_SCALE[i] + STATE_RELATIVE[i] * (a if a > b else b))
-            err += (k6[i] / sk[i]) ** 2
-        for r in range(NQ):
-            # quadrature increment of this step: the sixth stage point plus its increment
-            inc = _quad_increment(qk, r)
-            if not math.isfinite(inc):
-                finite = False
-            a = abs(qacc[r])
-            b = abs(qacc[r] + inc)
-            skq = rtol * (QUAD_SCALE + (a if a > b else b))
-            err += (q6[r] / skq) ** 2
-        err = math.sqrt(err / (NS + NQ))
-        if not finite:
-            err = 1e10
-        fac_h = (err ** 0.25) / 0.9
-        if fac_h > 5.0:
-            fac_h = 5.0
-        if fac_h < 1.0 / MAX_GROWTH:
-            fac_h = 1.0 / MAX_GROWTH
-        hnew = h / fac_h
-        if hnew > hmax:
-            hnew = hmax
+        _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, road, stats)
+        y = tmp[0]
+        err = _error_norm(x, y, kk[5], qk, qacc, rtol)
+        hnew = _next_step(h, err, hmax)
         if err <= 1.0:
             for i in range(NS):
-                x[i] = y[i] + k6[i]
+                x[i] = y[i] + kk[5, i]
             for r in range(NQ):
                 qacc[r] += _quad_increment(qk, r)
             t += h
             stats[ST_STEPS] += 1.0
-            # deepest end-stop penetration at an accepted step (the env's hard-impact check)
-            defl = x[M.X_S] - x[M.X_US]
-            pen = defl - p[M.P_XEXT]
-            if p[M.P_XCOMP] - defl > pen:
-                pen = p[M.P_XCOMP] - defl
-            if pen > stats[ST_MAXPEN]:
-                stats[ST_MAXPEN] = pen
+            _penetration_seen(x, p, stats)
             if h < stats[ST_HMIN]:
                 stats[ST_HMIN] = h
             need_jac = True
@@ -358,15 +357,13 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             h = hnew if hnew < h else 0.5 * h
 
 
-
-
 class FastSolver:
-    """Compiled RODAS4 behind the solver interface: ``reset(x, t)``, ``advance(t1, u) -> x``.
+    """Compiled RODAS4 behind the solver interface (``solvers.base.Solver``).
 
     Args:
         params_vec: packed parameters (``model.pack``).
         road: the ``Road`` to drive; ``speed`` in m/s.
-        rtol: relative tolerance; absolute tolerances are ``rtol * STATE_SCALE``.
+        rtol: relative tolerance; absolute tolerances are ``rtol * model.STATE_SCALE``.
         hmax: largest step [s].
     """
 
@@ -379,21 +376,21 @@ class FastSolver:
         self.speed = float(speed)
         self.rtol = float(rtol)
         self.hmax = float(hmax)
-        self.stats = np.zeros(N_STATS)
-        self.stats[ST_HMIN] = np.inf
-        self.stats[ST_MAXPEN] = -np.inf
+        self._stats = np.zeros(N_STATS)
+        self._stats[ST_HMIN] = np.inf
+        self._stats[ST_MAXPEN] = 0.0
         self.u = np.zeros(M.N_INPUT)
         self.x = None
         self.q = np.zeros(NQ)
         self.t = 0.0
-        self.h = 1e-5
+        self.h = H_START
 
     def reset(self, x0, t0: float = 0.0) -> None:
         """Start from state ``x0`` at time ``t0`` [s], with the energy integrals at zero."""
         self.x = np.array(x0, dtype=float)
         self.t = float(t0)
         self.q[:] = 0.0
-        self.h = 1e-5
+        self.h = H_START
 
     def advance_many(self, times, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate through increasing ``times`` [s] with the inputs held; the states there, one row each."""
@@ -402,20 +399,21 @@ class FastSolver:
             out[k] = self.advance(t, load, valve, bypass)
         return out
 
-    def stats_dict(self) -> dict:
-        """Accepted and rejected steps, right-hand sides, Jacobians, smallest step [s]."""
-        s = self.stats
-        return {"steps": int(s[ST_STEPS]), "rejected": int(s[ST_REJECTED]), "nfev": int(s[ST_FEVALS]),
-                "njev": int(s[ST_JEVALS]), "hmin": float(s[ST_HMIN])}
+    def stats(self) -> dict:
+        """Accepted and rejected steps, right-hand sides, Jacobians, LU factorisations, smallest step [s]."""
+        s = self._stats
+        steps, rejected = int(s[ST_STEPS]), int(s[ST_REJECTED])
+        return {"steps": steps, "rejected": rejected, "nfev": int(s[ST_FEVALS]), "njev": int(s[ST_JEVALS]),
+                "nlu": steps + rejected, "hmin": float(s[ST_HMIN])}
 
-    def take_max_penetration(self) -> float:
-        """Deepest end-stop penetration [m] at a step since the last call (0 if none), then reset."""
-        pen = max(float(self.stats[ST_MAXPEN]), 0.0)
-        self.stats[ST_MAXPEN] = -np.inf
+    def max_penetration(self) -> float:
+        """Deepest end-stop penetration [m] at an accepted step since the last call (0 if none), then reset."""
+        pen = float(self._stats[ST_MAXPEN])
+        self._stats[ST_MAXPEN] = 0.0
         return pen
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
-        """Integrate to ``t1`` [s] with the load [ohm] and the valve/bypass commands held."""
+        """Integrate to ``t1`` [s] with the load [ohm] and the valve and bypass openings held."""
         if load != self.u[M.U_RL]:
             # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
             # high loads): start on its scale instead of being rejected down to it from the last step size.
@@ -424,10 +422,8 @@ class FastSolver:
         self.u[M.U_RL] = load
         self.u[M.U_VALVE] = valve
         self.u[M.U_BYPASS] = bypass
-        h = advance(
-            self.x, self.q, self.t, t1, self.h, self.p, self.u, self.knots, self.z, self.dz, self.x_start,
-            self.speed, self.rtol, self.stats, self.hmax,
-        )
+        h = advance(self.x, self.q, self.t, t1, self.h, self.p, self.u, self.knots, self.z, self.dz, self.x_start,
+                    self.speed, self.rtol, self._stats, self.hmax)
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h

@@ -12,18 +12,18 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from .. import model as M
-from .fast import STATE_SCALE, road_inputs
+from ..road import road_inputs
 
 NS, NQ = M.N_STATE, M.N_QUAD
 
 
 class ReferenceSolver:
-    """scipy Radau behind the solver interface: ``reset(x, t)``, ``advance(t1, load, valve, bypass)``.
+    """scipy Radau behind the solver interface (``solvers.base.Solver``).
 
     Args:
         params_vec: packed parameters (``model.pack``).
         road: the ``Road`` to drive; ``speed`` in m/s.
-        rtol: relative tolerance; absolute tolerances are ``rtol * STATE_SCALE`` (and 1e-12 J for energies).
+        rtol: relative tolerance; absolute tolerances are ``rtol * model.STATE_SCALE`` (and 1e-12 J for energies).
         max_step: largest step [s] (each call is one control interval at most anyway).
     """
 
@@ -35,9 +35,10 @@ class ReferenceSolver:
         self.speed = float(speed)
         self.rtol = float(rtol)
         self.max_step = float(max_step)
-        self.atol = np.concatenate([self.rtol * STATE_SCALE, np.full(NQ, 1e-12)])
+        self.atol = np.concatenate([self.rtol * M.STATE_SCALE, np.full(NQ, 1e-12)])
         self.u = np.zeros(M.N_INPUT)
-        self.stats = {"nfev": 0, "njev": 0, "nlu": 0}
+        self._stats = {"nfev": 0, "njev": 0, "nlu": 0}
+        self._max_pen = 0.0
         self._f = np.empty(NS)
         self._pw = np.empty(NQ)
         self._jac = np.zeros((NS, NS))
@@ -56,13 +57,26 @@ class ReferenceSolver:
         self.t = float(t0)
         self.q[:] = 0.0
 
+    def _set_road(self, t):
+        r = self.road
+        self.u[M.U_W], self.u[M.U_WD], self.u[M.U_WDD] = road_inputs(t, r.knots, r.z, r.dz, r.x_start, self.speed)
+
+    def stats(self) -> dict:
+        """Right-hand sides, Jacobians and LU factorisations as scipy counts them; it reports no steps."""
+        return {"steps": None, "rejected": None, **self._stats, "hmin": None}
+
+    def max_penetration(self) -> float:
+        """Deepest end-stop penetration [m] at the end of an interval since the last call, then reset."""
+        pen, self._max_pen = self._max_pen, 0.0
+        return pen
+
     def _fun(self, t, ya):
-        road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
+        self._set_road(t)
         M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._dummy, self._dummy, self._ft, self._qt, self._dummy)
         return np.concatenate([self._f, self._pw])
 
     def _jacobian(self, t, ya):
-        road_inputs(t, self.road.knots, self.road.z, self.road.dz, self.road.x_start, self.speed, self.u)
+        self._set_road(t)
         M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt, self._wk)
         full = np.zeros((NS + NQ, NS + NQ))
         full[:NS, :NS] = self._jac
@@ -88,10 +102,11 @@ class ReferenceSolver:
         )
         if sol.status != 0:
             raise FloatingPointError(f"reference solver failed at t = {self.t:.6f} s: {sol.message}")
-        self.stats["nfev"] += sol.nfev
-        self.stats["njev"] += sol.njev
-        self.stats["nlu"] += sol.nlu
+        self._stats["nfev"] += sol.nfev
+        self._stats["njev"] += sol.njev
+        self._stats["nlu"] += sol.nlu
         self.x = sol.y[:NS, -1].copy()
+        self._max_pen = max(self._max_pen, M.end_stop_penetration(self.x[M.X_S] - self.x[M.X_US], self.p))
         self.q += sol.y[NS:, -1]
         self.t = t1
         return sol.y[:NS].T
