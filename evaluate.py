@@ -7,7 +7,7 @@
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
 40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
 class and speed; draws power against comfort and time traces; ``--json`` writes every record. The logic
-lives in ``agents/evaluation.py``.
+lives in ``agents/evaluation.py``, the report in ``agents/reports/evaluation.py``.
 """
 
 from __future__ import annotations
@@ -19,6 +19,7 @@ from pathlib import Path
 
 def main(argv=None) -> int:
     from agents import evaluation as E
+    from agents.reports import evaluation as R
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--env", nargs="+", default=list(E.ENV_IDS), help="env ids (default: both)")
@@ -51,10 +52,10 @@ def main(argv=None) -> int:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
     for env_id in args.env:
-        print(E.format_table(result["records"], env_id))
-    print("\n".join(E.checks(result["records"])))
+        print(R.format_table(result["records"], env_id))
+    print("\n".join(R.checks(result["records"])))
     command = "python evaluate.py " + " ".join(argv if argv is not None else sys.argv[1:])
-    paths = E.write_outputs(result, Path(args.out), Path(args.json) if args.json else None, command.strip())
+    paths = R.write_outputs(result, Path(args.out), Path(args.json) if args.json else None, command.strip())
     print("\nwrote " + ", ".join(str(p) for p in paths))
     return 0
 

@@ -16,11 +16,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .authority import fixed_grid
-from .harness import HELD_OUT_SEED, TRAIN_SEED, Controller, Episode, ci95, run_episodes
+from .controllers import ControllerSpec, evaluation_heuristics, fixed_grid
+from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, run_episodes
+from .models import model_files, shipped_models
+from .stats import ci95
 
 ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
-PRETRAINED = Path(__file__).resolve().parent / "pretrained"
 CLASSES = "ABCD"
 SPEEDS = (10.0, 20.0)  # [m/s]
 
@@ -36,36 +37,13 @@ def env_mode(env_id: str) -> str:
     return mode
 
 
-def shipped_models(env_id: str) -> list[Path]:
-    """The shipped controllers of an env id: ``agents/pretrained/<env_id>/<algo>/model.zip``."""
-    base = PRETRAINED / env_id
-    return sorted(base.glob("*/model.zip")) if base.exists() else []
-
-
-def rl_controller(path) -> Controller:
-    path = Path(path)
-    if not path.exists():
-        raise FileNotFoundError(f"--model {str(path)!r} does not exist")
-    from .harness import _algo_of
-
-    algo = _algo_of(str(path))
-    name = f"{algo.upper()} ({path.parent.name}/{path.name})" if path.parent.name != algo else algo.upper()
-    return Controller.make(name, "rl", "sb3", path=str(path.resolve()))
-
-
-def heuristics(mode: str) -> list[Controller]:
-    """The heuristics worth scoring in a mode: the best of each family in the authority study."""
-    if mode == "load":
-        return [Controller.make("skyhook load 50/500", "heuristic", "SkyhookRule", hard_load=50.0, soft_load=500.0,
-                                hard_bypass=None, soft_bypass=None),
-                Controller.make("groundhook load 50/500", "heuristic", "GroundhookRule", hard_load=50.0,
-                                soft_load=500.0, hard_bypass=None, soft_bypass=None)]
-    out = []
-    if "bypass" in mode:
-        out.append(Controller.make("skyhook bypass 0.25/1 load 200", "heuristic", "SkyhookRule"))
-        out.append(Controller.make("groundhook bypass 0.25/1 load 200", "heuristic", "GroundhookRule"))
-        out.append(Controller.make("pressure 5 bar load 200", "heuristic", "PressureRule", threshold=5e5, load=200.0))
-    return out
+def rl_controller(path) -> ControllerSpec:
+    """The spec of a model saved by train.py (its algorithm read from its run files, never its name)."""
+    files = model_files(path)
+    name = files.algo.upper()
+    if files.zip.parent.name != files.algo:  # not a shipped model: say which file it is
+        name = f"{name} ({files.zip.parent.name}/{files.zip.name})"
+    return files.spec(label=name)
 
 
 def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, base=HELD_OUT_SEED):
@@ -88,9 +66,9 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
     for env_id in env_ids:
         mode = env_mode(env_id)
         sweep = fixed_grid(mode)
-        paths = (models or {}).get(env_id) if models is not None else shipped_models(env_id)
+        paths = (models or {}).get(env_id) if models is not None else [m.zip for m in shipped_models(env_id)]
         rl = [rl_controller(p) for p in (paths or [])]
-        others = heuristics(mode) + [Controller.make("passive damper", "passive", "passive")] + rl
+        others = evaluation_heuristics(mode) + [ControllerSpec.passive()] + rl
         # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle
         train_eps = [Episode(env_id, c, cls, v, s) for c in sweep for cls, v, s in train_roads]
         train_recs = run_episodes(train_eps, n_workers, progress, desc=f"{env_id}: fixed sweep, training roads")
@@ -100,10 +78,10 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
                     for c in sweep + others for cls, v, s in test_roads]
         test_recs = run_episodes(test_eps, n_workers, progress, desc=f"{env_id}: held-out roads")
         for r in test_recs:
-            tr = r.pop("trace", None)
-            if tr is not None:
-                traces.setdefault(env_id, {})[r["controller"]] = tr
-        records += summarise(env_id, test_recs, best, oracle)
+            if r.trace is not None:
+                traces.setdefault(env_id, {})[r.controller] = r.trace
+                r.trace = None
+        records += summarise(env_id, test_recs, best, oracle, {c.name: c for c in sweep})
     return {"records": records, "traces": traces,
             "sets": {"held_out": {"seeds": seeds, "fast_seeds": fast_seeds, "mixed_seeds": mixed_seeds,
                                   "classes": classes, "seed_base": HELD_OUT_SEED, "speeds": list(SPEEDS)},
@@ -114,8 +92,8 @@ def _select(train_recs):
     """Best fixed setting over the whole training set, and per (class, speed) (the oracle)."""
     by, by_cls = {}, {}
     for r in train_recs:
-        by.setdefault(r["controller"], []).append(r["reward"])
-        by_cls.setdefault((r["road_class"], r["speed"]), {}).setdefault(r["controller"], []).append(r["reward"])
+        by.setdefault(r.controller, []).append(r.reward)
+        by_cls.setdefault((r.road_class, r.speed), {}).setdefault(r.controller, []).append(r.reward)
     best = max(by, key=lambda c: np.mean(by[c]))
     oracle = {k: max(v, key=lambda c: np.mean(v[c])) for k, v in by_cls.items()}
     return best, oracle
@@ -123,268 +101,43 @@ def _select(train_recs):
 
 METRICS = ("mean_power_w", "road_power_w", "rms_body_accel_mps2", "wk_rms_body_accel_mps2", "rms_travel_m",
            "rms_tyre_load_n")
+KIND_ORDER = {"rl": 0, "oracle": 1, "fixed": 2, "heuristic": 3, "passive": 4}
 
 
-def _row(env_id, name, kind, cls, speed, recs, passive):
-    rewards = [r["reward"] for r in recs]
+def _row(env_id, name, kind, cls, speed, recs, passive) -> dict:
+    """One summary record (a row of records.json): a controller on the episodes of one class and speed."""
+    rewards = [r.reward for r in recs]
     row = {"env_id": env_id, "controller": name, "kind": kind, "road_class": cls, "speed": speed,
            "episodes": len(recs), "mean_reward": float(np.mean(rewards)), "ci95_reward": ci95(rewards)}
     for m in METRICS:
-        row[m] = float(np.mean([r[m] for r in recs]))
-    row["ci95_power_w"] = ci95([r["mean_power_w"] for r in recs])
-    row["ci95_rms_body_accel_mps2"] = ci95([r["rms_body_accel_mps2"] for r in recs])
+        row[m] = float(np.mean([getattr(r, m) for r in recs]))
+    row["ci95_power_w"] = ci95([r.mean_power_w for r in recs])
+    row["ci95_rms_body_accel_mps2"] = ci95([r.rms_body_accel_mps2 for r in recs])
     row["harvest_share"] = row["mean_power_w"] / row["road_power_w"] if row["road_power_w"] > 0 else 0.0
     if passive:
         row["accel_vs_passive"] = row["rms_body_accel_mps2"] / passive["rms_body_accel_mps2"]
         row["wk_vs_passive"] = row["wk_rms_body_accel_mps2"] / passive["wk_rms_body_accel_mps2"]
-    row["end_stop_hits"] = int(sum(r["end_stop_hits"] for r in recs))
-    row["terminated"] = int(sum(r["terminated"] for r in recs))
-    row["seeds"] = [r["seed"] for r in recs]
+    row["end_stop_hits"] = int(sum(r.end_stop_hits for r in recs))
+    row["terminated"] = int(sum(r.terminated for r in recs))
+    row["seeds"] = [r.seed for r in recs]
     return row
 
 
-def summarise(env_id, recs, best, oracle) -> list[dict]:
+def summarise(env_id, recs, best, oracle, sweep: dict) -> list[dict]:
     """One record per controller, class and speed; the best fixed and the oracle as their own rows."""
     groups = {}
     for r in recs:
-        groups.setdefault((r["controller"], r["kind"], r["road_class"], r["speed"]), []).append(r)
+        groups.setdefault((r.controller, r.family, r.road_class, r.speed), []).append(r)
     passive = {}
     for (c, k, cls, v), rs in groups.items():
         if k == "passive":
-            passive[(cls, v)] = {m: float(np.mean([r[m] for r in rs])) for m in METRICS}
+            passive[(cls, v)] = {m: float(np.mean([getattr(r, m) for r in rs])) for m in METRICS}
     rows = []
     for (c, k, cls, v), rs in sorted(groups.items(), key=lambda kv: (kv[0][2], kv[0][3], KIND_ORDER[kv[0][1]], kv[0][0])):
         rows.append(_row(env_id, c, k, cls, v, rs, passive.get((cls, v))))
         if k == "fixed" and c == best:
-            rows.append({**_row(env_id, f"best fixed ({c[6:]})", "fixed", cls, v, rs, passive.get((cls, v))),
-                         "best_fixed": True})
-        o = oracle.get((cls, v))
-        if k == "fixed" and c == o:
-            rows.append(_row(env_id, f"oracle ({c[6:]})", "oracle", cls, v, rs, passive.get((cls, v))))
+            rows.append({**_row(env_id, f"best fixed ({sweep[c].setting_text()})", "fixed", cls, v, rs,
+                                passive.get((cls, v))), "best_fixed": True, "fixed_controller": c})
+        if k == "fixed" and c == oracle.get((cls, v)):
+            rows.append(_row(env_id, f"oracle ({sweep[c].setting_text()})", "oracle", cls, v, rs, passive.get((cls, v))))
     return rows
-
-
-KIND_ORDER = {"rl": 0, "oracle": 1, "fixed": 2, "heuristic": 3, "passive": 4}
-
-
-# --------------------------------------------------------------------------------------------- reporting
-def headline(rows) -> list[dict]:
-    """Rows worth printing: everything but the bare sweep points."""
-    return [r for r in rows if r["kind"] != "fixed" or r.get("best_fixed")]
-
-
-def format_table(rows, env_id) -> str:
-    lines = [f"\n{env_id}", "class speed | controller                         | reward (±95%)     | power W | share | "
-             "a_rms m/s² | a/a_p | W_k m/s² | W_k/W_k,p | travel mm | tyre N | end-stop hits"]
-    for r in headline([r for r in rows if r["env_id"] == env_id]):
-        lines.append(
-            f"{r['road_class']:>5} {r['speed']:5.0f} | {r['controller'][:34]:34s} | {r['mean_reward']:8.1f} ± "
-            f"{r['ci95_reward']:6.1f} | {r['mean_power_w']:7.2f} | {r['harvest_share']:5.3f} | "
-            f"{r['rms_body_accel_mps2']:10.3f} | {r.get('accel_vs_passive', math.nan):5.3f} | "
-            f"{r['wk_rms_body_accel_mps2']:8.3f} | {r.get('wk_vs_passive', math.nan):9.3f} | "
-            f"{1e3 * r['rms_travel_m']:9.2f} | {r['rms_tyre_load_n']:6.0f} | {r['end_stop_hits']}"
-        )
-    return "\n".join(lines)
-
-
-def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -> str:
-    """The README table: one env id, 10 m/s, the headline controllers."""
-    out = ["| class | controller | kind | reward (± 95 %) | power [W] | RMS accel / passive | W_k / passive |",
-           "|---|---|---|---|---|---|---|"]
-    for cls in classes:
-        for r in headline([r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]):
-            out.append(f"| {cls} | {r['controller']} | {r['kind']} | {r['mean_reward']:.1f} ± {r['ci95_reward']:.1f} | "
-                       f"{r['mean_power_w']:.2f} | {r.get('accel_vs_passive', math.nan):.3f} | "
-                       f"{r.get('wk_vs_passive', math.nan):.3f} |")
-    return "\n".join(out)
-
-
-def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed"), speed=10.0):
-    """Power against RMS body acceleration: the fixed sweep (its front as a curve), each controller a point
-    with its 95 % intervals, the passive damper marked; one panel per class at ``speed``. The power axis is
-    linear below 1 W and logarithmic above, where the controllers and the sweep's far end both show."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from .authority import pareto_front
-
-    here = [c for c in classes if any(r["env_id"] == env_id and r["road_class"] == c and r["speed"] == speed
-                                      for r in rows)]
-    fig, axes = plt.subplots(1, len(here), figsize=(3.4 * len(here), 3.6), squeeze=False)
-    named = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] != "fixed"} |
-                   {r["controller"] for r in rows if r["env_id"] == env_id and r.get("best_fixed")},
-                   key=lambda n: n)
-    colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(named)}
-    marks = {"rl": "o", "oracle": "D", "heuristic": "^", "passive": "*", "fixed": "s"}
-    for ax, cls in zip(axes[0], here):
-        rs = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]
-        sweep = {r["controller"]: {"power_w": r["mean_power_w"], "accel_mps2": r["rms_body_accel_mps2"]}
-                 for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}
-        if sweep:
-            ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=9,
-                       c="0.7", label="fixed settings", zorder=1)
-            fr = [sweep[n] for n in pareto_front(sweep)]
-            ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.4", lw=1.2,
-                    label="fixed front", zorder=2)
-        for r in rs:
-            if r["kind"] == "fixed" and not r.get("best_fixed"):
-                continue
-            m = marks.get(r["kind"], "s")
-            ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r["ci95_power_w"],
-                        yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=colours[r["controller"]],
-                        ms=12 if m == "*" else 6, label=r["controller"], capsize=2, zorder=3)
-        ax.set_xscale("symlog", linthresh=1.0)
-        ax.set_title(f"class {cls}, {speed:g} m/s" if cls != "mixed" else f"mixed roads, {speed:g} m/s", fontsize=9)
-        ax.set_xlabel("mean regenerated power [W]", fontsize=8)
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=7)
-    axes[0][0].set_ylabel("RMS body acceleration [m/s²]", fontsize=8)
-    handles = {}
-    for ax in axes[0]:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(lab, h)
-    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=7, frameon=False)
-    fig.suptitle(f"{env_id}: power against comfort on held-out roads (bars: 95 % CI)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.2, 1, 0.95))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
-
-
-def plot_traces(traces: dict, env_id, path, names, seconds: float = 3.0):
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, axes = plt.subplots(3, 1, figsize=(8, 6), sharex=True)
-    for name in names:
-        tr = traces.get(name)
-        if tr is None:
-            continue
-        t = np.asarray(tr["t"])
-        keep = t <= t[0] + seconds
-        axes[0].plot(t[keep], np.asarray(tr["a_s"])[keep], lw=0.8, label=name)
-        axes[1].plot(t[keep], np.asarray(tr["power"])[keep], lw=0.8)
-        axes[2].plot(t[keep], 1e3 * np.asarray(tr["travel"])[keep], lw=0.8)
-    axes[0].set_ylabel("body accel [m/s²]")
-    axes[1].set_ylabel("power [W]")
-    axes[2].set_ylabel("travel [mm]")
-    axes[2].set_xlabel("time [s]")
-    axes[0].legend(fontsize=7, ncol=2)
-    for ax in axes:
-        ax.grid(alpha=0.3)
-    fig.suptitle(f"{env_id}: one held-out class C road at 10 m/s (1 kHz replay)", fontsize=10)
-    fig.tight_layout()
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
-
-
-def best_of(rows, env_id, kind, cls="C", speed=10.0):
-    rs = [r for r in rows if r["env_id"] == env_id and r["kind"] == kind and r["road_class"] == cls and r["speed"] == speed]
-    return max(rs, key=lambda r: r["mean_reward"]) if rs else None
-
-
-def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None, command: str = "python evaluate.py") -> list[Path]:
-    out_dir.mkdir(parents=True, exist_ok=True)
-    rows = result["records"]
-    paths = []
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        paths.append(plot_power_comfort(rows, env_id, out_dir / f"eval_{env_id}_power_comfort.png"))
-        # the traces of the best RL controller, the best fixed setting, the best heuristic and the passive damper
-        names = [r["controller"] for r in (best_of(rows, env_id, k) for k in ("rl", "heuristic", "passive")) if r]
-        bf = next((r for r in rows if r["env_id"] == env_id and r.get("best_fixed")), None)
-        if bf:
-            names.insert(1, "fixed " + bf["controller"][len("best fixed ("):-1])
-        paths.append(plot_traces(result["traces"].get(env_id, {}), env_id, out_dir / f"eval_{env_id}_traces.png", names))
-    md = out_dir / "EVALUATION.md"
-    md.write_text(report_markdown(result, paths, out_dir, command))
-    paths.append(md)
-    if json_path is not None:
-        json_path.parent.mkdir(parents=True, exist_ok=True)
-        json_path.write_text(json.dumps(rows, indent=1))
-        paths.append(json_path)
-    return paths
-
-
-
-
-def _at(rows, env_id, controller=None, kind=None, cls="C", speed=10.0, best_fixed=False):
-    for r in rows:
-        if (r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
-                and (controller is None or r["controller"] == controller) and (kind is None or r["kind"] == kind)
-                and (not best_fixed or r.get("best_fixed"))):
-            return r
-    return None
-
-
-def beyond_front(rows, env_id, row, cls="C", speed=10.0) -> bool:
-    """No fixed setting of the sweep has both at least this row's power and at most its RMS acceleration."""
-    sweep = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
-             and r["kind"] == "fixed" and not r.get("best_fixed")]
-    return not any(f["mean_power_w"] >= row["mean_power_w"] and f["rms_body_accel_mps2"] <= row["rms_body_accel_mps2"]
-                   for f in sweep)
-
-
-def checks(rows) -> list[str]:
-    """The comparisons the issue's acceptance asks for, in words, from the records (10 m/s)."""
-    out = []
-    ids = list(dict.fromkeys(r["env_id"] for r in rows))
-    for env_id in ids:
-        rl_names = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] == "rl"})
-        if not rl_names:
-            continue
-        out.append(f"\n{env_id} (10 m/s):")
-        for name in rl_names:
-            for cls in ("B", "C", "D", "mixed"):
-                rl = _at(rows, env_id, name, "rl", cls)
-                if rl is None:
-                    continue
-                for label, ref in (("best fixed", _at(rows, env_id, kind="fixed", cls=cls, best_fixed=True)),
-                                   ("oracle", _at(rows, env_id, kind="oracle", cls=cls) if cls != "mixed" else None),
-                                   ("best heuristic", best_of(rows, env_id, "heuristic", cls))):
-                    if ref is None:
-                        continue
-                    d = rl["mean_reward"] - ref["mean_reward"]
-                    ci = rl["ci95_reward"] + ref["ci95_reward"]
-                    verdict = ("beats it" if d > ci else "loses to it" if d < -ci else "within the half-widths")
-                    who = ref["controller"] if ref["controller"].startswith(label) else f"{label} {ref['controller']}"
-                    out.append(f"  {name} on {cls}: {rl['mean_reward']:.1f} ± {rl['ci95_reward']:.1f} vs {who} "
-                               f"{ref['mean_reward']:.1f} ± {ref['ci95_reward']:.1f}: "
-                               f"{d:+.1f} against {ci:.1f} together, {verdict}")
-                if cls == "C":
-                    out.append(f"  {name} on C: power {rl['mean_power_w']:.2f} W, RMS accel {rl['rms_body_accel_mps2']:.3f} "
-                               f"m/s² ({rl.get('accel_vs_passive', math.nan):.3f} of the passive damper's): "
-                               + ("beyond the fixed front" if beyond_front(rows, env_id, rl) else "not beyond the fixed front"))
-    return out
-
-
-def report_markdown(result: dict, figures: list[Path], out_dir: Path, command: str) -> str:
-    rows = result["records"]
-    sets = result["sets"]["held_out"]
-    L = ["# Evaluation on held-out roads\n",
-         f"Generated by `{command}`. Held-out roads: classes {sets['classes']} with {sets['seeds']} roads each at "
-         f"10 m/s and {sets['fast_seeds']} at 20 m/s, and {sets['mixed_seeds']} mixed roads at 10 m/s (seeds from "
-         f"{sets['seed_base']}; the same roads for every controller). The best fixed setting and the per-class "
-         f"oracle are picked from the fixed sweep on {result['sets']['training']['seeds']} training roads per class "
-         "and speed (on mixed roads the \"oracle\" is the best fixed setting for mixed training roads: no "
-         "switching per segment). Reward: the env's, summed over the episode; ± is the 95 % confidence "
-         "half-width.\n"]
-    for env_id in dict.fromkeys(r["env_id"] for r in rows):
-        L.append(f"## {env_id}\n")
-        L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D", "mixed")))
-        L.append("")
-        fast = [r for r in rows if r["env_id"] == env_id and r["speed"] == 20.0]
-        if fast:
-            L.append("At 20 m/s:\n")
-            L.append(markdown_table(rows, env_id, classes=("A", "B", "C", "D"), speed=20.0))
-            L.append("")
-    L.append("## Checks\n")
-    L.append("```\n" + "\n".join(checks(rows)).strip() + "\n```\n")
-    for f in figures:
-        if f.suffix == ".png":
-            L.append(f"![{f.stem}]({f.name})\n")
-    return "\n".join(L)

@@ -1,10 +1,8 @@
-"""One evaluation routine for every controller: episodes on fixed roads, in parallel, with per-episode metrics.
+"""One evaluation routine for every controller: episodes on fixed roads, in parallel, typed records.
 
-A controller is described by a ``Controller`` spec (a name, a kind and how to build it), so that worker
-processes can build it themselves: baselines from ``agents.baselines``, the passive damper (the env run with
-``damper="passive"``), and SB3 models saved by ``train.py`` (with their ``VecNormalize`` statistics). An
-``Episode`` names the env (id and kwargs), the road (class, speed, seed) and the controller; ``run_episodes``
-scores a list of them on ``n_workers`` processes and returns one record per episode, in the order given.
+An ``Episode`` names the env (id and kwargs), the road (class, speed, seed) and the controller (a
+``ControllerSpec``, which worker processes build themselves); ``run_episodes`` plays a list of them on
+``n_workers`` processes and returns one ``EpisodeRecord`` per episode, in the order given.
 
 Held-out roads are ``reset(seed=HELD_OUT_SEED + k)``; training roads (for the fixed-setting sweeps that pick
 the best fixed setting and the per-class oracle) use ``TRAIN_SEED + k``; RL training draws its roads from
@@ -13,55 +11,78 @@ its own seeded generators, which never produce these seeds' roads.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import multiprocessing as mp
 import os
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import gymnasium as gym
 import numpy as np
 
+from .controllers import ControllerSpec
+
 HELD_OUT_SEED = 1_000_000
 TRAIN_SEED = 2_000_000
-KINDS = ("rl", "fixed", "oracle", "heuristic", "passive")
-
-
-@dataclass(frozen=True)
-class Controller:
-    """What to build in the worker: ``factory`` is a baseline class name of ``agents.baselines``,
-    ``"passive"`` or ``"sb3"`` (then ``kwargs`` has ``path``, the model's .zip)."""
-
-    name: str
-    kind: str
-    factory: str
-    kwargs: tuple = ()  # sorted (key, value) pairs, hashable
-
-    def __post_init__(self):
-        if self.kind not in KINDS:
-            raise ValueError(f"kind = {self.kind!r} is not valid; choose one of {KINDS}")
-
-    @classmethod
-    def make(cls, name: str, kind: str, factory: str, **kwargs) -> Controller:
-        return cls(name, kind, factory, tuple(sorted(kwargs.items())))
-
-    def settings(self) -> dict:
-        return dict(self.kwargs)
+REPLAY_OVERSAMPLE = 10  # the W_k replay samples the body acceleration this many times per control interval
+TERMS = ("power", "comfort", "travel", "end_stop")
 
 
 @dataclass(frozen=True)
 class Episode:
+    """One episode to play: env id and kwargs (sorted pairs), the controller, the road (class, speed, seed)."""
+
     env_id: str
-    controller: Controller
+    controller: ControllerSpec
     road_class: str
-    speed: float
+    speed: float | None
     seed: int
-    env_kwargs: tuple = ()  # sorted (key, value) pairs
+    env_kwargs: tuple = ()
     wk: bool = False  # also the ISO 2631-1 W_k-weighted RMS acceleration, from a 1 kHz replay
     trace: bool = False  # also return the replay's time series (implies the replay)
 
 
 def env_kwargs(**kwargs) -> tuple:
     return tuple(sorted(kwargs.items()))
+
+
+@dataclass
+class EpisodeRecord:
+    """What one episode measured: the sums of the reward terms (``terms``) and the episode's means."""
+
+    env_id: str
+    controller: str
+    family: str
+    algo: str | None
+    road_class: str
+    speed: float
+    seed: int
+    steps: int
+    reward: float
+    terms: dict  # sum over the episode of each reward term (TERMS)
+    mean_power_w: float
+    road_power_w: float
+    rms_body_accel_mps2: float
+    rms_tyre_load_n: float  # sampled at the step ends
+    rms_travel_m: float  # sampled at the step ends
+    end_stop_hits: int
+    terminated: bool
+    termination: str = ""
+    env_kwargs: dict = field(default_factory=dict)
+    wk_rms_body_accel_mps2: float | None = None
+    replay_rms_body_accel_mps2: float | None = None
+    trace: dict | None = None
+
+    def reward_at(self, spec) -> float:
+        """The episode's reward under another ``rewards.RewardSpec`` (weighted mode: linear in the sums)."""
+        if spec.mode != "weighted":
+            raise ValueError("only the weighted reward is linear in the terms; a constrained one cannot be re-scored "
+                             "from an episode's sums")
+        return spec.combine(self.terms)
+
+    def to_dict(self) -> dict:
+        out = dataclasses.asdict(self)
+        return {k: v for k, v in out.items() if v is not None}
 
 
 # ------------------------------------------------------------------------------------------ in the worker
@@ -78,167 +99,120 @@ def _env(env_id: str, kwargs: tuple, passive: bool):
         kw = dict(kwargs)
         if passive:
             kw["damper"] = "passive"
-        env = gym.make(env_id, **kw)
-        _ENVS[key] = env
+        env = _ENVS[key] = gym.make(env_id, **kw)
     return env
 
 
-class SB3Controller:
-    """An SB3 model with its saved observation normaliser, behind the same ``predict`` as the baselines."""
-
-    kind = "rl"
-
-    def __init__(self, path: str):
-        from stable_baselines3 import PPO, SAC
-
-        path = os.fspath(path)
-        if not os.path.exists(path):
-            raise FileNotFoundError(f"model path = {path!r} does not exist")
-        algo = _algo_of(path)
-        self.model = {"ppo": PPO, "sac": SAC}[algo].load(path, device="cpu")
-        # the observation normaliser train.py saved next to the model (SB3's VecNormalize, without its env)
-        stats = (path[:-4] if path.endswith(".zip") else path) + ".vecnormalize.pkl"
-        self._norm = None
-        if os.path.exists(stats):
-            import pickle
-
-            with open(stats, "rb") as f:
-                self._norm = pickle.load(f)
-
-    def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        obs = np.asarray(observation, dtype=np.float32)
-        if self._norm is not None:
-            obs = self._norm.normalize_obs(obs)
-        return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
-
-
-def _algo_of(path: str) -> str:
-    """The algorithm of a model saved by train.py, from its config.yml (or the file name)."""
-    cfg = os.path.join(os.path.dirname(path), "config.yml")
-    if os.path.exists(cfg):
-        import yaml
-
-        with open(cfg) as f:
-            algo = (yaml.safe_load(f) or {}).get("algo")
-        if algo in ("ppo", "sac"):
-            return algo
-    name = os.path.basename(path).lower()
-    for algo in ("ppo", "sac"):
-        if algo in name or algo in os.path.dirname(path).lower():
-            return algo
-    raise ValueError(f"cannot tell the algorithm of model {path!r}: no config.yml with 'algo: ppo|sac' next to it")
-
-
-def build(controller: Controller, env):
-    """The controller object for ``env`` (a gym env)."""
+def build(spec: ControllerSpec, env):
+    """The controller object ``spec`` describes, for ``env`` (a gym env)."""
     from . import baselines
 
-    kw = controller.settings()
-    if controller.factory == "passive":
+    if spec.family == "passive":
         return baselines.FixedSetting(env)  # the action is ignored: the env runs its passive damper
-    if controller.factory == "sb3":
-        return SB3Controller(kw["path"])
-    cls = getattr(baselines, controller.factory, None)
-    if cls is None:
-        raise ValueError(f"controller factory = {controller.factory!r} is not a baseline of agents.baselines")
-    return cls(env, **kw)
+    if spec.family == "rl":
+        from .models import SB3Controller
+
+        return SB3Controller(spec.kwargs()["path"])
+    return getattr(baselines, spec.factory)(env, **spec.kwargs())
 
 
-def play(env, ctrl, road_class: str, speed: float | None, seed: int, keep_commands: bool = False) -> dict:
-    """One deterministic episode of ``ctrl`` (anything with SB3's ``predict``) on ``env`` (a gym env) on
-    the road of (class, speed, seed); ``speed=None`` draws it from the env's range. Returns the sums of the
-    reward terms and the means of the physical quantities (and the per-step commands if asked)."""
+class _Sums:
+    """Running sums of an episode's step infos."""
+
+    def __init__(self):
+        self.terms = dict.fromkeys(TERMS, 0.0)
+        self.reward = self.energy = self.road_energy = self.acc2 = self.tyre2 = self.trav2 = 0.0
+        self.hits = self.steps = 0
+        self.in_contact = False
+
+    def add(self, reward, info):
+        self.reward += reward
+        for k in TERMS:
+            self.terms[k] += info["rewards"][k]
+        self.energy += info["power_w"]
+        self.road_energy += info["road_power_w"]
+        self.acc2 += info["body_accel_rms_mps2"] ** 2  # exact: the step's integral of a^2
+        self.tyre2 += info["dynamic_tyre_load_n"] ** 2
+        self.trav2 += info["travel_m"] ** 2
+        contact = info["penetration_m"] > 0.0
+        self.hits += contact and not self.in_contact
+        self.in_contact = contact
+        self.steps += 1
+
+
+def play(env, ctrl, road_class: str, speed: float | None, seed: int, spec: ControllerSpec | None = None,
+         env_id: str = "", keep_commands: bool = False) -> tuple[EpisodeRecord, list]:
+    """One deterministic episode of ``ctrl`` (anything with SB3's ``predict``) on ``env`` (a gym env) on the
+    road of (class, speed, seed); ``speed=None`` draws it from the env's range. Returns its record, named
+    after ``spec`` when given, and (if asked) the per-step commands (ohm, -, -)."""
     options = {"road_class": road_class} if speed is None else {"road_class": road_class, "speed": speed}
     obs, info = env.reset(seed=seed, options=options)
-    sums = dict.fromkeys(("reward", "power", "comfort", "end_stop"), 0.0)
-    energy = road_energy = acc2 = tyre2 = trav2 = 0.0
-    hits = steps = 0
-    in_contact = False
-    commands = []
-    start = True
-    done = False
+    sums, commands = _Sums(), []
+    start, done = True, False
     while not done:
         action, _ = ctrl.predict(obs, episode_start=np.array([start]), deterministic=True)
         start = False
         obs, reward, term, trunc, info = env.step(action)
-        r = info["rewards"]
-        sums["reward"] += reward
-        for k in ("power", "comfort", "end_stop"):
-            sums[k] += r[k]
-        energy += info["power_w"]
-        road_energy += info["road_power_w"]
-        acc2 += info["body_accel_rms_mps2"] ** 2  # exact: the step's integral of a^2
-        # tyre load and travel are sampled at the 10 ms step ends (their RMS over 1000 samples)
-        tyre2 += info["dynamic_tyre_load_n"] ** 2
-        trav2 += info["travel_m"] ** 2
-        contact = info["penetration_m"] > 0.0
-        hits += contact and not in_contact
-        in_contact = contact
-        steps += 1
+        sums.add(reward, info)
         if keep_commands:
             commands.append((info["load_ohm"], info["valve"], info["bypass"]))
         done = term or trunc
-    out = {
-        "road_class": road_class, "speed": env.unwrapped.speed, "seed": seed, "steps": steps,
-        "reward": sums["reward"], "power_term": sums["power"], "comfort_term": sums["comfort"],
-        "end_stop_term": sums["end_stop"],
-        "mean_power_w": energy / steps, "road_power_w": road_energy / steps,
-        "rms_body_accel_mps2": math.sqrt(acc2 / steps), "rms_tyre_load_n": math.sqrt(tyre2 / steps),
-        "rms_travel_m": math.sqrt(trav2 / steps), "end_stop_hits": int(hits),
-        "terminated": bool(term), "termination": info.get("termination", ""),
-    }
-    if keep_commands:
-        out["commands"] = commands
-    return out
+    n = sums.steps
+    rec = EpisodeRecord(
+        env_id=env_id, controller=spec.name if spec else "", family=spec.family if spec else "rl",
+        algo=spec.algo if spec else None, road_class=road_class, speed=env.unwrapped.speed, seed=seed, steps=n,
+        reward=sums.reward, terms=dict(sums.terms), mean_power_w=sums.energy / n, road_power_w=sums.road_energy / n,
+        rms_body_accel_mps2=math.sqrt(sums.acc2 / n), rms_tyre_load_n=math.sqrt(sums.tyre2 / n),
+        rms_travel_m=math.sqrt(sums.trav2 / n), end_stop_hits=int(sums.hits), terminated=bool(term),
+        termination=info.get("termination", ""),
+    )
+    return rec, commands
 
 
-def run_episode(ep: Episode) -> dict:
-    """Run one episode (``play``) in this process, building and caching its env and controller."""
-    passive = ep.controller.factory == "passive"
+def run_episode(ep: Episode) -> EpisodeRecord:
+    """Play one episode in this process, building and caching its env and controller."""
+    passive = ep.controller.family == "passive"
     env = _env(ep.env_id, ep.env_kwargs, passive)
     key = (ep.controller, ep.env_id, ep.env_kwargs)
     ctrl = _CONTROLLERS.get(key)
     if ctrl is None:
         ctrl = _CONTROLLERS[key] = build(ep.controller, env)
     replay = ep.wk or ep.trace
-    res = play(env, ctrl, ep.road_class, ep.speed, ep.seed, keep_commands=replay)
-    commands = res.pop("commands", None)
-    out = {"env_id": ep.env_id, "controller": ep.controller.name, "kind": ep.controller.kind, **res}
+    rec, commands = play(env, ctrl, ep.road_class, ep.speed, ep.seed, ep.controller, ep.env_id, replay)
+    rec.env_kwargs = dict(ep.env_kwargs)
     if replay:
-        out.update(_replay(env.unwrapped, commands, passive, ep.trace))
-    return out
+        rec.wk_rms_body_accel_mps2, rec.replay_rms_body_accel_mps2, rec.trace = _replay(env.unwrapped, commands,
+                                                                                        passive, ep.trace)
+    return rec
 
 
-def _replay(env, commands, passive: bool, keep_trace: bool) -> dict:
-    """Re-simulate the episode open loop at 1 kHz output (the fast solver, the same road and commands, the
-    warm-up at the held inputs) for what the env's 10 ms steps cannot give: the W_k-weighted RMS
-    acceleration (W_k reaches 100 Hz) and time traces."""
+def _replay(env, commands, passive: bool, keep_trace: bool):
+    """Re-simulate the episode open loop, sampled REPLAY_OVERSAMPLE times per control interval (the fast
+    solver, the same road, the env's warm-up at the held inputs, then the commands) for what the env's steps
+    cannot give: the W_k-weighted RMS acceleration (W_k reaches 100 Hz) and time traces."""
     from scipy import signal
 
     from rhes_gym import simulate
     from rhes_gym.comfort import wk_sos
 
-    dt, t_w = env.dt, env.warmup_distance / env.speed
+    dt = env.dt
+    n_w, _ = env.warmup_schedule()
     held = (env.load, env.valve, env.bypass)
-    n_w = max(1, int(round(t_w / dt))) if t_w > 0 else 0
     cmds = np.array([held] * n_w + commands, dtype=float)
 
     def schedule(j):
         return lambda t: float(cmds[min(int(t / dt + 1e-6), len(cmds) - 1), j])
 
-    duration = len(cmds) * dt
     traj = simulate(env.params, env.road, env.speed, load=schedule(0), valve=schedule(1), bypass=schedule(2),
-                    duration=duration, damper="passive" if passive else "rhes", solver="fast",
-                    control_interval=dt, sample_interval=dt / 10, rtol=env.rtol)
+                    duration=len(cmds) * dt, damper="passive" if passive else "rhes", solver="fast",
+                    control_interval=dt, sample_interval=dt / REPLAY_OVERSAMPLE, rtol=env.rtol)
     d = traj.data
-    fs = 10.0 / dt
-    wk = signal.sosfilt(wk_sos(fs), d["a_s"])
+    wk = signal.sosfilt(wk_sos(REPLAY_OVERSAMPLE / dt), d["a_s"])
     scored = d["t"] >= n_w * dt - 1e-9
-    out = {"wk_rms_body_accel_mps2": float(np.sqrt(np.mean(wk[scored] ** 2))),
-           "replay_rms_body_accel_mps2": float(np.sqrt(np.mean(d["a_s"][scored] ** 2)))}
+    trace = None
     if keep_trace:
-        out["trace"] = {k: d[k][scored].tolist() for k in ("t", "a_s", "power", "load", "bypass", "travel")}
-    return out
+        trace = {k: d[k][scored].tolist() for k in ("t", "a_s", "power", "load", "bypass", "travel")}
+    return float(np.sqrt(np.mean(wk[scored] ** 2))), float(np.sqrt(np.mean(d["a_s"][scored] ** 2))), trace
 
 
 def _worker_init():
@@ -253,40 +227,23 @@ def _worker_init():
 
 
 def run_episodes(episodes: list[Episode], n_workers: int | None = None, progress: bool = True,
-                 desc: str = "episodes") -> list[dict]:
-    """Run every episode (on ``n_workers`` processes, default all cores) and return the records in order."""
+                 desc: str = "episodes") -> list[EpisodeRecord]:
+    """Play every episode (on ``n_workers`` processes, default all cores); the records in order."""
     from tqdm.auto import tqdm
 
     n_workers = n_workers or os.cpu_count() or 1
     bar = tqdm(total=len(episodes), desc=desc, unit="ep", disable=not progress)
+    out = []
     if n_workers == 1 or len(episodes) < 2:
-        out = []
         for ep in episodes:
             out.append(run_episode(ep))
             bar.update()
-        bar.close()
-        return out
-    # group episodes of one controller into chunks so each worker reuses the controllers it built
-    with mp.get_context("spawn").Pool(n_workers, initializer=_worker_init) as pool:
-        out = []
-        for rec in pool.imap(run_episode, episodes, chunksize=max(1, min(8, len(episodes) // (8 * n_workers)))):
-            out.append(rec)
-            bar.update()
+    else:
+        # chunks keep the episodes of one controller together, so each worker reuses what it built
+        chunk = max(1, min(8, len(episodes) // (8 * n_workers)))
+        with mp.get_context("spawn").Pool(n_workers, initializer=_worker_init) as pool:
+            for rec in pool.imap(run_episode, episodes, chunksize=chunk):
+                out.append(rec)
+                bar.update()
     bar.close()
     return out
-
-
-# ------------------------------------------------------------------------------------------------ statistics
-def ci95(values) -> float:
-    """95 % confidence half-width of the mean (Student t), 0 for fewer than two values."""
-    v = np.asarray(values, dtype=float)
-    if v.size < 2:
-        return 0.0
-    from scipy import stats
-
-    return float(stats.t.ppf(0.975, v.size - 1) * v.std(ddof=1) / math.sqrt(v.size))
-
-
-def reward_at(rec: dict, comfort_weight: float, power_weight: float = 1.0) -> float:
-    """The episode's reward re-weighted (the weighted reward mode; the travel term is not recorded)."""
-    return power_weight * rec["power_term"] + comfort_weight * rec["comfort_term"] + rec["end_stop_term"]

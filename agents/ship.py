@@ -13,8 +13,9 @@ from pathlib import Path
 
 import yaml
 
-from .evaluation import PRETRAINED
-from .harness import HELD_OUT_SEED, Controller, Episode, run_episode
+from .controllers import ControllerSpec
+from .harness import HELD_OUT_SEED, Episode, run_episode
+from .models import PRETRAINED
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
 
@@ -34,10 +35,10 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED) -> Path:
         shutil.copy(norm, dest / "model.vecnormalize.pkl")
     cfg["shipped_from"] = {"run": run_dir.name, "model": stem}
     (dest / "config.yml").write_text(yaml.safe_dump(cfg, sort_keys=False))
-    ep = Episode(cfg["env_id"], Controller.make(cfg["algo"], "rl", "sb3", path=str(dest / "model.zip")), **RECORD_ROAD)
+    ep = Episode(cfg["env_id"], ControllerSpec.sb3(str(dest / "model.zip"), cfg["algo"]), **RECORD_ROAD)
     rec = run_episode(ep)
-    record = {**RECORD_ROAD, "episode_reward": rec["reward"], "mean_power_w": rec["mean_power_w"],
-              "rms_body_accel_mps2": rec["rms_body_accel_mps2"]}
+    record = {**RECORD_ROAD, "episode_reward": rec.reward, "mean_power_w": rec.mean_power_w,
+              "rms_body_accel_mps2": rec.rms_body_accel_mps2}
     (dest / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return dest
 

@@ -79,11 +79,11 @@ def evaluate_on_roads(model, norm, env, roads) -> dict:
     from .harness import play
 
     ctrl = _Normalised(model, norm)
-    recs = [play(env, ctrl, road_class, None, seed) for road_class, seed in roads]
-    rewards = [r["reward"] for r in recs]
+    recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
+    rewards = [r.reward for r in recs]
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
-            "mean_power_w": float(np.mean([r["mean_power_w"] for r in recs])),
-            "rms_body_accel_mps2": float(np.mean([r["rms_body_accel_mps2"] for r in recs]))}
+            "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
+            "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs]))}
 
 
 def save_model(model, norm, path: Path) -> None:

@@ -76,7 +76,7 @@ def test_a_trained_model_is_scored_like_a_baseline(trained):
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
-    from agents.harness import SB3Controller
+    from agents.models import SB3Controller
 
     ctrl = SB3Controller(str(trained["ppo"] / "final_model.zip"))
     env = gym.make("RHESSemiActive-v0")
@@ -133,7 +133,7 @@ def test_the_authority_study_on_a_tiny_set(tmp_path):
 
 
 def test_pareto_front_and_front_interpolation():
-    from agents.authority import front_accel_at, pareto_front
+    from agents.stats import front_accel_at, pareto_front
 
     pts = {"a": {"power_w": 0.0, "accel_mps2": 1.0}, "b": {"power_w": 2.0, "accel_mps2": 1.2},
            "c": {"power_w": 1.0, "accel_mps2": 1.5}, "d": {"power_w": 4.0, "accel_mps2": 2.0}}
@@ -145,20 +145,19 @@ def test_pareto_front_and_front_interpolation():
 
 @pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])
 def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
-    from agents.evaluation import shipped_models
-    from agents.harness import Controller, Episode, run_episode
+    from agents.harness import Episode, run_episode
+    from agents.models import shipped_models
 
     models = shipped_models(env_id)
-    assert {m.parent.name for m in models} == {"ppo", "sac"}
-    for path in models:
-        rec = yaml.safe_load((path.parent / "record.yml").read_text())
-        ep = Episode(env_id, Controller.make(path.parent.name, "rl", "sb3", path=str(path)), rec["road_class"],
-                     rec["speed"], rec["seed"])
-        assert run_episode(ep)["reward"] == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), path
+    assert {m.algo for m in models} == {"ppo", "sac"}
+    for files in models:
+        rec = yaml.safe_load((files.zip.parent / "record.yml").read_text())
+        ep = Episode(env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"])
+        assert run_episode(ep).reward == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), files.zip
 
 
 def test_the_acceptance_checks_read_the_records():
-    from agents.evaluation import beyond_front, checks
+    from agents.reports.evaluation import beyond_front, checks
 
     def row(name, kind, power, accel, reward, ci, **kw):
         return {"env_id": "E", "controller": name, "kind": kind, "road_class": "C", "speed": 10.0, "mean_power_w": power,

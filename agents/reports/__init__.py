@@ -1,0 +1,1 @@
+"""Reports of the studies: markdown and figures, written from the studies' results."""
