@@ -135,8 +135,9 @@ class PressureRule(_Baseline):
         super().__init__(env)
         if "bypass" not in self.env.action_inputs:
             raise ValueError("PressureRule drives the bypass: use an action mode with 'bypass'")
-        scale = 20e5  # the observation scale of p_m (rhes_gym.env.FULL_SENSORS)
-        self._threshold = threshold / scale
+        from rhes_gym.env import SENSOR_SCALE
+
+        self._threshold = threshold / SENSOR_SCALE["p_m"]
         self._ip = self._index("p_m")
         self._closed = action_for(self.env, load, None, 0.0)
         self._open = action_for(self.env, load, None, 1.0)

@@ -8,6 +8,8 @@ import math
 import sys
 import time
 
+from .params import BAR, CC, LITRE
+
 
 def _load(value: str) -> float:
     if value.lower() in ("inf", "open"):
@@ -39,9 +41,9 @@ def cmd_simulate(args) -> int:
     from .simulate import simulate
 
     params = RHESParams().replace(
-        motor__displacement=args.displacement * 1e-6,
-        accumulator__v0=args.accumulator * 1e-3,
-        accumulator__p_precharge=args.precharge * 1e5,
+        motor__displacement=args.displacement * CC,
+        accumulator__v0=args.accumulator * LITRE,
+        accumulator__p_precharge=args.precharge * BAR,
     )
     road = Road.iso8608(args.road, args.length, seed=args.seed)
     tr = simulate(
@@ -114,7 +116,7 @@ def cmd_precharge(args) -> int:
     for r, tr in results:
         print(f"{r['road_class']:5s} {r['load_ohm']:5.0f} {r['precharge_bar']:8.1f} {r['mean_power_w']:10.2f} "
               f"{r['harvest_share']:6.3f} {r['rms_body_accel_mps2'] / passive[r['road_class']]:11.2f} "
-              f"{tr.p_m.max() / 1e5:11.1f} {tr.v_acf.max() * 1e6:12.1f}")
+              f"{tr.p_m.max() / BAR:11.1f} {tr.v_acf.max() / CC:12.1f}")
     print("passive damper RMS body acceleration: " + ", ".join(f"class {c} {a:.3f} m/s^2" for c, a in passive.items()))
     print(f"run time {time.perf_counter() - t0:.0f} s")
     return 0

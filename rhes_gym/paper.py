@@ -13,7 +13,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
 
-from .params import CC, RHESParams
+from .params import BAR, CC, LITRE, RHESParams
 from .road import Road
 from .simulate import simulate
 
@@ -59,8 +59,8 @@ class Case:
 
     def params(self) -> RHESParams:
         return RHESParams().replace(
-            motor__displacement=self.displacement_cc * CC, accumulator__v0=self.accumulator_l * 1e-3,
-            accumulator__p_precharge=self.precharge_bar * 1e5, motor__literal_eq24=self.literal_eq24,
+            motor__displacement=self.displacement_cc * CC, accumulator__v0=self.accumulator_l * LITRE,
+            accumulator__p_precharge=self.precharge_bar * BAR, motor__literal_eq24=self.literal_eq24,
         )
 
     def road(self, length: float) -> Road:

@@ -25,6 +25,7 @@ from . import validation
 BAR = 1.0e5  # [Pa]
 INCH = 0.0254  # [m]
 CC = 1.0e-6  # [m^3] one cubic centimetre
+LITRE = 1.0e-3  # [m^3]
 G = 9.81  # [m/s^2] gravity
 
 # Physical ranges: (low, high, low_open, high_open)

@@ -105,15 +105,15 @@ LOAD_MAX = 1e6  # [ohm] the largest finite load; math.inf (a constant) is an ope
 
 
 class _Inputs:
-    """The three held inputs, each a constant or a callable of time sampled once per control interval."""
+    """The three held inputs, each a constant (validated once) or a callable of time (each sample
+    validated), sampled once per control interval."""
 
     RANGES = {"load": (0.0, LOAD_MAX, "ohm"), "valve": (0.0, 1.0, ""), "bypass": (0.0, 1.0, "")}
 
     def __init__(self, load, valve, bypass):
-        self.given = {"load": load, "valve": valve, "bypass": bypass}
-        for name, value in self.given.items():
-            if not callable(value):
-                self._check(name, value)
+        given = {"load": load, "valve": valve, "bypass": bypass}
+        self.callables = {n: v for n, v in given.items() if callable(v)}
+        self.constants = [None if callable(v) else self._check(n, v) for n, v in given.items()]
 
     def _check(self, name, value, at=None):
         lo, hi, unit = self.RANGES[name]
@@ -125,7 +125,13 @@ class _Inputs:
 
     def at(self, t: float) -> list:
         """The commands [ohm, -, -] held from time ``t`` [s]."""
-        return [self._check(n, v(t), t) if callable(v) else self._check(n, v) for n, v in self.given.items()]
+        if not self.callables:
+            return self.constants
+        cmd = list(self.constants)
+        for i, name in enumerate(self.RANGES):
+            if name in self.callables:
+                cmd[i] = self._check(name, self.callables[name](t), t)
+        return cmd
 
 
 def _check_timing(road, speed, duration, control_interval, sample_interval):
@@ -169,6 +175,31 @@ class _Recorder:
             if not math.isfinite(v) and name != "load":  # an open circuit is a load of inf ohm
                 raise FloatingPointError(f"simulate: {name} = {v!r} at t = {self.times[i]:.4f} s (state {xs!r})")
             self.data[name][i] = v
+
+
+def _drive(sol, inputs, rec, cmd, per_control, progress):
+    """Advance ``sol`` through the recorder's times, a control interval at a time, recording every sample."""
+    times = rec.times
+    rec.record(0, sol.x, cmd)
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        dt = times[1] - times[0] if times.size > 1 else 1e-3
+        bar = tqdm(total=times.size - 1, desc=f"simulate ({sol.name})", unit="ms", unit_scale=dt * 1e3)
+    i = 1
+    while i < times.size:
+        if i > 1:
+            cmd = inputs.at(times[i - 1])
+        j = min(i + per_control, times.size)  # samples i .. j-1 lie in this control interval
+        states = sol.advance_many(times[i:j], *cmd)
+        for k in range(i, j):
+            rec.record(k, states[k - i], cmd)
+        if bar is not None:
+            bar.update(j - i)
+        i = j
+    if bar is not None:
+        bar.close()
 
 
 def _ledger(sol, stored0, stored1) -> dict:
@@ -235,26 +266,7 @@ def simulate(
     stored0 = np.empty(M.N_STORED)
     M.stored_energy(x, float(road.in_time(0.0, speed)[0]), p, stored0)
     start = time.perf_counter()
-    rec.record(0, x, cmd)
-    nt = times.size
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=nt - 1, desc=f"simulate ({solver})", unit="ms", unit_scale=sample_interval * 1e3)
-    i = 1
-    while i < nt:
-        if i > 1:
-            cmd = inputs.at(times[i - 1])
-        j = min(i + per_control, nt)  # samples i .. j-1 lie in this control interval
-        states = sol.advance_many(times[i:j], *cmd)
-        for k in range(i, j):
-            rec.record(k, states[k - i], cmd)
-        if bar is not None:
-            bar.update(j - i)
-        i = j
-    if bar is not None:
-        bar.close()
+    _drive(sol, inputs, rec, cmd, per_control, progress)
     wall = time.perf_counter() - start
     stored1 = np.empty(M.N_STORED)
     M.stored_energy(sol.x, float(rec.data["w"][-1]), p, stored1)

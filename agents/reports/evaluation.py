@@ -153,8 +153,6 @@ def write_outputs(result: dict, out_dir: Path, json_path: Path | None = None, co
     return paths
 
 
-
-
 def _at(rows, env_id, controller=None, kind=None, cls="C", speed=10.0, best_fixed=False):
     for r in rows:
         if (r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed
