@@ -18,7 +18,7 @@ import numpy as np
 
 from .controllers import ControllerSpec, evaluation_heuristics, fixed_grid
 from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, run_episodes
-from .models import model_files, shipped_models
+from .models import check_model, model_files, shipped_models
 from .stats import ci95
 
 ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
@@ -26,20 +26,25 @@ CLASSES = "ABCD"
 SPEEDS = (10.0, 20.0)  # [m/s]
 
 
-def env_mode(env_id: str) -> str:
+def _make(env_id: str, **kwargs):
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
 
-    env = gym.make(env_id)
+    return gym.make(env_id, **kwargs)
+
+
+def env_mode(env_id: str) -> str:
+    env = _make(env_id)
     mode = env.unwrapped.action_mode
     env.close()
     return mode
 
 
-def rl_controller(path) -> ControllerSpec:
-    """The spec of a model saved by train.py (its algorithm read from its run files, never its name)."""
-    files = model_files(path)
+def rl_controller(path, env=None) -> ControllerSpec:
+    """The spec of a model saved by train.py (its algorithm read from its own file, never its name), checked
+    against ``env`` (a gym env) when given."""
+    files = model_files(path) if env is None else check_model(path, env)
     name = files.algo.upper()
     if files.zip.parent.name != files.algo:  # not a shipped model: say which file it is
         name = f"{name} ({files.zip.parent.name}/{files.zip.name})"
@@ -67,7 +72,9 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
         mode = env_mode(env_id)
         sweep = fixed_grid(mode)
         paths = (models or {}).get(env_id) if models is not None else [m.zip for m in shipped_models(env_id)]
-        rl = [rl_controller(p) for p in (paths or [])]
+        probe = _make(env_id)
+        rl = [rl_controller(p, probe) for p in (paths or [])]
+        probe.close()
         others = evaluation_heuristics(mode) + [ControllerSpec.passive()] + rl
         # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle
         train_eps = [Episode(env_id, c, cls, v, s) for c in sweep for cls, v, s in train_roads]

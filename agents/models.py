@@ -8,8 +8,8 @@ the zip itself.
 
 from __future__ import annotations
 
+import functools
 import json
-import os
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -52,10 +52,10 @@ class ModelFiles:
     normaliser: Path | None
     config: dict = field(default_factory=dict)
 
-    @property
+    @functools.cached_property
     def algo(self) -> str:
-        algo = self.config.get("algo")
-        return algo if algo in ALGOS else algo_of_zip(self.zip)
+        """From the policy class the zip itself records (a SAC file renamed like a PPO one is still SAC)."""
+        return algo_of_zip(self.zip)
 
     @property
     def env_id(self) -> str | None:
@@ -84,6 +84,22 @@ def shipped_models(env_id: str, root: Path = PRETRAINED) -> list[ModelFiles]:
     """The shipped controllers of an env id: ``agents/pretrained/<env_id>/<algo>/model.zip``."""
     base = root / env_id
     return [model_files(p) for p in sorted(base.glob("*/model.zip"))] if base.exists() else []
+
+
+def check_model(path, env) -> ModelFiles:
+    """The files of the model at ``path`` after loading it and comparing its spaces with ``env``'s (a gym env),
+    so that a broken file or a model of another env fails at once with a clear error, not in a worker."""
+    files = model_files(path)
+    try:
+        ctrl = SB3Controller(path)
+    except Exception as exc:  # any file at all can be handed in: say what failed, whatever it was
+        raise ValueError(f"model {str(path)!r} cannot be loaded by stable-baselines3 ({type(exc).__name__}: {exc})") from None
+    for what, mine, theirs in (("observation", ctrl.model.observation_space, env.observation_space),
+                               ("action", ctrl.model.action_space, env.action_space)):
+        if mine.shape != theirs.shape:
+            raise ValueError(f"model {str(path)!r} takes {what}s of shape {mine.shape}, the env {env.spec.id if env.spec else ''} "
+                             f"gives {theirs.shape}: it was trained on another env or action mode")
+    return files
 
 
 class SB3Controller:

@@ -54,6 +54,39 @@ def load_hyperparams(algo: str, env_id: str) -> dict:
     return out
 
 
+# Numeric hyperparameters and their valid ranges (an int flag for whole numbers): checked before a run starts,
+# so a typo such as n_steps=-1 or learning_rate=abc is refused with its name instead of failing inside SB3.
+NUMERIC = {
+    "n_envs": (1, 1024, True), "n_timesteps": (1, 1e10, True), "n_steps": (2, 1e7, True),
+    "batch_size": (1, 1e7, True), "n_epochs": (1, 1000, True), "gamma": (0.0, 1.0, False),
+    "gae_lambda": (0.0, 1.0, False), "learning_rate": (1e-9, 1.0, False), "clip_range": (1e-6, 10.0, False),
+    "ent_coef": (0.0, 10.0, False), "vf_coef": (0.0, 10.0, False), "max_grad_norm": (1e-6, 1e6, False),
+    "buffer_size": (1, 1e9, True), "learning_starts": (0, 1e9, True), "train_freq": (1, 1e6, True),
+    "gradient_steps": (-1, 1e6, True), "tau": (0.0, 1.0, False), "eval_freq": (1, 1e10, True),
+    "eval_roads": (1, 1e4, True),
+}
+
+
+def check_hyperparams(hp: dict) -> None:
+    """Refuse a numeric hyperparameter of the wrong type or outside its range, naming it."""
+    from rhes_gym import validation as V
+
+    for key, (lo, hi, whole) in NUMERIC.items():
+        if key in hp:
+            (V.integer if whole else V.number)(key, hp[key], lo, hi)
+
+
+def check_env_id(env_id: str) -> None:
+    """A clear error for an env id that is not registered (``rhes_gym`` registers its ids on import)."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    if env_id not in gym.registry:
+        ours = sorted(k for k in gym.registry if k.startswith("RHES"))
+        raise ValueError(f"env = {env_id!r} is not a registered env id; this project registers {', '.join(ours)}")
+
+
 def eval_roads(env, n: int) -> list[tuple[str, int]]:
     """Fixed evaluation roads for training: (class, seed) pairs cycling over the env's classes."""
     from .harness import TRAIN_SEED
@@ -166,8 +199,10 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
 
     import rhes_gym
 
+    check_env_id(env_id)
     hp = load_hyperparams(algo, env_id)
     hp.update(hyperparams or {})
+    check_hyperparams(hp)
     n_envs = int(n_envs if n_envs is not None else hp.get("n_envs", 1))
     timesteps = int(timesteps if timesteps is not None else hp.get("n_timesteps", 100_000))
     for name, v, lo in (("timesteps", timesteps, 1), ("n_envs", n_envs, 1), ("seed", seed, 0)):
@@ -193,8 +228,12 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         pk["activation_fn"] = names[pk["activation_fn"]]
         algo_kwargs["policy_kwargs"] = pk
     cls = {"ppo": PPO, "sac": SAC}[algo]
-    model = cls(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", verbose=0,
-                tensorboard_log=str(run_dir / "tb"), **algo_kwargs)
+    try:
+        model = cls(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", verbose=0,
+                    tensorboard_log=str(run_dir / "tb"), **algo_kwargs)
+    except (AssertionError, TypeError, ValueError) as exc:  # SB3's own checks of its arguments
+        venv.close()
+        raise ValueError(f"stable-baselines3 refused the {algo.upper()} hyperparameters {algo_kwargs}: {exc}") from None
     run_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
     eval_env = gym.make(env_id, **env_kwargs)

@@ -2,8 +2,8 @@
 
     python benchmarks/make_reference_data.py [--jobs 2]
 
-About 20 runs of 10 s each with scipy Radau at rtol 1e-9 (roughly a minute each on this machine); both
-cores by default.
+Twenty runs of 10 s each and four impact runs of 0.3-3.5 s with scipy Radau at rtol 1e-9 (roughly a minute
+each on this machine); both cores by default.
 """
 
 from __future__ import annotations
@@ -34,12 +34,15 @@ def main() -> None:
 
     records = {}
     items = cases()
+    t0 = time.perf_counter()
     with ProcessPoolExecutor(args.jobs) as pool:
         for name, spec, summary, wall in tqdm(pool.map(_one, items), total=len(items), desc="reference runs"):
             records[name] = {"spec": spec, "summary": summary}
             tqdm.write(f"{name}: {wall:.1f} s, mean power {summary['mean_power_w']:.4f} W")
     OUT.parent.mkdir(parents=True, exist_ok=True)
-    OUT.write_text(json.dumps({"solver": "reference (scipy Radau, rtol 1e-9)", "cases": records}, indent=1))
+    meta = {"solver": "reference (scipy Radau, rtol 1e-9)", "command": "python benchmarks/make_reference_data.py",
+            "made": time.strftime("%Y-%m-%d"), "wall_time_s": round(time.perf_counter() - t0, 1)}
+    OUT.write_text(json.dumps({**meta, "cases": records}, indent=1))
     print(f"wrote {OUT}")
 
 

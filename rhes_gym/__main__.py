@@ -8,6 +8,7 @@ import math
 import sys
 import time
 
+from . import validation as V
 from .params import BAR, CC, LITRE
 
 
@@ -40,6 +41,9 @@ def cmd_simulate(args) -> int:
     from .road import Road
     from .simulate import simulate
 
+    for name in ("plot", "json"):  # before the run, not after it
+        if getattr(args, name):
+            V.output_path(f"--{name}", getattr(args, name))
     params = RHESParams().replace(
         motor__displacement=args.displacement * CC,
         accumulator__v0=args.accumulator * LITRE,
@@ -67,11 +71,19 @@ def cmd_simulate(args) -> int:
     return 0
 
 
+def _check_duration(args):
+    if args.duration is not None:
+        V.number("--duration", args.duration, 0.0, 1e4, "s", lo_open=True)
+    if getattr(args, "json", None):
+        V.output_path("--json", args.json)
+
+
 def cmd_paper(args) -> int:
     from pathlib import Path
 
     from . import paper
 
+    _check_duration(args)
     records = paper.main_section4(Path(args.out), Path(args.json) if args.json else None, args.jobs, args.duration)
     by = {(r["study"], r["value"]): r for r in records}
     classes = [by[("road", c)]["mean_power_w"] for c in "ABCD"]
@@ -91,6 +103,7 @@ def cmd_paper(args) -> int:
 def cmd_sensitivity(args) -> int:
     from . import paper
 
+    _check_duration(args)
     t0 = time.perf_counter()
     results = paper.run_cases(paper.sensitivity_cases(), args.duration, "reference", args.jobs,
                               desc="sensitivity (reference solver)")
@@ -107,6 +120,7 @@ def cmd_sensitivity(args) -> int:
 def cmd_precharge(args) -> int:
     from . import paper
 
+    _check_duration(args)
     t0 = time.perf_counter()
     cases = paper.precharge_cases()
     results = paper.run_cases(cases, args.duration, args.solver, args.jobs, desc=f"pre-charge ({args.solver} solver)")

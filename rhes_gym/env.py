@@ -14,8 +14,8 @@ from numba import njit
 from . import model as M
 from . import validation as V
 from .params import BAR, Accumulator, RHESParams, check_field
-from .rewards import REWARD_TERMS, Normalisers, RewardSpec, step_terms
-from .road import ISO_CLASSES, Road, road_inputs
+from .rewards import REWARD_TERMS, Normalisers, NoNormaliser, RewardSpec, step_terms
+from .road import DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs
 from .solvers import make_solver, solver_name, solver_rtol
 
 ACTION_INPUTS = ("load", "valve", "bypass")
@@ -36,7 +36,7 @@ SPEED_RANGE = (1.0, 60.0)  # [m/s]
 MIXED_CLASSES = "ABCD"  # classes of a mixed road's segments when road_classes names no ISO class
 MIXED_BLEND = 2.0  # [m] mixed-road segments cross-fade over this, or MIXED_BLEND_SHARE of a segment if shorter
 MIXED_BLEND_SHARE = 0.2
-RESET_OPTIONS = ("road_class", "speed", "road")
+RESET_OPTIONS = ("road_class", "speed", "road", "normalisers")
 
 
 @njit(cache=True, error_model="numpy")
@@ -223,6 +223,10 @@ class RHESEnv(gym.Env):
         self.warmup_distance = V.number("warmup_distance", warmup_distance, 0.0, 1e4, "m")
         self.mixed_segment = V.number("mixed_segment", mixed_segment, 5.0, 1e4, "m")
         self.dt = V.number("control_interval", control_interval, 1e-3, 0.1, "s")
+        length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt
+        n_mixed = len({c for c in self.road_classes if c != "mixed"} or set(MIXED_CLASSES))
+        copies = n_mixed if "mixed" in self.road_classes else 1  # a mixed road draws one road per class
+        check_table_work("episode_length", self.episode_length, "m", length, DEFAULT_DX, copies)
         self.reward_spec = RewardSpec(power_weight, comfort_weight, travel_weight, end_stop_penalty, reward_mode,
                                       comfort_limit, constraint_penalty)
         self.sensors = V.choice("sensors", sensors, ("full", "car"))
@@ -308,25 +312,50 @@ class RHESEnv(gym.Env):
             lo, hi = self.speed_range
             self.speed = float(self.np_random.uniform(lo, hi)) if hi > lo else lo
         road = self._episode_road(options)
-        self.road = road
-        self._norm = Normalisers(road, self.speed, self.params.car)
         # episode ends when the car reaches the end of the road, or episode_length after the warm-up
-        self._x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
-                          road.x_start + self.warmup_distance + self.episode_length)
+        x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
+                    road.x_start + self.warmup_distance + self.episode_length)
+        self._norm = self._normalisers(road, options, x_end)
+        self.road, self._x_end = road, x_end
         self._solver = make_solver(self.solver_name, self._p, road, self.speed, self.rtol)
-        self._solver.reset(M.initial_state(self._p, valve=self.valve, bypass=self.bypass), 0.0)
+        w0 = road_inputs(0.0, road.knots, road.z, road.dz, road.x_start, self.speed)[0]
+        self._solver.reset(M.rest_state(self._p, w0, valve=self.valve, bypass=self.bypass), 0.0)
         self._cmd = [self.load, self.valve, self.bypass]
         self._last_action = self.action_of(*self._cmd)
         n_w, t_w = self.warmup_schedule()
-        for k in range(n_w):
-            self._solver.advance((k + 1) * t_w / n_w, *self._cmd)
+        try:
+            for k in range(n_w):
+                self._solver.advance((k + 1) * t_w / n_w, *self._cmd)
+        except FloatingPointError as exc:
+            self._solver = None  # no half-started episode: step() asks for a reset
+            suspects = self.params.furthest_from_defaults() or ["none: every parameter is at its default"]
+            raise ValueError(f"the model cannot be integrated from the rest start with these parameters ({exc}, "
+                             f"in the warm-up); the likely ones, furthest from their defaults: "
+                             f"{'; '.join(suspects)}") from None
         self._t = t_w
         self._solver.q[:] = 0.0
         self._solver.max_penetration()
+        self._ledger0 = self._stored_energy()  # the episode's ledger starts after the warm-up
+        self._done = False
+        self._ledger_q = np.zeros(M.N_QUAD)
         self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
         obs = self._observe()
         info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": road.length}
         return obs, info
+
+    def _normalisers(self, road: Road, options: dict, x_end: float) -> Normalisers:
+        """The reward's reference pair for this road (``rewards.Normalisers``): given as a reset option, the
+        analytic one of an ISO or mixed road, or, for a measured profile, its passive run."""
+        if "normalisers" in options:
+            return Normalisers.given(options["normalisers"], self.speed, self.params.car)
+        _, t_w = self.warmup_schedule()
+        steps = max(1, int(math.floor((x_end - road.x_start - self.warmup_distance) / (self.speed * self.dt) + 1e-9)) + 1)
+        try:
+            return Normalisers.for_road(road, self.speed, self.params, t_w, t_w + steps * self.dt, steps)
+        except NoNormaliser as exc:
+            raise ValueError(f"options['road']: {exc}; score it against an ISO class with reset(options={{'road': "
+                             "road, 'normalisers': 'C'}) or give the pair, {'road_power_w': P, "
+                             "'passive_accel_mps2': a}") from None
 
     def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:
         """The action (float64, one entry per input of ``action_mode``) that commands this load [ohm] and
@@ -396,6 +425,8 @@ class RHESEnv(gym.Env):
     def step(self, action):
         if self._solver is None:
             raise RuntimeError("call reset() before step()")
+        if self._done:
+            raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
         self._apply_action(action)
         t1 = self._t + self.dt
         q = self._solver.q
@@ -415,8 +446,12 @@ class RHESEnv(gym.Env):
         terminated = termination is not None
         truncated = (not terminated) and x_pos >= self._x_end - 1e-9
         info = self._info(terms, power, energy_reg, accel_ms, pen, x_pos)
+        self._ledger_q += q
         if terminated:
             info["termination"] = termination
+        if terminated or truncated:
+            info.update(self.episode_ledger())
+            self._done = True
         if self._history is not None:
             self._history["t"].append(t1)
             self._history["power"].append(power)
@@ -424,6 +459,29 @@ class RHESEnv(gym.Env):
             if self.render_mode == "human":
                 self.render()
         return obs, float(reward), terminated, truncated, info
+
+    def _stored_energy(self) -> np.ndarray:
+        r = self.road
+        w = road_inputs(self._solver.t, r.knots, r.z, r.dz, r.x_start, self.speed)[0]
+        out = np.empty(M.N_STORED)
+        M.stored_energy(self._solver.x, w, self._p, out)
+        return out
+
+    def episode_ledger(self) -> dict:
+        """The energy ledger of the episode so far (after the warm-up): the road's work [J], the regenerated
+        energy [J] and the residual of road work = regenerated + losses + change of stored energy [J], also
+        relative to the episode's energy scale (the largest of |road work|, regenerated plus losses, and the
+        stored energy's swing; in a long episode this is the road work, in one cut short by an impact the
+        road may have done little net work while the car's energy swung). ``info`` carries it at the
+        episode's last step; docs/MODEL.md, energy ledger."""
+        q = self._ledger_q
+        stored = self._stored_energy() - self._ledger0
+        road = float(q[M.E_ROAD])
+        out = float(np.sum(q[1 : M.N_POWER]))
+        residual = road - out - float(np.sum(stored))
+        scale = max(abs(road), out, float(np.sum(np.abs(stored))))
+        return {"ledger_road_work_j": road, "ledger_regenerated_j": float(q[M.E_REGEN]),
+                "ledger_residual_j": residual, "ledger_residual_rel": residual / scale if scale > 0 else 0.0}
 
     def _info(self, terms, power, energy_reg, accel_ms, pen, x_pos) -> dict:
         return {

@@ -63,12 +63,14 @@ POWER_NAMES = (
 N_STORED = 8
 STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", "gas", "shaft", "inductor")
 
+RE_LAMINAR = 1200.0  # below this Reynolds number Churchill's law is eq. (18)'s to 1e-9: the closed form is used
+
 # Packed parameter vector (compiled code takes one float array); ``pack`` fills it
 (P_MS, P_MUS, P_KS, P_KT, P_C, P_KBUMP, P_KEND, P_CBUMP, P_LBUMP, P_XEXT, P_XCOMP, P_DT0, P_MG, P_AA, P_AB,
  P_X0, P_XB0, P_VDEAD, P_BREF, P_PREF, P_EOSK, P_EOSC0, P_KCV, P_PLAM, P_PSW, P_PR, P_RPL, P_VPL, P_KBP,
  P_TAUV, P_V0, P_PPC, P_KAPPA, P_KAC, P_VEMPTY, P_DR, P_ETAM, P_KLK, P_J, P_CVISC, P_PMB, P_KVOL, P_KG, P_RIN,
- P_LIN, P_PASSIVE, P_FH0) = range(47)
-N_PARAM = 47
+ P_LIN, P_PASSIVE, P_FH0, P_PIPELAW, P_RE_Q) = range(49)
+N_PARAM = 49
 
 _EULER_GAMMA = 0.5772156649015329
 _LN10 = math.log(10.0)
@@ -108,6 +110,8 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p[P_KCV] = val.c_cv * val.area_cv * sqrt_2_rho
     p[P_PLAM], p[P_PSW], p[P_PR] = val.p_lam, val.p_sw, val.p_return
     p[P_RPL] = val.pipe_resistance(cyl.rho, cyl.nu)
+    p[P_PIPELAW] = 1.0 if val.pipe_law == "churchill" else 0.0
+    p[P_RE_Q] = val.reynolds_per_flow(cyl.nu)
     p[P_VPL] = val.pipe_volume
     p[P_KBP] = val.c_cv * val.area_bypass * sqrt_2_rho
     p[P_TAUV] = val.tau_valve
@@ -321,20 +325,60 @@ def _accumulator_port(pm, vacf, av, p):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _motor(pm, om, p):
-    """Motor and pipe in series (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot with
-    dP_mot = P_m - P_r - R_pl Q_m; the torque of eq. (21) with a mechanical loss that never creates energy
-    (eta_m when the fluid drives the shaft, 1/eta_m when the shaft drives the fluid, blended over
-    p_mech_blend watts of hydraulic power). Returns the flow, the pressure drop, the torque, their partials
-    in P_m and omega, and the hydraulic power with its blend (for the loss and its partials)."""
-    dr, klk, rpl, pr = p[P_DR], p[P_KLK], p[P_RPL], p[P_PR]
+def _churchill(q, p):
+    """Pipe pressure drop [Pa] at flow ``q`` [m^3/s] with Churchill's (1977) smooth-pipe friction factor (eq. 16
+    with the friction factor valid from laminar to turbulent flow in place of eq. 17's 64/Re),
+    f = 8 [(8/Re)^12 + (A + B)^-1.5]^(1/12), A = (2.457 ln((Re/7)^0.9))^16, B = (37530/Re)^16: the
+    laminar law of eq. (18) below Re ~ 2000, Blasius-like above, smooth through the transition. Written as
+    the laminar drop times phi = f Re / 64; returns the drop and its slope d(dP)/dQ."""
+    re = p[P_RE_Q] * abs(q)
+    t1 = (8.0 / re) ** 12
+    lg = 2.457 * 0.9 * math.log(re / 7.0)
+    a = lg**16 if re > 7.0 else 0.0
+    b = (37530.0 / re) ** 16
+    ab = a + b
+    t2 = ab**-1.5
+    s = t1 + t2
+    f = 8.0 * s ** (1.0 / 12.0)
+    da = 16.0 * lg**15 * 2.457 * 0.9 / re if re > 7.0 else 0.0
+    ds = -12.0 * t1 / re - 1.5 * ab**-2.5 * (da - 16.0 * b / re)
+    df = 8.0 / 12.0 * s ** (1.0 / 12.0 - 1.0) * ds
+    phi = f * re / 64.0
+    dphi = (df * re + f) / 64.0  # d(phi)/d(Re)
+    return p[P_RPL] * q * phi, p[P_RPL] * (phi + re * dphi)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _motor_flow(om, dpr, p):
+    """Motor flow Q_m [m^3/s] (eqs. 23-25 as corrected) through the pipe in series (eq. 18 or Churchill's law),
+    its pressure drop dP_mot and the pipe's [Pa], their partials in P_m and omega, and the pipe's slope."""
+    dr, klk, rpl = p[P_DR], p[P_KLK], p[P_RPL]
     kvol = p[P_KVOL]  # 1, or 1 / eta_v for eq. (24) read literally (a sensitivity run)
     den = 1.0 + klk * rpl
-    dpr = pm - pr
     q_m = (kvol * dr * om + klk * dpr) / den
-    dpmot = dpr - rpl * q_m
+    if p[P_PIPELAW] < 0.5 or p[P_RE_Q] * abs(q_m) < RE_LAMINAR:  # eq. (18), linear: closed form
+        dpmot = dpr - rpl * q_m
+        return q_m, dpmot, klk / den, kvol * dr / den, 1.0 / den, -rpl * kvol * dr / den, rpl * q_m, rpl
+    for _ in range(4):  # Q = D w + K_lk (dP - dP_pipe(Q)): Newton from the laminar solution
+        g, dg = _churchill(q_m, p)
+        q_m -= (q_m - kvol * dr * om - klk * (dpr - g)) / (1.0 + klk * dg)
+    g, dg = _churchill(q_m, p)
+    den = 1.0 + klk * dg
     dqm_dpm, dqm_dom = klk / den, kvol * dr / den
-    ddp_dpm, ddp_dom = 1.0 / den, -rpl * kvol * dr / den
+    return q_m, dpr - g, dqm_dpm, dqm_dom, 1.0 - dg * dqm_dpm, -dg * dqm_dom, g, dg
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _motor(pm, om, p):
+    """Motor and pipe in series (eqs. 18, 21-25 as corrected): Q_m = D w + K_lk dP_mot with
+    dP_mot = P_m - P_r - dP_pipe(Q_m); the torque of eq. (21) with a mechanical loss that never creates energy
+    (eta_m when the fluid drives the shaft, 1/eta_m when the shaft drives the fluid, blended over
+    p_mech_blend watts of hydraulic power). Returns the flow, the pressure drop, the torque, their partials
+    in P_m and omega, the hydraulic power with its blend (for the loss and its partials), and the pipe's
+    pressure drop [Pa] with its slope in the flow."""
+    dr = p[P_DR]
+    dpr = pm - p[P_PR]
+    q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, g, dg = _motor_flow(om, dpr, p)
     ph = dr * dpmot * om
     xm = ph / p[P_PMB]
     thm = _tanh(xm)
@@ -346,7 +390,7 @@ def _motor(pm, om, p):
     dtm_dom_direct = -dr * dpmot * cf * sech2 * dr * dpmot / p[P_PMB]
     dtm_dpm = dtm_ddp * ddp_dpm
     dtm_dom = dtm_ddp * ddp_dom + dtm_dom_direct
-    return q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, t_m, dtm_dpm, dtm_dom, ph, cf, thm, xm * sech2
+    return q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, t_m, dtm_dpm, dtm_dom, ph, cf, thm, xm * sech2, g, dg
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -397,7 +441,7 @@ def _jacobian_nodes(d, p, rl, vacf, vols, valves, acc, motor, byp, nodes):
     va, dva, vb, dvb = vols
     _, dqa_in, _, dqa_out, _, dqb_in, _, dqb_out = valves
     _, dqac_dpm, dqac_dv, dqac_dav, _, _ = acc
-    _, _, dqm_dpm, dqm_dom, _, _, _, dtm_dpm, dtm_dom, _, _, _, _ = motor
+    _, _, dqm_dpm, dqm_dom, _, _, _, dtm_dpm, dtm_dom, _, _, _, _, _, _ = motor
     _, h_bp, dh_bp, bp, _ = byp
     n_a, n_b, vm, n_m = nodes
     aa, ab, tauv = p[P_AA], p[P_AB], p[P_TAUV]
@@ -437,10 +481,10 @@ def _jacobian_power(dq, p, rl, om, cur, pressures, valves, acc, motor, byp, node
     pa, pb, pm = pressures
     qa_in, dqa_in, qa_out, dqa_out, qb_in, dqb_in, qb_out, dqb_out = valves
     q_ac, dqac_dpm, dqac_dv, dqac_dav, dp_ac, dpac = acc
-    q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, _, _, _, _, cf, thm, xsech = motor
+    q_m, dpmot, dqm_dpm, dqm_dom, ddp_dpm, ddp_dom, _, _, _, _, cf, thm, xsech, g, dg = motor
     q_bp, h_bp, dh_bp, bp, dpr = byp
     n_a, n_b, _, n_m = nodes
-    aa, ab, pr, dr, klk, rpl, kvol = p[P_AA], p[P_AB], p[P_PR], p[P_DR], p[P_KLK], p[P_RPL], p[P_KVOL]
+    aa, ab, pr, dr, klk, kvol = p[P_AA], p[P_AB], p[P_PR], p[P_DR], p[P_KLK], p[P_KVOL]
     if rl < 1e300:
         dq[E_REGEN, _B_I] = 2.0 * cur * rl
     dq[E_COPPER, _B_I] = 2.0 * cur * p[P_RIN]
@@ -450,8 +494,8 @@ def _jacobian_power(dq, p, rl, om, cur, pressures, valves, acc, motor, byp, node
     dq[E_MOTOR_MECH, _B_OM] = dphi_dph * dr * (dpmot + om * ddp_dom)
     dq[E_LEAKAGE, _B_PM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dpm
     dq[E_LEAKAGE, _B_OM] = (2.0 * klk * dpmot + (kvol - 1.0) * dr * om) * ddp_dom + (kvol - 1.0) * dr * dpmot
-    dq[E_PIPE, _B_PM] = 2.0 * rpl * q_m * dqm_dpm
-    dq[E_PIPE, _B_OM] = 2.0 * rpl * q_m * dqm_dom
+    dq[E_PIPE, _B_PM] = (q_m * dg + g) * dqm_dpm  # d(dP_pipe Q_m), laminar: 2 R_pl Q_m dQ_m
+    dq[E_PIPE, _B_OM] = (q_m * dg + g) * dqm_dom
     dq[E_CHECK_VALVES, _B_PA] = -qa_in - (pr - pa) * dqa_in + qa_out + (pa - pm) * dqa_out
     dq[E_CHECK_VALVES, _B_PB] = -qb_in - (pr - pb) * dqb_in + qb_out + (pb - pm) * dqb_out
     dq[E_CHECK_VALVES, _B_PM] = -qa_out - (pa - pm) * dqa_out - qb_out - (pb - pm) * dqb_out
@@ -589,7 +633,7 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     else:
         qa_in, _, qa_out, _, qb_in, _, qb_out, _ = valves
         q_ac, _, _, _, dp_ac, _ = acc
-        q_m, dpmot, _, _, _, _, t_m, _, _, ph, cf, thm, _ = motor
+        q_m, dpmot, _, _, _, _, t_m, _, _, ph, cf, thm, _, g_pipe, _ = motor
         q_bp, _, _, _, dpr = byp
         n_a, n_b, vm, n_m = nodes
         f[Z_A] = ka * n_a / vols[0]
@@ -608,7 +652,7 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
         pw[E_MOTOR_MECH] = ph * cf * thm
         # leakage (eq. 22 through K_lk of eq. 23), plus the displacement flow eq. (24) literally adds
         pw[E_LEAKAGE] = klk * dpmot * dpmot + (kvol - 1.0) * dr * om * dpmot
-        pw[E_PIPE] = p[P_RPL] * q_m * q_m
+        pw[E_PIPE] = g_pipe * q_m
         pw[E_CHECK_VALVES] = (pr - pa) * qa_in + (pa - pm) * qa_out + (pr - pb) * qb_in + (pb - pm) * qb_out
         pw[E_ACC_PORT] = dp_ac * q_ac
         pw[E_BYPASS] = dpr * q_bp
@@ -668,8 +712,9 @@ def stored_energy(x, w, p, out):
     out[S_KE_WHEEL] = 0.5 * p[P_MUS] * x[V_US] ** 2
     out[S_SPRING] = 0.5 * p[P_KS] * defl * defl
     dt = p[P_DT0] + w - x[X_US]
-    # tyre spring plus gravity relative to the road: in contact this is k_t (w - x_us)^2 / 2 + const
-    out[S_TYRE] = (0.5 * p[P_KT] * dt * dt if dt > 0.0 else 0.0) + p[P_MG] * (x[X_US] - w)
+    # tyre spring plus gravity relative to the road, from the rest state: in contact k_t (w - x_us)^2 / 2
+    d0 = p[P_DT0]
+    out[S_TYRE] = (0.5 * p[P_KT] * dt * dt if dt > 0.0 else 0.0) - 0.5 * p[P_KT] * d0 * d0 + p[P_MG] * (x[X_US] - w)
     de, dc = end_stop_penetrations(defl, p)
     lb = p[P_LBUMP]
     me = de - lb if de > lb else 0.0
@@ -683,10 +728,13 @@ def stored_energy(x, w, p, out):
     out[S_INDUCTOR] = 0.5 * p[P_LIN] * x[CURRENT] ** 2
 
 
-def initial_state(params_vec: np.ndarray, valve: float = 1.0, bypass: float = 0.0) -> np.ndarray:
-    """The rest start of docs/MODEL.md: at rest on the road, every pressure at the return pressure,
-    accumulator empty at its pre-charge, shaft and current at zero, valves at their held openings."""
+def rest_state(params_vec: np.ndarray, w0: float = 0.0, valve: float = 1.0, bypass: float = 0.0) -> np.ndarray:
+    """The rest start of docs/MODEL.md on a road of height ``w0`` [m] at the start: body and wheel at rest on
+    it (x_s = x_us = w0, the tyre at its static deflection, the spring at its static length), every pressure
+    at the return pressure, the accumulator empty at its pre-charge, shaft and current at zero, the valves at
+    their held openings. Such a start stores no energy (``stored_energy`` is zero there)."""
     x = np.zeros(N_STATE)
+    x[X_S] = x[X_US] = w0
     x[Z_A] = x[Z_B] = x[Z_M] = z_of_pressure(params_vec[P_PR], params_vec)
     x[VALVE] = valve
     x[BYPASS] = bypass

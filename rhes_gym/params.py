@@ -28,6 +28,8 @@ CC = 1.0e-6  # [m^3] one cubic centimetre
 LITRE = 1.0e-3  # [m^3]
 G = 9.81  # [m/s^2] gravity
 
+PIPE_LAWS = ("laminar", "churchill")
+
 # Physical ranges: (low, high, low_open, high_open)
 _POS = (0.0, math.inf, True, True)
 _EFF = (0.0, 1.0, True, False)
@@ -162,7 +164,15 @@ class Valves(_Validated):
     # Beyond the paper: bypass valve motor line -> return; full area = the check-valve port (docs/MODEL.md).
     d_bypass: float = _p(0.375 * INCH, "m", (1e-3, 0.05))  # bypass full-open diameter
     tau_valve: float = _p(0.003, "s", (1e-4, 1.0))  # first-order time constant of the accumulator and bypass valves
+    # Pipe friction: "churchill" (default) is Churchill's (1977) friction factor for a smooth pipe, valid through
+    # the laminar-turbulent transition, which is eq. (18) below Re ~ 1500; "laminar" is eq. (18) at any flow, the
+    # paper's (benchmarks/pipe_law.py: up to 7 % less power with large motors on rough roads, docs/MODEL.md).
+    pipe_law: str = field(default="churchill", metadata={"unit": "-"})
     unusual: bool = False  # True: check only the physical ranges (module docstring)
+
+    def __post_init__(self) -> None:
+        super().__post_init__()
+        validation.choice("Valves.pipe_law", self.pipe_law, PIPE_LAWS)
 
     @property
     def area_cv(self) -> float:
@@ -177,6 +187,10 @@ class Valves(_Validated):
     def pipe_resistance(self, rho: float, nu: float) -> float:
         """Laminar pipe resistance R_pl [Pa s/m^3] of eq. 18: dP = 128 nu rho L Q / (pi D^4)."""
         return 128.0 * nu * rho * self.pipe_length / (math.pi * self.d_pipe**4)
+
+    def reynolds_per_flow(self, nu: float) -> float:
+        """Re / Q [s/m^3] in the pipe: Re = 4 |Q| / (pi D nu)."""
+        return 4.0 / (math.pi * self.d_pipe * nu)
 
     @property
     def pipe_volume(self) -> float:
@@ -290,6 +304,19 @@ class RHESParams:
         for sub, kw in groups.items():
             direct[sub] = dataclasses.replace(direct.get(sub, getattr(self, sub)), **kw)
         return dataclasses.replace(self, **direct)
+
+    def furthest_from_defaults(self, n: int = 3) -> list[str]:
+        """The ``n`` fields furthest from their defaults (by the ratio of their values), as ``name = value
+        unit (default d)``: the likely suspects when a parameter set cannot be integrated."""
+        rows = []
+        for key, cls in _SUBSYSTEMS.items():
+            mine, default = getattr(self, key), cls()
+            for f in fields(cls):
+                a, b = getattr(mine, f.name), getattr(default, f.name)
+                if "physical" in f.metadata and a != b and a > 0 and b > 0:
+                    unit = "" if f.metadata["unit"] == "-" else " " + f.metadata["unit"]
+                    rows.append((abs(math.log(a / b)), f"{key}.{f.name} = {a:g}{unit} (default {b:g})"))
+        return [text for _, text in sorted(rows, reverse=True)[:n]]
 
     @property
     def static_tyre_deflection(self) -> float:

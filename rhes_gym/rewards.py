@@ -31,6 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import validation
+from . import validation as V
 from .params import QuarterCar
 from .road import OMEGA_MAX, OMEGA_MIN, Road, iso_phi0
 
@@ -38,6 +39,13 @@ TRAVEL_SCALE = 0.05  # [m]
 REWARD_TERMS = ("power", "comfort", "travel", "end_stop")
 REWARD_MODES = ("weighted", "constrained")
 WEIGHT_MAX = 1e6  # the largest weight or penalty accepted
+# Each term of a step is clipped to +-REWARD_TERM_BOUND (a step then worth ten thousand steps of the passive
+# damper's ride; on ISO roads A-H at 5-40 m/s the largest seen is 1.2e3, in the step of a hard impact), so no
+# step's reward exceeds sum(weights) * REWARD_TERM_BOUND + end_stop_penalty in size.
+REWARD_TERM_BOUND = 1e4
+CONCENTRATION_WINDOW = 0.1  # share of the scored time ...
+CONCENTRATION_LIMIT = 0.5  # ... that may hold at most this share of a measured road's passive ride
+PASSIVE_LOAD = 20.0  # [ohm] held in a passive run (the passive model has no generator: any value)
 
 
 @dataclass(frozen=True)
@@ -106,37 +114,105 @@ def passive_accel_rms(car: QuarterCar, road_class: str | None, speed: float, phi
     return math.sqrt(unit * phi0)
 
 
-def equivalent_phi0(road: Road, speed: float, k_t: float) -> float:
-    """Phi(Omega_0) [m^3] of a road: its ISO class's, the length-weighted mean of a mixed road's segments
-    (module docstring), or, for any other profile, the value with the same input power."""
+def equivalent_phi0(road: Road) -> float:
+    """Phi(Omega_0) [m^3] of a standard ISO road (its class's) or of a mixed road (the length-weighted mean of
+    its segments', module docstring)."""
     if road.is_standard_iso:
         return iso_phi0(road.road_class)
     if road.kind == "mixed":
         total = sum(b - a for a, b, _ in road.segments)
         return sum((b - a) * iso_phi0(c) for a, b, c in road.segments) / total
-    return 2.0 * road.input_power(speed, k_t) / (math.pi * k_t * speed)
+    raise ValueError(f"a {road.kind} road has no ISO roughness; its normalisers come from a passive run")
+
+
+class NoNormaliser(ValueError):
+    """A road whose passive run gives no meaningful reward normaliser (flat, or flat but for an event)."""
 
 
 class Normalisers:
-    """Per-road reference values of the reward terms, one pair for the whole road: ``road_power`` [W], the
-    road's input power, and ``passive_accel`` [m/s^2], the passive damper's RMS body acceleration."""
+    """The reference values of the reward terms, one pair for the whole road: ``road_power`` [W], the road's
+    input power, and ``passive_accel`` [m/s^2], the passive damper's RMS body acceleration; ``source`` says
+    where they come from ("iso", "mixed", "passive run", "given")."""
 
-    def __init__(self, road: Road, speed: float, car: QuarterCar):
-        self.road, self.speed, self.car = road, float(speed), car
-        self.phi0 = equivalent_phi0(road, self.speed, car.k_t)
-        self.road_power = max(0.5 * math.pi * car.k_t * self.phi0 * self.speed, 1e-9)
-        self.passive_accel = max(passive_accel_rms(car, None, self.speed, self.phi0), 1e-9)
+    def __init__(self, road_power: float, passive_accel: float, source: str):
+        self.road_power = V.number("road_power_w", road_power, 0.0, 1e7, "W", lo_open=True)
+        self.passive_accel = V.number("passive_accel_mps2", passive_accel, 0.0, 1e4, "m/s^2", lo_open=True)
+        self.source = source
+
+    @classmethod
+    def of_iso(cls, phi0: float, speed: float, car: QuarterCar, source: str = "iso") -> "Normalisers":
+        """The analytic pair of a waviness-2 road of roughness ``phi0`` [m^3] at ``speed`` [m/s]."""
+        return cls(0.5 * math.pi * car.k_t * phi0 * speed, passive_accel_rms(car, None, speed, phi0), source)
+
+    @classmethod
+    def given(cls, value, speed: float, car: QuarterCar) -> "Normalisers":
+        """From a reset option: an ISO class letter (its analytic pair at this speed) or a dict with
+        ``road_power_w`` and ``passive_accel_mps2``."""
+        if isinstance(value, str):
+            return cls.of_iso(iso_phi0(value), speed, car, "given")
+        if isinstance(value, Mapping) and set(value) == {"road_power_w", "passive_accel_mps2"}:
+            return cls(value["road_power_w"], value["passive_accel_mps2"], "given")
+        raise ValueError(f"options['normalisers'] = {value!r} must be an ISO class such as 'C' or a dict with keys "
+                         "'road_power_w' [W] and 'passive_accel_mps2' [m/s^2]")
+
+    @classmethod
+    def for_road(cls, road: Road, speed: float, params, t_start: float, t_end: float, steps: int) -> "Normalisers":
+        """The pair of a road driven at ``speed`` [m/s], scored from ``t_start`` to ``t_end`` [s] in ``steps``
+        control intervals: analytic for ISO and mixed roads, else from the profile itself (``passive_run``)."""
+        if road.is_standard_iso or road.kind == "mixed":
+            return cls.of_iso(equivalent_phi0(road), speed, params.car, "iso" if road.is_standard_iso else "mixed")
+        return passive_run(road, float(speed), params, float(t_start), float(t_end), int(steps))
+
+
+@functools.lru_cache(maxsize=32)
+def passive_run(road: Road, speed: float, params, t_start: float, t_end: float, steps: int) -> Normalisers:
+    """The normalisers of a measured profile, exactly as their definition reads: the mean power the road puts
+    into the car with the passive damper and that car's RMS body acceleration, over the scored part of the
+    drive (from a rest start on the road, the warm-up driven but not scored; the fast solver). Refused, with
+    ``NoNormaliser``, where they would mean nothing: no road input, or a ride carried by one event (the
+    roughest CONCENTRATION_WINDOW of the scored time holding more than CONCENTRATION_LIMIT of the squared
+    acceleration; a stationary road holds about that window's share)."""
+    from . import model as M
+    from .road import road_inputs
+    from .solvers import FastSolver
+
+    p = M.pack(params, "passive")
+    sol = FastSolver(p, road, speed)
+    sol.reset(M.rest_state(p, road_inputs(0.0, road.knots, road.z, road.dz, road.x_start, speed)[0]))
+    if t_start > 0.0:
+        sol.advance(t_start, PASSIVE_LOAD, 1.0, 0.0)
+    times = np.linspace(t_start, t_end, steps + 1)[1:]
+    acc2, work = np.empty(steps), 0.0
+    for k, t in enumerate(times):
+        sol.q[:] = 0.0
+        sol.advance(t, PASSIVE_LOAD, 1.0, 0.0)
+        acc2[k] = sol.q[M.Q_ACC2]
+        work += sol.q[M.E_ROAD]
+    duration = t_end - t_start
+    total = float(acc2.sum())
+    if not (work > 0.0 and total > 0.0):
+        raise NoNormaliser(f"the road puts {work:.3g} J into the passive car and shakes it by {total:.3g} m^2/s^3: "
+                           "a flat road has no reward normaliser")
+    window = max(1, int(round(CONCENTRATION_WINDOW * steps)))
+    share = float(np.max(np.convolve(acc2, np.ones(window), "valid"))) / total
+    if share > CONCENTRATION_LIMIT:
+        raise NoNormaliser(f"{100 * share:.0f} % of the passive damper's squared acceleration falls in "
+                           f"{window * duration / steps:.2g} s ({100 * CONCENTRATION_WINDOW:.0f} % of the scored "
+                           "time): the road is flat but for an event, and gives no meaningful reward normaliser")
+    return Normalisers(work / duration, math.sqrt(total / duration), "passive run")
 
 
 def step_terms(*, power_w: float, accel_ms: float, travel_m: float, hard_impact: bool, normalisers: "Normalisers",
                end_stop_penalty: float) -> dict:
     """The unweighted reward terms of one control step (see the module docstring): the step's net power [W],
     its mean squared body acceleration [m^2/s^4], the travel at its end [m], whether it ended in a hard
-    impact, the road's normalisers and the penalty of a hard impact."""
+    impact, the road's normalisers and the penalty of a hard impact. Each term is clipped to
+    +-REWARD_TERM_BOUND."""
     a_ref = normalisers.passive_accel
+    b = REWARD_TERM_BOUND
     return {
-        "power": power_w / normalisers.road_power,
-        "comfort": -accel_ms / (a_ref * a_ref),
-        "travel": -((travel_m / TRAVEL_SCALE) ** 2),
+        "power": min(max(power_w / normalisers.road_power, -b), b),
+        "comfort": max(-accel_ms / (a_ref * a_ref), -b),
+        "travel": max(-((travel_m / TRAVEL_SCALE) ** 2), -b),
         "end_stop": -end_stop_penalty if hard_impact else 0.0,
     }

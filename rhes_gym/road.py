@@ -19,12 +19,15 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from . import validation as V
+
 ISO_CLASSES = "ABCDEFGH"
 OMEGA_0 = 1.0  # [rad/m] reference angular spatial frequency (eq. 1)
 OMEGA_MIN = 0.02 * math.pi  # [rad/m] lower band limit (Section 3.1)
 OMEGA_MAX = 6.0 * math.pi  # [rad/m] upper band limit (Section 3.1)
 N_0 = 0.1  # [cycles/m] reference spatial frequency of ISO 8608's G_d(n)
 DEFAULT_DX = 0.004  # [m] target spacing of the simulator's Hermite table
+MAX_TABLE_POINTS = 2**23  # the work limit of a road's tables: about 33 km at DEFAULT_DX (200 MiB)
 
 
 def iso_phi0(road_class: str) -> float:
@@ -66,13 +69,34 @@ def _psd_integral(phi0: float, waviness: float, lo: float, hi: float) -> float:
 
 
 def _check_positive(name: str, value, unit: str) -> float:
-    try:
-        v = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} = {value!r} must be a number in {unit}") from None
-    if not (math.isfinite(v) and v > 0.0):
-        raise ValueError(f"{name} = {value!r} {unit} is outside its valid range (0, inf)")
-    return v
+    return V.number(name, value, 0.0, math.inf, unit, lo_open=True)
+
+
+def _generator(seed, rng) -> np.random.Generator:
+    """The generator a road draws from: a fresh one from ``seed``, or ``rng`` itself (not both)."""
+    if seed is not None and rng is not None:
+        raise ValueError("give either seed or rng, not both")
+    if rng is None:
+        return np.random.default_rng(V.seed(seed))
+    if not isinstance(rng, np.random.Generator):
+        raise ValueError(f"rng = {rng!r} must be a numpy.random.Generator")
+    return rng
+
+
+def table_points(length: float, dx: float = DEFAULT_DX) -> int:
+    """Knots of an ISO road's Hermite table: a power of two of at least length / dx, and enough to hold its
+    highest harmonic (the FFT that builds it)."""
+    k_hi = math.ceil(OMEGA_MAX * length / (2.0 * math.pi) + 0.5) - 1
+    return max(1 << max(10, math.ceil(math.log2(max(length / dx, 1.0)))), 4 * int(k_hi) + 4)
+
+
+def check_table_work(name: str, value, unit: str, length: float, dx: float, copies: int = 1) -> None:
+    """Refuse, before allocating, a road whose tables would hold more than MAX_TABLE_POINTS knots."""
+    points = copies * table_points(length, dx)
+    if points > MAX_TABLE_POINTS:
+        raise V.work_limit_error(name, value, unit, f"{points:.3g} table knots ({24 * points / 2**20:,.0f} MiB)",
+                                 f"{MAX_TABLE_POINTS:,} knots (about {MAX_TABLE_POINTS * DEFAULT_DX / 1e3:.0f} km of "
+                                 f"road at dx = {DEFAULT_DX * 1e3:g} mm)", "drive a shorter road or a coarser dx")
 
 
 @dataclass(frozen=True, eq=False)
@@ -134,14 +158,10 @@ class Road:
         phi0 = iso_phi0(road_class)
         length = _check_positive("length", length, "m")
         dx = _check_positive("dx", dx, "m")
-        if not (math.isfinite(float(waviness)) and 0.5 <= float(waviness) <= 4.0):
-            raise ValueError(f"waviness = {waviness!r} is outside its valid range [0.5, 4]")
-        if seed is not None and rng is not None:
-            raise ValueError("give either seed or rng, not both")
-        if rng is None:
-            rng = np.random.default_rng(seed)
-        elif not isinstance(rng, np.random.Generator):
-            raise ValueError(f"rng = {rng!r} must be a numpy.random.Generator")
+        waviness = V.number("waviness", waviness, 0.5, 4.0)
+        long = table_points(length) > MAX_TABLE_POINTS  # too long at any dx, or too fine a dx
+        check_table_work("length" if long else "dx", length if long else dx, "m", length, dx)
+        rng = _generator(seed, rng)
         d_omega = 2.0 * math.pi / length
         # every harmonic whose bin [(k - 1/2), (k + 1/2)] d_omega overlaps the band carries that overlap's power
         k_lo = max(1, math.floor(OMEGA_MIN / d_omega - 0.5) + 1)
@@ -216,20 +236,22 @@ class Road:
         for c in classes:
             iso_phi0(c)
         seg = _check_positive("segment_length", segment_length, "m")
-        if not (0.0 <= float(blend) < seg):
-            raise ValueError(f"blend = {blend!r} m is outside its valid range [0, segment_length = {seg:g})")
-        if seed is not None and rng is not None:
-            raise ValueError("give either seed or rng, not both")
-        rng = np.random.default_rng(seed) if rng is None else rng
+        V.number("blend", blend, 0.0, seg, "m", hi_open=True, hint="shorter than a segment")
         total = seg * len(classes)
-        parts = [cls.iso8608(c, total, rng=rng, dx=dx) for c in classes]
-        knots = parts[0].knots
+        # one road of each class over the whole length, each faded in where its segments lie: the tables grow
+        # with the number of classes (at most 8), not of segments, and neighbouring segments of one class join
+        # without a fade
+        distinct = list(dict.fromkeys(classes))
+        check_table_work("segment_length", seg, "m", total, _check_positive("dx", dx, "m"), copies=len(distinct))
+        rng = _generator(seed, rng)
+        parts = {c: cls.iso8608(c, total, rng=rng, dx=dx) for c in distinct}
+        knots = parts[distinct[0]].knots
         z = np.zeros_like(knots)
         dz = np.zeros_like(knots)
-        weights = _crossfade(knots, [i * seg for i in range(1, len(parts))], float(blend))
-        for part, (wgt, dwgt) in zip(parts, weights):
-            z += wgt * part.z
-            dz += wgt * part.dz + dwgt * part.z
+        weights = _crossfade(knots, [i * seg for i in range(1, len(classes))], float(blend))
+        for c, (wgt, dwgt) in zip(classes, weights):
+            z += wgt * parts[c].z
+            dz += wgt * parts[c].dz + dwgt * parts[c].z
         segments = tuple((i * seg, (i + 1) * seg, c) for i, c in enumerate(classes))
         return cls(knots, z, dz, "mixed", None, 2.0, segments=segments)
 
@@ -276,18 +298,26 @@ class Road:
         """Estimated mean road input power [W] at ``speed`` for a tyre of stiffness ``k_t`` [N/m].
 
         ISO roads: ``iso_input_power`` of their class. Other roads: (pi/2) k_t v S, where S is the
-        one-sided slope PSD [rad/m]^-1 of the profile, i.e. the mean squared slope over the band divided
-        by its width (white slope is what a w = 2 road has). Used to normalise rewards across roads.
+        one-sided slope PSD [rad/m]^-1 of the profile if its slope were white over the band, its mean squared
+        slope (integrated exactly over the piecewise cubic) divided by the band's width. The env scores a
+        measured profile against a passive run over it instead (``rewards.passive_run``).
         """
         speed = _check_positive("speed", speed, "m/s")
         if self.is_standard_iso:
             return iso_input_power(self.road_class, speed, k_t)
-        if self.kind == "flat":
-            return 0.0
-        xs = np.arange(self.x_start, self.x_start + self.length, 0.01)
-        slope = _hermite_many(xs, self.knots, self.z, self.dz)[1]
         band = OMEGA_MAX - OMEGA_MIN
-        return 0.5 * math.pi * k_t * speed * float(np.mean(slope**2)) / band
+        return 0.5 * math.pi * k_t * speed * self.mean_squared_slope() / band
+
+    def mean_squared_slope(self) -> float:
+        """Mean of (dz/dx)^2 [-] over the road, exact for its piecewise-cubic table (3-point Gauss-Legendre
+        on each interval integrates the quartic d(z)^2 exactly)."""
+        h = np.diff(self.knots)
+        total = 0.0
+        for node, weight in zip((-math.sqrt(0.6), 0.0, math.sqrt(0.6)), (5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0)):
+            xq = self.knots[:-1] + 0.5 * (1.0 + node) * h
+            slope = _hermite_many(xq, self.knots, self.z, self.dz)[1]
+            total += weight * float(np.sum(0.5 * h * slope * slope))
+        return total / self.length
 
     def class_at(self, x: float) -> str | None:
         """ISO class at position ``x`` [m] (mixed roads: the segment's)."""

@@ -20,6 +20,7 @@ from .road import Road, road_inputs
 from .solvers import make_solver
 
 SPEED_MAX = 60.0  # [m/s]
+MAX_SAMPLES = 2e6  # the work limit of one run's samples (22 quantities each: 350 MB; 2000 s at 1 ms)
 
 SAMPLE_FIELDS = (
     ("t", "s"), ("w", "m"), ("x_s", "m"), ("v_s", "m/s"), ("x_us", "m"), ("v_us", "m/s"), ("a_s", "m/s^2"),
@@ -144,9 +145,15 @@ def _check_timing(road, speed, duration, control_interval, sample_interval):
         raise ValueError(f"control_interval = {control_interval!r} s must be a whole multiple of sample_interval = "
                          f"{sample_interval!r} s")
     max_duration = road.length / speed
-    duration = max_duration if duration is None else duration
+    whole_road = duration is None
+    duration = max_duration if whole_road else duration
     duration = V.number("duration", duration, 0.0, max_duration * (1 + 1e-12), "s", lo_open=True,
                         hint=f"the road's {road.length:g} m at {speed:g} m/s")
+    samples = duration / sample_interval
+    if samples > MAX_SAMPLES:  # refuse before allocating the samples
+        name, value, unit = ("speed", speed, "m/s") if whole_road else ("duration", duration, "s")
+        raise V.work_limit_error(name, value, unit, f"{samples:.3g} samples of {duration:.3g} s at {sample_interval:g} s",
+                                 f"{MAX_SAMPLES:,.0f} samples", "shorten the duration or sample less often")
     return speed, duration, int(round(ratio))
 
 
@@ -261,10 +268,11 @@ def simulate(
     rec = _Recorder(times, road, speed, p)
 
     cmd = inputs.at(0.0)
-    x = M.initial_state(p, valve=cmd[1], bypass=cmd[2])  # the valves start where they are commanded
+    w0 = float(road.in_time(0.0, speed)[0])
+    x = M.rest_state(p, w0, valve=cmd[1], bypass=cmd[2])  # at rest on the road; the valves where commanded
     sol.reset(x, 0.0)
     stored0 = np.empty(M.N_STORED)
-    M.stored_energy(x, float(road.in_time(0.0, speed)[0]), p, stored0)
+    M.stored_energy(x, w0, p, stored0)
     start = time.perf_counter()
     _drive(sol, inputs, rec, cmd, per_control, progress)
     wall = time.perf_counter() - start

@@ -279,3 +279,21 @@ def test_mixed_roads_are_normalised_by_their_mean_roughness():
         assert len(pairs) == 1  # one normaliser pair for the whole road
         means.append(np.mean(comfort))
     assert -1.6 < np.mean(means) < -0.6, means
+
+
+@pytest.mark.parametrize("road_class", ["G", "H"])
+def test_both_solvers_end_an_impact_episode_within_one_step(road_class):
+    """The reference solver finds end-stop impacts inside a control interval, as the fast one does."""
+    ends = {}
+    for solver in ("fast", "reference"):
+        env = gym.make("RHES-v0", solver=solver, road_classes=road_class, speed=15.0)
+        env.reset(seed=1)
+        n, info = 0, {}
+        while n < 300:
+            _, _, term, trunc, info = env.step(np.zeros(1, dtype=np.float32))
+            n += 1
+            if term or trunc:
+                break
+        ends[solver] = (n, info.get("termination"))
+    assert ends["fast"][1] == ends["reference"][1] == "hard end-stop impact", ends
+    assert abs(ends["fast"][0] - ends["reference"][0]) <= 1, ends

@@ -58,9 +58,10 @@ def test_fluid_content_is_the_integral_of_dp_over_beta():
     assert M.eos_pressure(-150.0, p)[0] < 1e-50 and g < -0.3
 
 
-@pytest.mark.parametrize("damper, literal", [("rhes", False), ("passive", False), ("rhes", True)])
-def test_jacobians_match_finite_differences(damper, literal, rng):
-    params = RHESParams().replace(accumulator__p_precharge=3e5, motor__literal_eq24=literal)
+@pytest.mark.parametrize("damper, literal, pipe", [("rhes", False, "churchill"), ("passive", False, "churchill"),
+                                                   ("rhes", True, "churchill"), ("rhes", False, "laminar")])
+def test_jacobians_match_finite_differences(damper, literal, pipe, rng):
+    params = RHESParams().replace(accumulator__p_precharge=3e5, motor__literal_eq24=literal, valves__pipe_law=pipe)
     p = M.pack(params, damper)
     steps = np.array([1e-7, 1e-6, 1e-7, 1e-6, 1e-6, 1e-6, 1e-6, 1e-11, 1e-4, 1e-6, 1e-7, 1e-7])
     for _ in range(12):
@@ -106,12 +107,38 @@ def test_every_loss_is_non_negative(rng):
     assert backdriven > 300  # the back-driven motor was exercised
 
 
+def test_churchill_pipe_law_is_laminar_at_low_reynolds_and_steeper_above():
+    """Churchill's friction factor: f = 64/Re in laminar flow (eq. 18), about Blasius' 0.316 Re^-1/4 turbulent."""
+    lam = M.pack(RHESParams().replace(valves__pipe_law="laminar"))
+    tur = M.pack(RHESParams())
+    re_per_q = tur[M.P_RE_Q]
+    for re, ratio in ((100.0, 1.0), (1000.0, 1.0), (10_000.0, 0.316 * 10_000**0.75 / 64.0)):
+        q = re / re_per_q
+        g, dg = M._churchill(q, tur)
+        assert g / (lam[M.P_RPL] * q) == pytest.approx(ratio, rel=0.03), re
+        h = 1e-6 * q
+        assert dg == pytest.approx((M._churchill(q + h, tur)[0] - M._churchill(q - h, tur)[0]) / (2 * h), rel=1e-5)
+
+
 def test_rhs_wrapper_and_rest_state():
     params = RHESParams()
     p = M.pack(params)
-    x0 = M.initial_state(p)
+    x0 = M.rest_state(p)
     f = M.rhs(0.0, x0, [0.0, 0.0, 0.0, 20.0, 1.0, 0.0], params)
     assert f.shape == (M.N_STATE,)
     assert np.all(f == 0.0)  # exactly at rest on a flat road
     with pytest.raises(ValueError, match="damper = 'semi'"):
         M.pack(params, "semi")
+
+
+def test_the_rest_start_stores_no_energy_on_a_raised_road():
+    """At rest on the road whatever its height there: no tyre compression, no stored energy, no motion."""
+    params = RHESParams()
+    p = M.pack(params)
+    for w0 in (0.0, 0.0166, -0.08, 0.3):
+        x0 = M.rest_state(p, w0)
+        stored = np.empty(M.N_STORED)
+        M.stored_energy(x0, w0, p, stored)
+        assert np.all(np.abs(stored) < 1e-12), dict(zip(M.STORED_NAMES, stored))
+        f = M.rhs(0.0, x0, [w0, 0.0, 0.0, 20.0, 1.0, 0.0], params)
+        assert np.all(np.abs(f) < 1e-9), f  # at rest: the tyre carries the car exactly

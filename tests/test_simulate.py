@@ -74,8 +74,9 @@ def linear_quarter_car(params, road, speed, times):
         w = hermite(road.x_start + speed * t, road.knots, road.z, road.dz)[0]
         return a @ x + b * w
 
-    sol = solve_ivp(fun, (times[0], times[-1]), np.zeros(4), method="DOP853", t_eval=times, rtol=1e-12, atol=1e-15,
-                    max_step=1e-3)
+    w0 = hermite(road.x_start, road.knots, road.z, road.dz)[0]  # at rest on the road
+    sol = solve_ivp(fun, (times[0], times[-1]), np.array([w0, 0.0, w0, 0.0]), method="DOP853", t_eval=times,
+                    rtol=1e-12, atol=1e-15, max_step=1e-3)
     return sol.y
 
 
@@ -195,3 +196,18 @@ def test_summary_keys(params, road_c):
     for key in ("mean_power_w", "peak_power_w", "rms_body_accel_mps2", "mean_abs_damping_force_n", "rms_travel_m",
                 "road_work_j", "regenerated_j", "ledger_residual_rel"):
         assert key in s and math.isfinite(s[key])
+
+
+def test_the_rest_start_is_at_rest_on_the_road(params):
+    """A road raised by 5 cm everywhere (w(0) far from 0) gives the same run: the car starts at rest on the
+    road, the tyre at its static load, no energy stored at t = 0."""
+    road = Road.iso8608("C", 40.0, seed=0)
+    x = np.linspace(0.0, 40.0, 8001)
+    base = Road.from_profile(x, road.height(x))
+    raised = Road.from_profile(x, road.height(x) + 0.05)
+    a = simulate(params, base, 10.0, 20.0, duration=2.0, solver="fast")
+    b = simulate(params, raised, 10.0, 20.0, duration=2.0, solver="fast")
+    assert b.tyre_load[0] == pytest.approx(0.0, abs=1e-6) and b.a_s[0] == pytest.approx(0.0, abs=1e-9)
+    assert b.x_us[0] == pytest.approx(raised.height([0.0])[0], abs=1e-12)
+    for key in ("mean_power_w", "rms_body_accel_mps2", "road_work_j", "ledger_residual_rel"):
+        assert b.summary()[key] == pytest.approx(a.summary()[key], rel=1e-6, abs=1e-9), key

@@ -73,6 +73,8 @@ STATE_RELATIVE = np.array([1.0, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0
 QUAD_SCALE = 1e-2
 H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constants
 MAX_GROWTH = 10.0  # largest step-size increase per accepted step
+LEDGER_STEP_TOL = 0.1  # each step's energy balance is held to this times rtol of the energy it moves
+LEDGER_FLOOR = 1e-4  # [J] times rtol: the smallest energy imbalance of a step that is worth a smaller step
 H_START = 1e-5  # [s] first step after a reset (the step control finds its own size within a few steps)
 
 
@@ -280,6 +282,39 @@ def _error_norm(x, y, k6, qk, qacc, rtol):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _ledger_error(x, y, k6, qk, t, h, p, road, s0, s1, xn, rtol):
+    """Through the model's non-smooth events (an end stop engaged, the tyre off the road, at either end of the
+    step), the step's energy imbalance over its tolerance: road work - regenerated - losses - change of
+    stored energy, against LEDGER_STEP_TOL * rtol of the energy the step moves (0 elsewhere). The exact
+    solution balances to zero; there the state's own error estimate can miss what the ledger sees (a short
+    episode that ends in an impact closed its ledger only to 2.5e-2 without this), and controlling the
+    imbalance holds every episode's ledger to the documented bound."""
+    knots, z, dz, x_start, speed = road
+    for i in range(NS):
+        xn[i] = y[i] + k6[i]
+    w0 = road_inputs(t, knots, z, dz, x_start, speed)[0]
+    w1 = road_inputs(t + h, knots, z, dz, x_start, speed)[0]
+    pen = M.end_stop_penetration(x[M.X_S] - x[M.X_US], p) + M.end_stop_penetration(xn[M.X_S] - xn[M.X_US], p)
+    off = p[M.P_DT0] + w0 - x[M.X_US] <= 0.0 or p[M.P_DT0] + w1 - xn[M.X_US] <= 0.0
+    if pen <= 0.0 and not off:
+        return 0.0
+    M.stored_energy(x, w0, p, s0)
+    M.stored_energy(xn, w1, p, s1)
+    road_work = _quad_increment(qk, M.E_ROAD)
+    imbalance = road_work
+    moved = abs(road_work)
+    for r in range(1, M.N_POWER):
+        inc = _quad_increment(qk, r)
+        imbalance -= inc
+        moved += abs(inc)
+    for j in range(M.N_STORED):
+        imbalance -= s1[j] - s0[j]
+        moved += abs(s1[j] - s0[j])
+    e = abs(imbalance) / (rtol * (LEDGER_STEP_TOL * moved + LEDGER_FLOOR))
+    return e if math.isfinite(e) else 1e10
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _next_step(h, err, hmax):
     """The step size the error asks for: h (0.9 / err)^(1/4), between h / 5 and MAX_GROWTH h, at most hmax."""
     fac_h = (err**0.25) / 0.9
@@ -305,6 +340,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
     tmp = (np.empty(NS), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ))
     wk = np.empty((NS + M.N_POWER, 11))
     dummy = np.empty((1, 1))
+    s0, s1, xn = np.empty(M.N_STORED), np.empty(M.N_STORED), np.empty(NS)
     qacc = np.zeros(NQ)  # this call's increments, for error control
     road = (knots, z, dz, x_start, speed)
     t = t0
@@ -334,6 +370,9 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, road, stats)
         y = tmp[0]
         err = _error_norm(x, y, kk[5], qk, qacc, rtol)
+        e_led = _ledger_error(x, y, kk[5], qk, t, h, p, road, s0, s1, xn, rtol)
+        if e_led > err:
+            err = e_led
         hnew = _next_step(h, err, hmax)
         if err <= 1.0:
             for i in range(NS):

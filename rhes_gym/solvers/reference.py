@@ -17,6 +17,11 @@ from ..road import road_inputs
 NS, NQ = M.N_STATE, M.N_QUAD
 
 
+def _rate(t, ya):
+    """The suspension's rate: its zeros are the deflection's extremes (a solve_ivp event, not terminal)."""
+    return ya[M.V_S] - ya[M.V_US]
+
+
 class ReferenceSolver:
     """scipy Radau behind the solver interface (``solvers.base.Solver``).
 
@@ -66,7 +71,7 @@ class ReferenceSolver:
         return {"steps": None, "rejected": None, **self._stats, "hmin": None}
 
     def max_penetration(self) -> float:
-        """Deepest end-stop penetration [m] at the end of an interval since the last call, then reset."""
+        """Deepest end-stop penetration [m] since the last call, inside the intervals too, then reset."""
         pen, self._max_pen = self._max_pen, 0.0
         return pen
 
@@ -98,7 +103,7 @@ class ReferenceSolver:
         y0 = np.concatenate([self.x, np.zeros(NQ)])
         sol = solve_ivp(
             self._fun, (self.t, t1), y0, method="Radau", rtol=self.rtol, atol=self.atol, jac=self._jacobian,
-            max_step=self.max_step, first_step=min(1e-6, t1 - self.t), t_eval=times,
+            max_step=self.max_step, first_step=min(1e-6, t1 - self.t), t_eval=times, events=_rate,
         )
         if sol.status != 0:
             raise FloatingPointError(f"reference solver failed at t = {self.t:.6f} s: {sol.message}")
@@ -106,7 +111,10 @@ class ReferenceSolver:
         self._stats["njev"] += sol.njev
         self._stats["nlu"] += sol.nlu
         self.x = sol.y[:NS, -1].copy()
-        self._max_pen = max(self._max_pen, M.end_stop_penetration(self.x[M.X_S] - self.x[M.X_US], self.p))
+        # the deepest penetration lies at an extreme of the deflection: a zero of its rate inside the
+        # interval (located on Radau's dense output) or the interval's end
+        for y in [*sol.y_events[0], self.x]:
+            self._max_pen = max(self._max_pen, M.end_stop_penetration(y[M.X_S] - y[M.X_US], self.p))
         self.q += sol.y[NS:, -1]
         self.t = t1
         return sol.y[:NS].T
