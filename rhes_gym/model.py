@@ -720,10 +720,15 @@ def stored_energy(x, w, p, out):
     me = de - lb if de > lb else 0.0
     mc = dc - lb if dc > lb else 0.0
     out[S_BUMP] = 0.5 * p[P_KBUMP] * (de * de + dc * dc) + 0.5 * p[P_KEND] * (me * me + mc * mc)
-    vacf = x[V_ACF] if x[V_ACF] > 0.0 else 0.0
+    vacf = x[V_ACF]
     vgas, pac = _accumulator(vacf, p)
-    # adiabatic gas (eqs. 12-14) net of the return pressure acting on the fluid it displaced
-    out[S_GAS] = (pac * vgas - p[P_PPC] * p[P_V0]) / (p[P_KAPPA] - 1.0) - p[P_PR] * vacf
+    # adiabatic gas (eqs. 12-14) net of the return pressure acting on the fluid it displaced; an empty
+    # accumulator (V_acf <= 0, where the state can sit a hair below zero) holds its pre-charge, so the
+    # energy of what enters it there is (P_pc - P_r) V_acf: the C1 continuation that keeps the ledger closed
+    if vacf > 0.0:
+        out[S_GAS] = (pac * vgas - p[P_PPC] * p[P_V0]) / (p[P_KAPPA] - 1.0) - p[P_PR] * vacf
+    else:
+        out[S_GAS] = (p[P_PPC] - p[P_PR]) * vacf
     out[S_SHAFT] = 0.5 * p[P_J] * x[OMEGA] ** 2
     out[S_INDUCTOR] = 0.5 * p[P_LIN] * x[CURRENT] ** 2
 
