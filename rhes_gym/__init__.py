@@ -11,21 +11,21 @@ ensure_consistent_cache()
 from .params import Accumulator, Cylinder, Generator, Motor, QuarterCar, RHESParams, Valves  # noqa: E402
 from .road import Road, iso_input_power, iso_psd  # noqa: E402
 from .simulate import Trajectory, simulate  # noqa: E402
-from .env import RHESEnv  # noqa: E402
+from .env import MAX_EPISODE_STEPS, RHESEnv  # noqa: E402
 
 from gymnasium.envs.registration import register  # noqa: E402
 
 __version__ = "0.1.0"
 
-# The time limit is a safety cap only: an episode is a road length and ends (truncated) when the road does.
-MAX_EPISODE_STEPS = 50_000
 # RHES-v0: the paper's system (Table 3, 20 bar pre-charge), electrical load as the action.
-register(id="RHES-v0", entry_point="rhes_gym.env:RHESEnv", max_episode_steps=MAX_EPISODE_STEPS)
+register(id="RHES-v0", entry_point="rhes_gym.env:RHESEnv", vector_entry_point="rhes_gym.vector:make",
+         max_episode_steps=MAX_EPISODE_STEPS)
 # RHESSemiActive-v0: the configuration where feedback has authority (docs/CONTROL.md): a 3 bar pre-charge,
 # load and bypass valve (an extension beyond the paper), and a reward that weights ride comfort.
 SEMI_ACTIVE_KWARGS = {"precharge": 3.0e5, "action_mode": "load+bypass", "comfort_weight": 1.0}
 register(
-    id="RHESSemiActive-v0", entry_point="rhes_gym.env:RHESEnv", max_episode_steps=MAX_EPISODE_STEPS,
+    id="RHESSemiActive-v0", entry_point="rhes_gym.env:RHESEnv", vector_entry_point="rhes_gym.vector:make",
+    max_episode_steps=MAX_EPISODE_STEPS,
     kwargs=dict(SEMI_ACTIVE_KWARGS),
 )
 

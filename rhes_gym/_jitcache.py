@@ -9,11 +9,13 @@ emptied of numba's files whenever the digest changes.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import os
+import tempfile
 from pathlib import Path
 
-_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "env.py")
+_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "rewards.py", "engine.py", "env.py")
 _STAMP = "rhes_gym_jit.sha256"
 
 
@@ -32,8 +34,43 @@ def _cache_dirs(root: Path) -> set[Path]:
     return dirs
 
 
+@contextlib.contextmanager
+def compile_lock():
+    """Hold an exclusive file lock while the cache is checked or the kernels compiled: numba's cache is not
+    safe when several processes compile it at once (Ray workers, SubprocVecEnv starting together), so one
+    compiles and writes it while the others wait, then load what it wrote."""
+    try:
+        import fcntl
+    except ImportError:  # not POSIX: no lock (numba's own file handling is all there is)
+        yield
+        return
+    root = Path(__file__).resolve().parent
+    candidates = sorted(_cache_dirs(root), key=str) + [Path(tempfile.gettempdir())]
+    for d in candidates:
+        try:
+            d.mkdir(parents=True, exist_ok=True)
+            fh = open(d / "rhes_gym_compile.lock", "a")
+            break
+        except OSError:
+            continue
+    else:
+        yield
+        return
+    with fh:
+        fcntl.flock(fh, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(fh, fcntl.LOCK_UN)
+
+
 def ensure_consistent_cache() -> None:
     """Remove stale numba cache files of the package's jitted modules (never raises)."""
+    with compile_lock():
+        _ensure_consistent_cache()
+
+
+def _ensure_consistent_cache() -> None:
     try:
         root = Path(__file__).resolve().parent
         digest = hashlib.sha256()

@@ -5,17 +5,19 @@ reward's terms and their combination in ``rewards``."""
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
-from numba import njit
 
+from . import engine as E
 from . import model as M
 from . import validation as V
 from .params import BAR, Accumulator, RHESParams, check_field
-from .rewards import REWARD_TERMS, Normalisers, NoNormaliser, RewardSpec, step_terms
-from .road import DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs
+from .rewards import N_SPEC, Normalisers, NoNormaliser, RewardSpec
+from .road import DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
+from .solvers import fast as F
 from .solvers import make_solver, solver_name, solver_rtol
 
 ACTION_INPUTS = ("load", "valve", "bypass")
@@ -32,48 +34,15 @@ CAR_SENSORS = ("travel", "travel_rate", "body_accel", "p_m", "current")
 SPEED_SCALE = 20.0  # [m/s] the observation's last entry is the speed over this
 OBS_CLIP = 10.0  # observations saturate at +-10 scale units (far outside any valid state)
 P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
+HMAX = 2e-3  # [s] the fast solver's largest step (solvers.fast.FastSolver's default)
+F_ST_MAXPEN = F.ST_MAXPEN
 SPEED_RANGE = (1.0, 60.0)  # [m/s]
 MIXED_CLASSES = "ABCD"  # classes of a mixed road's segments when road_classes names no ISO class
 MIXED_BLEND = 2.0  # [m] mixed-road segments cross-fade over this, or MIXED_BLEND_SHARE of a segment if shorter
 MIXED_BLEND_SHARE = 0.2
 RESET_OPTIONS = ("road_class", "speed", "road", "normalisers")
-
-
-@njit(cache=True, error_model="numpy")
-def _observe_kernel(x, t, knots, z, dz, x_start, speed, load, valve, bypass, p, u, out, raw, idx, scale, last,
-                    obs):
-    """Physical outputs of the state (``model.outputs``), the raw sensor values of FULL_SENSORS and the
-    observation: the chosen sensors over their scales, the last action, the speed; clipped to +-OBS_CLIP
-    (NaN, only outside the model's validity where the step terminates, maps to +OBS_CLIP)."""
-    u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(t, knots, z, dz, x_start, speed)
-    u[M.U_RL] = load
-    u[M.U_VALVE] = valve
-    u[M.U_BYPASS] = bypass
-    M.outputs(x, u, p, out)
-    pr = p[M.P_PR]
-    raw[0] = out[M.O_TRAVEL]
-    raw[1] = x[M.V_S] - x[M.V_US]
-    raw[2] = x[M.V_S]
-    raw[3] = x[M.V_US]
-    raw[4] = out[M.O_ACC]
-    raw[5] = out[M.O_PA] - pr
-    raw[6] = out[M.O_PB] - pr
-    raw[7] = out[M.O_PM] - pr
-    raw[8] = out[M.O_PAC] - pr
-    raw[9] = x[M.OMEGA]
-    raw[10] = x[M.CURRENT]
-    n = idx.size
-    for i in range(n):
-        obs[i] = raw[idx[i]] / scale[i]
-    for i in range(last.size):
-        obs[n + i] = last[i]
-    obs[obs.size - 1] = speed / SPEED_SCALE
-    for i in range(obs.size):
-        v = obs[i]
-        if not (v <= OBS_CLIP):  # also NaN
-            obs[i] = OBS_CLIP
-        elif v < -OBS_CLIP:
-            obs[i] = -OBS_CLIP
+# The registered TimeLimit: a safety cap only, an episode is a road length and ends (truncated) with the road
+MAX_EPISODE_STEPS = 50_000
 
 
 def parse_action_mode(mode) -> tuple:
@@ -223,9 +192,7 @@ class RHESEnv(gym.Env):
         self.warmup_distance = V.number("warmup_distance", warmup_distance, 0.0, 1e4, "m")
         self.mixed_segment = V.number("mixed_segment", mixed_segment, 5.0, 1e4, "m")
         self.dt = V.number("control_interval", control_interval, 1e-3, 0.1, "s")
-        length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt
-        n_mixed = len({c for c in self.road_classes if c != "mixed"} or set(MIXED_CLASSES))
-        copies = n_mixed if "mixed" in self.road_classes else 1  # a mixed road draws one road per class
+        length, copies = self._road_work()
         check_table_work("episode_length", self.episode_length, "m", length, DEFAULT_DX, copies)
         self.reward_spec = RewardSpec(power_weight, comfort_weight, travel_weight, end_stop_penalty, reward_mode,
                                       comfort_limit, constraint_penalty)
@@ -240,30 +207,62 @@ class RHESEnv(gym.Env):
         self.render_mode = render_mode
         self._p = M.pack(self.params, damper)
         self._init_spaces()
-        self._solver = None
+        self._engine = None
+        self._solver = None  # the reference solver, on that path
+        E.warm_up()  # every kernel compiled (or loaded) once per process, under a lock across processes
+        self._started = False
         self.road: Road | None = None
         self.speed = self.speed_range[0]
         self._history = None
         self._fig = None
 
+    def _road_work(self) -> tuple[float, int]:
+        """The longest road an episode drives [m] and how many tables it draws (a mixed road: one a class)."""
+        length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt
+        n_mixed = len({c for c in self.road_classes if c != "mixed"} or set(MIXED_CLASSES))
+        return length, n_mixed if "mixed" in self.road_classes else 1
+
+    def road_table_points(self) -> int:
+        """Knots of the road table an episode keeps (``road.table_points``): what a car's road weighs."""
+        return table_points(self._road_work()[0])
+
     def _init_spaces(self):
         names = [n for n, _, _ in FULL_SENSORS] if self.sensors == "full" else list(CAR_SENSORS)
         self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
-        self._sensor_idx = np.array([[n for n, _, _ in FULL_SENSORS].index(n) for n in names], dtype=np.int64)
-        self._sensor_scale = np.array([SENSOR_SCALE[n] for n in names], dtype=np.float64)
         n_act = len(self.action_inputs)
         self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
         n_obs = len(self.observation_names)
         self.observation_space = spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), dtype=np.float32)
-        self._raw = np.zeros(len(FULL_SENSORS))
-        self._obs = np.zeros(n_obs)
-        self._out = np.empty(M.N_OUT)
-        self._u = np.zeros(M.N_INPUT)
-        self._last_action = np.zeros(n_act, dtype=np.float64)
+        self._sensor_names = names
+
+    def engine_config(self) -> tuple[np.ndarray, np.ndarray]:
+        """The shared settings of the compiled engine (``engine.CFG``, ``engine.ICFG``) for these kwargs."""
+        cfg = np.zeros(E.N_CFG)
+        cfg[E.CF_DT], cfg[E.CF_RTOL], cfg[E.CF_HMAX] = self.dt, solver_rtol("fast", self.rtol), HMAX
+        cfg[E.CF_LO], cfg[E.CF_HI] = self.load_range
+        cfg[E.CF_ACT_POWER], cfg[E.CF_PMAX], cfg[E.CF_CLIP] = self.actuation_power, P_MAX_VALID, OBS_CLIP
+        cfg[E.CF_SPEED_SCALE] = SPEED_SCALE
+        cfg[E.CF_SPEC : E.CF_SPEC + N_SPEC] = self.reward_spec.as_vector()
+        icfg = np.zeros(E.N_ICFG, dtype=np.int64)
+        icfg[E.IC_NACT], icfg[E.IC_NSENS] = len(self.action_inputs), len(self._sensor_names)
+        icfg[E.IC_VALVE_ACT], icfg[E.IC_BYPASS_ACT] = "valve" in self.action_inputs, "bypass" in self.action_inputs
+        full = [n for n, _, _ in FULL_SENSORS]
+        for j, name in enumerate(self.action_inputs):
+            icfg[E.IC_ACT + j] = ACTION_INPUTS.index(name)
+        for k, name in enumerate(self._sensor_names):
+            icfg[E.IC_SENS + k] = full.index(name)
+            cfg[E.CF_SCALE + k] = SENSOR_SCALE[name]
+        return cfg, icfg
+
+    def _cars(self) -> E.Cars:
+        if self._engine is None:
+            cfg, icfg = self.engine_config()
+            self._engine = E.Cars(1, len(self.action_inputs), len(self.observation_names), cfg, icfg, self._p,
+                                  parallel=False)
+        return self._engine
 
     # ------------------------------------------------------------------------------------------- episodes
-    def _make_road(self, road_class: str, length: float) -> Road:
-        rng = self.np_random
+    def _make_road(self, road_class: str, length: float, rng) -> Road:
         if road_class == "mixed":
             iso = [c for c in self.road_classes if c != "mixed"] or list(MIXED_CLASSES)
             n = max(2, math.ceil(length / self.mixed_segment))
@@ -280,26 +279,8 @@ class RHESEnv(gym.Env):
         t_w = self.warmup_distance / speed
         return (max(1, int(round(t_w / self.dt))) if t_w > 0 else 0), t_w
 
-    def _episode_road(self, options: dict) -> Road:
-        needed = self.warmup_distance + self.episode_length + 2.0 * self.speed * self.dt
-        if "road" in options:
-            road = options["road"]
-            if not isinstance(road, Road):
-                raise ValueError(f"options['road'] = {road!r} must be a Road")
-            if road.length < self.warmup_distance + self.speed * self.dt:
-                raise ValueError(f"options['road'] is {road.length:g} m long, shorter than the warm-up plus one step")
-            self.road_class = road.road_class or road.kind
-            return road
-        cls = options.get("road_class")
-        if cls is None:
-            cls = self.road_classes[int(self.np_random.integers(len(self.road_classes)))]
-        elif cls != "mixed":
-            cls = parse_road_classes([cls], "options['road_class']")[0]
-        self.road_class = cls
-        return self._make_road(cls, needed)
-
-    def reset(self, *, seed=None, options=None):
-        super().reset(seed=seed)
+    def check_options(self, options) -> dict:
+        """The reset options as a dict, every key and value checked (nothing is drawn or changed)."""
         if options is not None and not isinstance(options, dict):
             raise ValueError(f"options = {options!r} must be a dict with keys among {', '.join(RESET_OPTIONS)}")
         options = dict(options or {})
@@ -307,56 +288,114 @@ class RHESEnv(gym.Env):
         if unknown:
             raise ValueError(f"unknown reset option(s) {sorted(unknown)}; valid: {', '.join(RESET_OPTIONS)}")
         if "speed" in options:
-            self.speed = V.number("options['speed']", options["speed"], *SPEED_RANGE, "m/s")
-        else:
-            lo, hi = self.speed_range
-            self.speed = float(self.np_random.uniform(lo, hi)) if hi > lo else lo
-        road = self._episode_road(options)
-        # episode ends when the car reaches the end of the road, or episode_length after the warm-up
-        x_end = min(road.x_start + road.length - self.speed * self.dt * 1.0001,
-                    road.x_start + self.warmup_distance + self.episode_length)
-        self._norm = self._normalisers(road, options, x_end)
-        self.road, self._x_end = road, x_end
-        self._solver = make_solver(self.solver_name, self._p, road, self.speed, self.rtol)
-        w0 = road_inputs(0.0, road.knots, road.z, road.dz, road.x_start, self.speed)[0]
-        self._solver.reset(M.rest_state(self._p, w0, valve=self.valve, bypass=self.bypass), 0.0)
-        self._cmd = [self.load, self.valve, self.bypass]
-        self._last_action = self.action_of(*self._cmd)
-        n_w, t_w = self.warmup_schedule()
-        try:
-            for k in range(n_w):
-                self._solver.advance((k + 1) * t_w / n_w, *self._cmd)
-        except FloatingPointError as exc:
-            self._solver = None  # no half-started episode: step() asks for a reset
-            suspects = self.params.furthest_from_defaults() or ["none: every parameter is at its default"]
-            raise ValueError(f"the model cannot be integrated from the rest start with these parameters ({exc}, "
-                             f"in the warm-up); the likely ones, furthest from their defaults: "
-                             f"{'; '.join(suspects)}") from None
-        self._t = t_w
-        self._solver.q[:] = 0.0
-        self._solver.max_penetration()
-        self._ledger0 = self._stored_energy()  # the episode's ledger starts after the warm-up
-        self._done = False
-        self._ledger_q = np.zeros(M.N_QUAD)
-        self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
-        obs = self._observe()
-        info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": road.length}
-        return obs, info
+            options["speed"] = V.number("options['speed']", options["speed"], *SPEED_RANGE, "m/s")
+        if "road" in options and not isinstance(options["road"], Road):
+            raise ValueError(f"options['road'] = {options['road']!r} must be a Road")
+        if options.get("road_class") not in (None, "mixed"):
+            options["road_class"] = parse_road_classes([options["road_class"]], "options['road_class']")[0]
+        return options
 
-    def _normalisers(self, road: Road, options: dict, x_end: float) -> Normalisers:
+    def draw_episode(self, rng: np.random.Generator, options: dict) -> Episode:
+        """The next episode's speed, road, its class, normalisers and end, drawn from ``rng`` (an env's own
+        generator; the batched env keeps one per car) under checked ``options``."""
+        speed = options["speed"] if "speed" in options else self.speed_range[0]
+        if "speed" not in options and self.speed_range[1] > self.speed_range[0]:
+            speed = float(rng.uniform(*self.speed_range))
+        if "road" in options:
+            road = options["road"]
+            if road.length < self.warmup_distance + speed * self.dt:
+                raise ValueError(f"options['road'] is {road.length:g} m long, shorter than the warm-up plus one step")
+            road_class = road.road_class or road.kind
+        else:
+            road_class = options.get("road_class") or self.road_classes[int(rng.integers(len(self.road_classes)))]
+            road = self._make_road(road_class, self.warmup_distance + self.episode_length + 2.0 * speed * self.dt, rng)
+        # the episode ends when the car reaches the end of the road, or episode_length after the warm-up
+        x_end = min(road.x_start + road.length - speed * self.dt * 1.0001,
+                    road.x_start + self.warmup_distance + self.episode_length)
+        return Episode(speed, road, road_class, self._normalisers(road, speed, options, x_end), x_end)
+
+    def _normalisers(self, road: Road, speed: float, options: dict, x_end: float) -> Normalisers:
         """The reward's reference pair for this road (``rewards.Normalisers``): given as a reset option, the
         analytic one of an ISO or mixed road, or, for a measured profile, its passive run."""
         if "normalisers" in options:
-            return Normalisers.given(options["normalisers"], self.speed, self.params.car)
-        _, t_w = self.warmup_schedule()
-        steps = max(1, int(math.floor((x_end - road.x_start - self.warmup_distance) / (self.speed * self.dt) + 1e-9)) + 1)
+            return Normalisers.given(options["normalisers"], speed, self.params.car)
+        _, t_w = self.warmup_schedule(speed)
+        steps = max(1, int(math.floor((x_end - road.x_start - self.warmup_distance) / (speed * self.dt) + 1e-9)) + 1)
         try:
-            return Normalisers.for_road(road, self.speed, self.params, t_w, t_w + steps * self.dt, steps)
+            return Normalisers.for_road(road, speed, self.params, t_w, t_w + steps * self.dt, steps)
         except NoNormaliser as exc:
             raise ValueError(f"options['road']: {exc}; score it against an ISO class with reset(options={{'road': "
                              "road, 'normalisers': 'C'}) or give the pair, {'road_power_w': P, "
                              "'passive_accel_mps2': a}") from None
 
+    def place_car(self, cars: E.Cars, i: int, ep: Episode, params_row=None) -> None:
+        """Put car ``i`` of ``cars`` at rest at the start of episode ``ep`` with the held inputs."""
+        cars.set_road(i, ep.road)
+        r = ep.road
+        p = self._p if params_row is None else params_row
+        w0 = road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
+        x0 = M.rest_state(p, w0, valve=self.valve, bypass=self.bypass)
+        cars.place(i, x0, ep.speed, ep.x_end, ep.norm, (self.load, self.valve, self.bypass),
+                   self.action_of(self.load, self.valve, self.bypass), params_row)
+
+    def unstartable(self, exc_text: str, params: RHESParams | None = None) -> ValueError:
+        """The error of a parameter set the solver cannot integrate from the rest start."""
+        suspects = (params or self.params).furthest_from_defaults() or ["none: every parameter is at its default"]
+        return ValueError(f"the model cannot be integrated from the rest start with these parameters ({exc_text}, "
+                          f"in the warm-up); the likely ones, furthest from their defaults: {'; '.join(suspects)}")
+
+    def reset(self, *, seed=None, options=None):
+        super().reset(seed=seed)
+        options = self.check_options(options)
+        ep = self.draw_episode(self.np_random, options)
+        self.speed, self.road, self.road_class, self._norm = ep.speed, ep.road, ep.road_class, ep.norm
+        cars = self._cars()
+        self._started = False
+        self.place_car(cars, 0, ep)
+        n_w, t_w = self.warmup_schedule()
+        if self.solver_name == "fast":
+            ok = cars.start(cars.all_cars, np.array([n_w]), np.array([t_w]))[0]
+            if not ok:
+                raise self.unstartable(f"fast solver: step size collapsed at t = {cars.SC[0, E.SC_T]:.6f} s")
+        else:
+            self._start_reference(cars, n_w, t_w)
+        self._started = True
+        self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
+        info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": ep.road.length}
+        return self._observation(cars), info
+
+    # -------------------------------------------------------------------------------- the reference path
+    def _start_reference(self, cars, n_w, t_w):
+        """The warm-up with the reference solver (``solvers.reference``), then the same start as the fast path."""
+        self._solver = make_solver("reference", cars.P[0], self.road, self.speed, self.rtol)
+        self._solver.reset(cars.X[0], 0.0)
+        try:
+            for k in range(n_w):
+                self._solver.advance((k + 1) * t_w / n_w, *cars.CMD[0])
+        except FloatingPointError as exc:
+            raise self.unstartable(str(exc)) from None
+        cars.X[0], cars.SC[0, E.SC_T] = self._solver.x, self._solver.t
+        self._solver.max_penetration()
+        # the engine's own start with no interval left: zero integrals, the ledger's start, the observation
+        E.car_start(0, 0, 0.0, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.US, cars.SC, cars.ST,
+                    cars.P, cars.knots, cars.z, cars.dz, cars.off, cars.CFG, cars.ICFG, cars.OBS, cars.WS, cars.PIV,
+                    cars.ES)
+
+    def _step_reference(self, cars, a):
+        E.apply_action(0, a, cars.CMD, cars.LAST, cars.CFG, cars.ICFG)
+        t1 = cars.SC[0, E.SC_T] + self.dt
+        self._solver.q[:] = 0.0
+        failed = False
+        try:
+            self._solver.advance(t1, *cars.CMD[0])
+        except FloatingPointError:
+            failed = True
+        cars.X[0], cars.Q[0], cars.SC[0, E.SC_T] = self._solver.x, self._solver.q, t1
+        cars.ST[0, F_ST_MAXPEN] = self._solver.max_penetration()
+        E.finish(0, failed, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.SC, cars.ST, cars.P,
+                 cars.knots, cars.z, cars.dz, cars.CFG, cars.ICFG, cars.OBS, cars.INFO, cars.ES)
+
+    # ----------------------------------------------------------------------------------------------- step
     def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:
         """The action (float64, one entry per input of ``action_mode``) that commands this load [ohm] and
         these openings [0-1]: the inverse of the action mapping of ``step``. Inputs outside the mode are
@@ -371,149 +410,58 @@ class RHESEnv(gym.Env):
                 a[i] = 2.0 * cmd[ACTION_INPUTS.index(name)] - 1.0
         return a
 
-    def _apply_action(self, action):
-        """Check the whole action before any of it takes effect, then map it onto the commands."""
-        a = np.asarray(action, dtype=np.float64).reshape(-1)
-        if a.shape[0] != len(self.action_inputs):
-            raise ValueError(f"action has {a.shape[0]} entries; action_mode {self.action_mode!r} takes "
-                             f"{len(self.action_inputs)} in [-1, 1]")
-        if not np.all(np.isfinite(a)):
-            raise ValueError(f"action = {a.tolist()!r} contains NaN or inf; valid range is [-1, 1]")
-        lo, hi = self.load_range
-        for i, name in enumerate(self.action_inputs):
-            v = float(a[i])
-            v = -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)  # documented: out-of-range actions are clipped
-            self._last_action[i] = v
-            if name == "load":
-                self._cmd[0] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
-            else:
-                self._cmd[ACTION_INPUTS.index(name)] = (v + 1.0) / 2.0
-
-    def _advance(self, t1):
-        """Advance the solver to ``t1`` [s]; the state and, if the solver failed, why."""
-        try:
-            return self._solver.advance(t1, *self._cmd), None
-        except FloatingPointError as exc:
-            return self._solver.x, f"solver failure: {exc}"
-
-    def _termination(self, x, pen, failure):
-        """Why the physics ends the episode at this step, or None."""
-        if failure is not None:
-            return failure
-        if not np.all(np.isfinite(x)):
-            return "non-finite state"
-        if max(self._out[M.O_PA], self._out[M.O_PB], self._out[M.O_PM]) > P_MAX_VALID:
-            return "pressure above 400 bar (outside the model's validity)"
-        if pen > self.params.car.hard_penetration:
-            return "hard end-stop impact"
-        return None
-
-    def _reward(self, power, accel_ms, hard):
-        """The named terms of the step and the reward they make (``rewards.RewardSpec``)."""
-        spec = self.reward_spec
-        if math.isfinite(power) and math.isfinite(accel_ms):
-            terms = step_terms(power_w=power, accel_ms=accel_ms, travel_m=self._out[M.O_TRAVEL], hard_impact=hard,
-                               normalisers=self._norm, end_stop_penalty=spec.end_stop_penalty)
-        else:  # only outside the model's validity, where the step terminates
-            terms = {k: 0.0 for k in REWARD_TERMS}
-            terms["end_stop"] = -spec.end_stop_penalty
-        reward = spec.combine(terms)
-        if spec.mode == "constrained":
-            terms["comfort_excess"] = -spec.comfort_excess(terms)
-        return reward, terms
+    def check_actions(self, actions, n: int) -> np.ndarray:
+        """``n`` actions as an (n, entries) float64 array, refused whole before any of it takes effect: a
+        wrong shape, or NaN or inf in car k's action."""
+        a = np.asarray(actions, dtype=np.float64)
+        na = len(self.action_inputs)
+        if a.size != n * na:
+            raise ValueError(f"action has {a.size} entries; action_mode {self.action_mode!r} takes {na} in [-1, 1]"
+                             + (f" per car, {n * na} for {n} cars" if n > 1 else ""))
+        a = a.reshape(n, na)
+        bad = ~np.isfinite(a)
+        if bad.any():
+            k = int(np.argmax(bad.any(axis=1)))
+            where = f"car {k}'s action" if n > 1 else "action"
+            shown = "[" + ", ".join(f"{v:.6g}" for v in a[k]) + "]"
+            raise ValueError(f"{where} = {shown} contains NaN or inf; valid range is [-1, 1]")
+        return a
 
     def step(self, action):
-        if self._solver is None:
+        if not getattr(self, "_started", False):
             raise RuntimeError("call reset() before step()")
-        if self._done:
+        cars = self._engine
+        if cars.SC[0, E.SC_DONE]:
             raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
-        self._apply_action(action)
-        t1 = self._t + self.dt
-        q = self._solver.q
-        q.fill(0.0)
-        x, failure = self._advance(t1)
-        self._t = t1
-        x_pos = self.road.x_start + self.speed * t1
-        energy_reg = float(q[M.E_REGEN])
-        actuation = self.actuation_power * (self._cmd[1] * ("valve" in self.action_inputs)
-                                            + self._cmd[2] * ("bypass" in self.action_inputs))
-        power = energy_reg / self.dt - actuation
-        accel_ms = max(float(q[M.Q_ACC2]) / self.dt, 0.0)
-        obs = self._observe()
-        pen = self._solver.max_penetration()
-        termination = self._termination(x, pen, failure)
-        reward, terms = self._reward(power, accel_ms, termination == "hard end-stop impact")
-        terminated = termination is not None
-        truncated = (not terminated) and x_pos >= self._x_end - 1e-9
-        info = self._info(terms, power, energy_reg, accel_ms, pen, x_pos)
-        self._ledger_q += q
-        if terminated:
-            info["termination"] = termination
-        if terminated or truncated:
-            info.update(self.episode_ledger())
-            self._done = True
+        a = self.check_actions(action, 1)
+        if self.solver_name == "fast":
+            cars.step(cars.all_cars, a)
+        else:
+            self._step_reference(cars, a)
+        row = cars.INFO[0]
+        terminated, truncated = row[E.I_CODE] != E.T_NONE, row[E.I_TRUNC] > 0.0
+        info = info_of(row, self.reward_spec.mode, self.road, self.road_class)
         if self._history is not None:
-            self._history["t"].append(t1)
-            self._history["power"].append(power)
-            self._history["accel"].append(float(self._out[M.O_ACC]))
+            self._history["t"].append(row[E.I_TIME])
+            self._history["power"].append(info["power_w"])
+            self._history["accel"].append(float(row[E.I_ACC]))
             if self.render_mode == "human":
                 self.render()
-        return obs, float(reward), terminated, truncated, info
+        return self._observation(cars), float(row[E.I_REWARD]), bool(terminated), bool(truncated), info
 
-    def _stored_energy(self) -> np.ndarray:
-        r = self.road
-        w = road_inputs(self._solver.t, r.knots, r.z, r.dz, r.x_start, self.speed)[0]
-        out = np.empty(M.N_STORED)
-        M.stored_energy(self._solver.x, w, self._p, out)
-        return out
-
-    def episode_ledger(self) -> dict:
-        """The energy ledger of the episode so far (after the warm-up): the road's work [J], the regenerated
-        energy [J] and the residual of road work = regenerated + losses + change of stored energy [J], also
-        relative to the episode's energy scale (the largest of |road work|, regenerated plus losses, and the
-        stored energy's swing; in a long episode this is the road work, in one cut short by an impact the
-        road may have done little net work while the car's energy swung). ``info`` carries it at the
-        episode's last step; docs/MODEL.md, energy ledger."""
-        q = self._ledger_q
-        stored = self._stored_energy() - self._ledger0
-        road = float(q[M.E_ROAD])
-        out = float(np.sum(q[1 : M.N_POWER]))
-        residual = road - out - float(np.sum(stored))
-        scale = max(abs(road), out, float(np.sum(np.abs(stored))))
-        return {"ledger_road_work_j": road, "ledger_regenerated_j": float(q[M.E_REGEN]),
-                "ledger_residual_j": residual, "ledger_residual_rel": residual / scale if scale > 0 else 0.0}
-
-    def _info(self, terms, power, energy_reg, accel_ms, pen, x_pos) -> dict:
-        return {
-            "rewards": terms,
-            "power_w": power,
-            "regenerated_power_w": energy_reg / self.dt,
-            "body_accel_rms_mps2": math.sqrt(accel_ms),
-            "damping_force_n": float(self._out[M.O_FORCE]),
-            "dynamic_tyre_load_n": float(self._out[M.O_TYRE]),
-            "travel_m": float(self._out[M.O_TRAVEL]),
-            "penetration_m": pen,
-            "load_ohm": self._cmd[0],
-            "valve": self._cmd[1],
-            "bypass": self._cmd[2],
-            "road_power_w": self._norm.road_power,
-            "passive_accel_rms_mps2": self._norm.passive_accel,
-            "road_class": self.road.class_at(x_pos) if self.road.kind == "mixed" else self.road_class,
-            "speed_mps": self.speed,
-        }
-
-    def _observe(self):
-        obs = self._obs
-        _observe_kernel(
-            self._solver.x, self._solver.t, self.road.knots, self.road.z, self.road.dz, self.road.x_start,
-            self.speed, self._cmd[0], self._cmd[1], self._cmd[2], self._p, self._u, self._out, self._raw,
-            self._sensor_idx, self._sensor_scale, self._last_action, obs,
-        )
+    def _observation(self, cars) -> np.ndarray:
+        obs = cars.OBS[0]
         if self.obs_noise > 0:
-            n = self._sensor_idx.size
+            obs = obs.copy()
+            n = len(self._sensor_names)
             obs[:n] += self.obs_noise * self.np_random.standard_normal(n)
             np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
         return obs.astype(np.float32)
+
+    @property
+    def state(self) -> np.ndarray:
+        """The model state of the car (model.STATE_NAMES) and its time [s]: ``(x, t)``."""
+        return self._engine.X[0], float(self._engine.SC[0, E.SC_T])
 
     # ------------------------------------------------------------------------------------------- rendering
     def render(self):
@@ -538,3 +486,43 @@ class RHESEnv(gym.Env):
         state = self.__dict__.copy()
         state["_fig"] = None
         return state
+
+
+class Episode(NamedTuple):
+    """What ``RHESEnv.draw_episode`` draws: speed [m/s], road, its class, reward normalisers, end [m]."""
+
+    speed: float
+    road: Road
+    road_class: str
+    norm: Normalisers
+    x_end: float
+
+
+TERMINATIONS = {E.T_SOLVER: "solver failure: fast solver: step size collapsed",
+                E.T_NONFINITE: "non-finite state",
+                E.T_PRESSURE: "pressure above 400 bar (outside the model's validity)",
+                E.T_IMPACT: "hard end-stop impact"}
+INFO_KEYS = (("power_w", E.I_POWER), ("regenerated_power_w", E.I_REGEN), ("body_accel_rms_mps2", E.I_ACC_RMS),
+             ("damping_force_n", E.I_FORCE), ("dynamic_tyre_load_n", E.I_TYRE), ("travel_m", E.I_TRAVEL),
+             ("penetration_m", E.I_PEN), ("load_ohm", E.I_LOAD), ("valve", E.I_VALVE), ("bypass", E.I_BYPASS),
+             ("road_power_w", E.I_PROAD), ("passive_accel_rms_mps2", E.I_APASS), ("speed_mps", E.I_SPEED))
+LEDGER_KEYS = (("ledger_road_work_j", E.I_LED_ROAD), ("ledger_regenerated_j", E.I_LED_REGEN),
+               ("ledger_residual_j", E.I_LED_RES), ("ledger_residual_rel", E.I_LED_REL))
+TERM_KEYS = (("power", E.I_T_POWER), ("comfort", E.I_T_COMFORT), ("travel", E.I_T_TRAVEL), ("end_stop", E.I_T_END))
+
+
+def info_of(row: np.ndarray, mode: str, road: Road, road_class: str) -> dict:
+    """The info dict of one car's step from its INFO row (the single env's, and each car's of the batch)."""
+    values = row.tolist()
+    rewards = {k: values[c] for k, c in TERM_KEYS}
+    if mode == "constrained":
+        rewards["comfort_excess"] = values[E.I_EXCESS]
+    info = {"rewards": rewards, **{k: values[c] for k, c in INFO_KEYS}}
+    info["road_class"] = road.class_at(values[E.I_XPOS]) if road.kind == "mixed" else road_class
+    code = int(values[E.I_CODE])
+    if code != E.T_NONE:
+        text = TERMINATIONS[code]
+        info["termination"] = text + (f" at t = {values[E.I_TIME]:.6f} s" if code == E.T_SOLVER else "")
+    if code != E.T_NONE or values[E.I_TRUNC] > 0.0:
+        info.update({k: values[c] for k, c in LEDGER_KEYS})
+    return info

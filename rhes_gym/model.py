@@ -63,14 +63,14 @@ POWER_NAMES = (
 N_STORED = 8
 STORED_NAMES = ("body_kinetic", "wheel_kinetic", "spring", "tyre", "bump_stop", "gas", "shaft", "inductor")
 
-RE_LAMINAR = 1200.0  # below this Reynolds number Churchill's law is eq. (18)'s to 1e-9: the closed form is used
+RE_LAMINAR = 1500.0  # below this Reynolds number Churchill's law is eq. (18)'s to 1e-8: the closed form is used
 
 # Packed parameter vector (compiled code takes one float array); ``pack`` fills it
 (P_MS, P_MUS, P_KS, P_KT, P_C, P_KBUMP, P_KEND, P_CBUMP, P_LBUMP, P_XEXT, P_XCOMP, P_DT0, P_MG, P_AA, P_AB,
  P_X0, P_XB0, P_VDEAD, P_BREF, P_PREF, P_EOSK, P_EOSC0, P_KCV, P_PLAM, P_PSW, P_PR, P_RPL, P_VPL, P_KBP,
  P_TAUV, P_V0, P_PPC, P_KAPPA, P_KAC, P_VEMPTY, P_DR, P_ETAM, P_KLK, P_J, P_CVISC, P_PMB, P_KVOL, P_KG, P_RIN,
- P_LIN, P_PASSIVE, P_FH0, P_PIPELAW, P_RE_Q) = range(49)
-N_PARAM = 49
+ P_LIN, P_PASSIVE, P_FH0, P_PIPELAW, P_RE_Q, P_HARD) = range(50)
+N_PARAM = 50
 
 _EULER_GAMMA = 0.5772156649015329
 _LN10 = math.log(10.0)
@@ -99,6 +99,7 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p[P_XEXT] = cyl.x0 - car.bump_length  # bump stop engages in extension beyond this deflection [m]
     p[P_XCOMP] = -(cyl.stroke - cyl.x0) + car.bump_length  # ... and in compression below this one [m]
     p[P_DT0] = params.static_tyre_deflection
+    p[P_HARD] = car.hard_penetration  # a penetration beyond this is a hard impact (the env terminates)
     p[P_MG] = p[P_KT] * p[P_DT0]  # = (m_s + m_us) g, written so that the rest state balances exactly
     p[P_AA], p[P_AB] = cyl.area_a, cyl.area_b
     p[P_X0], p[P_XB0], p[P_VDEAD] = cyl.x0, cyl.stroke - cyl.x0, cyl.dead_volume
@@ -157,6 +158,15 @@ def eos_pressure(z, p):
     """
     y = math.exp(z)
     return p[P_PREF] / 99.0 * math.expm1(y), p[P_BREF] * y / (2.0 * _LN10), y
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _node_pressure(z, p):
+    """``eos_pressure`` and 1 / (dg/dz) = 1 / (K e^y) of a node (the factor of its equation), with e^y taken
+    from the expm1 the pressure needs: one exponential less per node."""
+    y = math.exp(z)
+    em1 = math.expm1(y)
+    return p[P_PREF] / 99.0 * em1, p[P_BREF] * y / (2.0 * _LN10), y, 1.0 / (p[P_EOSK] * (em1 + 1.0))
 
 
 @njit(cache=True, error_model="numpy")
@@ -603,13 +613,10 @@ def evaluate(x, u, p, f, pw, want_jac, jac, jq, ft, qt, wk):
     kc = p[P_KT] if dt > 0.0 else 0.0
     stops = _end_stops(defl, rate, p)
     f_es, _, _, de, dc, cb = stops
-    pa, ba, ya = eos_pressure(x[Z_A], p)
-    pb, bb, yb = eos_pressure(x[Z_B], p)
-    pm, bm, ym = eos_pressure(x[Z_M], p)
-    # dz/dt = dg/dt / (K e^y), dP/dz = beta K e^y
-    ka = 1.0 / (p[P_EOSK] * math.exp(ya))
-    kb = 1.0 / (p[P_EOSK] * math.exp(yb))
-    km = 1.0 / (p[P_EOSK] * math.exp(ym))
+    # dz/dt = dg/dt / (K e^y) = k dg/dt, dP/dz = beta K e^y = beta / k
+    pa, ba, ya, ka = _node_pressure(x[Z_A], p)
+    pb, bb, yb, kb = _node_pressure(x[Z_B], p)
+    pm, bm, ym, km = _node_pressure(x[Z_M], p)
     # Damping force: F_h = P_A A_A - P_B A_B replaces the damper of eq. (3), minus its static value
     f_d = p[P_C] * rate if passive else pa * p[P_AA] - pb * p[P_AB] - p[P_FH0]
     acc_s = (-p[P_KS] * defl - f_d - f_es) / p[P_MS]  # eq. (3), body
@@ -680,11 +687,12 @@ OUTPUT_NAMES = (
 
 
 @njit(cache=True, error_model="numpy")
-def outputs(x, u, p, out):
-    """Physical outputs (OUTPUT_NAMES) of state ``x`` under inputs ``u``, in one compiled call."""
-    f = np.empty(N_STATE)
-    pw = np.empty(N_QUAD)
-    dummy = np.empty((1, 1))
+def outputs(x, u, p, out, scratch):
+    """Physical outputs (OUTPUT_NAMES) of state ``x`` under inputs ``u``, in one compiled call; ``scratch``
+    holds OUTPUTS_SCRATCH floats (no allocation: the batched env calls this on several threads)."""
+    f = scratch[:N_STATE]
+    pw = scratch[N_STATE : N_STATE + N_QUAD]
+    dummy = scratch[N_STATE + N_QUAD :].reshape((1, 1))
     acc, force, pen = evaluate(x, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
     out[O_ACC] = acc
     out[O_FORCE] = force
@@ -697,6 +705,9 @@ def outputs(x, u, p, out):
     out[O_TYRE] = (p[P_KT] * dt if dt > 0.0 else 0.0) - p[P_MG]
     out[O_TRAVEL] = x[X_S] - x[X_US]
     out[O_POWER] = pw[E_REGEN]
+
+
+OUTPUTS_SCRATCH = N_STATE + N_QUAD + 1
 
 
 def jacobian_workspace() -> np.ndarray:

@@ -69,11 +69,19 @@ def four_panel(trajectories, labels=None, title: str | None = None, path=None):
 
 
 def env_frame(env, fig=None):
-    """One frame of the env: the quarter car on its road (left), live power and acceleration (right).
+    """One frame of a single env (``car_frame`` of its car, with its live history)."""
+    x, t = env.state
+    return car_frame(x, t, env.road, env.speed, env.road_class, env._history, fig, live=env.render_mode == "human")
+
+
+def car_frame(x, t, road, speed, road_class, history, fig=None, live=False):
+    """One frame of a car: the quarter car on its road (left), live power and acceleration (right).
 
     Returns ``(rgb array, figure)``; the figure is reused between frames.
     """
     import numpy as np
+
+    from . import model as M
 
     plt = _plt()
     if fig is None:
@@ -82,19 +90,13 @@ def env_frame(env, fig=None):
     ax_car = fig.add_axes([0.04, 0.1, 0.32, 0.85])
     ax_p = fig.add_axes([0.45, 0.57, 0.52, 0.38])
     ax_a = fig.add_axes([0.45, 0.12, 0.52, 0.38], sharex=ax_p)
-    solver = env._solver
-    x = solver.x
-    t = solver.t
-    road = env.road
     # road profile around the car, 2 m either side, drawn at 8x vertical exaggeration
-    pos = road.x_start + env.speed * t
+    pos = road.x_start + speed * t
     xs = np.linspace(max(road.x_start, pos - 2.0), min(road.x_start + road.length, pos + 2.0), 200)
     zs = road.table_height(xs)
     k = 8.0
     ax_car.plot(xs - pos, k * zs, color="0.3")
     ax_car.fill_between(xs - pos, k * zs, -1.5, color="0.85")
-    from . import model as M
-
     wheel = k * x[M.X_US] + 0.3
     body = k * x[M.X_S] + 1.4
     ax_car.add_patch(plt.Circle((0.0, wheel), 0.3, color="0.2"))
@@ -105,8 +107,8 @@ def env_frame(env, fig=None):
     ax_car.set_ylim(-1.5, 2.5)
     ax_car.set_aspect("equal")
     ax_car.axis("off")
-    ax_car.set_title(f"t = {t:5.2f} s, {env.speed:.1f} m/s, class {env.road_class}", fontsize=9)
-    hist = env._history or {"t": [], "power": [], "accel": []}
+    ax_car.set_title(f"t = {t:5.2f} s, {speed:.1f} m/s, class {road_class}", fontsize=9)
+    hist = history or {"t": [], "power": [], "accel": []}
     ht = np.asarray(hist["t"][-500:])
     ax_p.plot(ht, hist["power"][-500:], color="tab:green", lw=0.8)
     ax_p.set_ylabel("power [W]", fontsize=8)
@@ -118,6 +120,6 @@ def env_frame(env, fig=None):
         ax.grid(alpha=0.3)
     fig.canvas.draw()
     frame = np.asarray(fig.canvas.buffer_rgba())[..., :3].copy()
-    if env.render_mode == "human":
+    if live:
         plt.pause(0.001)
     return frame, fig

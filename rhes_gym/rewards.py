@@ -29,6 +29,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from . import validation
 from . import validation as V
@@ -79,17 +80,57 @@ class RewardSpec:
         """A copy with some fields changed (validated like the original)."""
         return dataclasses.replace(self, **changes)
 
-    def comfort_excess(self, terms: Mapping[str, float]) -> float:
-        """How far the step's ride is beyond the limit: max(0, (a / a_passive)^2 - comfort_limit^2)."""
-        return max(0.0, -terms["comfort"] - self.comfort_limit**2)
+    def as_vector(self) -> np.ndarray:
+        """The spec as the compiled kernels read it (SPEC_* slots)."""
+        v = np.zeros(N_SPEC)
+        v[S_PW], v[S_CW], v[S_TW], v[S_PEN] = self.power_weight, self.comfort_weight, self.travel_weight, self.end_stop_penalty
+        v[S_MODE] = REWARD_MODES.index(self.mode)
+        v[S_LIMIT], v[S_CPEN] = self.comfort_limit, self.constraint_penalty
+        return v
 
     def combine(self, terms: Mapping[str, float]) -> float:
         """The reward of the terms of one step; in the weighted mode also of terms summed over an episode
         (it is linear in them), which is how episodes are re-scored at other weights."""
-        if self.mode == "weighted":
-            return (self.power_weight * terms["power"] + self.comfort_weight * terms["comfort"]
-                    + self.travel_weight * terms["travel"] + terms["end_stop"])
-        return terms["power"] - self.constraint_penalty * self.comfort_excess(terms) + terms["end_stop"]
+        return float(combine_kernel(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[0])
+
+    def comfort_excess(self, terms: Mapping[str, float]) -> float:
+        """How far the step's ride is beyond the limit: max(0, (a / a_passive)^2 - comfort_limit^2)."""
+        return float(combine_kernel(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[1])
+
+
+# Slots of the terms and of the spec in the compiled kernels
+T_POWER, T_COMFORT, T_TRAVEL, T_END = range(4)  # REWARD_TERMS
+S_PW, S_CW, S_TW, S_PEN, S_MODE, S_LIMIT, S_CPEN = range(7)
+N_SPEC = 7
+
+
+@njit(cache=True, error_model="numpy")
+def combine_kernel(terms, spec):
+    """The reward of the terms (T_* slots) under the spec (S_* slots), and the constrained mode's excess."""
+    excess = -terms[T_COMFORT] - spec[S_LIMIT] ** 2
+    excess = excess if excess > 0.0 else 0.0
+    if spec[S_MODE] < 0.5:  # weighted
+        r = spec[S_PW] * terms[T_POWER] + spec[S_CW] * terms[T_COMFORT] + spec[S_TW] * terms[T_TRAVEL] + terms[T_END]
+        return r, excess
+    return terms[T_POWER] - spec[S_CPEN] * excess + terms[T_END], excess
+
+
+@njit(cache=True, error_model="numpy")
+def terms_kernel(power_w, accel_ms, travel_m, hard_impact, road_power, passive_accel, end_stop_penalty, out):
+    """The unweighted terms of one step into ``out`` (T_* slots), each clipped to +-REWARD_TERM_BOUND; a
+    step that left the model's validity (non-finite power or acceleration) scores only the end-stop penalty."""
+    b = REWARD_TERM_BOUND
+    if not (math.isfinite(power_w) and math.isfinite(accel_ms)):
+        out[T_POWER] = out[T_COMFORT] = out[T_TRAVEL] = 0.0
+        out[T_END] = -end_stop_penalty
+        return
+    pt = power_w / road_power
+    out[T_POWER] = b if pt > b else (-b if pt < -b else pt)
+    ct = -accel_ms / (passive_accel * passive_accel)
+    out[T_COMFORT] = ct if ct > -b else -b
+    tt = -((travel_m / TRAVEL_SCALE) ** 2)
+    out[T_TRAVEL] = tt if tt > -b else -b
+    out[T_END] = -end_stop_penalty if hard_impact else 0.0
 
 
 @functools.lru_cache(maxsize=256)
@@ -206,13 +247,9 @@ def step_terms(*, power_w: float, accel_ms: float, travel_m: float, hard_impact:
                end_stop_penalty: float) -> dict:
     """The unweighted reward terms of one control step (see the module docstring): the step's net power [W],
     its mean squared body acceleration [m^2/s^4], the travel at its end [m], whether it ended in a hard
-    impact, the road's normalisers and the penalty of a hard impact. Each term is clipped to
-    +-REWARD_TERM_BOUND."""
-    a_ref = normalisers.passive_accel
-    b = REWARD_TERM_BOUND
-    return {
-        "power": min(max(power_w / normalisers.road_power, -b), b),
-        "comfort": max(-accel_ms / (a_ref * a_ref), -b),
-        "travel": max(-((travel_m / TRAVEL_SCALE) ** 2), -b),
-        "end_stop": -end_stop_penalty if hard_impact else 0.0,
-    }
+    impact, the road's normalisers and the penalty of a hard impact (``terms_kernel``, as the env computes
+    them)."""
+    out = np.empty(len(REWARD_TERMS))
+    terms_kernel(power_w, accel_ms, travel_m, hard_impact, normalisers.road_power, normalisers.passive_accel,
+                 end_stop_penalty, out)
+    return dict(zip(REWARD_TERMS, out.tolist()))

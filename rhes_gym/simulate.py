@@ -166,12 +166,13 @@ class _Recorder:
         self.data["t"] = times
         self._u = np.zeros(M.N_INPUT)
         self._out = np.empty(M.N_OUT)
+        self._scratch = np.empty(M.OUTPUTS_SCRATCH)
 
     def record(self, i, xs, cmd):
         r, u, out = self.road, self._u, self._out
         u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(self.times[i], r.knots, r.z, r.dz, r.x_start, self.speed)
         u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
-        M.outputs(xs, u, self.p, out)
+        M.outputs(xs, u, self.p, out, self._scratch)
         row = (
             self.times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], out[M.O_ACC], out[M.O_TRAVEL],
             out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
@@ -253,6 +254,9 @@ def simulate(
     """
     if params is not None and not isinstance(params, RHESParams):
         raise ValueError(f"params = {params!r} must be an RHESParams")
+    from .engine import warm_up
+
+    warm_up()
     params = RHESParams() if params is None else params
     road = Road.iso8608("C", 100.0, seed=0) if road is None else road
     if not isinstance(road, Road):

@@ -23,8 +23,8 @@ def test_predict_protocol_single_and_batched(env):
 
 
 def test_fixed_setting_commands_its_load_and_opening(env):
-    env.reset(seed=0)
-    obs, *_ = env.step(FixedSetting(env, load=37.0, bypass=0.25).predict(env.unwrapped._obs)[0])
+    obs, _ = env.reset(seed=0)
+    obs, *_ = env.step(FixedSetting(env, load=37.0, bypass=0.25).predict(obs)[0])
     _, _, _, _, info = env.step(FixedSetting(env, load=37.0, bypass=0.25).predict(obs)[0])
     assert info["load_ohm"] == pytest.approx(37.0, rel=1e-5) and info["bypass"] == pytest.approx(0.25, rel=1e-6)
     with pytest.raises(ValueError, match="load = 1000.0 ohm is outside"):

@@ -135,6 +135,19 @@ _CORE = np.array([M.V_S, M.V_US, M.Z_A, M.Z_B, M.Z_M, M.V_ACF, M.OMEGA])
 NC = 7
 
 
+# The state columns each quadrature's row of the Jacobian can depend on (model.evaluate's partials mapped by
+# model._map_row); tests/test_model.py checks that every other entry is exactly zero.
+_JQ_COLUMNS = {
+    M.E_ROAD: (M.X_US,), M.E_REGEN: (M.CURRENT,), M.E_COPPER: (M.CURRENT,), M.E_FRICTION: (M.OMEGA,),
+    M.E_MOTOR_MECH: (M.Z_M, M.OMEGA), M.E_LEAKAGE: (M.Z_M, M.OMEGA), M.E_PIPE: (M.Z_M, M.OMEGA),
+    M.E_CHECK_VALVES: (M.Z_A, M.Z_B, M.Z_M), M.E_ACC_PORT: (M.Z_M, M.V_ACF, M.VALVE), M.E_BYPASS: (M.Z_M, M.BYPASS),
+    M.E_COMPRESSIBILITY: (M.V_S, M.V_US, M.Z_A, M.Z_B, M.Z_M, M.V_ACF, M.OMEGA, M.VALVE, M.BYPASS),
+    M.E_PASSIVE: (M.V_S, M.V_US), M.E_BUMP: (M.X_S, M.V_S, M.X_US, M.V_US),
+    M.Q_ACC2: (M.X_S, M.V_S, M.X_US, M.V_US, M.Z_A, M.Z_B), M.Q_TYRE2: (M.X_US,),
+}
+JQ_NONZERO = np.array([(r, c) for r in sorted(_JQ_COLUMNS) for c in sorted(_JQ_COLUMNS[r])], dtype=np.int64)
+
+
 @njit(cache=True, error_model="numpy")
 def _factor(jac, fac, r, piv, aux):
     """Reduced 7 x 7 matrix of I*fac - J, LU-factored in ``r``; ``aux`` keeps the eliminated pivots."""
@@ -182,13 +195,17 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
-    """One Rosenbrock stage: solve for the state part, then the quadrature part k_q = h g (rhs_q + J_q k_p)."""
+    """One Rosenbrock stage: solve for the state part, then the quadrature part k_q = h g (rhs_q + J_q k_p),
+    with J_q's structural non-zeros only (JQ_NONZERO: 40 of its 180 entries, in column order per row, so the
+    sums are the dense product's to the bit)."""
     _solve(jac, fac, r, piv, aux, rhs_p, kp, w)
     for q in range(NQ):
-        s = rhs_q[q]
-        for j in range(NS):
-            s += jq[q, j] * kp[j]
-        kq[q] = hg * s
+        kq[q] = rhs_q[q]
+    for k in range(JQ_NONZERO.shape[0]):
+        q, j = JQ_NONZERO[k, 0], JQ_NONZERO[k, 1]
+        kq[q] += jq[q, j] * kp[j]
+    for q in range(NQ):
+        kq[q] = hg * kq[q]
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -214,7 +231,7 @@ def _set_road(u, t, knots, z, dz, x_start, speed):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, road, stats):
+def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, ch, p, u, road, stats):
     """The six stages of one step: Y_i = x + sum_j a_ij k_j; (I/(h gamma) - J) k_i = f(t + alpha_i h, Y_i)
     + sum_j (c_ij / h) k_j + h d_i f_t (rodas.f's transformed form), for the state and the quadratures."""
     e, piv, aux, wv = lu
@@ -237,15 +254,17 @@ def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, 
                 _set_road(u, t + _TALPHA[i] * h, knots, z, dz, x_start, speed)
             M.evaluate(y, u, p, dy, dq, False, dummy, dummy, ft, qt, dummy)
         hd = h * _TD[i]
+        for j in range(i):  # the couplings c_ij / h, once per stage (not once per component)
+            ch[j] = _TC[i, j] / h
         for n in range(NS):
             acc = dy[n] + hd * ft[n]
             for j in range(i):
-                acc += _TC[i, j] / h * kk[j, n]
+                acc += ch[j] * kk[j, n]
             rp[n] = acc
         for r in range(NQ):
             acc = dq[r] + hd * qt[r]
             for j in range(i):
-                acc += _TC[i, j] / h * qk[j, r]
+                acc += ch[j] * qk[j, r]
             rq[r] = acc
         _stage(jac, fac, e, piv, aux, wv, jq, hg, rp, rq, kp, kq)
         for n in range(NS):
@@ -326,22 +345,47 @@ def _next_step(h, err, hmax):
     return hmax if hnew > hmax else hnew
 
 
+# The workspace of ``advance``: one float array carved into its vectors and matrices (``_carve``), so that an
+# interval allocates nothing (allocation in a loop over cars on several threads costs more than the work).
+_WS_SIZES = (NS, NQ, NS, NQ, NS * NS, NQ * NS, NC * NC, 3, NC, 6 * NS, 6 * NQ, NS, NS, NQ, NS, NQ, NS, NQ,
+             (NS + M.N_POWER) * 11, 1, M.N_STORED, M.N_STORED, NS, NQ, 6)
+WORKSPACE = int(sum(_WS_SIZES))
+_O = tuple(int(v) for v in np.cumsum((0,) + _WS_SIZES))  # offsets: compile-time constants
+
+
+def workspace(n: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """A workspace for ``advance`` (floats and pivots); ``n`` > 0: one row for each of n cars."""
+    shape = (n, WORKSPACE) if n else (WORKSPACE,)
+    return np.zeros(shape), np.zeros((n, NC) if n else (NC,), dtype=np.int64)
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def _carve(ws):
+    o = _O
+    f, pw, ft, qt = ws[o[0] : o[1]], ws[o[1] : o[2]], ws[o[2] : o[3]], ws[o[3] : o[4]]
+    jac, jq = ws[o[4] : o[5]].reshape((NS, NS)), ws[o[5] : o[6]].reshape((NQ, NS))
+    e, aux, wv = ws[o[6] : o[7]].reshape((NC, NC)), ws[o[7] : o[8]], ws[o[8] : o[9]]
+    kk, qk = ws[o[9] : o[10]].reshape((6, NS)), ws[o[10] : o[11]].reshape((6, NQ))
+    tmp = (ws[o[11] : o[12]], ws[o[12] : o[13]], ws[o[13] : o[14]], ws[o[14] : o[15]], ws[o[15] : o[16]],
+           ws[o[16] : o[17]], ws[o[17] : o[18]])
+    wk, dummy = ws[o[18] : o[19]].reshape((NS + M.N_POWER, 11)), ws[o[19] : o[20]].reshape((1, 1))
+    led = (ws[o[20] : o[21]], ws[o[21] : o[22]], ws[o[22] : o[23]])
+    return f, pw, ft, qt, jac, jq, e, aux, wv, kk, qk, tmp, wk, dummy, led, ws[o[23] : o[24]], ws[o[24] : o[25]]
+
+
 @njit(cache=True, error_model="numpy")
-def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hmax):
+def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hmax, ws, piv):
     """Integrate the model from t0 to t1 in place: ``x`` (state) and ``q`` (energy integrals, added to).
 
     ``u`` holds the held inputs (load, valve and bypass commands); its road entries are overwritten.
-    Returns the step size to try next, or a negative number if the step size collapsed (failure).
+    ``ws``, ``piv``: a ``workspace()``. Returns the step size to try next, or a negative number if the step
+    size collapsed (failure).
     """
-    f, pw, ft, qt = np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ)
-    jac, jq = np.empty((NS, NS)), np.empty((NQ, NS))
-    lu = (np.empty((NC, NC)), np.empty(NC, dtype=np.int64), np.empty(3), np.empty(NC))
-    kk, qk = np.empty((6, NS)), np.empty((6, NQ))  # stage increments of the state and of the integrals
-    tmp = (np.empty(NS), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ), np.empty(NS), np.empty(NQ))
-    wk = np.empty((NS + M.N_POWER, 11))
-    dummy = np.empty((1, 1))
-    s0, s1, xn = np.empty(M.N_STORED), np.empty(M.N_STORED), np.empty(NS)
-    qacc = np.zeros(NQ)  # this call's increments, for error control
+    f, pw, ft, qt, jac, jq, e, aux, wv, kk, qk, tmp, wk, dummy, led, qacc, ch = _carve(ws)
+    s0, s1, xn = led
+    lu = (e, piv, aux, wv)
+    for r in range(NQ):
+        qacc[r] = 0.0  # this call's increments, for error control
     road = (knots, z, dz, x_start, speed)
     t = t0
     if h <= 0.0:
@@ -367,7 +411,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             last = False
             stats[ST_REJECTED] += 1.0
             continue
-        _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, p, u, road, stats)
+        _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, ch, p, u, road, stats)
         y = tmp[0]
         err = _error_norm(x, y, kk[5], qk, qacc, rtol)
         e_led = _ledger_error(x, y, kk[5], qk, t, h, p, road, s0, s1, xn, rtol)
@@ -394,6 +438,23 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             stats[ST_REJECTED] += 1.0
             last = False
             h = hnew if hnew < h else 0.5 * h
+
+
+@njit(cache=True, error_model="numpy")
+def interval(x, q, u, p, knots, z, dz, x_start, speed, t0, t1, h, load, valve, bypass, rtol, stats, hmax, ws, piv):
+    """One control interval: hold the load [ohm] and the valve and bypass openings from t0 to t1 [s] and
+    integrate (``advance``); ``u`` keeps the inputs between calls. The one place the fast solver's interval
+    logic lives, for ``FastSolver`` and the env kernels alike. Returns the next step size, negative if the
+    step size collapsed."""
+    if load != u[M.U_RL]:
+        # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
+        # high loads): start on its scale instead of being rejected down to it from the last step size.
+        tau_e = p[M.P_LIN] / (p[M.P_RIN] + load)
+        h = min(h, H_JUMP_FACTOR * tau_e)
+    u[M.U_RL] = load
+    u[M.U_VALVE] = valve
+    u[M.U_BYPASS] = bypass
+    return advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hmax, ws, piv)
 
 
 class FastSolver:
@@ -423,6 +484,7 @@ class FastSolver:
         self.q = np.zeros(NQ)
         self.t = 0.0
         self.h = H_START
+        self._ws, self._piv = workspace()
 
     def reset(self, x0, t0: float = 0.0) -> None:
         """Start from state ``x0`` at time ``t0`` [s], with the energy integrals at zero."""
@@ -453,16 +515,9 @@ class FastSolver:
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve and bypass openings held."""
-        if load != self.u[M.U_RL]:
-            # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
-            # high loads): start on its scale instead of being rejected down to it from the last step size.
-            tau_e = self.p[M.P_LIN] / (self.p[M.P_RIN] + load)
-            self.h = min(self.h, H_JUMP_FACTOR * tau_e)
-        self.u[M.U_RL] = load
-        self.u[M.U_VALVE] = valve
-        self.u[M.U_BYPASS] = bypass
-        h = advance(self.x, self.q, self.t, t1, self.h, self.p, self.u, self.knots, self.z, self.dz, self.x_start,
-                    self.speed, self.rtol, self._stats, self.hmax)
+        h = interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
+                     float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats, self.hmax,
+                     self._ws, self._piv)
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h

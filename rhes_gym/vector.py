@@ -1,0 +1,247 @@
+"""``RHESVectorEnv``: many cars advanced in one compiled call, and ``as_sb3`` for stable-baselines3.
+
+``gym.make_vec("RHES-v0", num_envs=64)`` returns it (the ids' ``vector_entry_point``). Each car is an
+``RHESEnv`` of the same kwargs in all that it observes, is rewarded and is told: the same compiled step
+(``rhes_gym.engine``), the same episode draws from its own generator, seeded ``s + i`` by ``reset(seed=s)``,
+so car i is bitwise the single env ``gym.make(id).reset(seed=s + i)`` driven by the same actions, resets
+included. Each car terminates or truncates on its own and is reset at its next step (Gymnasium's default
+next-step autoreset; ``autoreset_mode=AutoresetMode.SAME_STEP`` resets it in the same step and reports the
+final observation and info in ``infos["final_obs"]`` and ``infos["final_info"]``).
+
+Threads: ``num_threads`` (default: the machine's cores, at most ``NUMBA_NUM_THREADS``) run the cars' steps.
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+
+from . import engine as E
+from . import validation as V
+from .env import MAX_EPISODE_STEPS, RHESEnv, info_of
+
+MAX_BATCH_BYTES = 8 * 2**30  # the work limit of a batch: its cars' states and road tables (8 GiB)
+STATE_BYTES = 4096  # a car's state, inputs, integrals and results, in bytes (its road table comes on top)
+
+
+def _available_threads() -> int:
+    import numba
+
+    return int(numba.config.NUMBA_NUM_THREADS)
+
+
+class RHESVectorEnv(VectorEnv):
+    """``num_envs`` RHES cars with the kwargs of ``RHESEnv`` (module docstring). Observations, rewards,
+    terminations and truncations are arrays with a row per car; infos a dict of arrays with ``_key`` masks,
+    as Gymnasium's vector envs give them. ``render()`` draws car ``render_car`` (default 0)."""
+
+    metadata = {"autoreset_mode": AutoresetMode.NEXT_STEP, "render_modes": ["rgb_array"], "render_fps": 100}
+
+    def __init__(self, num_envs: int = 1, num_threads: int | None = None, autoreset_mode=AutoresetMode.NEXT_STEP,
+                 max_episode_steps: int | None = MAX_EPISODE_STEPS, render_car: int = 0, **kwargs):
+        n = V.integer("num_envs", num_envs, 1)
+        if kwargs.get("solver", "fast") != "fast":
+            raise ValueError(f"solver = {kwargs['solver']!r} is not valid for the batched env, which runs the fast "
+                             "solver only; use gym.make(id, solver='reference') or make_vec(..., "
+                             "vectorization_mode='sync') for the reference")
+        if kwargs.get("render_mode") not in (None, "rgb_array"):
+            raise ValueError(f"render_mode = {kwargs['render_mode']!r} is not valid for the batched env; choose "
+                             "'rgb_array' (render_car picks the car)")
+        self.proto = RHESEnv(**kwargs)  # validates every kwarg and holds what all cars share
+        per_car = STATE_BYTES + 24 * self.proto.road_table_points()
+        if n * per_car > MAX_BATCH_BYTES:
+            raise V.work_limit_error("num_envs", num_envs, "", f"about {n * per_car / 2**30:.1f} GiB of car states and "
+                                     f"road tables ({per_car / 2**20:.2f} MiB a car)",
+                                     f"{MAX_BATCH_BYTES / 2**30:g} GiB ({MAX_BATCH_BYTES // per_car:,} such cars)",
+                                     "run several batches or shorter episodes")
+        if not isinstance(autoreset_mode, AutoresetMode) or autoreset_mode == AutoresetMode.DISABLED:
+            raise ValueError(f"autoreset_mode = {autoreset_mode!r} is not valid; choose AutoresetMode.NEXT_STEP or "
+                             "AutoresetMode.SAME_STEP")
+        limit = _available_threads()
+        threads = limit if num_threads is None else V.integer("num_threads", num_threads, 1, limit)
+        self.num_envs, self.num_threads = n, threads
+        self.render_car = V.integer("render_car", render_car, 0, n - 1)
+        self.max_episode_steps = None if max_episode_steps is None else V.integer("max_episode_steps",
+                                                                                   max_episode_steps, 1)
+        self.metadata = {**self.metadata, "autoreset_mode": autoreset_mode}
+        self.render_mode = kwargs.get("render_mode")
+        self.single_observation_space = self.proto.observation_space
+        self.single_action_space = self.proto.action_space
+        self.observation_space = batch_space(self.single_observation_space, n)
+        self.action_space = batch_space(self.single_action_space, n)
+        cfg, icfg = self.proto.engine_config()
+        self.cars = E.Cars(n, len(self.proto.action_inputs), len(self.proto.observation_names), cfg, icfg,
+                           self.proto._p, parallel=True)
+        self._rngs = [None] * n
+        self._episodes = [None] * n
+        self._pending = np.zeros(n, dtype=bool)  # done at the last step: reset at this one (next-step mode)
+        self._steps = np.zeros(n, dtype=np.int64)
+        self._started = False
+
+    # ------------------------------------------------------------------------------------------- reset
+    def reset(self, *, seed=None, options=None):
+        """Reset every car: car i from ``seed + i`` (or from its own generator's next draws)."""
+        super().reset(seed=seed)
+        options = self.proto.check_options(options)
+        if seed is not None:
+            seed = V.seed(seed)
+            self._rngs = [seeding.np_random(seed + i)[0] for i in range(self.num_envs)]
+        elif self._rngs[0] is None:
+            self._rngs = [seeding.np_random(None)[0] for _ in range(self.num_envs)]
+        self._reset_cars(self.cars.all_cars, options)
+        self._pending[:] = False
+        self._started = True
+        infos = self._reset_infos(self.cars.all_cars)
+        return self._observations(self.cars.all_cars), infos
+
+    def _reset_cars(self, cars: np.ndarray, options: dict) -> None:
+        """Draw, place and warm up the given cars (the warm-up in one compiled call)."""
+        n_w, t_w = np.zeros(cars.size, dtype=np.int64), np.zeros(cars.size)
+        for k, i in enumerate(cars):
+            ep = self.proto.draw_episode(self._rngs[i], options)
+            self._episodes[i] = ep
+            self.proto.place_car(self.cars, i, ep)
+            n_w[k], t_w[k] = self.proto.warmup_schedule(ep.speed)
+        self._set_threads()
+        ok = self.cars.start(cars, n_w, t_w)
+        self._steps[cars] = 0
+        if not ok.all():
+            i = int(cars[np.argmin(ok)])
+            raise self.proto.unstartable(f"car {i}: fast solver: step size collapsed at t = "
+                                         f"{self.cars.SC[i, E.SC_T]:.6f} s")
+
+    def _reset_infos(self, cars) -> dict:
+        eps = [self._episodes[i] for i in range(self.num_envs)]
+        mask = np.zeros(self.num_envs, dtype=bool)
+        mask[cars] = True
+        return {"road_class": np.array([e.road_class for e in eps], dtype=object), "_road_class": mask,
+                "speed_mps": np.array([e.speed for e in eps]), "_speed_mps": mask.copy(),
+                "road_length_m": np.array([e.road.length for e in eps]), "_road_length_m": mask.copy()}
+
+    # -------------------------------------------------------------------------------------------- step
+    def step(self, actions):
+        if not self._started:
+            raise RuntimeError("call reset() before step()")
+        a = self.proto.check_actions(actions, self.num_envs)  # the whole batch, before any car moves
+        pending = np.flatnonzero(self._pending)
+        if pending.size:  # next-step autoreset: these cars start their next episode instead of stepping
+            self._reset_cars(pending, {})
+        moving = np.flatnonzero(~self._pending)
+        self._set_threads()
+        self.cars.step(moving, a)
+        self._steps[moving] += 1
+        info = self.cars.INFO
+        rewards = info[:, E.I_REWARD].copy()
+        terminated = info[:, E.I_CODE] != E.T_NONE
+        truncated = (info[:, E.I_TRUNC] > 0.0) & ~terminated
+        if self.max_episode_steps is not None:  # the registered TimeLimit, a safety cap only
+            truncated |= (self._steps >= self.max_episode_steps) & ~terminated
+        rewards[pending] = 0.0
+        terminated[pending] = truncated[pending] = False
+        obs = self._observations(np.arange(self.num_envs))
+        infos = self._step_infos(moving, pending)
+        done = terminated | truncated
+        if self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP and done.any():
+            infos["final_obs"] = np.array([obs[i] if done[i] else None for i in range(self.num_envs)], dtype=object)
+            infos["_final_obs"] = done.copy()
+            infos["final_info"] = {k: v for k, v in infos.items() if k != "final_obs"}
+            infos["_final_info"] = done.copy()
+            self._reset_cars(np.flatnonzero(done), {})
+            obs = self._observations(np.arange(self.num_envs))
+            done = np.zeros_like(done)
+        self._pending = done
+        return obs, rewards, terminated, truncated, infos
+
+    def _step_infos(self, moving: np.ndarray, pending: np.ndarray) -> dict:
+        """The infos of a step as Gymnasium's vector envs give them: each key an array over the cars, with a
+        ``_key`` mask of the cars it holds for (the cars that were reset at this step hold their reset info)."""
+        info = self.cars.INFO
+        stepped = np.zeros(self.num_envs, dtype=bool)
+        stepped[moving] = True
+        out = {}
+        for key, col in _INFO_KEYS:
+            out[key], out["_" + key] = info[:, col].copy(), stepped.copy()
+        rewards = {k: info[:, c].copy() for k, c in _TERM_KEYS}
+        if self.proto.reward_spec.mode == "constrained":
+            rewards["comfort_excess"] = info[:, E.I_EXCESS].copy()
+        for k in list(rewards):
+            rewards["_" + k] = stepped.copy()
+        out["rewards"], out["_rewards"] = rewards, stepped.copy()
+        classes = np.array([ep.road_class for ep in self._episodes], dtype=object)
+        for i in moving:  # a mixed road's class where the car is
+            road = self._episodes[i].road
+            if road.kind == "mixed":
+                classes[i] = road.class_at(info[i, E.I_XPOS])
+        out["road_class"], out["_road_class"] = classes, stepped.copy()
+        ended = stepped & ((info[:, E.I_CODE] != E.T_NONE) | (info[:, E.I_TRUNC] > 0.0))
+        term = stepped & (info[:, E.I_CODE] != E.T_NONE)
+        if term.any():
+            out["termination"] = np.array([info_of(info[i], "weighted", self._episodes[i].road, "").get("termination")
+                                           if term[i] else None for i in range(self.num_envs)], dtype=object)
+            out["_termination"] = term
+        if ended.any():
+            for key, col in _LEDGER_KEYS:
+                out[key], out["_" + key] = info[:, col].copy(), ended.copy()
+        if pending.size:  # the cars reset at this step report their reset info, as the single env's reset does
+            for i in pending:
+                ep = self._episodes[i]
+                out["road_class"][i], out["_road_class"][i] = ep.road_class, True
+                out["speed_mps"][i], out["_speed_mps"][i] = ep.speed, True
+            length = np.zeros(self.num_envs)
+            length[pending] = [self._episodes[i].road.length for i in pending]
+            mask = np.zeros(self.num_envs, dtype=bool)
+            mask[pending] = True
+            out["road_length_m"], out["_road_length_m"] = length, mask
+        return out
+
+    def _observations(self, cars) -> np.ndarray:
+        obs = self.cars.OBS[cars]
+        noise = self.proto.obs_noise
+        if noise > 0:  # each car's own generator, as the single env draws it
+            n = len(self.proto._sensor_names)
+            for k, i in enumerate(cars):
+                obs[k, :n] += noise * self._rngs[i].standard_normal(n)
+            np.clip(obs, -self.proto.observation_space.high[0], self.proto.observation_space.high[0], out=obs)
+        return obs.astype(np.float32)
+
+    def _set_threads(self) -> None:
+        import numba
+
+        if numba.get_num_threads() != self.num_threads:
+            numba.set_num_threads(self.num_threads)
+
+    # ------------------------------------------------------------------------------------------- other
+    def render(self):
+        """A frame of car ``render_car`` (``render_mode="rgb_array"``)."""
+        if self.render_mode is None:
+            gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array'")
+            return None
+        from .render import car_frame
+
+        i = self.render_car
+        ep = self._episodes[i]
+        frame, self._fig = car_frame(self.cars.X[i], float(self.cars.SC[i, E.SC_T]), ep.road, ep.speed,
+                                     ep.road_class, None, getattr(self, "_fig", None))
+        return frame
+
+    def close_extras(self, **kwargs) -> None:
+        fig = getattr(self, "_fig", None)
+        if fig is not None:
+            import matplotlib.pyplot as plt
+
+            plt.close(fig)
+            self._fig = None
+
+    def __repr__(self) -> str:
+        return f"RHESVectorEnv(num_envs={self.num_envs}, num_threads={self.num_threads})"
+
+
+from .env import INFO_KEYS as _INFO_KEYS, LEDGER_KEYS as _LEDGER_KEYS, TERM_KEYS as _TERM_KEYS  # noqa: E402
+
+
+def make(num_envs: int = 1, **kwargs) -> RHESVectorEnv:
+    """The ids' ``vector_entry_point``."""
+    return RHESVectorEnv(num_envs=num_envs, **kwargs)

@@ -1,0 +1,164 @@
+"""The batched env: Gymnasium's conventions, car i bitwise the single env of seed s + i, bad input refused
+before any car moves, threads, same-step autoreset, SB3's VecEnv, and a cold numba cache under two processes."""
+
+import os
+import subprocess
+import sys
+import textwrap
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode
+
+import rhes_gym  # noqa: F401
+from rhes_gym.vector import RHESVectorEnv
+
+KW = dict(action_mode="load+bypass", road_classes=["A", "C", "F", "H", "mixed"], speed=(8.0, 30.0),
+          episode_length=4.0, warmup_distance=2.0, precharge=3e5)
+SKIP = ("road_length_m",)
+
+
+def test_make_vec_returns_the_batched_env_and_the_other_modes_still_work():
+    envs = gym.make_vec("RHES-v0", num_envs=4)
+    assert isinstance(envs.unwrapped, RHESVectorEnv) and envs.num_envs == 4
+    assert envs.metadata["autoreset_mode"] == AutoresetMode.NEXT_STEP
+    assert envs.single_observation_space == gym.make("RHES-v0").observation_space
+    assert envs.observation_space.shape == (4,) + envs.single_observation_space.shape
+    assert envs.action_space.shape == (4,) + envs.single_action_space.shape
+    obs, infos = envs.reset(seed=0)
+    assert obs.shape == envs.observation_space.shape and obs.dtype == np.float32
+    obs, r, term, trunc, infos = envs.step(envs.action_space.sample())
+    assert r.shape == term.shape == trunc.shape == (4,)
+    assert infos["power_w"].shape == (4,) and infos["_power_w"].all() and infos["rewards"]["_power"].all()
+    for mode in ("sync", "async"):
+        e = gym.make_vec("RHES-v0", num_envs=2, vectorization_mode=mode, episode_length=5.0)
+        e.reset(seed=0)
+        e.step(e.action_space.sample())
+        e.close()
+
+
+def drive_both(n=5, seed=7, steps=260, autoreset=AutoresetMode.NEXT_STEP):
+    """The batch and n single envs seeded seed + i on the same actions; every car's step, resets included."""
+    envs = RHESVectorEnv(num_envs=n, autoreset_mode=autoreset, **KW)
+    singles = [gym.make("RHES-v0", **KW) for _ in range(n)]
+    obs, infos = envs.reset(seed=seed)
+    for i, env in enumerate(singles):
+        o, info = env.reset(seed=seed + i)
+        np.testing.assert_array_equal(obs[i], o)
+        assert infos["road_class"][i] == info["road_class"] and infos["speed_mps"][i] == info["speed_mps"]
+    rng = np.random.default_rng(1)
+    pending = np.zeros(n, dtype=bool)
+    ends = 0
+    for _ in range(steps):
+        actions = rng.uniform(-1.2, 1.2, size=(n, 2)).astype(np.float32)
+        obs, rew, term, trunc, infos = envs.step(actions)
+        for i, env in enumerate(singles):
+            if pending[i]:  # the batch resets this car now and ignores its action
+                o, info = env.reset()
+                assert rew[i] == 0.0 and not term[i] and not trunc[i]
+                assert infos["_road_class"][i] and infos["road_class"][i] == info["road_class"]
+            else:
+                o, r, te, tr, info = env.step(actions[i])
+                assert (rew[i], term[i], trunc[i]) == (r, te, tr)
+                for key, value in info.items():
+                    if key == "rewards":
+                        assert all(infos["rewards"][k][i] == v for k, v in value.items()), (key, i)
+                    elif key not in SKIP:
+                        assert infos[key][i] == value and infos["_" + key][i], (key, i, infos[key][i], value)
+                ends += te or tr
+            np.testing.assert_array_equal(obs[i], o)
+        pending = term | trunc
+    return ends
+
+
+def test_each_car_is_bitwise_the_single_env_of_its_seed_through_resets():
+    assert drive_both() >= 10  # many episodes ended (impacts on F and H, truncation) and restarted
+
+
+def test_bad_input_is_refused_before_any_car_moves():
+    with pytest.raises(ValueError, match=r"num_envs = 0 is outside its valid range"):
+        RHESVectorEnv(num_envs=0)
+    with pytest.raises(ValueError, match=r"num_envs = 10000000 asks for about 7362.4 GiB .*MiB a car\), beyond the work limit of 8 GiB"):
+        RHESVectorEnv(num_envs=10_000_000)
+    with pytest.raises(ValueError, match="solver = 'reference' is not valid for the batched env"):
+        RHESVectorEnv(num_envs=2, solver="reference")
+    with pytest.raises(ValueError, match=r"comfort_weight = -1"):
+        gym.make_vec("RHES-v0", num_envs=2, comfort_weight=-1)
+    envs = RHESVectorEnv(num_envs=3, action_mode="load+bypass")
+    envs.reset(seed=0)
+    x0 = envs.cars.X.copy()
+    actions = np.zeros((3, 2), dtype=np.float32)
+    actions[2, 1] = np.nan
+    with pytest.raises(ValueError, match=r"car 2's action = \[0, nan\] contains NaN or inf; valid range is \[-1, 1\]"):
+        envs.step(actions)
+    with pytest.raises(ValueError, match=r"action has 4 entries; .* takes 2 in \[-1, 1\] per car, 6 for 3 cars"):
+        envs.step(np.zeros((2, 2), dtype=np.float32))
+    np.testing.assert_array_equal(envs.cars.X, x0)  # no car moved
+
+
+def test_the_single_env_refuses_a_bad_action_whole():
+    env = gym.make("RHES-v0", action_mode="load+bypass").unwrapped
+    env.reset(seed=0)
+    before = env._engine.CMD.copy(), env._engine.X.copy()
+    with pytest.raises(ValueError, match=r"action = \[0.9, nan\] contains NaN or inf"):
+        env.step(np.array([0.9, np.nan], dtype=np.float32))
+    np.testing.assert_array_equal(env._engine.CMD, before[0])  # the load entry was not applied either
+    np.testing.assert_array_equal(env._engine.X, before[1])
+
+
+def test_one_thread_and_two_give_the_same_numbers():
+    out = []
+    for threads in (1, 2):
+        envs = RHESVectorEnv(num_envs=6, num_threads=threads, **KW)
+        obs, _ = envs.reset(seed=3)
+        rng = np.random.default_rng(0)
+        for _ in range(40):
+            obs, r, *_ = envs.step(rng.uniform(-1, 1, size=(6, 2)).astype(np.float32))
+        out.append((obs, r))
+    np.testing.assert_array_equal(out[0][0], out[1][0])
+    np.testing.assert_array_equal(out[0][1], out[1][1])
+    with pytest.raises(ValueError, match="num_threads = 99 is outside its valid range"):
+        RHESVectorEnv(num_envs=2, num_threads=99)
+
+
+def test_same_step_autoreset_reports_the_final_observation():
+    envs = RHESVectorEnv(num_envs=3, autoreset_mode=AutoresetMode.SAME_STEP, episode_length=1.0)
+    envs.reset(seed=0)
+    for _ in range(200):
+        obs, r, term, trunc, infos = envs.step(envs.action_space.sample())
+        if (term | trunc).any():
+            i = int(np.argmax(term | trunc))
+            assert infos["_final_obs"][i] and infos["final_obs"][i].shape == envs.single_observation_space.shape
+            assert "ledger_residual_rel" in infos["final_info"]
+            assert not np.array_equal(obs[i], infos["final_obs"][i])  # already the next episode's first
+            return
+    raise AssertionError("no episode ended")
+
+
+def test_render_of_one_car():
+    envs = RHESVectorEnv(num_envs=2, render_mode="rgb_array", render_car=1)
+    envs.reset(seed=0)
+    envs.step(envs.action_space.sample())
+    frame = envs.render()
+    assert frame.ndim == 3 and frame.shape[2] == 3 and frame.std() > 0
+    envs.close()
+
+
+def test_two_processes_compile_a_cold_cache_together(tmp_path):
+    """numba's cache compiled by two processes starting at once (Ray workers, SubprocVecEnv): no crash, and
+    both then step the batched env."""
+    code = textwrap.dedent("""
+        import gymnasium as gym, numpy as np, rhes_gym
+        envs = gym.make_vec("RHES-v0", num_envs=2)
+        envs.reset(seed=0)
+        obs, *_ = envs.step(np.zeros((2, 1), dtype=np.float32))
+        print(float(obs.sum()))
+    """)
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    procs = [subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                              text=True) for _ in range(2)]
+    outs = [p.communicate(timeout=900) for p in procs]
+    for p, (out, err) in zip(procs, outs):
+        assert p.returncode == 0, err[-3000:]
+    assert outs[0][0] == outs[1][0]
