@@ -245,3 +245,81 @@ from .env import INFO_KEYS as _INFO_KEYS, LEDGER_KEYS as _LEDGER_KEYS, TERM_KEYS
 def make(num_envs: int = 1, **kwargs) -> RHESVectorEnv:
     """The ids' ``vector_entry_point``."""
     return RHESVectorEnv(num_envs=num_envs, **kwargs)
+
+
+SB3_INFO_KEYS = ("power_w", "body_accel_rms_mps2", "road_power_w", "passive_accel_rms_mps2")
+
+
+def as_sb3(venv: RHESVectorEnv, info_keys=SB3_INFO_KEYS):
+    """The batched env as a stable-baselines3 ``VecEnv``: SB3's same-step reset, a list of info dicts (the
+    ``info_keys`` of every step, and at an episode's end ``terminal_observation``, ``TimeLimit.truncated``, the
+    termination and the ledger). stable-baselines3 is imported here, not before: a clear error without it."""
+    try:
+        from stable_baselines3.common.vec_env.base_vec_env import VecEnv as SB3VecEnv
+    except ImportError:
+        raise ImportError("rhes_gym.vector.as_sb3 needs stable-baselines3: pip install -e '.[rl]'") from None
+    env = getattr(venv, "unwrapped", venv)
+    if not isinstance(env, RHESVectorEnv):
+        raise ValueError(f"venv = {venv!r} must be an RHESVectorEnv (gym.make_vec(id, num_envs=n))")
+    env.metadata = {**env.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
+    return _sb3_class(SB3VecEnv)(env, tuple(info_keys))
+
+
+def _sb3_class(base):
+    class RHESSB3VecEnv(base):
+        """``RHESVectorEnv`` behind stable-baselines3's ``VecEnv`` (``as_sb3``)."""
+
+        def __init__(self, env: RHESVectorEnv, info_keys: tuple):
+            self.env, self.info_keys = env, info_keys
+            super().__init__(env.num_envs, env.single_observation_space, env.single_action_space)
+            self.metadata = env.metadata
+            self._actions = None
+
+        def reset(self):
+            seed = self._seeds[0] if self._seeds and self._seeds[0] is not None else None
+            options = self._options[0] if self._options and self._options[0] else None
+            obs, infos = self.env.reset(seed=seed, options=options)
+            self.reset_infos = [{"road_class": infos["road_class"][i], "speed_mps": infos["speed_mps"][i]}
+                                for i in range(self.num_envs)]
+            self._reset_seeds()
+            self._reset_options()
+            return obs
+
+        def step_async(self, actions):
+            self._actions = actions
+
+        def step_wait(self):
+            obs, rewards, term, trunc, infos = self.env.step(self._actions)
+            values = [infos[k] for k in self.info_keys]
+            out = [{k: float(v[i]) for k, v in zip(self.info_keys, values)} for i in range(self.num_envs)]
+            done = term | trunc
+            for i in np.flatnonzero(done):
+                d = out[i]
+                d["terminal_observation"] = infos["final_obs"][i]
+                d["TimeLimit.truncated"] = bool(trunc[i] and not term[i])
+                final = infos["final_info"]
+                for key in ("termination", "ledger_residual_rel", "ledger_road_work_j", "ledger_regenerated_j"):
+                    if key in final and final["_" + key][i]:
+                        d[key] = final[key][i]
+            return obs, rewards.astype(np.float32), done, out
+
+        def close(self):
+            self.env.close()
+
+        def get_attr(self, attr_name, indices=None):
+            return [getattr(self.env.proto, attr_name)] * len(list(self._get_indices(indices)))
+
+        def set_attr(self, attr_name, value, indices=None):
+            raise AttributeError(f"the cars of an RHESVectorEnv share their settings; {attr_name!r} cannot be set per car")
+
+        def env_method(self, method_name, *method_args, indices=None, **method_kwargs):
+            return [getattr(self.env.proto, method_name)(*method_args, **method_kwargs)
+                    for _ in self._get_indices(indices)]
+
+        def env_is_wrapped(self, wrapper_class, indices=None):
+            return [False] * len(list(self._get_indices(indices)))
+
+        def get_images(self):
+            return [self.env.render()]
+
+    return RHESSB3VecEnv

@@ -162,3 +162,50 @@ def test_two_processes_compile_a_cold_cache_together(tmp_path):
     for p, (out, err) in zip(procs, outs):
         assert p.returncode == 0, err[-3000:]
     assert outs[0][0] == outs[1][0]
+
+
+def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
+    """SB3's VecEnv contract: same-step reset, terminal_observation, TimeLimit.truncated; car i equal to a
+    DummyVecEnv's env i (SB3 seeds env i with seed + i too)."""
+    pytest.importorskip("stable_baselines3")
+    from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
+
+    from rhes_gym.vector import as_sb3
+
+    kw = {**KW, "episode_length": 1.0}
+    n = 3
+    ours = as_sb3(gym.make_vec("RHES-v0", num_envs=n, **kw))
+    assert isinstance(ours, VecEnv) and ours.num_envs == n
+    ref = DummyVecEnv([lambda: gym.make("RHES-v0", **kw) for _ in range(n)])
+    ours.seed(5)
+    ref.seed(5)
+    np.testing.assert_array_equal(ours.reset(), ref.reset())
+    rng = np.random.default_rng(2)
+    ends = 0
+    for _ in range(230):
+        actions = rng.uniform(-1, 1, size=(n, 2)).astype(np.float32)
+        o1, r1, d1, i1 = ours.step(actions)
+        o2, r2, d2, i2 = ref.step(actions)
+        np.testing.assert_array_equal(o1, o2)
+        np.testing.assert_array_equal(r1, r2)
+        np.testing.assert_array_equal(d1, d2)
+        for a, b in zip(i1, i2):
+            assert a["power_w"] == b["power_w"]
+            if "terminal_observation" in b:
+                np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
+                assert a["TimeLimit.truncated"] == b["TimeLimit.truncated"]
+                assert a.get("termination") == b.get("termination")
+                assert a["ledger_residual_rel"] == b["ledger_residual_rel"]
+                ends += 1
+            else:
+                assert "terminal_observation" not in a
+    assert ends >= 6  # every car ended at least twice (1 s episodes over 2.3 s), impacts on F and H included
+    assert ours.get_attr("action_mode") == ["load+bypass"] * n
+
+
+def test_as_sb3_refuses_other_envs():
+    pytest.importorskip("stable_baselines3")
+    from rhes_gym.vector import as_sb3
+
+    with pytest.raises(ValueError, match="must be an RHESVectorEnv"):
+        as_sb3(gym.make_vec("CartPole-v1", num_envs=2))
