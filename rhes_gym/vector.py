@@ -21,7 +21,10 @@ from gymnasium.vector.utils import batch_space
 
 from . import engine as E
 from . import validation as V
+from .env import INFO_KEYS as _INFO_KEYS
+from .env import LEDGER_KEYS as _LEDGER_KEYS
 from .env import MAX_EPISODE_STEPS, RHESEnv, info_of
+from .env import TERM_KEYS as _TERM_KEYS
 
 MAX_BATCH_BYTES = 8 * 2**30  # the work limit of a batch: its cars' states and road tables (8 GiB)
 STATE_BYTES = 4096  # a car's state, inputs, integrals and results, in bytes (its road table comes on top)
@@ -239,9 +242,6 @@ class RHESVectorEnv(VectorEnv):
         return f"RHESVectorEnv(num_envs={self.num_envs}, num_threads={self.num_threads})"
 
 
-from .env import INFO_KEYS as _INFO_KEYS, LEDGER_KEYS as _LEDGER_KEYS, TERM_KEYS as _TERM_KEYS  # noqa: E402
-
-
 def make(num_envs: int = 1, **kwargs) -> RHESVectorEnv:
     """The ids' ``vector_entry_point``."""
     return RHESVectorEnv(num_envs=num_envs, **kwargs)
@@ -260,7 +260,7 @@ def as_sb3(venv: RHESVectorEnv, info_keys=SB3_INFO_KEYS):
         raise ImportError("rhes_gym.vector.as_sb3 needs stable-baselines3: pip install -e '.[rl]'") from None
     env = getattr(venv, "unwrapped", venv)
     if not isinstance(env, RHESVectorEnv):
-        raise ValueError(f"venv = {venv!r} must be an RHESVectorEnv (gym.make_vec(id, num_envs=n))")
+        raise TypeError(f"venv = {venv!r} must be an RHESVectorEnv (gym.make_vec(id, num_envs=n))")
     env.metadata = {**env.metadata, "autoreset_mode": AutoresetMode.SAME_STEP}
     return _sb3_class(SB3VecEnv)(env, tuple(info_keys))
 

@@ -207,5 +207,5 @@ def test_as_sb3_refuses_other_envs():
     pytest.importorskip("stable_baselines3")
     from rhes_gym.vector import as_sb3
 
-    with pytest.raises(ValueError, match="must be an RHESVectorEnv"):
+    with pytest.raises(TypeError, match="must be an RHESVectorEnv"):
         as_sb3(gym.make_vec("CartPole-v1", num_envs=2))
