@@ -2,7 +2,10 @@
 
     python benchmarks/accuracy.py [--rtol 1e-3 1e-4]
 
-Reads tests/data/reference_runs.json (regenerate with benchmarks/make_reference_data.py).
+Each case runs through ``simulate`` and through the envs' compiled step: every case alone in the single env's
+serial call, and all of them as the cars of one batch in the batched env's parallel call (the two must agree
+bitwise; the table shows the batch). Reads tests/data/reference_runs.json (regenerate with
+benchmarks/make_reference_data.py).
 """
 
 from __future__ import annotations
@@ -11,7 +14,7 @@ import argparse
 import json
 from pathlib import Path
 
-from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case
+from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case, run_cases_engine
 
 DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.json"
 
@@ -23,26 +26,36 @@ def main() -> None:
     ref = json.loads(DATA.read_text())["cases"]
     budget = ", ".join(f"{k} {100 * v:g} %" for k, v in BUDGET.items())
     print(f"budget: {budget}, ledger residual {LEDGER_BUDGET:g} of the road work")
+    names, specs = zip(*cases())
     for rtol in args.rtol:
-        print(f"\nfast solver at rtol {rtol:g}: error against the reference [%], ledger residual, wall time")
-        print(f"  {'case':26s} {'power':>8s} {'rms acc':>8s} {'|force|':>8s} {'ledger':>9s} {'wall s':>7s} "
-              f"{'ref s':>7s}")
-        worst = {k: 0.0 for k in BUDGET}
-        worst_ledger = 0.0
-        for name, spec in cases():
-            fast = run_case(spec, "fast", rtol=rtol)
-            err = relative_errors(fast, ref[name]["summary"])
-            for k in BUDGET:
-                worst[k] = max(worst[k], abs(err[k]))
-            worst_ledger = max(worst_ledger, abs(err["ledger_residual_rel"]))
-            print(f"  {name:26s} {100 * err['mean_power_w']:+8.4f} {100 * err['rms_body_accel_mps2']:+8.4f} "
-                  f"{100 * err['mean_abs_damping_force_n']:+8.4f} {err['ledger_residual_rel']:9.1e} "
-                  f"{fast['wall_time_s']:7.2f} {ref[name]['summary']['wall_time_s']:7.1f}")
-        ok = all(worst[k] <= BUDGET[k] for k in BUDGET) and worst_ledger <= LEDGER_BUDGET
-        print(f"  worst: power {100 * worst['mean_power_w']:.4f} %, rms accel {100 * worst['rms_body_accel_mps2']:.4f} %, "
-              f"|force| {100 * worst['mean_abs_damping_force_n']:.4f} %, ledger {worst_ledger:.1e}: "
-              f"{'within' if ok else 'OUTSIDE'} the budget")
+        paths = {"simulate": [run_case(spec, "fast", rtol=rtol) for spec in specs],
+                 "batched env": run_cases_engine(list(specs), rtol, batched=True)}
+        single = run_cases_engine(list(specs), rtol, batched=False)
+        same = all({k: v for k, v in a.items() if k != "wall_time_s"} == {k: v for k, v in b.items() if k != "wall_time_s"}
+                   for a, b in zip(single, paths["batched env"]))
+        for path, results in paths.items():
+            _table(f"fast solver at rtol {rtol:g} through {path}", names, results, ref)
+        print(f"  single env's serial call and the batched env's parallel call: "
+              f"{'bitwise identical' if same else 'DIFFERENT'} on every case")
 
+
+def _table(title: str, names, results, ref) -> None:
+    print(f"\n{title}: error against the reference [%], ledger residual, wall time")
+    print(f"  {'case':26s} {'power':>8s} {'rms acc':>8s} {'|force|':>8s} {'ledger':>9s} {'wall s':>7s} {'ref s':>7s}")
+    worst = {k: 0.0 for k in BUDGET}
+    worst_ledger = 0.0
+    for name, fast in zip(names, results):
+        err = relative_errors(fast, ref[name]["summary"])
+        for k in BUDGET:
+            worst[k] = max(worst[k], abs(err[k]))
+        worst_ledger = max(worst_ledger, abs(err["ledger_residual_rel"]))
+        print(f"  {name:26s} {100 * err['mean_power_w']:+8.4f} {100 * err['rms_body_accel_mps2']:+8.4f} "
+              f"{100 * err['mean_abs_damping_force_n']:+8.4f} {err['ledger_residual_rel']:9.1e} "
+              f"{fast['wall_time_s']:7.2f} {ref[name]['summary']['wall_time_s']:7.1f}")
+    ok = all(worst[k] <= BUDGET[k] for k in BUDGET) and worst_ledger <= LEDGER_BUDGET
+    print(f"  worst: power {100 * worst['mean_power_w']:.4f} %, rms accel {100 * worst['rms_body_accel_mps2']:.4f} %, "
+          f"|force| {100 * worst['mean_abs_damping_force_n']:.4f} %, ledger {worst_ledger:.1e}: "
+          f"{'within' if ok else 'OUTSIDE'} the budget")
 
 if __name__ == "__main__":
     main()

@@ -4,9 +4,13 @@ Budget (over 10 s runs at 10 m/s): mean regenerated power within 1 %, RMS body a
 absolute damping force within 5 %, ledger residual at most 1e-3 of the road work. Cases: classes A-D with
 fixed loads of 5, 20 and 100 ohm; a random load schedule changed every 10 ms; and the bypass switched at
 random every 10 ms at a 3 bar pre-charge; and classes E-H at 15 m/s with a random load, driven until the
-first hard end-stop impact (an episode's end), 0.3-1.7 s. ``benchmarks/make_reference_data.py`` runs the reference on every
+first hard end-stop impact (an episode's end), 0.27-0.69 s. ``benchmarks/make_reference_data.py`` runs the reference on every
 case and stores its results in ``tests/data/reference_runs.json``; ``tests/test_accuracy.py`` holds the fast
 solver to the budget against them.
+
+``run_cases_engine`` runs the same cases through the envs' own compiled step (``rhes_gym.engine``): every case
+a car of one batch advanced by the batched env's parallel call, or each case alone in the single env's serial
+call. ``benchmarks/accuracy.py`` holds both paths to the budget too.
 """
 
 from __future__ import annotations
@@ -41,10 +45,13 @@ def schedule(seed: int, values, duration: float = DURATION, dt: float = CONTROL_
 
 # Rough roads driven until the first hard end-stop impact, where an env episode terminates: (class, road
 # seed, duration [s] to the end of the 10 ms interval of the impact) at IMPACT_SPEED with the random load
-# schedule, from a scan of seeds 100-109 with the fast solver (the first seed of each class with an impact
-# after 0.25 s: E 100 hits at 3.450 s, F 100 at 0.555 s, G 101 at 0.530 s, H 102 at 0.316 s).
+# schedule. From a scan of seeds 100-115 (fast solver at rtol 1e-6, 0.1 ms samples): the first seed of each
+# class whose impact comes after 0.25 s and at least 2.5 ms from an interval's ends, so that no solver's
+# error can move it into the next interval (E 108 hits at 0.6871 s, F 100 at 0.5545 s, G 107 at 0.2627 s,
+# H 102 at 0.3159 s). E 100 and G 101, the cases before, hit 0.0 and 0.9 ms from an interval's end: the env
+# ended the episode an interval before the reference's window.
 IMPACT_SPEED = 15.0  # [m/s]
-IMPACTS = (("E", 100, 3.46), ("F", 100, 0.56), ("G", 101, 0.54), ("H", 102, 0.32))
+IMPACTS = (("E", 108, 0.69), ("F", 100, 0.56), ("G", 107, 0.27), ("H", 102, 0.32))
 
 
 def cases():
@@ -63,20 +70,35 @@ def cases():
     return out
 
 
-def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float | None = None, changes=None):
-    """Simulate one case with ``solver``; returns its ``summary()``. ``changes`` (``subsystem__field``
-    keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect."""
-    duration = spec.get("duration", DURATION) if duration is None else duration
+def _params(spec: dict, changes=None) -> RHESParams:
     params = RHESParams().replace(**(changes or {}))
     if "precharge" in spec:
         params = params.replace(accumulator__p_precharge=spec["precharge"])
-    road = Road.iso8608(spec["road"]["road_class"], SPEED * DURATION, seed=spec["road"]["seed"])
+    return params
+
+
+def _road(spec: dict) -> Road:
+    return Road.iso8608(spec["road"]["road_class"], SPEED * DURATION, seed=spec["road"]["seed"])
+
+
+def _schedules(spec: dict, duration: float):
+    """The case's load [ohm] and bypass opening [-]: constants, or callables of time for the schedules."""
     load = spec["load"]
     if isinstance(load, (tuple, list)):
         load = schedule(load[1], lambda r: math.exp(r.uniform(math.log(2.0), math.log(500.0))), duration)
     bypass = spec.get("bypass", 0.0)
     if isinstance(bypass, (tuple, list)):
         bypass = schedule(bypass[1], lambda r: float(r.integers(0, 2)), duration)
+    return load, bypass
+
+
+def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float | None = None, changes=None):
+    """Simulate one case with ``solver``; returns its ``summary()``. ``changes`` (``subsystem__field``
+    keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect."""
+    duration = spec.get("duration", DURATION) if duration is None else duration
+    params = _params(spec, changes)
+    road = _road(spec)
+    load, bypass = _schedules(spec, duration)
     tr = simulate(params, road, spec.get("speed", SPEED), load, duration=duration, solver=solver, rtol=rtol, bypass=bypass,
                   sample_interval=CONTROL_INTERVAL, control_interval=CONTROL_INTERVAL)
     out = tr.summary()
@@ -89,3 +111,65 @@ def relative_errors(fast: dict, ref: dict) -> dict:
     err = {k: (fast[k] - ref[k]) / abs(ref[k]) if ref[k] != 0 else abs(fast[k]) for k in BUDGET}
     err["ledger_residual_rel"] = fast["ledger_residual_rel"]
     return err
+
+
+def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool = True) -> list[dict]:
+    """Every case of ``specs`` through the envs' compiled step (``engine.Cars``), driven by actions that set its
+    load and bypass schedules, from the rest start (no warm-up) to the end of its duration; returns the
+    quantities of the budget as ``run_case`` does. ``batched``: all cases are the cars of one batch, advanced
+    together by the batched env's parallel call; else each case alone in the single env's serial call."""
+    import time
+
+    from . import engine as E
+    from . import model as M
+    from .env import Episode, RHESEnv
+    from .rewards import Normalisers
+
+    proto = RHESEnv(action_mode="load+bypass", warmup_distance=0.0, rtol=rtol)
+    cfg, icfg = proto.engine_config()
+    n_obs = len(proto.observation_names)
+    durations = [spec.get("duration", DURATION) for spec in specs]
+    plans = [[f if callable(f) else (lambda t, c=f: c) for f in _schedules(spec, d)] for spec, d in zip(specs, durations)]
+    groups = [list(range(len(specs)))] if batched else [[k] for k in range(len(specs))]
+    out = [None] * len(specs)
+    for group in groups:
+        cars = E.Cars(len(group), 2, n_obs, cfg, icfg, proto._p, parallel=batched)
+        for i, k in enumerate(group):
+            spec, (load, bypass) = specs[k], plans[k]
+            speed, road = spec.get("speed", SPEED), _road(spec)
+            p = M.pack(_params(spec), "rhes")
+            ep = Episode(speed, road, road.road_class, Normalisers(1.0, 1.0, "accuracy"),
+                         road.x_start + speed * (durations[k] - 0.5 * CONTROL_INTERVAL))  # truncates at the last step
+            proto.place_car(cars, i, ep, p)
+            cmd = (load(0.0), 1.0, bypass(0.0))  # at rest on the road, the valves where first commanded (simulate's)
+            cars.X[i] = M.rest_state(p, float(road.in_time(0.0, speed)[0]), valve=cmd[1], bypass=cmd[2])
+            cars.CMD[i] = cmd
+        t0 = time.perf_counter()
+        cars.start(cars.all_cars, np.zeros(len(group), dtype=np.int64), np.zeros(len(group)))
+        force = [[cars.ES[i, E.ES_OUT + M.O_FORCE]] for i in range(len(group))]
+        acc2 = np.zeros(len(group))
+        live = np.ones(len(group), dtype=bool)
+        for step in range(int(round(max(durations[k] for k in group) / CONTROL_INTERVAL))):
+            t = step * CONTROL_INTERVAL
+            actions = np.array([proto.action_of(plans[k][0](t), 1.0, plans[k][1](t))
+                                for k in group]).reshape(len(group), 2)
+            moving = np.flatnonzero(live)
+            cars.step(moving, actions)
+            for i in moving:
+                row = cars.INFO[i]
+                force[i].append(row[E.I_FORCE])
+                acc2[i] += row[E.I_ACC_RMS] ** 2 * CONTROL_INTERVAL
+                if row[E.I_CODE] != E.T_NONE or row[E.I_TRUNC] > 0.0:
+                    live[i] = False
+        wall = time.perf_counter() - t0
+        for i, k in enumerate(group):
+            row = cars.INFO[i]
+            dur = len(force[i]) * CONTROL_INTERVAL - CONTROL_INTERVAL
+            f = np.abs(np.array(force[i]))
+            road_j = row[E.I_LED_ROAD]
+            out[k] = {"duration_s": dur, "mean_power_w": row[E.I_LED_REGEN] / dur,
+                      "rms_body_accel_mps2": math.sqrt(acc2[i] / dur),
+                      "mean_abs_damping_force_n": float(np.trapezoid(f, dx=CONTROL_INTERVAL) / dur),
+                      "road_work_j": road_j, "ledger_residual_rel": row[E.I_LED_RES] / road_j if road_j > 0 else 0.0,
+                      "termination": int(row[E.I_CODE]), "wall_time_s": wall / len(group)}
+    return out

@@ -1,4 +1,6 @@
-"""The fast solver holds its accuracy budget against the stored reference results on every case.
+"""The fast solver holds its accuracy budget against the stored reference results on every case, through
+``simulate`` and through the envs' compiled step (the single env's serial call and the batched env's parallel
+one, which must agree bitwise).
 
 The reference results come from ``benchmarks/make_reference_data.py`` (scipy Radau at rtol 1e-9); the fast
 solver runs here at its default tolerance, the one the env uses.
@@ -9,7 +11,9 @@ from pathlib import Path
 
 import pytest
 
-from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case
+from rhes_gym.engine import T_IMPACT, T_NONE
+
+from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case, run_cases_engine
 
 DATA = json.loads((Path(__file__).parent / "data" / "reference_runs.json").read_text())["cases"]
 CASES = cases()
@@ -29,6 +33,20 @@ def test_fast_solver_within_budget(name, spec):
     for key, bound in BUDGET.items():
         assert abs(err[key]) <= bound, (key, err)
     assert abs(err["ledger_residual_rel"]) <= LEDGER_BUDGET, err
+
+
+def test_the_envs_step_within_budget_on_every_case_single_and_batched():
+    names, specs = zip(*CASES)
+    batched = run_cases_engine(list(specs), batched=True)
+    single = run_cases_engine(list(specs), batched=False)
+    for name, spec, b, s in zip(names, specs, batched, single):
+        assert {k: v for k, v in b.items() if k != "wall_time_s"} == {k: v for k, v in s.items() if k != "wall_time_s"}
+        assert b["duration_s"] == pytest.approx(spec.get("duration", 10.0))  # the reference's window
+        assert b["termination"] == (T_IMPACT if name.endswith("impact") else T_NONE), name  # impacts end those
+        err = relative_errors(b, DATA[name]["summary"])
+        for key, bound in BUDGET.items():
+            assert abs(err[key]) <= bound, (name, key, err)
+        assert abs(err["ledger_residual_rel"]) <= LEDGER_BUDGET, (name, err)
 
 
 def test_the_budget_catches_a_small_model_difference():
