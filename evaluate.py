@@ -1,7 +1,7 @@
 """Score RL controllers against fixed settings, heuristics and the passive damper: ``python evaluate.py --help``.
 
     python evaluate.py                                # the shipped controllers, on both env ids
-    python evaluate.py --env RHESSemiActive-v0 --model runs/RHESSemiActive-v0_ppo_s0/best_model.zip
+    python evaluate.py --env RHESSemiActive-v0 --model runs/ppo/RHESSemiActive-v0_1    # a run: its best model
     python evaluate.py --json results.json --out figures/
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
@@ -24,7 +24,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--env", nargs="+", default=list(E.ENV_IDS), help="env ids (default: both)")
     ap.add_argument("--model", nargs="+", default=None, metavar="PATH",
-                    help="SB3 models saved by train.py (default: the shipped ones under agents/pretrained/)")
+                    help="SB3 models (.zip) or run folders of train.py or rl-zoo3 (default: the shipped ones, agents/pretrained/)")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every record here")
     ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
     ap.add_argument("--seeds", type=int, default=20, help="held-out roads per class at 10 m/s (default 20)")

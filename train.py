@@ -1,11 +1,13 @@
 """Train an SB3 controller on an RHES env: ``python train.py --help``.
 
     python train.py                                   # PPO on RHESSemiActive-v0, the shipped recipe
-    python train.py --env RHES-v0 --algo sac --timesteps 100000 --seed 1 --n-envs 2 --log-dir runs/
+    python train.py --env RHES-v0 --algo sac --timesteps 100000 --seed 1 --n-envs 8 --log-dir runs/
     python train.py --road-classes BC --speed 8 15 --comfort-weight 2.0
 
-Writes ``<log-dir>/<env>_<algo>_s<seed>/``: best_model.zip, final_model.zip, their observation
-normalisers, config.yml (the resolved configuration), evaluations.csv and TensorBoard logs (``tb/``). The
+Writes a run in rl-baselines3-zoo's layout, ``<log-dir>/<algo>/<env>_<n>/`` (n counts up): best_model.zip
+(the best on the periodic evaluation) with its observation normaliser, ``<env>.zip`` (the final model), the
+``<env>/`` folder (args.yml, config.yml and vecnormalize.pkl as the zoo writes them, run.yml: the resolved
+configuration), evaluations.csv and TensorBoard logs (``tb/``); ``rl_zoo3.enjoy -f <log-dir>`` plays it. The
 logic lives in ``agents/training.py``; hyperparameters in ``agents/hyperparams/{ppo,sac}.yml``.
 """
 
@@ -23,7 +25,9 @@ def parse_args(argv=None):
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--n-envs", type=int, default=None, help="parallel envs (default: the hyperparameter file's)")
     ap.add_argument("--log-dir", default="runs")
-    ap.add_argument("--run-name", default=None, help="run directory name (default <env>_<algo>_s<seed>)")
+    ap.add_argument("--run-name", default=None, help="run folder name under <log-dir>/<algo>/ (default <env>_<n>)")
+    ap.add_argument("--conf-file", default=None, metavar="PATH",
+                    help="hyperparameter file (default agents/hyperparams/<algo>.yml; the zoo's format)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     ap.add_argument("--hyperparams", nargs="+", default=[], metavar="KEY=VALUE",
                     help="override hyperparameters of the yml file, VALUE parsed as YAML (e.g. n_steps=128)")
@@ -78,11 +82,11 @@ def main(argv=None) -> int:
     try:
         run_dir = train(args.env, args.algo, args.timesteps, args.seed, args.n_envs, args.log_dir,
                         env_kwargs_from(args), _pairs(args.hyperparams, "--hyperparams"),
-                        progress=not args.no_progress, run_name=args.run_name)
-    except (ValueError, TypeError) as exc:
+                        progress=not args.no_progress, run_name=args.run_name, conf_file=args.conf_file)
+    except (ValueError, TypeError, FileNotFoundError) as exc:
         print(f"train.py: error: {exc}", file=sys.stderr)
         return 2
-    print(f"trained: {run_dir} (best_model.zip, final_model.zip, config.yml, evaluations.csv, tb/)")
+    print(f"trained: {run_dir} (best_model.zip, {args.env}.zip, {args.env}/, evaluations.csv, tb/)")
     return 0
 
 

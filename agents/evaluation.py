@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from .controllers import ControllerSpec, evaluation_heuristics, fixed_grid
-from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, run_episodes
-from .models import check_model, model_files, shipped_models
+from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes
+from .models import PRETRAINED, check_model, model_files, shipped_models
 from .stats import ci95
 
 ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
@@ -41,12 +41,26 @@ def env_mode(env_id: str) -> str:
     return mode
 
 
+# A model's env kwargs that the evaluation sets itself: the road and speed of each episode, and the reward,
+# which is the evaluation env's for every controller so that rewards compare. The model's other kwargs (its
+# sensors, noise, control interval, ...) are honoured: its episodes run with them.
+EVALUATION_KWARGS = ("road_classes", "speed", "episode_length", "warmup_distance", "mixed_segment", "power_weight",
+                     "comfort_weight", "travel_weight", "end_stop_penalty", "reward_mode", "comfort_limit",
+                     "constraint_penalty", "render_mode")
+
+
+def honoured_kwargs(files) -> dict:
+    """The env kwargs of a model's run that its evaluation episodes keep (``EVALUATION_KWARGS`` are dropped)."""
+    return {k: v for k, v in files.env_kwargs.items() if k not in EVALUATION_KWARGS}
+
+
 def rl_controller(path, env=None) -> ControllerSpec:
-    """The spec of a model saved by train.py (its algorithm read from its own file, never its name), checked
-    against ``env`` (a gym env) when given."""
+    """The spec of a model saved by train.py or rl-zoo3 (its algorithm read from its own file, never its name),
+    checked against ``env`` (a gym env) when given."""
     files = model_files(path) if env is None else check_model(path, env)
     name = files.algo.upper()
-    if files.zip.parent.name != files.algo:  # not a shipped model: say which file it is
+    shipped = PRETRAINED.resolve() in files.zip.resolve().parents and "front" not in files.zip.parts
+    if not shipped:  # say which file it is
         name = f"{name} ({files.zip.parent.name}/{files.zip.name})"
     return files.spec(label=name)
 
@@ -72,17 +86,20 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
         mode = env_mode(env_id)
         sweep = fixed_grid(mode)
         paths = (models or {}).get(env_id) if models is not None else [m.zip for m in shipped_models(env_id)]
-        probe = _make(env_id)
-        rl = [rl_controller(p, probe) for p in (paths or [])]
-        probe.close()
-        others = evaluation_heuristics(mode) + [ControllerSpec.passive()] + rl
+        rl = []  # (spec, the env kwargs its episodes keep)
+        for p in paths or []:
+            kept = honoured_kwargs(model_files(p))
+            probe = _make(env_id, **kept)
+            rl.append((rl_controller(p, probe), env_kwargs(**kept)))
+            probe.close()
+        others = evaluation_heuristics(mode) + [ControllerSpec.passive()]
         # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle
         train_eps = [Episode(env_id, c, cls, v, s) for c in sweep for cls, v, s in train_roads]
         train_recs = run_episodes(train_eps, n_workers, progress, desc=f"{env_id}: fixed sweep, training roads")
         best, oracle = _select(train_recs)
         # 2. everything on the held-out roads (W_k from the replay; traces on one road)
-        test_eps = [Episode(env_id, c, cls, v, s, wk=True, trace=(cls, v, s) == tuple(trace_road))
-                    for c in sweep + others for cls, v, s in test_roads]
+        test_eps = [Episode(env_id, c, cls, v, s, kw, wk=True, trace=(cls, v, s) == tuple(trace_road))
+                    for c, kw in [(c, ()) for c in sweep + others] + rl for cls, v, s in test_roads]
         test_recs = run_episodes(test_eps, n_workers, progress, desc=f"{env_id}: held-out roads")
         for r in test_recs:
             if r.trace is not None:

@@ -1,9 +1,20 @@
 """Trained models on disk: which algorithm, which env and settings, which observation normaliser.
 
-A model is a stable-baselines3 ``.zip``. Beside it, ``train.py`` writes the observation normaliser
-(``<stem>.vecnormalize.pkl``) and the run's ``config.yml`` (algo, env id and env kwargs). Nothing is guessed
-from file or folder names: the algorithm comes from the config, or else from the policy class recorded in
-the zip itself.
+Runs and shipped models are laid out as rl-baselines3-zoo lays them out, so that ``rl_zoo3.enjoy`` plays them
+and this project reads the zoo's own runs::
+
+    <folder>/<algo>/<env_id>_<n>/
+        <env_id>.zip                    the model (a run's final one; a shipped model's chosen one)
+        best_model.zip                  a run's best on its periodic evaluation
+        best_model.vecnormalize.pkl     its observation normaliser (train.py)
+        <env_id>/vecnormalize.pkl       the observation normaliser of <env_id>.zip
+        <env_id>/args.yml               algo, env, env_kwargs, seed (the zoo's run arguments)
+        <env_id>/config.yml             the hyperparameters, as the zoo saves them
+        <env_id>/run.yml                train.py's resolved run: versions, wall time, evaluation roads
+        <env_id>/record.yml             a shipped model's recorded episode (tests/test_agents.py replays it)
+
+The shipped controllers are ``agents/pretrained/<algo>/<env_id>_1/``. Nothing is guessed from file or folder
+names: the algorithm comes from the policy class recorded in the zip itself.
 """
 
 from __future__ import annotations
@@ -22,10 +33,19 @@ PRETRAINED = Path(__file__).resolve().parent / "pretrained"
 
 
 def _read_yaml(path: Path) -> dict:
+    """A YAML mapping. The zoo writes its args.yml and config.yml as python OrderedDicts; the safe loader here
+    reads that one tag (as a plain dict) and refuses every other python tag."""
     import yaml
 
+    class Loader(yaml.SafeLoader):
+        pass
+
+    def ordered(loader, node):
+        return {k: v for k, v in loader.construct_sequence(node.value[0], deep=True)} if node.value else {}
+
+    Loader.add_constructor("tag:yaml.org,2002:python/object/apply:collections.OrderedDict", ordered)
     with open(path) as f:
-        return yaml.safe_load(f) or {}
+        return yaml.load(f, Loader=Loader) or {}
 
 
 def algo_of_zip(path: Path) -> str:
@@ -46,7 +66,8 @@ def algo_of_zip(path: Path) -> str:
 
 @dataclass(frozen=True)
 class ModelFiles:
-    """A model's files and what its run recorded: ``config`` is the run's config.yml (empty if none)."""
+    """A model's files and what its run recorded: ``config`` is its ``args.yml`` with ``run.yml`` over it
+    (empty if there are none)."""
 
     zip: Path
     normaliser: Path | None
@@ -59,31 +80,63 @@ class ModelFiles:
 
     @property
     def env_id(self) -> str | None:
-        return self.config.get("env_id")
+        return self.config.get("env")
 
     @property
     def env_kwargs(self) -> dict:
         return dict(self.config.get("env_kwargs") or {})
 
+    @property
+    def params_dir(self) -> Path | None:
+        """The ``<env_id>/`` folder beside the zip (args, config, normaliser), if there is one."""
+        found = _params_dir(self.zip)
+        return found
+
     def spec(self, label: str | None = None) -> ControllerSpec:
         return ControllerSpec.sb3(str(self.zip.resolve()), self.algo, label)
 
 
+def _params_dir(zip_path: Path) -> Path | None:
+    """``<dir>/<stem>/`` for ``<dir>/<stem>.zip`` (the zoo's), else the one subfolder of ``<dir>`` with an
+    ``args.yml`` (``best_model.zip`` beside ``<env_id>/``)."""
+    own = zip_path.with_suffix("")
+    if (own / "args.yml").is_file():
+        return own
+    found = [d.parent for d in zip_path.parent.glob("*/args.yml")]
+    return found[0] if len(found) == 1 else None
+
+
 def model_files(path) -> ModelFiles:
-    """The files of the model at ``path`` (a .zip), with a clear error if it is missing or not a model."""
+    """The files of the model at ``path``: a .zip, or a run folder (its ``best_model.zip`` if it has one, else
+    its ``<env_id>.zip``), with a clear error if it is missing or not a model."""
     p = Path(path)
+    if p.is_dir():
+        zips = [p / "best_model.zip"] if (p / "best_model.zip").is_file() else sorted(p.glob("*.zip"))
+        if len(zips) != 1:
+            raise FileNotFoundError(f"model path = {str(path)!r} is a folder without one model in it "
+                                    f"(found {[z.name for z in zips]})")
+        p = zips[0]
     if not p.is_file():
         raise FileNotFoundError(f"model path = {str(path)!r} does not exist")
-    stem = p.with_suffix("") if p.suffix == ".zip" else p
-    norm = Path(f"{stem}.vecnormalize.pkl")
-    cfg = p.parent / "config.yml"
-    return ModelFiles(p, norm if norm.is_file() else None, _read_yaml(cfg) if cfg.is_file() else {})
+    params = _params_dir(p)
+    beside = Path(f"{p.with_suffix('')}.vecnormalize.pkl")
+    if beside.is_file():
+        norm = beside
+    elif params is not None and params == p.with_suffix("") and (params / "vecnormalize.pkl").is_file():
+        norm = params / "vecnormalize.pkl"
+    else:
+        norm = None
+    config = {}
+    if params is not None:
+        for name in ("args.yml", "run.yml"):
+            if (params / name).is_file():
+                config.update(_read_yaml(params / name))
+    return ModelFiles(p, norm, config)
 
 
 def shipped_models(env_id: str, root: Path = PRETRAINED) -> list[ModelFiles]:
-    """The shipped controllers of an env id: ``agents/pretrained/<env_id>/<algo>/model.zip``."""
-    base = root / env_id
-    return [model_files(p) for p in sorted(base.glob("*/model.zip"))] if base.exists() else []
+    """The shipped controllers of an env id: ``<root>/<algo>/<env_id>_<n>/<env_id>.zip``."""
+    return [model_files(p) for algo in ALGOS for p in sorted(root.glob(f"{algo}/{env_id}_*/{env_id}.zip"))]
 
 
 def check_model(path, env) -> ModelFiles:

@@ -1,45 +1,61 @@
-"""Copy a trained run into ``agents/pretrained/<env_id>/<algo>/``: ``python -m agents.ship RUN_DIR [--final]``.
+"""Ship a trained run as a controller: ``python -m agents.ship RUN_DIR [--final] [--dest agents/pretrained]``.
 
-Ships the best model of the run (``--final``: the final one) with its observation normaliser and the run's
-``config.yml``, and writes ``record.yml``: the deterministic episode reward on one held-out road, which
-``tests/test_agents.py`` checks the shipped model reproduces.
+Copies the best model of a train.py run (``--final``: the final one) into rl-baselines3-zoo's layout,
+``<dest>/<algo>/<env_id>_1/<env_id>.zip`` with ``<env_id>/{args.yml, config.yml, vecnormalize.pkl, run.yml}``
+beside it, and writes ``<env_id>/record.yml``: the deterministic episode reward on one held-out road, which
+``tests/test_agents.py`` checks the shipped model reproduces. ``rl_zoo3.enjoy -f <dest>`` plays it.
 """
 
 from __future__ import annotations
 
 import argparse
 import shutil
+import sys
 from pathlib import Path
 
 import yaml
 
 from .controllers import ControllerSpec
 from .harness import HELD_OUT_SEED, Episode, run_episode
-from .models import PRETRAINED
+from .models import PRETRAINED, _read_yaml
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
 
 
+def run_params(run_dir: Path) -> tuple[dict, Path]:
+    """A run's args.yml and its ``<env_id>/`` folder; a clear error if ``run_dir`` is not a run."""
+    found = sorted(run_dir.glob("*/args.yml"))
+    if len(found) != 1:
+        raise FileNotFoundError(f"run_dir = {str(run_dir)!r} is not a train.py run (no <env_id>/args.yml in it)")
+    return _read_yaml(found[0]), found[0].parent
+
+
 def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED) -> Path:
+    """Ship ``run_dir`` under ``dest_root``; returns the shipped folder ``<dest_root>/<algo>/<env_id>_1``."""
     run_dir = Path(run_dir)
-    cfg_path = run_dir / "config.yml"
-    if not cfg_path.is_file():
-        raise FileNotFoundError(f"run_dir = {str(run_dir)!r} has no config.yml (not a train.py run)")
-    cfg = yaml.safe_load(cfg_path.read_text())
-    stem = "final_model" if final else "best_model"
-    dest = dest_root / cfg["env_id"] / cfg["algo"]
-    dest.mkdir(parents=True, exist_ok=True)
-    shutil.copy(run_dir / f"{stem}.zip", dest / "model.zip")
-    norm = run_dir / f"{stem}.vecnormalize.pkl"
-    if norm.exists():
-        shutil.copy(norm, dest / "model.vecnormalize.pkl")
-    cfg["shipped_from"] = {"run": run_dir.name, "model": stem}
-    (dest / "config.yml").write_text(yaml.safe_dump(cfg, sort_keys=False))
-    ep = Episode(cfg["env_id"], ControllerSpec.sb3(str(dest / "model.zip"), cfg["algo"]), **RECORD_ROAD)
+    args, params = run_params(run_dir)
+    env_id, algo = args["env"], args["algo"]
+    src_zip = run_dir / (f"{env_id}.zip" if final else "best_model.zip")
+    src_norm = params / "vecnormalize.pkl" if final else run_dir / "best_model.vecnormalize.pkl"
+    if not src_zip.is_file():
+        raise FileNotFoundError(f"{src_zip} does not exist")
+    dest = Path(dest_root) / algo / f"{env_id}_1"
+    if dest.exists():
+        shutil.rmtree(dest)
+    (dest / env_id).mkdir(parents=True)
+    shutil.copy(src_zip, dest / f"{env_id}.zip")
+    if src_norm.exists():
+        shutil.copy(src_norm, dest / env_id / "vecnormalize.pkl")
+    for name in ("args.yml", "config.yml"):
+        shutil.copy(params / name, dest / env_id / name)
+    run = _read_yaml(params / "run.yml") if (params / "run.yml").is_file() else {}
+    run["shipped_from"] = {"run": str(run_dir), "model": src_zip.name}
+    (dest / env_id / "run.yml").write_text(yaml.safe_dump(run, sort_keys=False))
+    ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD)
     rec = run_episode(ep)
     record = {**RECORD_ROAD, "episode_reward": rec.reward, "mean_power_w": rec.mean_power_w,
               "rms_body_accel_mps2": rec.rms_body_accel_mps2}
-    (dest / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
+    (dest / env_id / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return dest
 
 
@@ -47,9 +63,15 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir")
     ap.add_argument("--final", action="store_true", help="ship the final model instead of the best")
+    ap.add_argument("--dest", default=str(PRETRAINED), help="folder of shipped models (default agents/pretrained)")
     args = ap.parse_args(argv)
-    dest = ship(args.run_dir, args.final)
-    print(f"shipped {args.run_dir} -> {dest}: " + yaml.safe_dump(yaml.safe_load((dest / 'record.yml').read_text())))
+    try:
+        dest = ship(args.run_dir, args.final, Path(args.dest))
+    except FileNotFoundError as exc:
+        print(f"agents.ship: error: {exc}", file=sys.stderr)
+        return 2
+    env_id = dest.name.rsplit("_", 1)[0]
+    print(f"shipped {args.run_dir} -> {dest}: " + yaml.safe_dump(_read_yaml(dest / env_id / "record.yml")))
     return 0
 
 

@@ -1,17 +1,22 @@
 """Training SB3 PPO and SAC on the RHES envs (the logic behind ``train.py``).
 
-Hyperparameters come from ``agents/hyperparams/{algo}.yml``, keyed by env id with a ``default`` entry (the
-rl-baselines3-zoo convention): the env's entry is laid over ``default``, then the command line over both.
-A run directory holds:
+Hyperparameters come from ``agents/hyperparams/{algo}.yml`` in rl-baselines3-zoo's format (one entry per env
+id over a ``default`` anchor, YAML merge keys, only keys the zoo understands), with train.py's own settings in
+its ``train_py`` entry, which the zoo ignores: the vector env (``vec_env``: ``batched``, the default, or SB3's
+``dummy``/``subproc`` over single envs) and the periodic evaluation (``eval_freq``, ``eval_roads``). The
+command line goes over both. A run is written in the zoo's layout (``agents/models.py``),
+``<log_dir>/<algo>/<env_id>_<n>/``:
 
 - ``best_model.zip`` (+ ``best_model.vecnormalize.pkl``): the policy with the best mean reward in the
   periodic evaluation on fixed roads (``agents.harness.TRAIN_SEED`` seeds, deterministic policy);
-- ``final_model.zip`` (+ ``final_model.vecnormalize.pkl``): the policy at the end of training;
-- ``config.yml``: the resolved configuration (env id and kwargs, algorithm, hyperparameters, seed, versions);
-- ``evaluations.csv``: the periodic evaluations; ``tb/``: TensorBoard logs.
+- ``<env_id>.zip`` (+ ``<env_id>/vecnormalize.pkl``): the policy at the end of training;
+- ``<env_id>/args.yml``, ``<env_id>/config.yml``: the run's arguments and hyperparameters as the zoo writes
+  them; ``<env_id>/run.yml``: the whole resolved configuration (env id and kwargs, algorithm, hyperparameters,
+  seed, versions, wall time);
+- ``evaluations.csv``: the periodic evaluations (with the wall time); ``tb/``: TensorBoard logs.
 
-Observation normalisation (SB3's ``VecNormalize``, ``normalize: true``) is saved with every model; the
-observations are already scaled by physical ranges, and the running normaliser still helps PPO, whose
+Observation normalisation (SB3's ``VecNormalize``, ``normalize: {norm_obs: true}``) is saved with every model;
+the observations are already scaled by physical ranges, and the running normaliser still helps PPO, whose
 pressure and current entries sit far below 1 on smooth roads.
 """
 
@@ -23,6 +28,7 @@ import math
 import os
 import pickle
 import platform
+import re
 import time
 from pathlib import Path
 
@@ -30,28 +36,48 @@ import numpy as np
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
-# keys of a hyperparameter entry that are not arguments of the SB3 algorithm
-META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "eval_freq", "eval_roads", "vec_env")
+PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
+PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads")
+# keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
+META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize") + PROJECT_KEYS
 
 
-def load_hyperparams(algo: str, env_id: str) -> dict:
-    """The ``default`` entry of ``{algo}.yml`` with the ``env_id`` entry laid over it."""
+def _entry(table: dict, env_id: str, path) -> dict:
+    if env_id in table:
+        return copy.deepcopy(table[env_id] or {})
+    if "default" not in table:
+        raise ValueError(f"{path} has no entry for {env_id!r} and no 'default' entry")
+    return copy.deepcopy(table["default"] or {})
+
+
+def load_hyperparams(algo: str, env_id: str, conf_file=None) -> dict:
+    """The ``env_id`` entry of ``{algo}.yml`` (or of ``conf_file``; its ``default`` if it has none, as the zoo
+    reads it) with train.py's settings from the ``train_py`` entry beside it."""
     import yaml
 
     if algo not in ALGOS:
         raise ValueError(f"algo = {algo!r} is not valid; choose one of {ALGOS}")
-    path = HYPERPARAMS_DIR / f"{algo}.yml"
+    path = Path(conf_file) if conf_file else HYPERPARAMS_DIR / f"{algo}.yml"
+    if not path.is_file():
+        raise FileNotFoundError(f"conf_file = {str(path)!r} does not exist")
     with open(path) as f:
         table = yaml.safe_load(f) or {}
-    if "default" not in table:
-        raise ValueError(f"{path} has no 'default' entry")
-    out = copy.deepcopy(table["default"])
-    for k, v in (table.get(env_id) or {}).items():
-        if isinstance(v, dict) and isinstance(out.get(k), dict):
-            out[k] = {**out[k], **v}
-        else:
-            out[k] = v
+    out = _entry({k: v for k, v in table.items() if k != PROJECT_SECTION}, env_id, path)
+    out.update(_entry(table.get(PROJECT_SECTION) or {"default": {}}, env_id, f"{path}: {PROJECT_SECTION}"))
     return out
+
+
+def zoo_hyperparams(hp: dict) -> dict:
+    """The entries the zoo understands, sorted by key, as its ``config.yml`` holds them."""
+    return {k: hp[k] for k in sorted(hp) if k not in PROJECT_KEYS}
+
+
+def next_run_dir(log_dir, algo: str, env_id: str) -> Path:
+    """``<log_dir>/<algo>/<env_id>_<n>`` with n one past the highest there (the zoo's numbering)."""
+    base = Path(log_dir) / algo
+    pattern = re.compile(re.escape(env_id) + r"_(\d+)$")
+    ids = [int(m.group(1)) for d in base.glob(f"{env_id}_*") if (m := pattern.match(d.name))]
+    return base / f"{env_id}_{max(ids, default=0) + 1}"
 
 
 # Numeric hyperparameters and their valid ranges (an int flag for whole numbers): checked before a run starts,
@@ -188,19 +214,18 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress):
 
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
-          hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None) -> Path:
+          hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None,
+          conf_file=None) -> Path:
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring)."""
     import gymnasium as gym
     import torch
-    import yaml
     from stable_baselines3 import PPO, SAC
-    from stable_baselines3.common.env_util import make_vec_env
-    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecNormalize
+    from stable_baselines3.common.vec_env import VecNormalize
 
     import rhes_gym
 
     check_env_id(env_id)
-    hp = load_hyperparams(algo, env_id)
+    hp = load_hyperparams(algo, env_id, conf_file)
     hp.update(hyperparams or {})
     check_hyperparams(hp)
     n_envs = int(n_envs if n_envs is not None else hp.get("n_envs", 1))
@@ -208,13 +233,13 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     for name, v, lo in (("timesteps", timesteps, 1), ("n_envs", n_envs, 1), ("seed", seed, 0)):
         if v < lo:
             raise ValueError(f"{name} = {v!r} is outside its valid range [{lo}, inf)")
+    hp["n_envs"], hp["n_timesteps"] = n_envs, timesteps
     env_kwargs = dict(env_kwargs or {})
     gym.make(env_id, **env_kwargs).close()  # bad env kwargs fail here, before anything is written
-    run_dir = Path(log_dir) / (run_name or f"{env_id}_{algo}_s{seed}")
+    run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
-    vec_cls = SubprocVecEnv if hp.get("vec_env") == "subproc" and n_envs > 1 else DummyVecEnv
-    venv = make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=vec_cls)
+    venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"))
     normalize = hp.get("normalize", False)
     if normalize:
         norm_kw = normalize if isinstance(normalize, dict) else {}
@@ -234,31 +259,67 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     except (AssertionError, TypeError, ValueError) as exc:  # SB3's own checks of its arguments
         venv.close()
         raise ValueError(f"stable-baselines3 refused the {algo.upper()} hyperparameters {algo_kwargs}: {exc}") from None
-    run_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
+    params_dir = run_dir / env_id
+    params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
     eval_env = gym.make(env_id, **env_kwargs)
     roads = eval_roads(eval_env, int(hp.get("eval_roads", 8)))
     eval_freq = int(hp.get("eval_freq", max(timesteps // 10, 1)))
+    args = {"algo": algo, "env": env_id, "env_kwargs": env_kwargs, "seed": seed, "n_timesteps": timesteps,
+            "gym_packages": ["rhes_gym"], "log_folder": str(Path(log_dir)), "trained_by": "train.py"}
     config = {
-        "env_id": env_id, "algo": algo, "seed": seed, "timesteps": timesteps, "n_envs": n_envs,
+        "env_id": env_id, "algo": algo, "seed": seed, "conf_file": str(conf_file) if conf_file else None, "timesteps": timesteps, "n_envs": n_envs,
         "env_kwargs": env_kwargs, "hyperparams": hp, "eval_roads": [list(r) for r in roads],
         "eval_freq": eval_freq,
         "versions": {"rhes_gym": rhes_gym.__version__, "python": platform.python_version(),
                      "torch": str(torch.__version__), "stable_baselines3": _version("stable_baselines3")},
     }
-    with open(run_dir / "config.yml", "w") as f:
-        yaml.safe_dump(config, f, sort_keys=False)
+    _write_yaml(params_dir / "args.yml", args)
+    _write_yaml(params_dir / "config.yml", zoo_hyperparams(hp))
+    _write_yaml(params_dir / "run.yml", config)
     cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress)
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=cb, tb_log_name=algo)
-    save_model(model, model.get_vec_normalize_env(), run_dir / "final_model")
+    norm = model.get_vec_normalize_env()
+    model.save(str(run_dir / env_id))
+    if norm is not None:
+        with open(params_dir / "vecnormalize.pkl", "wb") as f:
+            pickle.dump(norm, f)
     config["wall_time_s"] = round(time.time() - t0, 1)
     config["best_eval_reward"] = cb.best
-    with open(run_dir / "config.yml", "w") as f:
-        yaml.safe_dump(config, f, sort_keys=False)
+    _write_yaml(params_dir / "run.yml", config)
     venv.close()
     eval_env.close()
     return run_dir
+
+
+def _write_yaml(path: Path, data: dict) -> None:
+    import yaml
+
+    path.write_text(yaml.safe_dump(data, sort_keys=False))
+
+
+VEC_ENVS = ("batched", "dummy", "subproc")
+
+
+def make_training_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict, kind: str = "batched"):
+    """The SB3 ``VecEnv`` of ``n_envs`` cars seeded ``seed + i``: ``batched`` is ``rhes_gym.vector``'s one
+    compiled call for all cars (``as_sb3``); ``dummy`` and ``subproc`` are SB3's own vector envs over single
+    envs (the set-up before the batched engine, kept for comparison: car i's episodes are the same in all three)."""
+    import gymnasium as gym
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
+
+    from rhes_gym.vector import as_sb3
+
+    if kind not in VEC_ENVS:
+        raise ValueError(f"vec_env = {kind!r} is not valid; choose one of {VEC_ENVS}")
+    if kind == "batched":
+        venv = VecMonitor(as_sb3(gym.make_vec(env_id, num_envs=n_envs, **env_kwargs)))
+        venv.seed(seed)
+        return venv
+    cls = SubprocVecEnv if kind == "subproc" and n_envs > 1 else DummyVecEnv
+    return make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=cls)
 
 
 def _version(module: str) -> str:

@@ -32,20 +32,34 @@ def trained(tmp_path_factory):
         proc = run("train.py", "--algo", algo, "--timesteps", "300", "--n-envs", "2", "--seed", "3", "--log-dir",
                    str(out), "--no-progress", "--road-classes", "C", "--hyperparams", *hp)
         assert proc.returncode == 0, proc.stderr[-3000:]
-        dirs[algo] = out / f"RHESSemiActive-v0_{algo}_s3"
+        dirs[algo] = out / algo / "RHESSemiActive-v0_1"  # the zoo's layout, numbered from 1
     return dirs
 
 
 @pytest.mark.parametrize("algo", ["ppo", "sac"])
-def test_train_writes_models_and_the_resolved_config(trained, algo):
+def test_train_writes_a_run_in_the_zoo_layout_with_the_resolved_config(trained, algo):
+    from agents.models import model_files
+    from agents.training import load_hyperparams
+
     d = trained[algo]
-    for name in ("best_model.zip", "final_model.zip", "final_model.vecnormalize.pkl", "config.yml", "evaluations.csv"):
+    for name in ("best_model.zip", "best_model.vecnormalize.pkl", "RHESSemiActive-v0.zip", "evaluations.csv",
+                 "RHESSemiActive-v0/vecnormalize.pkl", "RHESSemiActive-v0/args.yml",
+                 "RHESSemiActive-v0/config.yml", "RHESSemiActive-v0/run.yml"):
         assert (d / name).is_file(), name
     assert any((d / "tb").rglob("events.out.tfevents*"))
-    cfg = yaml.safe_load((d / "config.yml").read_text())
+    cfg = yaml.safe_load((d / "RHESSemiActive-v0" / "run.yml").read_text())
     assert cfg["algo"] == algo and cfg["env_id"] == "RHESSemiActive-v0" and cfg["seed"] == 3
     assert cfg["env_kwargs"] == {"road_classes": "C"} and cfg["n_envs"] == 2
-    assert cfg["hyperparams"]["eval_roads"] == 1 and cfg["hyperparams"]["gamma"] == 0.95  # from the yml
+    gamma = load_hyperparams(algo, "RHESSemiActive-v0")["gamma"]
+    assert cfg["hyperparams"]["eval_roads"] == 1 and cfg["hyperparams"]["gamma"] == gamma  # from the yml
+    args = yaml.safe_load((d / "RHESSemiActive-v0" / "args.yml").read_text())
+    assert (args["algo"], args["env"], args["env_kwargs"], args["seed"]) == (algo, "RHESSemiActive-v0", {"road_classes": "C"}, 3)
+    zoo = yaml.safe_load((d / "RHESSemiActive-v0" / "config.yml").read_text())
+    assert "eval_roads" not in zoo and "vec_env" not in zoo and zoo["n_envs"] == 2  # only the zoo's keys
+    for path, norm in ((d / "best_model.zip", "best_model.vecnormalize.pkl"), (d, "best_model.vecnormalize.pkl"),
+                       (d / "RHESSemiActive-v0.zip", "RHESSemiActive-v0/vecnormalize.pkl")):
+        files = model_files(path)
+        assert files.normaliser == d / norm and files.env_id == "RHESSemiActive-v0" and files.algo == algo
     rows = (d / "evaluations.csv").read_text().splitlines()
     assert len(rows) >= 2 and rows[0].startswith("mean_reward")
 
@@ -58,15 +72,20 @@ def test_train_rejects_bad_input_clearly(tmp_path):
     assert not any(tmp_path.iterdir())  # nothing written
 
 
-def test_hyperparams_are_keyed_by_env_id_over_a_default():
-    from agents.training import load_hyperparams
+def test_hyperparams_are_the_zoos_entries_with_train_pys_own_beside_them():
+    from agents.training import PROJECT_KEYS, PROJECT_SECTION, load_hyperparams
 
     for algo in ("ppo", "sac"):
         table = yaml.safe_load((ROOT / "agents" / "hyperparams" / f"{algo}.yml").read_text())
         assert "default" in table and "RHES-v0" in table and "RHESSemiActive-v0" in table
+        for env_id in ("RHES-v0", "RHESSemiActive-v0"):  # what the zoo reads: the entry itself, merged
+            assert table[env_id]["policy"] == "MlpPolicy" and "n_timesteps" in table[env_id]
+            assert not set(table[env_id]) & set(PROJECT_KEYS)
         hp = load_hyperparams(algo, "RHESSemiActive-v0")
         assert hp["policy"] == "MlpPolicy" and hp["normalize"]["norm_obs"] is True
-        assert load_hyperparams(algo, "SomeOther-v0") == table["default"]
+        assert set(PROJECT_KEYS) <= set(hp)
+        project = table[PROJECT_SECTION]["default"]
+        assert load_hyperparams(algo, "SomeOther-v0") == {**table["default"], **project}
     with pytest.raises(ValueError, match="algo = 'a2c' is not valid"):
         load_hyperparams("a2c", "RHES-v0")
 
@@ -78,7 +97,7 @@ def test_a_trained_model_is_scored_like_a_baseline(trained):
     import rhes_gym  # noqa: F401
     from agents.models import SB3Controller
 
-    ctrl = SB3Controller(str(trained["ppo"] / "final_model.zip"))
+    ctrl = SB3Controller(str(trained["ppo"] / "RHESSemiActive-v0.zip"))
     env = gym.make("RHESSemiActive-v0")
     obs, _ = env.reset(seed=0)
     action, state = ctrl.predict(obs, episode_start=np.array([True]), deterministic=True)
@@ -151,7 +170,7 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
     models = shipped_models(env_id)
     assert {m.algo for m in models} == {"ppo", "sac"}
     for files in models:
-        rec = yaml.safe_load((files.zip.parent / "record.yml").read_text())
+        rec = yaml.safe_load((files.params_dir / "record.yml").read_text())
         ep = Episode(env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"])
         assert run_episode(ep).reward == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), files.zip
 

@@ -196,7 +196,7 @@ def test_command_line_mistakes_end_in_one_clear_line(args, match, tmp_path):
 @pytest.fixture(scope="module")
 def broken_models(tmp_path_factory):
     d = tmp_path_factory.mktemp("models")
-    src = ROOT / "agents" / "pretrained" / "RHES-v0" / "ppo" / "model.zip"
+    src = ROOT / "agents" / "pretrained" / "ppo" / "RHES-v0_1" / "RHES-v0.zip"
     (d / "truncated.zip").write_bytes(src.read_bytes()[:20000])
     with zipfile.ZipFile(src) as z, zipfile.ZipFile(d / "junk.zip", "w") as out:
         for name in z.namelist():
@@ -213,7 +213,7 @@ def broken_models(tmp_path_factory):
     ],
 )
 def test_evaluate_refuses_a_model_it_cannot_score_before_any_work(env_id, model, match, broken_models, tmp_path):
-    path = broken_models / model if model else ROOT / "agents" / "pretrained" / "RHES-v0" / "sac" / "model.zip"
+    path = broken_models / model if model else ROOT / "agents" / "pretrained" / "sac" / "RHES-v0_1" / "RHES-v0.zip"
     proc = run("evaluate.py", "--env", env_id, "--model", str(path), "--seeds", "1", "--out", str(tmp_path),
                "--no-progress", timeout=300)
     assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
@@ -224,5 +224,5 @@ def test_a_sac_model_named_like_a_ppo_one_is_scored_as_sac(tmp_path):
     from agents.models import model_files
 
     p = tmp_path / "ppo_model.zip"
-    p.write_bytes((ROOT / "agents" / "pretrained" / "RHES-v0" / "sac" / "model.zip").read_bytes())
+    p.write_bytes((ROOT / "agents" / "pretrained" / "sac" / "RHES-v0_1" / "RHES-v0.zip").read_bytes())
     assert model_files(p).algo == "sac"

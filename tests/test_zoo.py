@@ -1,0 +1,49 @@
+"""rl-baselines3-zoo, unchanged, on this project's files: it trains on agents/hyperparams/<algo>.yml for both
+ids, plays every shipped model from agents/pretrained, and this project reads the zoo's runs back.
+
+Marked ``zoo``: needs the ``[zoo]`` extra (``pip install -e ".[zoo]"``); ``.ci/run`` runs these with it."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.zoo
+pytest.importorskip("rl_zoo3", reason="the [zoo] extra is not installed: pip install -e '.[zoo]'")
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+TINY = {"ppo": ["n_envs:2", "n_steps:64", "batch_size:64", "n_epochs:1"],
+        "sac": ["n_envs:1", "learning_starts:50", "batch_size:32"]}
+
+
+def zoo(*args, cwd):
+    proc = subprocess.run([sys.executable, "-m", *args], cwd=cwd, env=ENV, capture_output=True, text=True,
+                          timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-3000:]
+    return proc.stdout
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+@pytest.mark.parametrize("env_id", ["RHES-v0", "RHESSemiActive-v0"])
+def test_the_zoo_trains_on_our_hyperparameter_files_and_we_read_its_run(algo, env_id, tmp_path):
+    from agents.models import model_files
+
+    zoo("rl_zoo3.train", "--algo", algo, "--env", env_id, "--gym-packages", "rhes_gym", "--conf-file",
+        str(ROOT / "agents" / "hyperparams" / f"{algo}.yml"), "-n", "200", "--log-folder", str(tmp_path),
+        "--eval-freq", "-1", "-params", *TINY[algo], cwd=tmp_path)
+    run = tmp_path / algo / f"{env_id}_1"
+    files = model_files(run / f"{env_id}.zip")
+    assert (files.algo, files.env_id) == (algo, env_id)
+    assert files.normaliser == run / env_id / "vecnormalize.pkl"  # the zoo's normaliser, found by our reader
+
+
+@pytest.mark.parametrize("algo", ["ppo", "sac"])
+@pytest.mark.parametrize("env_id", ["RHES-v0", "RHESSemiActive-v0"])
+def test_the_zoo_plays_each_shipped_model(algo, env_id, tmp_path):
+    out = zoo("rl_zoo3.enjoy", "--algo", algo, "--env", env_id, "--gym-packages", "rhes_gym", "-f",
+              str(ROOT / "agents" / "pretrained"), "--no-render", "-n", "1100", cwd=tmp_path)
+    assert f"pretrained/{algo}/{env_id}_1/{env_id}.zip" in out and "Loading running average" in out
+    assert "Episode Length 1000" in out and "Mean reward" in out, out[-2000:]  # a whole episode played
