@@ -1,11 +1,15 @@
-"""Env steps per second and start-up time, fast solver against the reference, measured in the same run.
+"""Env steps per second in one run: Pendulum-v1, the single env, SyncVectorEnv, the batched env, the reference.
 
-    python benchmarks/env_speed.py [--env RHES-v0] [--steps 20000] [--ref-steps 200] [--repeats 3]
+    python benchmarks/env_speed.py [--seconds 3] [--repeats 3] [--no-startup] [--markdown PATH]
 
-Random actions every 10 ms through ``gym.make`` with its default wrappers (OrderEnforcing,
-PassiveEnvChecker, TimeLimit). Prints steps/s of the fast and the reference env and their ratio (best of
-``--repeats``), then the time a fresh process takes to make the env and take its first step: cold (empty
-numba cache) and with the compiled code cached.
+Every rate is random actions every 10 ms (``--fixed`` rows: a constant mid-range action), counted in env
+steps (car-steps for the vector envs) per second of wall time, the best of ``--repeats`` runs of about
+``--seconds`` each, all measured in this one run and given as a ratio to the single ``RHES-v0`` env. The
+single envs go through ``gym.make`` with its default wrappers (OrderEnforcing, PassiveEnvChecker, TimeLimit);
+the vector envs through ``gym.make_vec`` (``vectorization_mode="sync"`` for SyncVectorEnv). Then where the
+batched env's time goes (solver attempts per interval, the cost of one, the Python around the compiled call),
+and the time a fresh process takes to make the env and take its first step, with an empty numba cache (cold)
+and with the compiled code cached. ``--markdown PATH`` writes the tables for docs/PERFORMANCE.md.
 """
 
 from __future__ import annotations
@@ -22,20 +26,90 @@ import gymnasium as gym
 import numpy as np
 
 import rhes_gym  # noqa: F401
+from rhes_gym import engine as E
+from rhes_gym.solvers import fast as F
+
+CARS = (1, 8, 64, 256)
 
 
-def steps_per_second(env_id: str, solver: str, n_steps: int, seed: int = 0) -> float:
-    env = gym.make(env_id, solver=solver)
-    env.reset(seed=seed)
-    env.action_space.seed(seed)
-    actions = [env.action_space.sample() for _ in range(n_steps)]
-    env.step(actions[0])  # compile / warm caches outside the timing
-    t0 = time.perf_counter()
-    for a in actions:
-        _, _, term, trunc, _ = env.step(a)
+def _timed(step, n_per_call: int, seconds: float) -> float:
+    """Calls of ``step`` (each ``n_per_call`` env steps) for about ``seconds``: env steps per second."""
+    step()  # compiled code loaded, caches warm
+    calls, t0 = 0, time.perf_counter()
+    while True:
+        step()
+        calls += 1
+        if calls % 16 == 0 and time.perf_counter() - t0 > seconds:
+            break
+    return calls * n_per_call / (time.perf_counter() - t0)
+
+
+def single(env_id: str, seconds: float, fixed: bool = False, **kwargs) -> float:
+    env = gym.make(env_id, **kwargs)
+    env.reset(seed=0)
+    env.action_space.seed(0)
+    rng = np.random.default_rng(0)
+    low, high = env.action_space.low, env.action_space.high
+    mid = ((low + high) / 2).astype(env.action_space.dtype)
+    actions = [mid if fixed else rng.uniform(low, high).astype(env.action_space.dtype) for _ in range(4096)]
+    k = [0]
+
+    def step():
+        _, _, term, trunc, _ = env.step(actions[k[0] % 4096])
+        k[0] += 1
         if term or trunc:
             env.reset()
-    return n_steps / (time.perf_counter() - t0)
+
+    rate = _timed(step, 1, seconds)
+    env.close()
+    return rate
+
+
+def vector(env_id: str, n: int, seconds: float, **kwargs) -> float:
+    envs = gym.make_vec(env_id, num_envs=n, **kwargs)
+    envs.reset(seed=0)
+    rng = np.random.default_rng(0)
+    space = envs.action_space
+    actions = [rng.uniform(space.low, space.high).astype(space.dtype) for _ in range(64)]
+    k = [0]
+
+    def step():
+        envs.step(actions[k[0] % 64])
+        k[0] += 1
+
+    rate = _timed(step, n, seconds)
+    envs.close()
+    return rate
+
+
+def where_time_goes(env_id: str, n: int, threads: int, seconds: float) -> dict:
+    """The batched env's car-interval: solver attempts (accepted + rejected RODAS4 steps), the compiled call's
+    time per car-interval and per attempt, and the env's time around it (Python: actions, infos, resets)."""
+    envs = gym.make_vec(env_id, num_envs=n, num_threads=threads).unwrapped
+    envs.reset(seed=0)
+    rng = np.random.default_rng(0)
+    space = envs.action_space
+    actions = rng.uniform(space.low, space.high, size=(64,) + space.shape).astype(space.dtype)
+    for a in actions[:4]:
+        envs.step(a)
+    cars = envs.cars
+    envs._set_threads()
+    mapped = np.clip(actions.astype(float), -1.0, 1.0)
+    before = cars.ST[:, F.ST_STEPS] + cars.ST[:, F.ST_REJECTED]
+    moving = cars.all_cars
+    calls, t0 = 0, time.perf_counter()
+    while time.perf_counter() - t0 < seconds:
+        live = moving[cars.SC[:, E.SC_DONE] == 0.0]  # the kernel alone: cars at their episode's end drop out
+        if live.size < n // 2:
+            break
+        cars.step(live, mapped[calls % 64])
+        calls += live.size
+    kernel_s = time.perf_counter() - t0
+    attempts = float(np.sum(cars.ST[:, F.ST_STEPS] + cars.ST[:, F.ST_REJECTED] - before))
+    env_rate = vector(env_id, n, seconds, num_threads=threads)
+    kernel_us = kernel_s / calls * 1e6
+    return {"attempts": attempts / calls, "kernel_us": kernel_us, "attempt_us": kernel_s * 1e6 / attempts,
+            "env_us": 1e6 / env_rate, "python_us": 1e6 / env_rate - kernel_us, "threads": threads}
 
 
 FIRST_STEP = (
@@ -52,30 +126,76 @@ def first_step_seconds(env_id: str, cache_dir: str) -> float:
     return float(out.stdout.strip().splitlines()[-1])
 
 
-def main() -> None:
+def main(argv=None) -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--env", default="RHES-v0")
-    ap.add_argument("--steps", type=int, default=20_000, help="fast-env steps per repeat")
-    ap.add_argument("--ref-steps", type=int, default=200, help="reference-env steps per repeat")
-    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--seconds", type=float, default=3.0, help="wall time of one measurement [s]")
+    ap.add_argument("--repeats", type=int, default=3, help="measurements per row; the best is kept")
     ap.add_argument("--no-startup", action="store_true", help="skip the fresh-process start-up timings")
-    args = ap.parse_args()
+    ap.add_argument("--markdown", default=None, metavar="PATH", help="write the tables as markdown here")
+    args = ap.parse_args(argv)
+    import numba
 
-    print(f"machine: {platform.machine()}, {os.cpu_count()} cores, python {platform.python_version()}, "
-          f"numpy {np.__version__}")
-    fast = max(steps_per_second(args.env, "fast", args.steps, seed=r) for r in range(args.repeats))
-    ref = max(steps_per_second(args.env, "reference", args.ref_steps, seed=r) for r in range(args.repeats))
-    print(f"{args.env}, random actions, 10 ms control interval, gym.make default wrappers:")
-    print(f"  fast solver      {fast:10.0f} steps/s")
-    print(f"  reference solver {ref:10.1f} steps/s")
-    print(f"  ratio            {fast / ref:10.0f} x")
+    cores = os.cpu_count()
+    machine = (f"{platform.machine()}, {cores} cores, python {platform.python_version()}, numpy {np.__version__}, "
+               f"numba {numba.__version__}, gymnasium {gym.__version__}")
+    print(f"machine: {machine}")
+
+    def best(fn, *a, **kw):
+        return max(fn(*a, **kw) for _ in range(args.repeats))
+
+    rows = []  # (what, env steps/s)
+    sec = args.seconds
+    rows.append(("Pendulum-v1, gym.make", best(single, "Pendulum-v1", sec)))
+    base = best(single, args.env, sec)
+    rows.append((f"{args.env}, gym.make, random actions", base))
+    rows.append((f"{args.env}, gym.make, fixed action", best(single, args.env, sec, fixed=True)))
+    rows.append(("RHESSemiActive-v0, gym.make, random actions", best(single, "RHESSemiActive-v0", sec)))
+    rows.append((f"{args.env}, SyncVectorEnv, 8 envs", best(vector, args.env, 8, sec, vectorization_mode="sync")))
+    for n in CARS:
+        for threads in (1, 2):
+            if threads <= numba.config.NUMBA_NUM_THREADS:
+                rows.append((f"{args.env}, batched, {n} car{'s' * (n > 1)}, {threads} thread{'s' * (threads > 1)}",
+                             best(vector, args.env, n, sec, num_threads=threads)))
+    rows.append((f"{args.env}, gym.make, reference solver", best(single, args.env, sec / 3, solver="reference")))
+    width = max(len(r[0]) for r in rows)
+    print(f"\n{'':{width}s} {'steps/s':>10s} {'x single':>9s}")
+    for what, rate in rows:
+        print(f"{what:{width}s} {rate:10.0f} {rate / base:9.3g}")
+
+    threads = min(2, numba.config.NUMBA_NUM_THREADS)
+    parts = where_time_goes(args.env, 64, threads, sec)
+    print(f"\nwhere a car-interval's time goes ({args.env}, batched, 64 cars, {threads} threads, random actions):")
+    print(f"  solver attempts per 10 ms interval   {parts['attempts']:7.2f}  (accepted + rejected RODAS4 steps)")
+    print(f"  compiled call per car-interval       {parts['kernel_us']:7.2f} us")
+    print(f"    per attempt                        {parts['attempt_us']:7.2f} us  (wall time over {threads} threads)")
+    print(f"  env step per car-interval            {parts['env_us']:7.2f} us")
+    print(f"    Python around the call             {parts['python_us']:7.2f} us")
+    startup = None
     if not args.no_startup:
         with tempfile.TemporaryDirectory() as cache:
-            cold = first_step_seconds(args.env, cache)
-            warm = first_step_seconds(args.env, cache)
-        print("fresh process, make the env and take its first step:")
-        print(f"  cold (empty numba cache)  {cold:6.1f} s")
-        print(f"  compiled code cached      {warm:6.1f} s")
+            startup = (first_step_seconds(args.env, cache), first_step_seconds(args.env, cache))
+        print("\nfresh process, make the env and take its first step:")
+        print(f"  cold (empty numba cache)  {startup[0]:6.1f} s")
+        print(f"  compiled code cached      {startup[1]:6.1f} s")
+    if args.markdown:
+        write_markdown(args.markdown, machine, rows, base, parts, startup, argv)
+
+
+def write_markdown(path, machine, rows, base, parts, startup, argv) -> None:
+    command = "python benchmarks/env_speed.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    lines = [f"Measured {time.strftime('%Y-%m-%d')} by `{command.strip()}` on {machine}.", "",
+             "| env | steps/s | x single env |", "|---|---:|---:|"]
+    lines += [f"| {what} | {rate:,.0f} | {rate / base:.3g} |" for what, rate in rows]
+    lines += ["", f"Where a car-interval's time goes (batched, 64 cars, {parts['threads']} threads): "
+              f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the compiled "
+              f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it."]
+    if startup:
+        lines += ["", f"Fresh process to the first step: {startup[0]:.1f} s with an empty numba cache, "
+                  f"{startup[1]:.1f} s with the compiled code cached."]
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print(f"\nwrote {path}")
 
 
 if __name__ == "__main__":
