@@ -1,0 +1,44 @@
+"""RLlib on the module-qualified id with the batched env as each env runner's vector env (examples/rllib_ppo.py
+on a tiny budget), and the physical metrics its callback logs.
+
+Marked ``rllib``: needs the ``[rllib]`` extra, whose gymnasium pin (1.2.2) differs from the main environment's;
+``.ci/run`` runs these in a second virtual environment."""
+
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.rllib
+pytest.importorskip("ray.rllib", reason="the [rllib] extra is not installed: pip install -e '.[rllib]'")
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def test_the_rllib_example_trains_ppo_on_batched_env_runners():
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "RAY_DEDUP_LOGS": "0"}
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / "rllib_ppo.py"), "--iterations", "8",
+                           "--env-runners", "2", "--envs-per-runner", "4", "--episode-length", "20"],
+                          cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-4000:]
+    rows = [line.split() for line in proc.stdout.splitlines() if line.strip() and line.split()[0].isdigit()]
+    assert len(rows) == 8 and int(float(rows[-1][1])) == 8 * 2 * 4 * 64  # every env runner's cars stepped
+    logged = [r for r in rows if r[4] != "nan"]
+    assert logged, proc.stdout  # 200-step episodes ended and the callback logged them
+    power, ride = float(logged[-1][4]), float(logged[-1][5])
+    assert 0.0 < power < 200.0 and 1.0 < ride < 10.0  # RHES-v0 on A-D at 10 m/s: watts, and a stiff ride
+
+
+def test_the_batched_env_is_what_the_env_runners_get():
+    import gymnasium as gym
+
+    from rhes_gym.vector import RHESVectorEnv
+
+    envs = gym.make_vec("rhes_gym:RHES-v0", num_envs=3, vectorization_mode="vector_entry_point", num_threads=1)
+    assert isinstance(envs.unwrapped, RHESVectorEnv)
+    assert envs.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP  # RLlib's expectation
+    obs, _ = envs.reset(seed=0)
+    assert obs.shape == (3, 13) and math.isfinite(float(obs.sum()))
