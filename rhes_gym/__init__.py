@@ -4,6 +4,8 @@ Gymnasium environment.
 Public names: ``RHESParams`` (and its subsystems), ``Road``, ``simulate``, ``Trajectory``.
 """
 
+__version__ = "0.2.0"  # the one place the version is written (pyproject.toml reads it; CHANGELOG.md, CITATION.cff)
+
 from ._jitcache import ensure_consistent_cache
 
 ensure_consistent_cache()
@@ -15,7 +17,6 @@ from .env import MAX_EPISODE_STEPS, RHESEnv  # noqa: E402
 
 from gymnasium.envs.registration import register  # noqa: E402
 
-__version__ = "0.1.0"
 
 # RHES-v0: the paper's system (Table 3, 20 bar pre-charge), electrical load as the action.
 register(id="RHES-v0", entry_point="rhes_gym.env:RHESEnv", vector_entry_point="rhes_gym.vector:make",

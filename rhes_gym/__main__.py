@@ -49,13 +49,14 @@ def cmd_simulate(args) -> int:
         accumulator__v0=args.accumulator * LITRE,
         accumulator__p_precharge=args.precharge * BAR,
     )
-    road = Road.iso8608(args.road, args.length, seed=args.seed)
+    road = Road.from_csv(args.profile) if args.profile else Road.iso8608(args.road, args.length, seed=args.seed)
     tr = simulate(
         params, road, speed=args.speed, load=args.load, duration=args.duration, damper=args.damper,
         solver=args.solver, bypass=args.bypass, progress=not args.quiet,
     )
     summary = tr.summary()
-    print(f"RHES {args.damper} on ISO class {args.road}, {args.length:g} m at {args.speed:g} m/s, "
+    where = f"profile {args.profile} ({road.length:g} m)" if args.profile else f"ISO class {args.road}, {args.length:g} m"
+    print(f"RHES {args.damper} on {where} at {args.speed:g} m/s, "
           f"load {args.load:g} ohm, {args.solver} solver ({tr.wall_time_s:.2f} s wall)")
     print(_table([(k, f"{v:.6g}") for k, v in summary.items()], ("summary", "value")))
     print()
@@ -63,7 +64,7 @@ def cmd_simulate(args) -> int:
     if args.plot:
         from .render import four_panel
 
-        four_panel(tr, title=f"class {args.road}, {args.speed:g} m/s, {args.load:g} ohm", path=args.plot)
+        four_panel(tr, title=f"{where}, {args.speed:g} m/s, {args.load:g} ohm", path=args.plot)
         print(f"\nfigure written to {args.plot}")
     if args.json:
         with open(args.json, "w") as fh:
@@ -144,11 +145,14 @@ def main(argv=None) -> int:
     s.add_argument("--road", default="C", help="ISO 8608 class A-H (default C)")
     s.add_argument("--length", type=float, default=100.0, help="road length [m] (default 100)")
     s.add_argument("--seed", type=int, default=0, help="road seed (default 0)")
+    s.add_argument("--profile", default=None, metavar="CSV",
+                   help="a measured road instead: a CSV of position [m] and height [m] columns (Road.from_csv)")
     s.add_argument("--speed", type=float, default=10.0, help="vehicle speed [m/s] (default 10)")
     s.add_argument("--load", type=_load, default=20.0, help="electrical load [ohm], or 'inf' (default 20)")
     s.add_argument("--duration", type=float, default=None, help="simulated time [s] (default: the whole road)")
     s.add_argument("--damper", choices=("rhes", "passive"), default="rhes")
-    s.add_argument("--solver", choices=("reference", "fast"), default="fast")
+    s.add_argument("--solver", choices=("reference", "fast"), default="fast",
+                   help="fast: compiled RODAS4 within its accuracy budget (default); reference: scipy Radau, rtol 1e-9")
     s.add_argument("--displacement", type=float, default=5.7, help="motor displacement [cc/rev] (default 5.7)")
     s.add_argument("--accumulator", type=float, default=0.63, help="accumulator capacity [L] (default 0.63)")
     s.add_argument("--precharge", type=float, default=20.0, help="accumulator pre-charge [bar abs] (default 20)")
@@ -174,7 +178,7 @@ def main(argv=None) -> int:
     pc = sub.add_parser("precharge", help="beyond the paper: pre-charge 1.5-20 bar against ride and harvest")
     pc.add_argument("--jobs", type=int, default=2)
     pc.add_argument("--duration", type=float, default=None)
-    pc.add_argument("--solver", choices=("reference", "fast"), default="fast")
+    pc.add_argument("--solver", choices=("reference", "fast"), default="fast", help="(default fast)")
     pc.set_defaults(func=cmd_precharge)
 
     args = parser.parse_args(argv)

@@ -30,6 +30,14 @@ DEFAULT_DX = 0.004  # [m] target spacing of the simulator's Hermite table
 MAX_TABLE_POINTS = 2**23  # the work limit of a road's tables: about 33 km at DEFAULT_DX (200 MiB)
 
 
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
+
+
 def iso_phi0(road_class: str) -> float:
     """Phi(Omega_0) [m^3] of an ISO 8608 class: the geometric mean of Table 1 (4^i x 1e-6 m^3)."""
     if not isinstance(road_class, str) or len(road_class) != 1 or road_class.upper() not in ISO_CLASSES:
@@ -211,6 +219,32 @@ class Road:
             raise ValueError(f"z must lie within [-1, 1] m, got {np.abs(z).max()!r} m")
         slope = PchipInterpolator(x, z).derivative()(x)
         return cls(x.copy(), z.copy(), np.asarray(slope, dtype=float), "profile")
+
+    @classmethod
+    def from_csv(cls, path, x_column: int = 0, z_column: int = 1, unit: float = 1.0) -> "Road":
+        """A measured profile from a CSV file: position and height columns (in metres, or in ``unit`` metres:
+        1e-3 for millimetres), comma- or whitespace-separated, one header line allowed, ``#`` comments."""
+        import os
+
+        if not os.path.isfile(path):
+            raise ValueError(f"profile = {str(path)!r} does not exist")
+        with open(path) as f:
+            lines = [ln.split("#", 1)[0].strip() for ln in f]
+        rows = [ln.replace(",", " ").split() for ln in lines if ln]
+        if rows and not _is_number(rows[0][0]):
+            rows = rows[1:]  # a header
+        x, z = [], []
+        for k, row in enumerate(rows):
+            try:
+                x.append(float(row[x_column]) * unit)
+                z.append(float(row[z_column]) * unit)
+            except (IndexError, ValueError):
+                raise ValueError(f"profile {str(path)!r}: data row {k + 1} = {' '.join(row)!r} does not hold numbers "
+                                 f"in columns {x_column} and {z_column}") from None
+        try:
+            return cls.from_profile(x, z)
+        except ValueError as exc:
+            raise ValueError(f"profile {str(path)!r}: {exc}") from None
 
     @classmethod
     def flat(cls, length: float = 100.0) -> "Road":

@@ -227,7 +227,7 @@ def simulate(
     load=20.0,
     duration: float | None = None,
     damper: str = "rhes",
-    solver: str = "reference",
+    solver: str = "fast",
     valve=1.0,
     bypass=0.0,
     control_interval: float = 0.01,
@@ -244,7 +244,8 @@ def simulate(
         load: electrical load R_L [ohm] in (0, 1e6], ``math.inf`` for an open circuit, or a callable t -> ohm.
         duration: simulated time [s]; None drives the whole road.
         damper: ``"rhes"`` or ``"passive"`` (the conventional damper c of Table 2; hydraulics frozen).
-        solver: ``"reference"`` (scipy Radau, tight) or ``"fast"`` (compiled RODAS4, the env's).
+        solver: ``"fast"`` (compiled RODAS4, the env's, within the accuracy budget of ``rhes_gym.accuracy``;
+            the default) or ``"reference"`` (scipy Radau at rtol 1e-9, the yardstick: about 50 s per 10 s).
         valve: accumulator-port valve opening in [0, 1] (1 = the paper's open port), or a callable.
         bypass: bypass-valve opening in [0, 1] (0 = the paper's system), or a callable.
         control_interval: how often callables are sampled [s]; a whole multiple of ``sample_interval``.
