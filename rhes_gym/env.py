@@ -138,7 +138,7 @@ class RHESEnv(gym.Env):
     - v0: initial release.
     """
 
-    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 25}
+    metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
 
     def __init__(
         self,
@@ -215,6 +215,9 @@ class RHESEnv(gym.Env):
         self.speed = self.speed_range[0]
         self._history = None
         self._fig = None
+        self._live = None
+        # one frame per control step: a video recorded at render_fps plays in real time
+        self.metadata = {**self.metadata, "render_fps": round(1.0 / self.dt)}
 
     def _road_work(self) -> tuple[float, int]:
         """The longest road an episode drives [m] and how many tables it draws (a mixed road: one a class)."""
@@ -465,14 +468,19 @@ class RHESEnv(gym.Env):
 
     # ------------------------------------------------------------------------------------------- rendering
     def render(self):
+        """``rgb_array``: the frame (an H x W x 3 uint8 array). ``human``: the frame in a live window in real
+        time, frames skipped to keep pace (``render.LiveWindow``); one warning and no window without a display."""
         if self.render_mode is None:
             gym.logger.warn("render() called without a render_mode; pass render_mode='rgb_array' or 'human'")
             return None
-        from .render import env_frame
+        from .render import LiveWindow, env_frame
 
-        frame, self._fig = env_frame(self, self._fig)
         if self.render_mode == "rgb_array":
+            frame, self._fig = env_frame(self, self._fig)
             return frame
+        if self._live is None:
+            self._live = LiveWindow(self.dt)
+        self._live.show(lambda fig: env_frame(self, fig), self.state[1])
         return None
 
     def close(self):
@@ -481,10 +489,13 @@ class RHESEnv(gym.Env):
 
             plt.close(self._fig)
             self._fig = None
+        if self._live is not None:
+            self._live.close()
+            self._live = None
 
     def __getstate__(self):
         state = self.__dict__.copy()
-        state["_fig"] = None
+        state["_fig"] = state["_live"] = None
         return state
 
 

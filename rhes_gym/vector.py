@@ -69,7 +69,7 @@ class RHESVectorEnv(VectorEnv):
         self.render_car = V.integer("render_car", render_car, 0, n - 1)
         self.max_episode_steps = None if max_episode_steps is None else V.integer("max_episode_steps",
                                                                                    max_episode_steps, 1)
-        self.metadata = {**self.metadata, "autoreset_mode": autoreset_mode}
+        self.metadata = {**self.metadata, "autoreset_mode": autoreset_mode, "render_fps": round(1.0 / self.proto.dt)}
         self.render_mode = kwargs.get("render_mode")
         self.single_observation_space = self.proto.observation_space
         self.single_action_space = self.proto.action_space
