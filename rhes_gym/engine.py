@@ -24,7 +24,7 @@ from numba import njit, prange
 
 from . import model as M
 from .rewards import N_SPEC, S_PEN, combine_kernel, terms_kernel
-from .road import road_inputs
+from .road import hermite, road_inputs
 from .solvers import fast as F
 
 NS, NQ = M.N_STATE, M.N_QUAD
@@ -52,12 +52,15 @@ CF_DT, CF_RTOL, CF_HMAX, CF_LO, CF_HI, CF_ACT_POWER, CF_PMAX, CF_CLIP, CF_SPEED_
 CF_SPEC = 9  # + the N_SPEC slots of rewards.RewardSpec.as_vector
 CF_SCALE = CF_SPEC + N_SPEC  # + k: the scale of the k-th observed sensor
 N_SENSORS = 11  # rhes_gym.env.FULL_SENSORS
-N_CFG = CF_SCALE + N_SENSORS
+CF_PREV_DIST = CF_SCALE + N_SENSORS  # [m] how far the road preview reaches ahead of the wheel
+CF_PREV_SCALE = CF_PREV_DIST + 1  # [m] the preview heights' scale
+N_CFG = CF_PREV_SCALE + 1
 # Shared int settings (ICFG): the action's inputs (0 load, 1 valve, 2 bypass) and the observed sensors
 IC_NACT, IC_NSENS, IC_VALVE_ACT, IC_BYPASS_ACT = range(4)
 IC_ACT = 4  # + j, 3 slots
 IC_SENS = IC_ACT + 3  # + k, N_SENSORS slots
-N_ICFG = IC_SENS + N_SENSORS
+IC_NPREV = IC_SENS + N_SENSORS  # points of the road preview (0: none)
+N_ICFG = IC_NPREV + 1
 
 
 @njit(cache=True, error_model="numpy")
@@ -79,8 +82,10 @@ def apply_action(i, A, CMD, LAST, CFG, ICFG):
 @njit(cache=True, error_model="numpy")
 def observe(i, X, CMD, LAST, SC, P, knots, z, dz, CFG, ICFG, OBS, ES):
     """Car i's physical outputs (``model.outputs``, into its ES_OUT scratch) and its observation row: the chosen
-    sensors over their scales, the last action, the speed; clipped to +-CF_CLIP (NaN, only outside the
-    model's validity where the step terminates, maps to +CF_CLIP)."""
+    sensors over their scales, the last action, the speed, and the road preview (the heights of the road's
+    own table at IC_NPREV points evenly up to CF_PREV_DIST ahead of the wheel, relative to the height under
+    it, over CF_PREV_SCALE; held at the table's last height beyond its end); clipped to +-CF_CLIP (NaN, only
+    outside the model's validity where the step terminates, maps to +CF_CLIP)."""
     x, speed = X[i], SC[i, SC_SPEED]
     u, out = ES[i, ES_U : ES_U + M.N_INPUT], ES[i, ES_OUT : ES_OUT + M.N_OUT]
     u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], speed)
@@ -97,7 +102,15 @@ def observe(i, X, CMD, LAST, SC, P, knots, z, dz, CFG, ICFG, OBS, ES):
     for j in range(na):
         obs[n + j] = LAST[i, j]
     obs[n + na] = speed / CFG[CF_SPEED_SCALE]
-    for k in range(n + na + 1):
+    npv = ICFG[IC_NPREV]
+    if npv > 0:
+        x_wheel = SC[i, SC_XSTART] + speed * SC[i, SC_T]
+        x_last = knots[knots.size - 1]
+        for k in range(npv):
+            xq = x_wheel + CFG[CF_PREV_DIST] * (k + 1) / npv
+            h = hermite(xq if xq < x_last else x_last, knots, z, dz)[0]
+            obs[n + na + 1 + k] = (h - u[M.U_W]) / CFG[CF_PREV_SCALE]
+    for k in range(n + na + 1 + npv):
         v = obs[k]
         if not (v <= clip):  # also NaN
             obs[k] = clip

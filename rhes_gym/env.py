@@ -4,6 +4,7 @@ reward's terms and their combination in ``rewards``."""
 
 from __future__ import annotations
 
+import collections
 import math
 from typing import NamedTuple
 
@@ -120,6 +121,20 @@ class RHESEnv(gym.Env):
     rest-start transient is not scored. ``reset(options={"road_class": "C", "speed": 12.0, "road": road})``
     fixes the road class, the speed, or the whole road (a ``Road``, a measured profile included).
 
+    ## Research features (each off by default)
+    - ``randomize={"subsystem__field": (low, high), ...}``: every episode draws each named parameter of
+      ``RHESParams`` uniformly in its range from ``self.np_random`` (after the road and the speed, so the
+      roads of a seed are those without it), for example ``{"car__m_s": (300, 450), "car__k_t": (160e3,
+      200e3), "generator__k_g": (0.25, 0.35), "motor__displacement": (5e-6, 8e-6)}``; the drawn values are in
+      ``info["randomized"]`` at reset and the car in ``env.unwrapped.episode_params``. Unknown fields and
+      values outside a field's valid range are refused at construction.
+    - ``preview=(distance, points)``: ``points`` road heights evenly spaced up to ``distance`` metres ahead
+      of the wheel, relative to the height under it, in centimetres, appended to the observation
+      (``preview_<d>m``): exact, from the same road table the simulator drives (held at its last height past
+      the road's end). Generated roads are made ``distance`` longer so that the preview is real to the end.
+    - ``obs_delay=d``: the sensor entries are those of ``d`` control steps before (the first ``d`` after a
+      reset repeat the reset's reading); the last action and the speed are not delayed.
+
     ## Episode End
     Truncated when the road ends (``episode_length`` metres after the warm-up, at any speed). Terminated on a
     hard end-stop impact (penetration beyond ``QuarterCar.hard_penetration``) or when the state leaves the
@@ -132,10 +147,12 @@ class RHESEnv(gym.Env):
     (m), ``mixed_segment`` (m), ``control_interval`` (s), ``power_weight``, ``comfort_weight``,
     ``travel_weight``, ``end_stop_penalty``, ``reward_mode``, ``comfort_limit``, ``constraint_penalty``,
     ``sensors``, ``obs_noise``, ``actuation_power`` (W per valve at full opening), ``damper`` ("rhes" or
-    "passive", the comfort reference), ``solver`` and ``rtol``, ``render_mode``.
+    "passive", the comfort reference), ``solver`` and ``rtol``, ``render_mode``, ``randomize``, ``preview``
+    (m, points), ``obs_delay`` (control steps).
 
     ## Version History
-    - v0: initial release.
+    - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0 (off by default: the
+      episodes of v0 are unchanged).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
@@ -169,6 +186,9 @@ class RHESEnv(gym.Env):
         solver: str = "fast",
         rtol: float | None = None,
         render_mode: str | None = None,
+        randomize: dict | None = None,
+        preview=None,
+        obs_delay: int = 0,
     ):
         # Validate every argument before anything is built: a refused value leaves no half-made env.
         if params is not None and not isinstance(params, RHESParams):
@@ -192,6 +212,9 @@ class RHESEnv(gym.Env):
         self.warmup_distance = V.number("warmup_distance", warmup_distance, 0.0, 1e4, "m")
         self.mixed_segment = V.number("mixed_segment", mixed_segment, 5.0, 1e4, "m")
         self.dt = V.number("control_interval", control_interval, 1e-3, 0.1, "s")
+        self.obs_delay = V.integer("obs_delay", obs_delay, 0, MAX_OBS_DELAY)
+        self.preview = check_preview(preview)
+        self.randomize = check_randomize(self.params, randomize)
         length, copies = self._road_work()
         check_table_work("episode_length", self.episode_length, "m", length, DEFAULT_DX, copies)
         self.reward_spec = RewardSpec(power_weight, comfort_weight, travel_weight, end_stop_penalty, reward_mode,
@@ -221,7 +244,7 @@ class RHESEnv(gym.Env):
 
     def _road_work(self) -> tuple[float, int]:
         """The longest road an episode drives [m] and how many tables it draws (a mixed road: one a class)."""
-        length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt
+        length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt + self.preview[0]
         n_mixed = len({c for c in self.road_classes if c != "mixed"} or set(MIXED_CLASSES))
         return length, n_mixed if "mixed" in self.road_classes else 1
 
@@ -232,6 +255,8 @@ class RHESEnv(gym.Env):
     def _init_spaces(self):
         names = [n for n, _, _ in FULL_SENSORS] if self.sensors == "full" else list(CAR_SENSORS)
         self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
+        dist, n_prev = self.preview
+        self.observation_names += [f"preview_{dist * (k + 1) / n_prev:g}m" for k in range(n_prev)]
         n_act = len(self.action_inputs)
         self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
         n_obs = len(self.observation_names)
@@ -255,6 +280,7 @@ class RHESEnv(gym.Env):
         for k, name in enumerate(self._sensor_names):
             icfg[E.IC_SENS + k] = full.index(name)
             cfg[E.CF_SCALE + k] = SENSOR_SCALE[name]
+        cfg[E.CF_PREV_DIST], cfg[E.CF_PREV_SCALE], icfg[E.IC_NPREV] = self.preview[0], PREVIEW_SCALE, self.preview[1]
         return cfg, icfg
 
     def _cars(self) -> E.Cars:
@@ -311,21 +337,27 @@ class RHESEnv(gym.Env):
             road_class = road.road_class or road.kind
         else:
             road_class = options.get("road_class") or self.road_classes[int(rng.integers(len(self.road_classes)))]
-            road = self._make_road(road_class, self.warmup_distance + self.episode_length + 2.0 * speed * self.dt, rng)
+            length = self.warmup_distance + self.episode_length + 2.0 * speed * self.dt + self.preview[0]
+            road = self._make_road(road_class, length, rng)
         # the episode ends when the car reaches the end of the road, or episode_length after the warm-up
         x_end = min(road.x_start + road.length - speed * self.dt * 1.0001,
                     road.x_start + self.warmup_distance + self.episode_length)
-        return Episode(speed, road, road_class, self._normalisers(road, speed, options, x_end), x_end)
+        params, drawn = self.params, None
+        if self.randomize:  # after the road and speed: without randomize the draws are those of before
+            drawn = {k: float(rng.uniform(lo, hi)) for k, (lo, hi) in self.randomize.items()}
+            params = self.params.replace(**drawn)
+        norm = self._normalisers(road, speed, options, x_end, params)
+        return Episode(speed, road, road_class, norm, x_end, params if drawn else None, drawn)
 
-    def _normalisers(self, road: Road, speed: float, options: dict, x_end: float) -> Normalisers:
+    def _normalisers(self, road: Road, speed: float, options: dict, x_end: float, params) -> Normalisers:
         """The reward's reference pair for this road (``rewards.Normalisers``): given as a reset option, the
         analytic one of an ISO or mixed road, or, for a measured profile, its passive run."""
         if "normalisers" in options:
-            return Normalisers.given(options["normalisers"], speed, self.params.car)
+            return Normalisers.given(options["normalisers"], speed, params.car)
         _, t_w = self.warmup_schedule(speed)
         steps = max(1, int(math.floor((x_end - road.x_start - self.warmup_distance) / (speed * self.dt) + 1e-9)) + 1)
         try:
-            return Normalisers.for_road(road, speed, self.params, t_w, t_w + steps * self.dt, steps)
+            return Normalisers.for_road(road, speed, params, t_w, t_w + steps * self.dt, steps)
         except NoNormaliser as exc:
             raise ValueError(f"options['road']: {exc}; score it against an ISO class with reset(options={{'road': "
                              "road, 'normalisers': 'C'}) or give the pair, {'road_power_w': P, "
@@ -335,6 +367,8 @@ class RHESEnv(gym.Env):
         """Put car ``i`` of ``cars`` at rest at the start of episode ``ep`` with the held inputs."""
         cars.set_road(i, ep.road)
         r = ep.road
+        if params_row is None and ep.params is not None:  # a randomised car: its own parameter row
+            params_row = M.pack(ep.params, self.damper)
         p = self._p if params_row is None else params_row
         w0 = road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
         x0 = M.rest_state(p, w0, valve=self.valve, bypass=self.bypass)
@@ -365,7 +399,10 @@ class RHESEnv(gym.Env):
         self._started = True
         self._history = {"t": [], "power": [], "accel": []} if self.render_mode else None
         info = {"road_class": self.road_class, "speed_mps": self.speed, "road_length_m": ep.road.length}
-        return self._observation(cars), info
+        if ep.drawn:
+            info["randomized"] = dict(ep.drawn)
+        self.episode_params = ep.params or self.params
+        return self._observation(cars, fresh=True), info
 
     # -------------------------------------------------------------------------------- the reference path
     def _start_reference(self, cars, n_w, t_w):
@@ -452,13 +489,22 @@ class RHESEnv(gym.Env):
                 self.render()
         return self._observation(cars), float(row[E.I_REWARD]), bool(terminated), bool(truncated), info
 
-    def _observation(self, cars) -> np.ndarray:
+    def _observation(self, cars, fresh: bool = False) -> np.ndarray:
+        """The observation: the engine's row, the sensors with their noise and ``obs_delay`` steps late (the
+        first ones after a reset repeat the reset's reading)."""
         obs = cars.OBS[0]
+        n = len(self._sensor_names)
         if self.obs_noise > 0:
             obs = obs.copy()
-            n = len(self._sensor_names)
             obs[:n] += self.obs_noise * self.np_random.standard_normal(n)
             np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
+        if self.obs_delay:
+            obs = obs.copy()
+            if fresh:
+                self._past = collections.deque([obs[:n].copy()] * (self.obs_delay + 1), maxlen=self.obs_delay + 1)
+            else:
+                self._past.append(obs[:n].copy())
+            obs[:n] = self._past[0]
         return obs.astype(np.float32)
 
     @property
@@ -500,13 +546,55 @@ class RHESEnv(gym.Env):
 
 
 class Episode(NamedTuple):
-    """What ``RHESEnv.draw_episode`` draws: speed [m/s], road, its class, reward normalisers, end [m]."""
+    """What ``RHESEnv.draw_episode`` draws: speed [m/s], road, its class, reward normalisers, end [m], and with
+    ``randomize`` the car's parameters and the drawn values ({field: value})."""
 
     speed: float
     road: Road
     road_class: str
     norm: Normalisers
     x_end: float
+    params: RHESParams | None = None
+    drawn: dict | None = None
+
+
+MAX_OBS_DELAY = 100  # control steps
+PREVIEW_SCALE = 0.01  # [m] the preview's heights are observed in centimetres
+MAX_PREVIEW = (20.0, 64)  # [m], points
+
+
+def check_preview(preview) -> tuple[float, int]:
+    """``preview=(distance [m], points)``: road heights at ``points`` positions evenly up to ``distance`` ahead of
+    the wheel; None or (0, 0) for none."""
+    if preview is None:
+        return 0.0, 0
+    if not isinstance(preview, (tuple, list)) or len(preview) != 2:
+        raise ValueError(f"preview = {preview!r} must be (distance [m], points), such as (2.0, 8), or None")
+    dist = V.number("preview distance", preview[0], 0.0, MAX_PREVIEW[0], "m", lo_open=True)
+    points = V.integer("preview points", preview[1], 1, MAX_PREVIEW[1])
+    return dist, points
+
+
+def check_randomize(params: RHESParams, randomize) -> dict:
+    """``randomize={"subsystem__field": (low, high)}``: each episode draws every named parameter uniformly in
+    its range, from the env's own generator. Both ends are checked as the field itself is (a clear error for
+    an unknown field, a value outside the field's valid range, or low > high); returned sorted by field."""
+    if randomize is None:
+        return {}
+    if not isinstance(randomize, dict):
+        raise ValueError(f"randomize = {randomize!r} must be a dict such as {{'car__m_s': (300.0, 450.0)}}")
+    out = {}
+    for key in sorted(randomize):
+        rng = randomize[key]
+        if not isinstance(rng, (tuple, list)) or len(rng) != 2:
+            raise ValueError(f"randomize[{key!r}] = {rng!r} must be a (low, high) pair")
+        lo, hi = (V.number(f"randomize[{key!r}]", v, -math.inf, math.inf) for v in rng)
+        if lo > hi:
+            raise ValueError(f"randomize[{key!r}] = ({lo:g}, {hi:g}): low is above high")
+        for v in (lo, hi):  # the field's own checks, named by the field
+            params.replace(**{key: v})
+        out[key] = (lo, hi)
+    return out
 
 
 TERMINATIONS = {E.T_SOLVER: "solver failure: fast solver: step size collapsed",

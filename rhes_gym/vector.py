@@ -82,6 +82,7 @@ class RHESVectorEnv(VectorEnv):
         self._episodes = [None] * n
         self._pending = np.zeros(n, dtype=bool)  # done at the last step: reset at this one (next-step mode)
         self._steps = np.zeros(n, dtype=np.int64)
+        self._past = np.zeros((n, self.proto.obs_delay + 1, len(self.proto._sensor_names)))  # obs_delay's line
         self._started = False
 
     # ------------------------------------------------------------------------------------------- reset
@@ -98,7 +99,7 @@ class RHESVectorEnv(VectorEnv):
         self._pending[:] = False
         self._started = True
         infos = self._reset_infos(self.cars.all_cars)
-        return self._observations(self.cars.all_cars), infos
+        return self._observations(self.cars.all_cars, fresh=True), infos
 
     def _reset_cars(self, cars: np.ndarray, options: dict) -> None:
         """Draw, place and warm up the given cars (the warm-up in one compiled call)."""
@@ -120,9 +121,23 @@ class RHESVectorEnv(VectorEnv):
         eps = [self._episodes[i] for i in range(self.num_envs)]
         mask = np.zeros(self.num_envs, dtype=bool)
         mask[cars] = True
-        return {"road_class": np.array([e.road_class for e in eps], dtype=object), "_road_class": mask,
-                "speed_mps": np.array([e.speed for e in eps]), "_speed_mps": mask.copy(),
-                "road_length_m": np.array([e.road.length for e in eps]), "_road_length_m": mask.copy()}
+        out = {"road_class": np.array([e.road_class for e in eps], dtype=object), "_road_class": mask,
+               "speed_mps": np.array([e.speed for e in eps]), "_speed_mps": mask.copy(),
+               "road_length_m": np.array([e.road.length for e in eps]), "_road_length_m": mask.copy()}
+        if self.proto.randomize:
+            out["randomized"] = self._randomized(cars)
+            out["_randomized"] = mask.copy()
+        return out
+
+    def _randomized(self, cars) -> dict:
+        """The drawn parameters of the given cars' episodes, a dict of arrays with ``_key`` masks."""
+        mask = np.zeros(self.num_envs, dtype=bool)
+        mask[cars] = True
+        out = {}
+        for key in self.proto.randomize:
+            out[key] = np.array([ep.drawn[key] for ep in self._episodes])
+            out["_" + key] = mask.copy()
+        return out
 
     # -------------------------------------------------------------------------------------------- step
     def step(self, actions):
@@ -144,16 +159,19 @@ class RHESVectorEnv(VectorEnv):
             truncated |= (self._steps >= self.max_episode_steps) & ~terminated
         rewards[pending] = 0.0
         terminated[pending] = truncated[pending] = False
-        obs = self._observations(np.arange(self.num_envs))
+        obs = self._observations(np.arange(self.num_envs), fresh=self._pending)
         infos = self._step_infos(moving, pending)
         done = terminated | truncated
         if self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP and done.any():
-            infos["final_obs"] = np.array([obs[i] if done[i] else None for i in range(self.num_envs)], dtype=object)
+            infos["final_obs"] = np.array([obs[i].copy() if done[i] else None for i in range(self.num_envs)], dtype=object)
             infos["_final_obs"] = done.copy()
             infos["final_info"] = {k: v for k, v in infos.items() if k != "final_obs"}
             infos["_final_info"] = done.copy()
-            self._reset_cars(np.flatnonzero(done), {})
-            obs = self._observations(np.arange(self.num_envs))
+            ended = np.flatnonzero(done)
+            self._reset_cars(ended, {})
+            obs[ended] = self._observations(ended, fresh=True)
+            if self.proto.randomize:
+                infos["randomized"], infos["_randomized"] = self._randomized(ended), done.copy()
             done = np.zeros_like(done)
         self._pending = done
         return obs, rewards, terminated, truncated, infos
@@ -198,16 +216,30 @@ class RHESVectorEnv(VectorEnv):
             mask = np.zeros(self.num_envs, dtype=bool)
             mask[pending] = True
             out["road_length_m"], out["_road_length_m"] = length, mask
+            if self.proto.randomize:
+                out["randomized"], out["_randomized"] = self._randomized(pending), mask.copy()
         return out
 
-    def _observations(self, cars) -> np.ndarray:
+    def _observations(self, cars, fresh) -> np.ndarray:
+        """The given cars' observations as the single env builds them: the engine's rows, the sensors with each
+        car's own noise and ``obs_delay`` steps late. ``fresh``: True, or a mask over all cars, for the cars
+        whose episode starts here (their delay line fills with this reading)."""
         obs = self.cars.OBS[cars]
+        n = len(self.proto._sensor_names)
         noise = self.proto.obs_noise
         if noise > 0:  # each car's own generator, as the single env draws it
-            n = len(self.proto._sensor_names)
             for k, i in enumerate(cars):
                 obs[k, :n] += noise * self._rngs[i].standard_normal(n)
             np.clip(obs, -self.proto.observation_space.high[0], self.proto.observation_space.high[0], out=obs)
+        d = self.proto.obs_delay
+        if d:
+            new = np.ones(len(cars), dtype=bool) if fresh is True else np.asarray(fresh)[cars]
+            past = self._past  # (cars, d + 1, sensors), oldest first
+            old = cars[~new]
+            past[old, :-1] = past[old, 1:]
+            past[old, -1] = obs[~new, :n]
+            past[cars[new]] = obs[new, None, :n]
+            obs[:, :n] = past[cars, 0]
         return obs.astype(np.float32)
 
     def _set_threads(self) -> None:
