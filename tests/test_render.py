@@ -81,7 +81,7 @@ def test_human_draws_a_live_window_in_real_time_skipping_frames(xvfb_display):
         env = gym.make("RHES-v0", render_mode="human", episode_length=20.0)
         env.reset(seed=0)
         t0 = time.perf_counter()
-        for _ in range(80):
+        for _ in range(200):
             env.step(env.action_space.sample())
         wall = time.perf_counter() - t0
         live = env.unwrapped._live
@@ -95,5 +95,9 @@ def test_human_draws_a_live_window_in_real_time_skipping_frames(xvfb_display):
     assert proc.returncode == 0, proc.stderr[-3000:]
     backend, drawn, skipped, wall, exists = proc.stdout.split()
     assert backend.lower() == "tkagg" and exists == "True"
-    assert int(drawn) >= 3 and int(skipped) >= 20, proc.stdout  # 100 Hz steps, at most 25 frames a second drawn
-    assert float(wall) >= 0.75, proc.stdout  # 80 steps of 10 ms: paced to the clock, not run ahead
+    drawn, skipped, wall = int(drawn), int(skipped), float(wall)
+    # every step either drew or skipped; 100 Hz steps, at most 25 frames a second drawn (how many a loaded
+    # machine manages varies: the first frame builds the figure, which can take a large part of a second)
+    assert drawn + skipped == 200 and drawn >= 2, proc.stdout
+    assert drawn <= 25.0 * wall + 1, proc.stdout
+    assert wall >= 1.9, proc.stdout  # 200 steps of 10 ms: paced to the clock, not run ahead
