@@ -29,6 +29,7 @@ def parse_args(argv=None):
     ap.add_argument("--conf-file", default=None, metavar="PATH",
                     help="hyperparameter file (default agents/hyperparams/<algo>.yml; the zoo's format)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
+    ap.add_argument("--max-minutes", type=float, default=None, help="stop training after this much wall time [min]")
     ap.add_argument("--hyperparams", nargs="+", default=[], metavar="KEY=VALUE",
                     help="override hyperparameters of the yml file, VALUE parsed as YAML (e.g. n_steps=128)")
     g = ap.add_argument_group("env kwargs (default: the registered env's)")
@@ -82,7 +83,8 @@ def main(argv=None) -> int:
     try:
         run_dir = train(args.env, args.algo, args.timesteps, args.seed, args.n_envs, args.log_dir,
                         env_kwargs_from(args), _pairs(args.hyperparams, "--hyperparams"),
-                        progress=not args.no_progress, run_name=args.run_name, conf_file=args.conf_file)
+                        progress=not args.no_progress, run_name=args.run_name, conf_file=args.conf_file,
+                        max_minutes=args.max_minutes)
     except (ValueError, TypeError, FileNotFoundError) as exc:
         print(f"train.py: error: {exc}", file=sys.stderr)
         return 2

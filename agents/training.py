@@ -37,9 +37,9 @@ import numpy as np
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
-PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads")
+PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
-META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize") + PROJECT_KEYS
+META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs") + PROJECT_KEYS
 
 
 def _entry(table: dict, env_id: str, path) -> dict:
@@ -113,11 +113,11 @@ def check_env_id(env_id: str) -> None:
         raise ValueError(f"env = {env_id!r} is not a registered env id; this project registers {', '.join(ours)}")
 
 
-def eval_roads(env, n: int) -> list[tuple[str, int]]:
-    """Fixed evaluation roads for training: (class, seed) pairs cycling over the env's classes."""
+def eval_roads(env, n: int, classes=None) -> list[tuple[str, int]]:
+    """Fixed evaluation roads for training: (class, seed) pairs cycling over ``classes`` (default: the env's)."""
     from .harness import TRAIN_SEED
 
-    classes = list(env.unwrapped.road_classes)
+    classes = list(env.unwrapped.road_classes if classes is None else classes)
     return [(classes[k % len(classes)], TRAIN_SEED + 500 + k) for k in range(n)]
 
 
@@ -153,7 +153,7 @@ def save_model(model, norm, path: Path) -> None:
             pickle.dump(norm, f)
 
 
-def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress):
+def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None):
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
 
@@ -182,6 +182,9 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress):
             if self.num_timesteps >= self.next_eval:
                 self.next_eval += eval_freq
                 self._evaluate()
+            if max_minutes is not None and time.time() - self.t0 > 60.0 * max_minutes:
+                self.bar.write(f"train: stopped at {self.num_timesteps} steps, the wall-time limit of {max_minutes} min")
+                return False
             return True
 
         def _evaluate(self):
@@ -215,8 +218,10 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress):
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
           hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None,
-          conf_file=None) -> Path:
-    """Train ``algo`` on ``env_id``; return the run directory (see the module docstring)."""
+          conf_file=None, max_minutes: float | None = None) -> Path:
+    """Train ``algo`` on ``env_id``; return the run directory (see the module docstring). Env kwargs given here
+    override the hyperparameter file's ``env_kwargs``; ``max_minutes`` stops training after that much wall
+    time (the last evaluation and the final model are kept as for a full run)."""
     import gymnasium as gym
     import torch
     from stable_baselines3 import PPO, SAC
@@ -234,7 +239,9 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         if v < lo:
             raise ValueError(f"{name} = {v!r} is outside its valid range [{lo}, inf)")
     hp["n_envs"], hp["n_timesteps"] = n_envs, timesteps
-    env_kwargs = dict(env_kwargs or {})
+    if max_minutes is not None and not max_minutes > 0:
+        raise ValueError(f"max_minutes = {max_minutes!r} is outside its valid range (0, inf) [min]")
+    env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
     gym.make(env_id, **env_kwargs).close()  # bad env kwargs fail here, before anything is written
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
 
@@ -263,7 +270,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
     eval_env = gym.make(env_id, **env_kwargs)
-    roads = eval_roads(eval_env, int(hp.get("eval_roads", 8)))
+    roads = eval_roads(eval_env, int(hp.get("eval_roads", 8)), hp.get("eval_classes"))
     eval_freq = int(hp.get("eval_freq", max(timesteps // 10, 1)))
     args = {"algo": algo, "env": env_id, "env_kwargs": env_kwargs, "seed": seed, "n_timesteps": timesteps,
             "gym_packages": ["rhes_gym"], "log_folder": str(Path(log_dir)), "trained_by": "train.py"}
@@ -277,7 +284,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     _write_yaml(params_dir / "args.yml", args)
     _write_yaml(params_dir / "config.yml", zoo_hyperparams(hp))
     _write_yaml(params_dir / "run.yml", config)
-    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress)
+    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes)
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=cb, tb_log_name=algo)
     norm = model.get_vec_normalize_env()
@@ -286,6 +293,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         with open(params_dir / "vecnormalize.pkl", "wb") as f:
             pickle.dump(norm, f)
     config["wall_time_s"] = round(time.time() - t0, 1)
+    config["trained_timesteps"] = int(model.num_timesteps)
     config["best_eval_reward"] = cb.best
     _write_yaml(params_dir / "run.yml", config)
     venv.close()

@@ -72,6 +72,23 @@ def test_train_rejects_bad_input_clearly(tmp_path):
     assert not any(tmp_path.iterdir())  # nothing written
 
 
+def test_train_takes_env_kwargs_from_the_file_and_stops_at_its_wall_time_limit(tmp_path):
+    conf = tmp_path / "ppo.yml"
+    conf.write_text("default:\n  policy: MlpPolicy\n  n_envs: 2\n  n_steps: 64\n  batch_size: 64\n  n_epochs: 1\n"
+                    "  env_kwargs: {road_classes: [C], episode_length: 20.0}\n"
+                    "train_py:\n  default: {eval_freq: 1000000, eval_roads: 1}\n")
+    proc = run("train.py", "--timesteps", "100000000", "--conf-file", str(conf), "--max-minutes", "0.05",
+               "--log-dir", str(tmp_path / "runs"), "--no-progress", "--env-kwarg", "comfort_weight=0.5")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "the wall-time limit of 0.05 min" in proc.stdout + proc.stderr
+    d = tmp_path / "runs" / "ppo" / "RHESSemiActive-v0_1"
+    cfg = yaml.safe_load((d / "RHESSemiActive-v0" / "run.yml").read_text())
+    assert cfg["env_kwargs"] == {"road_classes": ["C"], "episode_length": 20.0, "comfort_weight": 0.5}  # file + CLI
+    assert 0 < cfg["trained_timesteps"] < 100000000 and (d / "RHESSemiActive-v0.zip").is_file()
+    proc = run("train.py", "--max-minutes", "0", "--log-dir", str(tmp_path / "none"))
+    assert proc.returncode == 2 and "max_minutes = 0.0 is outside its valid range" in proc.stderr
+
+
 def test_hyperparams_are_the_zoos_entries_with_train_pys_own_beside_them():
     from agents.training import PROJECT_KEYS, PROJECT_SECTION, load_hyperparams
 
