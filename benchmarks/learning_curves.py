@@ -1,0 +1,133 @@
+"""Learning curves of the training set-up before and after the batched engine: reward against wall time.
+
+    python benchmarks/learning_curves.py                       # PPO and SAC, old and new, 3 seeds each (~70 min)
+    python benchmarks/learning_curves.py --plot-only           # redraw from the runs already there
+
+Each run is ``python train.py`` (alone on the machine: run nothing else beside it, the x axis is wall time) on
+``RHESSemiActive-v0``: "new" with ``agents/hyperparams/<algo>.yml`` (the batched engine), "old" with
+``benchmarks/learning_curves/before_<algo>.yml`` (rhes-gym 0.1's recipe on SB3's DummyVecEnv). Both evaluate
+on the same 8 fixed roads (classes A, B, C, D and mixed; ``eval_classes``), so their rewards compare. A run
+whose folder already holds ``run.yml`` with a wall time is not trained again. Writes the figure and a JSON of
+every curve; ``--markdown`` prints the table for docs/PERFORMANCE.md.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+EVAL_CLASSES = "eval_classes=[A,B,C,D,mixed]"
+
+
+def run_one(log_dir: Path, algo: str, setup: str, seed: int, max_minutes: float | None) -> Path:
+    run = log_dir / algo / f"{setup}_s{seed}"
+    done = run / "RHESSemiActive-v0" / "run.yml"
+    if done.is_file() and "wall_time_s" in (yaml.safe_load(done.read_text()) or {}):
+        print(f"{algo} {setup} seed {seed}: there already ({run})", flush=True)
+        return run
+    cmd = [sys.executable, str(ROOT / "train.py"), "--algo", algo, "--seed", str(seed), "--log-dir", str(log_dir),
+           "--run-name", run.name, "--no-progress", "--hyperparams", EVAL_CLASSES]
+    if setup == "old":
+        cmd += ["--conf-file", str(ROOT / "benchmarks" / "learning_curves" / f"before_{algo}.yml")]
+    if max_minutes:
+        cmd += ["--max-minutes", str(max_minutes)]
+    print(f"{algo} {setup} seed {seed}: {' '.join(cmd[1:])}", flush=True)
+    t0 = time.time()
+    subprocess.run(cmd, check=True, cwd=ROOT)
+    print(f"  {time.time() - t0:.0f} s", flush=True)
+    return run
+
+
+def read_curve(run: Path) -> dict:
+    with open(run / "evaluations.csv") as f:
+        rows = list(csv.DictReader(f))
+    cfg = yaml.safe_load((run / "RHESSemiActive-v0" / "run.yml").read_text())
+    return {"wall_s": [float(r["wall_s"]) for r in rows], "timesteps": [int(r["timesteps"]) for r in rows],
+            "mean_reward": [float(r["mean_reward"]) for r in rows], "total_wall_s": cfg.get("wall_time_s"),
+            "trained_timesteps": cfg.get("trained_timesteps", cfg.get("timesteps")), "n_envs": cfg.get("n_envs"),
+            "vec_env": cfg["hyperparams"].get("vec_env")}
+
+
+def plot(curves: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+    colors = {"old": "0.55", "new": "C0"}
+    for ax, algo in zip(axes, ("ppo", "sac")):
+        for setup in ("old", "new"):
+            for k, (seed, c) in enumerate(sorted(curves.get(algo, {}).get(setup, {}).items())):
+                ax.plot([w / 60 for w in c["wall_s"]], c["mean_reward"], color=colors[setup], lw=1.2,
+                        marker="o", ms=2.5, label=f"{setup} set-up" if k == 0 else None)
+        ax.axvline(10, color="k", lw=0.6, ls=":")
+        ax.set_title(algo.upper())
+        ax.set_xlabel("wall time [min]")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="lower right", fontsize=8)
+    axes[0].set_ylabel("mean episode reward, 8 fixed roads")
+    fig.suptitle("RHESSemiActive-v0: evaluation reward against wall time, one line per seed", fontsize=10)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=130)
+
+
+def markdown(curves: dict) -> str:
+    lines = ["| algorithm | set-up | seed | envs | steps trained | wall time [s] | best eval reward | at [s] |",
+             "|---|---|---|---|---|---|---|---|"]
+    for algo in ("ppo", "sac"):
+        for setup in ("old", "new"):
+            for seed, c in sorted(curves.get(algo, {}).get(setup, {}).items()):
+                k = max(range(len(c["mean_reward"])), key=c["mean_reward"].__getitem__)
+                lines.append(f"| {algo.upper()} | {setup} ({c['vec_env']}) | {seed} | {c['n_envs']} | "
+                             f"{c['trained_timesteps']:,} | {c['total_wall_s']:.0f} | {c['mean_reward'][k]:.1f} | "
+                             f"{c['wall_s'][k]:.0f} |")
+    return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--algos", default="ppo,sac")
+    ap.add_argument("--setups", default="new,old")
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--old-max-minutes", type=float, default=None,
+                    help="stop each old-set-up run after this wall time [min] (default: its full budget)")
+    ap.add_argument("--log-dir", default=str(ROOT / "runs" / "learning_curves"))
+    ap.add_argument("--out", default=str(ROOT / "docs" / "figures" / "learning_curves.png"))
+    ap.add_argument("--json", default=str(ROOT / "docs" / "learning_curves.json"))
+    ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--markdown", action="store_true", help="print the table for docs/PERFORMANCE.md")
+    args = ap.parse_args(argv)
+    log_dir = Path(args.log_dir)
+    algos, setups = args.algos.split(","), args.setups.split(",")
+    if not args.plot_only:
+        for seed in range(args.seeds):
+            for algo in algos:
+                for setup in setups:
+                    run_one(log_dir, algo, setup, seed, args.old_max_minutes if setup == "old" else None)
+    curves: dict = {}
+    for algo in algos:
+        for setup in setups:
+            for seed in range(args.seeds):
+                run = log_dir / algo / f"{setup}_s{seed}"
+                if (run / "evaluations.csv").is_file():
+                    curves.setdefault(algo, {}).setdefault(setup, {})[seed] = read_curve(run)
+    plot(curves, Path(args.out))
+    Path(args.json).write_text(json.dumps(curves, indent=1))
+    print(f"wrote {args.out} and {args.json}")
+    if args.markdown:
+        print(markdown(curves))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

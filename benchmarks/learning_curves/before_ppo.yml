@@ -1,0 +1,40 @@
+# The recipe before the batched engine (rhes-gym 0.1, the shipped models of that release), kept to re-run its
+# learning curves: python benchmarks/learning_curves.py (see docs/PERFORMANCE.md).
+# PPO hyperparameters in rl-baselines3-zoo's format: an entry per env id over the `default` anchor (YAML merge
+# keys), with only keys the zoo understands (SB3's PPO arguments and the zoo's n_envs, n_timesteps, policy,
+# normalize). The zoo trains on them unchanged:
+#   python -m rl_zoo3.train --algo ppo --env RHESSemiActive-v0 --gym-packages rhes_gym --conf-file agents/hyperparams/ppo.yml
+# train.py reads them too, with its own settings from the `train_py` entry at the end (the zoo ignores it).
+# One episode is 100 m after a 10 m warm-up: 1000 control steps at 10 m/s.
+default: &default
+  policy: MlpPolicy
+  n_envs: 4
+  n_timesteps: 1200000
+  normalize: {norm_obs: true, norm_reward: false}
+  n_steps: 1024
+  batch_size: 256
+  n_epochs: 10
+  gamma: 0.95
+  gae_lambda: 0.9
+  learning_rate: 3.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
+
+RHES-v0:
+  <<: *default
+  n_timesteps: 300000    # one load per road class to find: the fixed front is the target
+
+RHESSemiActive-v0:
+  <<: *default
+
+# train.py only: vec_env (batched: rhes_gym.vector's one compiled call for all cars; dummy or subproc: SB3's
+# vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many).
+train_py:
+  default: &train_py
+    vec_env: dummy
+    eval_freq: 100000
+    eval_roads: 8
+  RHES-v0:
+    <<: *train_py
+    eval_freq: 30000
