@@ -6,33 +6,36 @@
 # One episode is 100 m after a 10 m warm-up: 1000 control steps at 10 m/s.
 default: &default
   policy: MlpPolicy
-  n_envs: 4
-  n_timesteps: 1200000
+  n_envs: 64               # the batched engine: 64 cars in one compiled call
+  n_timesteps: 3000000
   normalize: {norm_obs: true, norm_reward: false}
-  n_steps: 1024
-  batch_size: 256
+  n_steps: 64              # 64 x 64 = 4096 steps per update
+  batch_size: 1024
   n_epochs: 10
-  gamma: 0.95
-  gae_lambda: 0.9
-  learning_rate: 3.0e-4
+  gamma: 0.995             # a 2 s horizon at 100 Hz: the accumulator and the road's long waves matter
+  gae_lambda: 0.95
+  learning_rate: 1.0e-3
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
+  env_kwargs: {road_classes: [A, B, C, D, mixed]}   # mixed roads in training too: they are in the evaluation
 
 RHES-v0:
   <<: *default
-  n_timesteps: 300000    # one load per road class to find: the fixed front is the target
+  n_timesteps: 1000000     # one load per road class to find: the fixed front is the target
 
 RHESSemiActive-v0:
   <<: *default
 
 # train.py only: vec_env (batched: rhes_gym.vector's one compiled call for all cars; dummy or subproc: SB3's
-# vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many).
+# vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many),
+# eval_classes (the classes they cycle over).
 train_py:
   default: &train_py
-    vec_env: dummy
-    eval_freq: 100000
+    vec_env: batched
+    eval_freq: 200000
     eval_roads: 8
+    eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
   RHES-v0:
     <<: *train_py
-    eval_freq: 30000
+    eval_freq: 100000
