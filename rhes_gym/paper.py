@@ -154,10 +154,49 @@ def study_figure(study: str, pairs, path):
     """One figure per study in the layout of the paper's Figures 6-9 (road, response, force, power)."""
     from .render import four_panel
 
-    labels = [f"{r['value']} {UNITS[study]}" for r, _ in pairs]
     if study == "road":
-        labels = [f"class {r['value']}" for r, _ in pairs]
+        return road_figure(pairs, path)
+    labels = [f"{r['value']} {UNITS[study]}" for r, _ in pairs]
     four_panel([tr for _, tr in pairs], labels=labels, title=f"Section 4 study: {study}", path=path)
+
+
+def road_figure(pairs, path):
+    """The road-class study as the paper's Figure 6: one sub-figure (column) per class, each with the road
+    profile, the suspension response, the damping force and the regenerated power against time; the power
+    panel carries our mean and peak power beside the paper's, and the bound the road puts in."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n = len(pairs)
+    fig, axes = plt.subplots(4, n, figsize=(4.2 * n, 9.0), sharex=True, squeeze=False)
+    for col, (r, tr) in enumerate(pairs):
+        d, ax = tr.data, axes[:, col]
+        ax[0].plot(d["t"], d["w"] * 1e3, lw=0.7, color="0.3")
+        ax[1].plot(d["t"], d["x_s"] * 1e3, lw=0.7, color="C0", label="body $x_s$")
+        ax[1].plot(d["t"], d["x_us"] * 1e3, lw=0.5, color="C1", alpha=0.8, label="wheel $x_{us}$")
+        ax[2].plot(d["t"], d["damping_force"] / 1e3, lw=0.5, color="C2")
+        ax[3].plot(d["t"], d["power"], lw=0.5, color="C3")
+        ax[0].set_title(f"({'abcdefgh'[col]}) class {r['value']}, {SPEED:g} m/s", fontsize=10)
+        text = (f"mean {r['mean_power_w']:.2f} W, peak {r['peak_power_w']:.1f} W (here)\n"
+                f"mean {_fmt(r['paper_mean_power_w'])} W, peak {_fmt(r['paper_peak_power_w'])} W (paper)\n"
+                f"road input bound {r['road_power_bound_w']:.2f} W")
+        ax[3].text(0.02, 0.97, text, transform=ax[3].transAxes, va="top", fontsize=7,
+                   bbox={"facecolor": "white", "alpha": 0.85, "edgecolor": "0.7"})
+        ax[3].set_xlabel("time [s]", fontsize=9)
+        for a in ax:
+            a.grid(alpha=0.3)
+            a.tick_params(labelsize=8)
+    for a, lab in zip(axes[:, 0], ("road $w$ [mm]", "displacement [mm]", "damping force [kN]", "power [W]")):
+        a.set_ylabel(lab, fontsize=9)
+    axes[1, 0].legend(fontsize=7, loc="upper right")
+    fig.suptitle("Section 4.1: regenerated power on ISO roads A-D (reference solver; the paper's Figure 6 layout)",
+                 fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.97))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return fig
 
 
 def main_section4(out_dir: Path, json_path: Path | None, jobs: int = 2, duration: float | None = None):

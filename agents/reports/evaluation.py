@@ -44,10 +44,33 @@ def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -
     return "\n".join(out)
 
 
+# One colour and marker per controller family (the legend has one entry per family)
+FAMILIES = {  # family: (label, colour, marker, size)
+    "passive": ("passive damper", "black", "*", 13),
+    "best_fixed": ("best fixed setting (chosen on training roads)", "tab:green", "s", 7),
+    "oracle": ("per-class oracle (best fixed on these roads)", "tab:purple", "D", 6),
+    "heuristic": ("heuristic rules (skyhook, groundhook, pressure)", "tab:red", "^", 7),
+    "PPO": ("PPO", "tab:blue", "o", 7),
+    "SAC": ("SAC", "tab:orange", "P", 8),
+    "rl": ("other RL", "tab:cyan", "X", 7),
+}
+
+
+def family_of(row) -> str:
+    """The plotting family of a summary row: passive, best_fixed, oracle, heuristic, PPO, SAC or rl."""
+    if row.get("best_fixed"):
+        return "best_fixed"
+    if row["kind"] == "rl":
+        algo = str(row.get("algo") or row["controller"]).upper()
+        return "PPO" if "PPO" in algo else "SAC" if "SAC" in algo else "rl"
+    return row["kind"] if row["kind"] in FAMILIES else "heuristic"
+
+
 def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed"), speed=10.0):
-    """Power against RMS body acceleration: the fixed sweep (its front as a curve), each controller a point
-    with its 95 % intervals, the passive damper marked; one panel per class at ``speed``. The power axis is
-    linear below 1 W and logarithmic above, where the controllers and the sweep's far end both show."""
+    """Power against RMS body acceleration, one panel per class at ``speed`` (each 4.4 in wide): the fixed sweep
+    (grey points, its front as a curve), each controller a point with its 95 % intervals in its family's colour
+    and marker, one legend entry per family. Both axes are linear and span the controllers and the part of the
+    fixed front around them (sweep points beyond are clipped and counted in the panel)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -55,42 +78,62 @@ def plot_power_comfort(rows, env_id, path, classes=("A", "B", "C", "D", "mixed")
 
     here = [c for c in classes if any(r["env_id"] == env_id and r["road_class"] == c and r["speed"] == speed
                                       for r in rows)]
-    fig, axes = plt.subplots(1, len(here), figsize=(3.4 * len(here), 3.6), squeeze=False)
-    named = sorted({r["controller"] for r in rows if r["env_id"] == env_id and r["kind"] != "fixed"} |
-                   {r["controller"] for r in rows if r["env_id"] == env_id and r.get("best_fixed")},
-                   key=lambda n: n)
-    colours = {n: plt.cm.tab10(i % 10) for i, n in enumerate(named)}
-    marks = {"rl": "o", "oracle": "D", "heuristic": "^", "passive": "*", "fixed": "s"}
-    for ax, cls in zip(axes[0], here):
+    ncol = min(3, len(here))
+    nrow = math.ceil((len(here) + 1) / ncol) if len(here) % ncol == 0 else math.ceil(len(here) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.4 * ncol, 3.7 * nrow), squeeze=False)
+    flat = list(axes.flat)
+    handles = {}
+    for ax, cls in zip(flat, here):
         rs = [r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]
+        named = [r for r in rs if r["kind"] != "fixed" or r.get("best_fixed")]
         sweep = {r["controller"]: {"power_w": r["mean_power_w"], "accel_mps2": r["rms_body_accel_mps2"]}
                  for r in rs if r["kind"] == "fixed" and not r.get("best_fixed")}
+        px = [r["mean_power_w"] + r.get("ci95_power_w", 0.0) for r in named]
+        py = [r["rms_body_accel_mps2"] for r in named]
+        lo_y, hi_y = min(py), max(py)
+        ylim = (lo_y - 0.15 * (hi_y - lo_y) - 0.03 * lo_y, hi_y + 0.6 * (hi_y - lo_y) + 0.08 * lo_y)
+        front = [sweep[n] for n in pareto_front(sweep)] if sweep else []
+        inside = [p for p in front if p["accel_mps2"] <= ylim[1]]
+        xmax = 1.12 * max(px + [p["power_w"] for p in inside] + [0.1])
         if sweep:
-            ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=9,
-                       c="0.7", label="fixed settings", zorder=1)
-            fr = [sweep[n] for n in pareto_front(sweep)]
-            ax.plot([p["power_w"] for p in fr], [p["accel_mps2"] for p in fr], "-", c="0.4", lw=1.2,
-                    label="fixed front", zorder=2)
-        for r in rs:
-            if r["kind"] == "fixed" and not r.get("best_fixed"):
-                continue
-            m = marks.get(r["kind"], "s")
-            ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r["ci95_power_w"],
-                        yerr=r["ci95_rms_body_accel_mps2"], fmt=m, color=colours[r["controller"]],
-                        ms=12 if m == "*" else 6, label=r["controller"], capsize=2, zorder=3)
-        ax.set_xscale("symlog", linthresh=1.0)
-        ax.set_title(f"class {cls}, {speed:g} m/s" if cls != "mixed" else f"mixed roads, {speed:g} m/s", fontsize=9)
-        ax.set_xlabel("mean regenerated power [W]", fontsize=8)
+            h = ax.scatter([p["power_w"] for p in sweep.values()], [p["accel_mps2"] for p in sweep.values()], s=10,
+                           c="0.72", zorder=1)
+            handles.setdefault("fixed settings (sweep)", h)
+            (h,) = ax.plot([p["power_w"] for p in front], [p["accel_mps2"] for p in front], "-", c="0.35", lw=1.3,
+                           zorder=2)
+            handles.setdefault("fixed-setting front", h)
+            out = sum(p["power_w"] > xmax or p["accel_mps2"] > ylim[1] for p in sweep.values())
+            if out:
+                ax.text(0.98, 0.97, f"{out} sweep points beyond the axes", transform=ax.transAxes, ha="right",
+                        va="top", fontsize=7, color="0.4")
+        for r in named:
+            fam = family_of(r)
+            label, colour, marker, size = FAMILIES[fam]
+            h = ax.errorbar(r["mean_power_w"], r["rms_body_accel_mps2"], xerr=r.get("ci95_power_w"),
+                            yerr=r.get("ci95_rms_body_accel_mps2"), fmt=marker, color=colour, ms=size,
+                            mec="black" if fam != "passive" else None, mew=0.5, elinewidth=1.4,
+                            capsize=size / 2 + 1, zorder=4 if fam != "heuristic" else 3)
+            handles.setdefault(label, h)
+            if fam in ("heuristic", "oracle", "rl"):  # several per family: a short tag beside each
+                tag = r["controller"].split()[0] if fam == "heuristic" else r["controller"].replace("oracle ", "").strip("()")
+                ax.annotate(tag, (r["mean_power_w"], r["rms_body_accel_mps2"]), xytext=(4, -9 if fam == "heuristic" else 5),
+                            textcoords="offset points", fontsize=6, color=colour)
+        ax.set_xlim(-0.03 * xmax, xmax)
+        ax.set_ylim(*ylim)
+        ax.set_title(f"class {cls}, {speed:g} m/s" if cls != "mixed" else f"mixed roads, {speed:g} m/s", fontsize=10)
+        ax.set_xlabel("mean regenerated power [W]", fontsize=9)
+        ax.set_ylabel("RMS body acceleration [m/s²]", fontsize=9)
         ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=7)
-    axes[0][0].set_ylabel("RMS body acceleration [m/s²]", fontsize=8)
-    handles = {}
-    for ax in axes[0]:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
-            handles.setdefault(lab, h)
-    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=7, frameon=False)
-    fig.suptitle(f"{env_id}: power against comfort on held-out roads (bars: 95 % CI)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.2, 1, 0.95))
+        ax.tick_params(labelsize=8)
+    for ax in flat[len(here):]:
+        ax.axis("off")
+    legend_ax = flat[len(here)] if len(flat) > len(here) else None
+    if legend_ax is not None:
+        legend_ax.legend(list(handles.values()), list(handles), loc="center", fontsize=8, frameon=False)
+    else:
+        fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=3, fontsize=8, frameon=False)
+    fig.suptitle(f"{env_id}: power against comfort on held-out roads (bars: 95 % CI over roads)", fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
