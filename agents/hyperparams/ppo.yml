@@ -18,7 +18,6 @@ default: &default
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
-  env_kwargs: {road_classes: [A, B, C, D, mixed]}   # mixed roads in training too: they are in the evaluation
 
 RHES-v0:
   <<: *default
