@@ -33,8 +33,19 @@ def main(argv=None) -> int:
     ap.add_argument("--train-seeds", type=int, default=5, help="training roads per class for the fixed sweep")
     ap.add_argument("--classes", default="ABCD")
     ap.add_argument("--workers", type=int, default=None, help="processes (default: all cores)")
+    ap.add_argument("--env-kwarg", action="append", default=[], metavar="KEY=VALUE",
+                    help="an env kwarg for every controller, VALUE parsed as YAML (repeatable); by default a model "
+                    "is scored with the reward settings it was trained with, and so is every other controller")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
+    import yaml
+
+    overrides = {}
+    for item in args.env_kwarg:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            ap.error(f"--env-kwarg {item!r} must be KEY=VALUE")
+        overrides[key] = yaml.safe_load(value)
     for name in ("seeds", "fast_seeds", "mixed_seeds", "train_seeds"):
         v = getattr(args, name)
         lo = 1 if name in ("seeds", "train_seeds") else 0
@@ -47,8 +58,8 @@ def main(argv=None) -> int:
         models = {args.env[0]: args.model}
     try:
         result = E.evaluate(args.env, models, args.seeds, args.fast_seeds, args.mixed_seeds, args.train_seeds,
-                            args.classes, args.workers, not args.no_progress)
-    except (ValueError, FileNotFoundError) as exc:
+                            args.classes, args.workers, not args.no_progress, overrides=overrides)
+    except (ValueError, TypeError, FileNotFoundError) as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)
         return 2
     for env_id in args.env:

@@ -10,9 +10,6 @@ env's own reward; the W_k-weighted acceleration comes from a 1 kHz replay (``age
 
 from __future__ import annotations
 
-import json
-import math
-from pathlib import Path
 
 import numpy as np
 
@@ -49,6 +46,43 @@ EVALUATION_KWARGS = ("road_classes", "speed", "episode_length", "warmup_distance
                      "constraint_penalty", "render_mode")
 
 
+# The reward's kwargs: a model is scored with those it was trained with (every controller of that env id is,
+# so that rewards compare), unless --env-kwarg overrides them (with a printed warning).
+REWARD_KWARGS = ("power_weight", "comfort_weight", "travel_weight", "end_stop_penalty", "reward_mode", "comfort_limit",
+                 "constraint_penalty")
+
+
+def _stderr(message: str) -> None:
+    import sys
+
+    print(message, file=sys.stderr)
+
+
+def scoring_kwargs(env_id: str, paths, overrides: dict | None = None, warn=_stderr) -> dict:
+    """The env kwargs every controller of ``env_id`` is scored with: the reward settings the models in
+    ``paths`` were trained with (they must agree), updated by ``overrides`` (any env kwarg; a warning for
+    each that changes a model's training setting). A clear error if the models disagree."""
+    found = {}
+    for p in paths or []:
+        kw = {k: v for k, v in model_files(p).env_kwargs.items() if k in REWARD_KWARGS}
+        found.setdefault(tuple(sorted(kw.items())), []).append(str(p))
+    overrides = dict(overrides or {})
+    if len(found) > 1 and not set(REWARD_KWARGS) & set(overrides):
+        listing = "; ".join(f"{dict(k) or 'the defaults'}: {', '.join(v)}" for k, v in found.items())
+        raise ValueError(f"the {env_id} models were trained with different reward settings ({listing}); evaluate them "
+                         "separately, or set the reward for all with --env-kwarg KEY=VALUE")
+    base = dict(next(iter(found))) if len(found) == 1 else {}
+    for k, v in overrides.items():
+        if k in base and base[k] != v:
+            warn(f"evaluate.py: warning: --env-kwarg {k}={v!r} overrides the {k}={base[k]!r} the {env_id} model was "
+                 "trained with")
+    out = {**base, **overrides}
+    if out:
+        warn(f"evaluate.py: scoring every {env_id} controller with {out}")
+    _make(env_id, **out).close()  # bad kwargs fail here, before any episode
+    return out
+
+
 def honoured_kwargs(files) -> dict:
     """The env kwargs of a model's run that its evaluation episodes keep (``EVALUATION_KWARGS`` are dropped)."""
     return {k: v for k, v in files.env_kwargs.items() if k not in EVALUATION_KWARGS}
@@ -75,10 +109,11 @@ def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, bas
 
 def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
              mixed_seeds: int = 40, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
-             trace_road=("C", 10.0, HELD_OUT_SEED)) -> dict:
+             trace_road=("C", 10.0, HELD_OUT_SEED), overrides: dict | None = None) -> dict:
     """Evaluate every controller of each env id; returns {"records": [...], "traces": {...}, "sets": {...}}.
 
-    ``models``: {env_id: [model paths]}; None means the shipped ones."""
+    ``models``: {env_id: [model paths]}; None means the shipped ones. ``overrides``: env kwargs for every
+    controller (``scoring_kwargs``)."""
     records, traces = [], {}
     test_roads = road_set(seeds, fast_seeds, mixed_seeds, classes)
     train_roads = road_set(train_seeds, train_seeds, train_seeds, classes, base=TRAIN_SEED)
@@ -86,20 +121,22 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
         mode = env_mode(env_id)
         sweep = fixed_grid(mode)
         paths = (models or {}).get(env_id) if models is not None else [m.zip for m in shipped_models(env_id)]
+        scoring = scoring_kwargs(env_id, paths, overrides)
         rl = []  # (spec, the env kwargs its episodes keep)
         for p in paths or []:
-            kept = honoured_kwargs(model_files(p))
+            kept = {**honoured_kwargs(model_files(p)), **scoring}
             probe = _make(env_id, **kept)
             rl.append((rl_controller(p, probe), env_kwargs(**kept)))
             probe.close()
+        common = env_kwargs(**scoring)
         others = evaluation_heuristics(mode) + [ControllerSpec.passive()]
         # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle
-        train_eps = [Episode(env_id, c, cls, v, s) for c in sweep for cls, v, s in train_roads]
+        train_eps = [Episode(env_id, c, cls, v, s, common) for c in sweep for cls, v, s in train_roads]
         train_recs = run_episodes(train_eps, n_workers, progress, desc=f"{env_id}: fixed sweep, training roads")
         best, oracle = _select(train_recs)
         # 2. everything on the held-out roads (W_k from the replay; traces on one road)
         test_eps = [Episode(env_id, c, cls, v, s, kw, wk=True, trace=(cls, v, s) == tuple(trace_road))
-                    for c, kw in [(c, ()) for c in sweep + others] + rl for cls, v, s in test_roads]
+                    for c, kw in [(c, common) for c in sweep + others] + rl for cls, v, s in test_roads]
         test_recs = run_episodes(test_eps, n_workers, progress, desc=f"{env_id}: held-out roads")
         for r in test_recs:
             if r.trace is not None:

@@ -3,7 +3,6 @@ figures of the fixed-setting fronts, written from the study's JSON-able dict (``
 
 from __future__ import annotations
 
-import math
 import os
 from pathlib import Path
 

@@ -32,13 +32,17 @@ def format_table(rows, env_id) -> str:
     return "\n".join(lines)
 
 
-def markdown_table(rows, env_id, classes=("B", "C", "D", "mixed"), speed=10.0) -> str:
-    """The README table: one env id, 10 m/s, the headline controllers."""
+def markdown_table(rows, env_id, classes=("A", "B", "C", "D", "mixed"), speed=10.0) -> str:
+    """The README table: one env id, 10 m/s, the headline controllers; the best reward of each class in bold."""
     out = ["| class | controller | kind | reward (± 95 %) | power [W] | RMS accel / passive | W_k / passive |",
            "|---|---|---|---|---|---|---|"]
     for cls in classes:
-        for r in headline([r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed]):
-            out.append(f"| {cls} | {r['controller']} | {r['kind']} | {r['mean_reward']:.1f} ± {r['ci95_reward']:.1f} | "
+        here = headline([r for r in rows if r["env_id"] == env_id and r["road_class"] == cls and r["speed"] == speed])
+        top = max((r["mean_reward"] for r in here), default=None)
+        for r in here:
+            reward = f"{r['mean_reward']:.1f} ± {r['ci95_reward']:.1f}"
+            reward = f"**{reward}**" if r["mean_reward"] == top else reward
+            out.append(f"| {cls} | {r['controller']} | {r['kind']} | {reward} | "
                        f"{r['mean_power_w']:.2f} | {r.get('accel_vs_passive', math.nan):.3f} | "
                        f"{r.get('wk_vs_passive', math.nan):.3f} |")
     return "\n".join(out)
@@ -223,7 +227,7 @@ def checks(rows) -> list[str]:
             continue
         out.append(f"\n{env_id} (10 m/s):")
         for name in rl_names:
-            for cls in ("B", "C", "D", "mixed"):
+            for cls in ("A", "B", "C", "D", "mixed"):
                 rl = _at(rows, env_id, name, "rl", cls)
                 if rl is None:
                     continue
