@@ -42,3 +42,31 @@ def test_the_batched_env_is_what_the_env_runners_get():
     assert envs.metadata["autoreset_mode"] == gym.vector.AutoresetMode.NEXT_STEP  # RLlib's expectation
     obs, _ = envs.reset(seed=0)
     assert obs.shape == (3, 13) and math.isfinite(float(obs.sum()))
+
+
+def test_a_tune_sweep_over_the_comfort_weight_is_ranked_by_physics():
+    """examples/rllib_tune.py: two comfort weights through Ray Tune, one iteration each, ranked by power within
+    the ride limit (not by episode return, whose scale follows the weight)."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT), "RAY_DEDUP_LOGS": "0"}
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / "rllib_tune.py"), "--weights", "0.02", "1.0",
+                           "--iterations", "2", "--envs-per-runner", "4", "--episode-length", "5",
+                           "--ride-limit", "100"], cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-2000:] + proc.stderr[-4000:]
+    rows = [line.split() for line in proc.stdout.splitlines() if line.strip() and line.split()[0].isdigit()]
+    assert sorted(float(r[1]) for r in rows) == [0.02, 1.0]
+    powers = [float(r[3]) for r in rows]
+    assert all(r[5] == "yes" for r in rows) and powers == sorted(powers, reverse=True)  # all feasible: by power
+    assert "by physics" in proc.stdout
+
+
+def test_rank_by_physics_puts_the_feasible_first_by_power():
+    sys.path.insert(0, str(ROOT / "examples"))
+    from rllib_tune import rank_by_physics
+
+    trials = [{"comfort_weight": 0.02, "power_w": 30.0, "ride_vs_passive": 3.0},
+              {"comfort_weight": 1.0, "power_w": 0.5, "ride_vs_passive": 0.95},
+              {"comfort_weight": 0.2, "power_w": 2.0, "ride_vs_passive": 1.0},
+              {"comfort_weight": 0.1, "power_w": 9.0, "ride_vs_passive": float("nan")}]
+    ranked = rank_by_physics(trials, 1.0)
+    assert [t["comfort_weight"] for t in ranked] == [0.2, 1.0, 0.02, 0.1]
+    assert [t["feasible"] for t in ranked] == [True, True, False, False]
