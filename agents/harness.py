@@ -73,6 +73,12 @@ class EpisodeRecord:
     replay_rms_body_accel_mps2: float | None = None
     trace: dict | None = None
 
+    @property
+    def ride_vs_passive(self) -> float:
+        """The episode's RMS body acceleration over the passive damper's on its road (the reward's normaliser):
+        the root of the mean of the comfort term's per-step (a / a_passive)^2."""
+        return math.sqrt(max(0.0, -self.terms["comfort"]) / max(self.steps, 1))
+
     def reward_at(self, spec) -> float:
         """The episode's reward under another ``rewards.RewardSpec`` (weighted mode: linear in the sums)."""
         if spec.mode != "weighted":
@@ -112,7 +118,7 @@ def build(spec: ControllerSpec, env):
     if spec.family == "rl":
         from .models import SB3Controller
 
-        return SB3Controller(spec.kwargs()["path"])
+        return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("weight"))
     return getattr(baselines, spec.factory)(env, **spec.kwargs())
 
 

@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import functools
 import json
+import math
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -160,9 +161,10 @@ class SB3Controller:
 
     family = "rl"
 
-    def __init__(self, path):
+    def __init__(self, path, condition: float | None = None):
         from stable_baselines3 import PPO, SAC
 
+        self.condition = condition  # a weight-conditioned policy's comfort weight (agents.front), else None
         files = model_files(path)
         self.files = files
         self.model = {"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu")
@@ -175,6 +177,8 @@ class SB3Controller:
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         obs = np.asarray(observation, dtype=np.float32)
+        if self.condition is not None:  # the conditioned policy sees log10 of its weight after the env's entries
+            obs = np.append(obs, np.float32(math.log10(self.condition)))
         if self._norm is not None:
             obs = self._norm.normalize_obs(obs)
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)

@@ -30,8 +30,9 @@ def run_params(run_dir: Path) -> tuple[dict, Path]:
     return _read_yaml(found[0]), found[0].parent
 
 
-def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED) -> Path:
-    """Ship ``run_dir`` under ``dest_root``; returns the shipped folder ``<dest_root>/<algo>/<env_id>_1``."""
+def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int = 1) -> Path:
+    """Ship ``run_dir`` under ``dest_root``; returns the shipped folder ``<dest_root>/<algo>/<env_id>_<exp_id>``
+    (the zoo's ``--exp-id``)."""
     run_dir = Path(run_dir)
     args, params = run_params(run_dir)
     env_id, algo = args["env"], args["algo"]
@@ -39,7 +40,7 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED) -> Path:
     src_norm = params / "vecnormalize.pkl" if final else run_dir / "best_model.vecnormalize.pkl"
     if not src_zip.is_file():
         raise FileNotFoundError(f"{src_zip} does not exist")
-    dest = Path(dest_root) / algo / f"{env_id}_1"
+    dest = Path(dest_root) / algo / f"{env_id}_{int(exp_id)}"
     if dest.exists():
         shutil.rmtree(dest)
     (dest / env_id).mkdir(parents=True)

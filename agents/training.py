@@ -133,16 +133,19 @@ class _Normalised:
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
 
 
-def evaluate_on_roads(model, norm, env, roads) -> dict:
-    """Deterministic episodes of ``model`` on fixed roads: mean reward, power [W], RMS accel [m/s^2]."""
+def evaluate_on_roads(model, norm, env, roads, wrap=None) -> dict:
+    """Deterministic episodes of ``model`` on fixed roads: mean reward, power [W], RMS accel [m/s^2], ride
+    over the passive damper's; ``wrap(ctrl)`` may wrap the controller (a study's ``TrainingHooks.controller``)."""
     from .harness import play
 
     ctrl = _Normalised(model, norm)
+    ctrl = wrap(ctrl) if wrap is not None else ctrl
     recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
     rewards = [r.reward for r in recs]
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
             "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
-            "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs]))}
+            "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs])),
+            "ride_vs_passive": float(np.mean([r.ride_vs_passive for r in recs]))}
 
 
 def save_model(model, norm, path: Path) -> None:
@@ -153,7 +156,30 @@ def save_model(model, norm, path: Path) -> None:
             pickle.dump(norm, f)
 
 
-def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None):
+class TrainingHooks:
+    """What a study may change in ``train`` (the defaults change nothing): wrap the vector env before
+    VecNormalize, add algorithm arguments that are not written to the run's files (objects such as a replay
+    buffer class), add callbacks, and score the periodic evaluations (which one is kept as the best model)."""
+
+    def wrap_venv(self, venv, run_dir: Path):
+        return venv
+
+    def algo_kwargs(self, run_dir: Path) -> dict:
+        return {}
+
+    def callbacks(self, run_dir: Path) -> list:
+        return []
+
+    def score(self, evaluation: dict) -> float:
+        """The figure the best model maximises; ``evaluation`` is ``evaluate_on_roads``'s result."""
+        return evaluation["mean_reward"]
+
+    def controller(self, ctrl):
+        """The controller the periodic evaluation drives (``ctrl``: the model behind its normaliser)."""
+        return ctrl
+
+
+def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None, hooks=None):
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
 
@@ -189,15 +215,16 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 
         def _evaluate(self):
             norm = self.model.get_vec_normalize_env()
-            res = evaluate_on_roads(self.model, norm, eval_env, roads)
+            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None)
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
+            res["score"] = float(hooks.score(res)) if hooks is not None else res["mean_reward"]
             self.rows.append(res)
             for k in ("mean_reward", "mean_power_w", "rms_body_accel_mps2"):
                 self.logger.record(f"eval/{k}", res[k])
             self.logger.dump(self.num_timesteps)
-            if res["mean_reward"] > self.best:
-                self.best = res["mean_reward"]
+            if res["score"] > self.best:
+                self.best = res["score"]
                 save_model(self.model, norm, run_dir / "best_model")
             self.bar.set_postfix(eval=f"{res['mean_reward']:.1f}", best=f"{self.best:.1f}")
             with open(run_dir / "evaluations.csv", "w", newline="") as f:
@@ -218,13 +245,13 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
           hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None,
-          conf_file=None, max_minutes: float | None = None) -> Path:
+          conf_file=None, max_minutes: float | None = None, hooks=None) -> Path:
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring). Env kwargs given here
     override the hyperparameter file's ``env_kwargs``; ``max_minutes`` stops training after that much wall
-    time (the last evaluation and the final model are kept as for a full run)."""
+    time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies such as
+    ``agents.front``) is a ``TrainingHooks``."""
     import gymnasium as gym
     import torch
-    from stable_baselines3 import PPO, SAC
     from stable_baselines3.common.vec_env import VecNormalize
 
     import rhes_gym
@@ -247,25 +274,13 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
     venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"))
+    hooks = hooks or TrainingHooks()
+    venv = hooks.wrap_venv(venv, run_dir)
     normalize = hp.get("normalize", False)
     if normalize:
         norm_kw = normalize if isinstance(normalize, dict) else {}
         venv = VecNormalize(venv, **{"norm_obs": True, "norm_reward": False, **norm_kw})
-    algo_kwargs = copy.deepcopy({k: v for k, v in hp.items() if k not in META_KEYS})  # SB3 edits policy_kwargs
-    pk = dict(algo_kwargs.get("policy_kwargs") or {})
-    if isinstance(pk.get("activation_fn"), str):  # YAML names the activation: relu, tanh, elu
-        names = {"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}
-        if pk["activation_fn"] not in names:
-            raise ValueError(f"policy_kwargs.activation_fn = {pk['activation_fn']!r} is not valid; choose one of {sorted(names)}")
-        pk["activation_fn"] = names[pk["activation_fn"]]
-        algo_kwargs["policy_kwargs"] = pk
-    cls = {"ppo": PPO, "sac": SAC}[algo]
-    try:
-        model = cls(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", verbose=0,
-                    tensorboard_log=str(run_dir / "tb"), **algo_kwargs)
-    except (AssertionError, TypeError, ValueError) as exc:  # SB3's own checks of its arguments
-        venv.close()
-        raise ValueError(f"stable-baselines3 refused the {algo.upper()} hyperparameters {algo_kwargs}: {exc}") from None
+    model = _build_model(algo, hp, venv, seed, run_dir, hooks.algo_kwargs(run_dir))
     params_dir = run_dir / env_id
     params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
@@ -284,9 +299,10 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     _write_yaml(params_dir / "args.yml", args)
     _write_yaml(params_dir / "config.yml", zoo_hyperparams(hp))
     _write_yaml(params_dir / "run.yml", config)
-    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes)
+    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes, hooks)
+    extra_cbs = list(hooks.callbacks(run_dir))
     t0 = time.time()
-    model.learn(total_timesteps=timesteps, callback=cb, tb_log_name=algo)
+    model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
     norm = model.get_vec_normalize_env()
     model.save(str(run_dir / env_id))
     if norm is not None:
@@ -294,11 +310,35 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
             pickle.dump(norm, f)
     config["wall_time_s"] = round(time.time() - t0, 1)
     config["trained_timesteps"] = int(model.num_timesteps)
-    config["best_eval_reward"] = cb.best
+    best = max(cb.rows, key=lambda r: r["score"]) if cb.rows else {"mean_reward": cb.best}
+    config["best_eval_reward"] = best["mean_reward"]
+    config["best_eval_score"] = cb.best
     _write_yaml(params_dir / "run.yml", config)
     venv.close()
     eval_env.close()
     return run_dir
+
+
+def _build_model(algo: str, hp: dict, venv, seed: int, run_dir: Path, extra: dict):
+    """The SB3 model of ``hp`` (YAML names of activations resolved) on ``venv``; SB3's refusals as ValueError."""
+    import torch
+    from stable_baselines3 import PPO, SAC
+
+    algo_kwargs = copy.deepcopy({k: v for k, v in hp.items() if k not in META_KEYS})  # SB3 edits policy_kwargs
+    pk = dict(algo_kwargs.get("policy_kwargs") or {})
+    if isinstance(pk.get("activation_fn"), str):  # YAML names the activation: relu, tanh, elu
+        names = {"relu": torch.nn.ReLU, "tanh": torch.nn.Tanh, "elu": torch.nn.ELU}
+        if pk["activation_fn"] not in names:
+            raise ValueError(f"policy_kwargs.activation_fn = {pk['activation_fn']!r} is not valid; choose one of {sorted(names)}")
+        pk["activation_fn"] = names[pk["activation_fn"]]
+        algo_kwargs["policy_kwargs"] = pk
+    cls = {"ppo": PPO, "sac": SAC}[algo]
+    try:
+        return cls(hp.get("policy", "MlpPolicy"), venv, seed=seed, device="cpu", verbose=0,
+                   tensorboard_log=str(run_dir / "tb"), **algo_kwargs, **extra)
+    except (AssertionError, TypeError, ValueError) as exc:  # SB3's own checks of its arguments
+        venv.close()
+        raise ValueError(f"stable-baselines3 refused the {algo.upper()} hyperparameters {algo_kwargs}: {exc}") from None
 
 
 def _write_yaml(path: Path, data: dict) -> None:

@@ -147,6 +147,30 @@ def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     assert "reward (±95%)" in proc.stdout and "skyhook" in proc.stdout
 
 
+def test_evaluate_scores_with_the_models_training_reward_unless_overridden(trained, tmp_path):
+    import shutil
+
+    from agents.evaluation import scoring_kwargs
+
+    heavy = tmp_path / "heavy"
+    shutil.copytree(trained["ppo"], heavy)
+    args = heavy / "RHESSemiActive-v0" / "args.yml"
+    cfg = yaml.safe_load(args.read_text())
+    cfg["env_kwargs"]["comfort_weight"] = 2.0
+    args.write_text(yaml.safe_dump(cfg))
+    said = []
+    assert scoring_kwargs("RHESSemiActive-v0", [heavy], warn=said.append) == {"comfort_weight": 2.0}
+    assert "scoring every RHESSemiActive-v0 controller with {'comfort_weight': 2.0}" in said[-1]
+    assert scoring_kwargs("RHESSemiActive-v0", [trained["ppo"]], warn=said.append) == {}  # the defaults: no word
+    with pytest.raises(ValueError, match="trained with different reward settings"):
+        scoring_kwargs("RHESSemiActive-v0", [trained["ppo"], heavy])
+    said.clear()
+    assert scoring_kwargs("RHESSemiActive-v0", [heavy], {"comfort_weight": 1.5}, said.append) == {"comfort_weight": 1.5}
+    assert "overrides the comfort_weight=2.0 the RHESSemiActive-v0 model was trained with" in said[0]
+    with pytest.raises(ValueError, match="comfort_weight = -1"):
+        scoring_kwargs("RHESSemiActive-v0", [heavy], {"comfort_weight": -1}, said.append)
+
+
 def test_evaluate_names_a_missing_model(tmp_path):
     proc = run("evaluate.py", "--env", "RHES-v0", "--model", str(tmp_path / "nope.zip"), "--seeds", "1")
     assert proc.returncode == 2 and "nope.zip" in proc.stderr and "does not exist" in proc.stderr

@@ -1,0 +1,430 @@
+"""The learned front: how much power learning buys at every level of ride comfort. ``python -m agents.front``.
+
+On ``RHESSemiActive-v0``'s physical system (3 bar pre-charge, load + bypass) it trains RL controllers at
+several *ride limits* (the episode's RMS body acceleration at most L times the passive damper's) with an
+episode-level Lagrangian constraint (``agents.lagrangian``), SAC at every point and PPO at some, each with
+several training seeds, plus one weight-conditioned SAC (the comfort weight drawn per episode and given in the
+observation); then drives every trained policy, a fine grid of fixed settings, the heuristic families and
+the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``agents/reports/front.py``).
+
+    pip install -e ".[ray]"
+    python -m agents.front                                        # the full study (hours; resumable)
+    python -m agents.front --points 2 --seeds 1 --timesteps 2000 --episodes 2 --out /tmp/front   # a tiny run
+    python -m agents.front --address auto                         # on a running Ray cluster
+
+Why ride limits, not comfort weights: a weight reaches only the points of the front's convex hull, and the
+fixed front is not convex in ride^2 (a policy that time-shares two fixed settings beats the partial openings
+between them), so equal weight steps give unequal and road-dependent rides; and a user states a ride, not a
+weight. Training runs on Ray Tune (one CPU per trial; each trial a ``train.py`` run folder under ``--runs``);
+a trial whose run folder is complete is not trained again, so a study may span several sittings. Trials are
+ranked by their power at the ride limit on the periodic evaluation roads, never by episode reward.
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import os
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from .controllers import ControllerSpec
+from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, run_episodes
+from .training import TrainingHooks
+
+ROOT = Path(__file__).resolve().parents[1]
+ENV_ID = "RHESSemiActive-v0"
+LIMITS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride limits [times the passive damper's RMS body acceleration]
+PRIORITY = (1.0, 1.3, 0.95, 1.2, 1.1)  # which limits a study with fewer points keeps first
+LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
+WEIGHT_RANGE = (0.01, 10.0)  # the conditioned policy's comfort weights, drawn log-uniform per episode
+CONDITIONED_EVAL_WEIGHTS = (0.01, 0.1, 0.3, 1.0, 10.0)
+WK_MIN_ROADS = 5  # the W_k replay (1 kHz, about twice an episode's cost) on held-out sets of this many roads a class
+FRONT_LOADS = (50.0, 200.0, 500.0)  # [ohm] the fine fixed grid ...
+FRONT_OPENINGS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.5, 1.0)  # ... and bypass openings (the front bends < 0.25)
+HEURISTIC_HARD = (0.0, 0.1, 0.25)  # bypass opening when the rule says "hard"
+HEURISTIC_SOFT = (0.5, 1.0)  # ... and "soft"
+CLASSES = ("A", "B", "C", "D", "mixed")
+# The dual ascent of the ride constraint: the multiplier starts small (power first: the policy finds the
+# harvesting regime before the constraint bites), and moves by up to exp(rate * (ride^2 / L^2 - 1)) per window
+DUAL = {"initial": 0.05, "rate": 1.0, "window": {"sac": 5_000, "ppo": 32_768}}
+SEED_BASE = 50_000  # this study's held-out roads: HELD_OUT_SEED + SEED_BASE + k (selection: TRAIN_SEED + ...)
+
+
+def point_name(limit: float | None) -> str:
+    return "conditioned" if limit is None else f"ride_{limit:.2f}"
+
+
+def choose_limits(n: int) -> list[float]:
+    if not 1 <= n <= len(LIMITS):
+        raise ValueError(f"points = {n!r} is outside its valid range [1, {len(LIMITS)}]")
+    return sorted(PRIORITY[:n])
+
+
+@dataclasses.dataclass(frozen=True)
+class Trial:
+    """One training run: ``algo`` at ride limit ``limit`` (None: the weight-conditioned policy), ``seed``."""
+
+    algo: str
+    limit: float | None
+    seed: int
+    timesteps: int | None = None
+
+    @property
+    def point(self) -> str:
+        return point_name(self.limit)
+
+    def run_dir(self, runs: Path) -> Path:
+        return runs / self.algo / f"{self.point}_s{self.seed}"
+
+
+def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool) -> list[Trial]:
+    out = []
+    for algo in algos:
+        lims = limits if algo == "sac" else [x for x in limits if x in sorted(PRIORITY[:ppo_points])] or limits[:1]
+        out += [Trial(algo, lim, s, timesteps) for lim in lims for s in range(seeds)]
+    if conditioned:
+        out.append(Trial("sac", None, 0, None if timesteps is None else 3 * timesteps))
+    return out
+
+
+# --------------------------------------------------------------------------------------------- training
+def condition_feature(weight: float) -> float:
+    """The observation entry of the conditioned policy: log10 of the comfort weight."""
+    return math.log10(weight)
+
+
+class ConstraintHooks(TrainingHooks):
+    """train()'s hooks for one ride limit: the Lagrangian reward, SAC's relabelling replay buffer, the
+    multiplier's log, and the best model chosen by power at the limit."""
+
+    def __init__(self, algo: str, limit: float, comfort_weight: float, initial: float = DUAL["initial"],
+                 rate: float = DUAL["rate"]):
+        from .lagrangian import Multiplier
+
+        self.algo, self.limit, self.w_env = algo, limit, comfort_weight
+        self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=DUAL["window"][algo])
+
+    def wrap_venv(self, venv, run_dir):
+        from .lagrangian import RideConstraint
+
+        return RideConstraint(venv, self.multiplier, self.w_env)
+
+    def algo_kwargs(self, run_dir):
+        if self.algo != "sac":
+            return {}
+        from .lagrangian import RelabelledReplayBuffer
+
+        return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": self.multiplier}}
+
+    def callbacks(self, run_dir):
+        from .lagrangian import MultiplierCallback
+
+        return [MultiplierCallback(self.multiplier, run_dir / "lagrange.csv")]
+
+    def score(self, evaluation):
+        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_vs_passive"], self.limit)
+
+
+def power_at_limit(power_w: float, ride: float, limit: float) -> float:
+    """The ranking figure of a trial: its power [W] if its ride is within the limit, else minus the excess."""
+    return float(power_w) if ride <= limit else -float(ride - limit)
+
+
+class ConditionedHooks(TrainingHooks):
+    """train()'s hooks for the weight-conditioned policy: ``WeightConditioned`` around the vector env; its
+    periodic evaluation runs at weight 1."""
+
+    def __init__(self, comfort_weight: float, seed: int):
+        self.w_env, self.seed = comfort_weight, seed
+
+    def wrap_venv(self, venv, run_dir):
+        return WeightConditioned(venv, self.w_env, self.seed)
+
+    def controller(self, ctrl):
+        return _Conditioned(ctrl, 1.0)
+
+
+class _Conditioned:
+    def __init__(self, ctrl, weight):
+        self.ctrl, self.feature = ctrl, condition_feature(weight)
+
+    def predict(self, obs, **kw):
+        obs = np.asarray(obs, dtype=np.float32)
+        return self.ctrl.predict(np.append(obs, np.float32(self.feature)), **kw)
+
+
+def WeightConditioned(venv, w_env: float, seed: int):  # noqa: N802 (a class built lazily: SB3 imported here)
+    """The vector env with each car's comfort weight drawn log-uniform in ``WEIGHT_RANGE`` at its episode's
+    start, the reward re-weighted with it and ``log10 w`` appended to the observation."""
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class _WeightConditioned(VecEnvWrapper):
+        def __init__(self):
+            low = np.append(venv.observation_space.low, np.float32(math.log10(WEIGHT_RANGE[0])))
+            high = np.append(venv.observation_space.high, np.float32(math.log10(WEIGHT_RANGE[1])))
+            super().__init__(venv, observation_space=gym.spaces.Box(low, high, dtype=np.float32))
+            self.rng = np.random.default_rng(seed)
+            self.w = self._draw(venv.num_envs)
+
+        def _draw(self, n):
+            lo, hi = np.log10(WEIGHT_RANGE)
+            return 10.0 ** self.rng.uniform(lo, hi, n)
+
+        def _obs(self, obs):
+            return np.concatenate([obs, np.log10(self.w)[:, None].astype(np.float32)], axis=1)
+
+        def reset(self):
+            self.w = self._draw(self.num_envs)
+            return self._obs(self.venv.reset())
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            ride2 = np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
+            rewards = (rewards + (w_env - self.w) * ride2).astype(np.float32)
+            for k in np.flatnonzero(dones):  # the terminal observation carries the episode's own weight
+                infos[k]["terminal_observation"] = np.append(infos[k]["terminal_observation"],
+                                                             np.float32(math.log10(self.w[k])))
+                self.w[k] = self._draw(1)[0]
+            return self._obs(obs), rewards, dones, infos
+
+    return _WeightConditioned()
+
+
+def train_trial(trial: Trial, runs: Path, progress: bool = False) -> dict:
+    """Train one trial (unless its run folder is complete) and return its ranking figures."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    run = trial.run_dir(runs)
+    if not trial_done(trial, runs):
+        w_env = gym.spec(ENV_ID).kwargs.get("comfort_weight", 1.0)
+        hooks = (ConditionedHooks(w_env, trial.seed) if trial.limit is None
+                 else ConstraintHooks(trial.algo, trial.limit, w_env))
+        _train_into(run, trial, hooks, progress)
+    return trial_result(trial, runs)
+
+
+def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
+    from .training import train
+
+    # train() writes <log_dir>/<algo>/<run_name>: the trial's folder is <runs>/<algo>/<point>_s<seed>
+    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, {}, {}, progress=progress,
+          run_name=run.name, hooks=hooks)
+
+
+def trial_done(trial: Trial, runs: Path) -> bool:
+    path = trial.run_dir(runs) / ENV_ID / "run.yml"
+    return path.is_file() and "wall_time_s" in (yaml.safe_load(path.read_text()) or {})
+
+
+def trial_result(trial: Trial, runs: Path) -> dict:
+    """The trial's best periodic evaluation: power [W], ride over passive, its ranking figure, wall time."""
+    import csv
+
+    run = trial.run_dir(runs)
+    with open(run / "evaluations.csv") as f:
+        rows = list(csv.DictReader(f))
+    best = max(rows, key=lambda r: float(r["score"]))
+    cfg = yaml.safe_load((run / ENV_ID / "run.yml").read_text())
+    return {"trial": dataclasses.asdict(trial), "point": trial.point, "power_w": float(best["mean_power_w"]),
+            "ride_vs_passive": float(best["ride_vs_passive"]), "score": float(best["score"]),
+            "wall_time_s": cfg.get("wall_time_s"), "timesteps": cfg.get("trained_timesteps")}
+
+
+def _trainable(config):
+    from ray import tune
+
+    tune.report(train_trial(Trial(**config["trial"]), Path(config["runs"])))
+
+
+def warm_cache() -> None:
+    """Compile (or load) every numba kernel in this process before the workers start, so that they only read
+    the cache: numba's cold parallel compile is not safe with many processes at once."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    for make in (lambda: gym.make(ENV_ID), lambda: gym.make_vec(ENV_ID, num_envs=2, num_threads=1)):
+        env = make()
+        env.reset(seed=0)
+        env.step(env.action_space.sample())
+        env.close()
+
+
+def run_trials(trials: list[Trial], runs: Path, cpus: int, address: str | None, progress: bool) -> list[dict]:
+    """Train the trials that are not complete on Ray Tune (one CPU each); every trial's result."""
+    pending = [t for t in trials if not trial_done(t, runs)]
+    if pending:
+        try:
+            import ray
+            from ray import tune
+        except ImportError:
+            raise SystemExit("agents.front: error: Ray Tune is not installed; pip install -e '.[ray]'") from None
+        warm_cache()
+        env_vars = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "PYTHONPATH": os.pathsep.join(
+            [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]), "TUNE_DISABLE_STRICT_METRIC_CHECKING": "1"}
+        if address:
+            ray.init(address=address, runtime_env={"env_vars": env_vars}, log_to_driver=False)
+        else:
+            ray.init(num_cpus=cpus, include_dashboard=False, log_to_driver=False, runtime_env={"env_vars": env_vars})
+        print(f"front: training {len(pending)} of {len(trials)} trials on Ray Tune ({cpus} CPUs)", flush=True)
+        tuner = tune.Tuner(
+            tune.with_resources(_trainable, {"cpu": 1}),
+            param_space={"trial": tune.grid_search([dataclasses.asdict(t) for t in pending]),
+                         "runs": str(runs.resolve())},
+            run_config=tune.RunConfig(name="front", storage_path=str((runs / "ray_results").resolve()),
+                                      verbose=1 if progress else 0),
+        )
+        grid = tuner.fit()
+        ray.shutdown()
+        failed = [r for r in grid if r.error is not None]
+        if failed:
+            raise RuntimeError(f"{len(failed)} front trials failed; the first: {failed[0].error}")
+    return [trial_result(t, runs) for t in trials]
+
+
+# -------------------------------------------------------------------------------------------- evaluation
+def baselines() -> list[ControllerSpec]:
+    """The fine fixed grid, the heuristic families with their hard/soft settings swept, the passive damper."""
+    fixed = [ControllerSpec.fixed(load=ld, bypass=b) for ld in FRONT_LOADS for b in FRONT_OPENINGS]
+    rules = [ControllerSpec.rule(r, hard_load=200.0, soft_load=500.0, hard_bypass=h, soft_bypass=s)
+             for r in ("SkyhookRule", "GroundhookRule") for h in HEURISTIC_HARD for s in HEURISTIC_SOFT]
+    return fixed + rules + [ControllerSpec.passive()]
+
+
+def rl_specs(trials: list[Trial], runs: Path) -> list[tuple[ControllerSpec, dict]]:
+    """Each trained policy (the best model of its run) with its metadata; the conditioned one at each weight."""
+    out = []
+    for t in trials:
+        path = str((t.run_dir(runs) / "best_model.zip").resolve())
+        meta = {"family": t.algo.upper(), "algo": t.algo, "train_seed": t.seed, "point": t.point, "limit": t.limit}
+        if t.limit is None:
+            for w in CONDITIONED_EVAL_WEIGHTS:
+                spec = ControllerSpec("rl", "sb3", (("path", path), ("weight", w)), algo=t.algo,
+                                      label=f"conditioned SAC w={w:g} s{t.seed}")
+                out.append((spec, {**meta, "family": "conditioned SAC", "weight": w}))
+        else:
+            label = f"{t.algo.upper()} ride<={t.limit:.2f} s{t.seed}"
+            out.append((ControllerSpec.sb3(path, t.algo, label=label), meta))
+    return out
+
+
+def road_list(classes, per_class: int, base: int) -> list[tuple[str, int]]:
+    """(class, seed) pairs: ``per_class`` roads per ISO class and twice as many mixed roads."""
+    return [(c, base + k) for c in classes for k in range(2 * per_class if c == "mixed" else per_class)]
+
+
+def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, workers: int, progress: bool):
+    """Every controller on the selection roads and on the held-out roads; the per-episode records."""
+    rl = rl_specs(trials, runs)
+    specs = baselines() + [s for s, _ in rl]
+    meta = {s.name: m for s, m in rl}
+    sets = {"selection": road_list(classes, select_episodes, TRAIN_SEED + SEED_BASE),
+            "held_out": road_list(classes, episodes, HELD_OUT_SEED + SEED_BASE)}
+    out = {}
+    for name, roads in sets.items():
+        wk = name == "held_out" and episodes >= WK_MIN_ROADS
+        eps = [Episode(ENV_ID, s, c, 10.0, seed, wk=wk) for s in specs for c, seed in roads]
+        recs = run_episodes(eps, workers, progress, desc=f"front: {name} roads")
+        out[name] = [{**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)})} for r in recs]
+    return out, sets
+
+
+def family_of(name: str) -> str:
+    if name == "passive damper":
+        return "passive"
+    if name.startswith("fixed"):
+        return "fixed"
+    return "heuristic"
+
+
+# -------------------------------------------------------------------------------------------------- CLI
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--algo", default="sac,ppo", help="algorithms, comma-separated (default sac,ppo)")
+    ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
+    ap.add_argument("--ppo-points", type=int, default=2, help="of these, how many PPO trains at (default 2)")
+    ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
+    ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the yml's)")
+    ap.add_argument("--no-conditioned", action="store_true", help="skip the weight-conditioned policy")
+    ap.add_argument("--classes", default=",".join(CLASSES), help="road classes (default A,B,C,D,mixed)")
+    ap.add_argument("--episodes", type=int, default=20, help="held-out roads per class (mixed: twice)")
+    ap.add_argument("--select-episodes", type=int, default=None,
+                    help="selection roads per class (default: min(4, --episodes))")
+    ap.add_argument("--out", default=str(ROOT / "docs" / "front"), help="report folder (default docs/front)")
+    ap.add_argument("--runs", default=None, help="trial run folders (default <out>/../../runs/front)")
+    ap.add_argument("--ship", default=None, metavar="DEST", help="ship the trained policies in the zoo layout "
+                    "under DEST/<point>/ (the study's own: agents/pretrained/front)")
+    ap.add_argument("--address", default=None, help="a running Ray cluster (ray.init(address=...))")
+    ap.add_argument("--cpus", type=int, default=os.cpu_count() or 1, help="CPUs for local trials and evaluation")
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the report from the last evaluation's episodes (<runs>/episodes.json)")
+    ap.add_argument("--no-progress", action="store_true")
+    args = ap.parse_args(argv)
+    command = "python -m agents.front " + " ".join(argv if argv is not None else sys.argv[1:])
+    algos = [a.strip() for a in args.algo.split(",") if a.strip()]
+    for a in algos:
+        if a not in ("sac", "ppo"):
+            ap.error(f"--algo {a!r} is not valid; choose sac, ppo or both")
+    for name in ("seeds", "episodes", "cpus", "ppo_points"):
+        if getattr(args, name) < 1:
+            ap.error(f"--{name.replace('_', '-')} {getattr(args, name)} is outside its valid range [1, inf)")
+    if args.timesteps is not None and args.timesteps < 1:
+        ap.error(f"--timesteps {args.timesteps} is outside its valid range [1, inf)")
+    classes = [c.strip() for c in args.classes.split(",") if c.strip()]
+    for c in classes:
+        if c not in CLASSES:
+            ap.error(f"--classes: {c!r} is not one of {', '.join(CLASSES)}")
+    try:
+        limits = choose_limits(args.points)
+    except ValueError as exc:
+        ap.error(str(exc))
+    out = Path(args.out)
+    runs = Path(args.runs) if args.runs else (out.parent.parent / "runs" / "front" if out.name == "front" and
+                                              out.parent.name == "docs" else out / "runs")
+    select = args.select_episodes or min(4, args.episodes)
+    t0 = time.perf_counter()
+    trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned)
+    cache = runs / "episodes.json"
+    if args.report_only:
+        if not cache.is_file():
+            ap.error(f"--report-only: {cache} does not exist; run the study first")
+        saved = json.loads(cache.read_text())
+        records, sets, results, t_train, t_eval = (saved["records"], saved["sets"], saved["results"],
+                                                    saved["train_s"], saved["eval_s"])
+    else:
+        results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
+        t_train = time.perf_counter() - t0
+        records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress)
+        t_eval = time.perf_counter() - t0 - t_train
+        cache.write_text(json.dumps({"records": records, "sets": sets, "results": results, "train_s": t_train,
+                                     "eval_s": t_eval}))
+    from .reports.front import write_report
+
+    shipped = ship_front(trials, runs, Path(args.ship)) if args.ship else []
+    paths = write_report(out, records, results, sets, {"command": command.strip(), "train_s": t_train,
+                                                        "eval_s": t_eval, "limits": limits, "classes": classes,
+                                                        "shipped": [str(p) for p in shipped]})
+    print(f"front: {len(trials)} trials, training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote "
+          + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def ship_front(trials, runs: Path, dest: Path) -> list[Path]:
+    """The constrained policies in rl-zoo3's layout: ``<dest>/<point>/<algo>/RHESSemiActive-v0_<seed+1>/``."""
+    from .ship import ship
+
+    return [ship(t.run_dir(runs), dest_root=dest / t.point, exp_id=t.seed + 1) for t in trials if t.limit is not None]
+
+
+if __name__ == "__main__":
+    sys.exit(main())

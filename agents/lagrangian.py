@@ -1,0 +1,147 @@
+"""An episode-level ride constraint for SB3 training: harvest the most with the ride at or below a limit.
+
+The env's weighted reward summed over an episode is ``sum P/P_road - w sum (a/a_passive)^2 + ...``: a weight
+``w`` picks one point of the power/comfort trade-off, but only a point on the *convex hull* of what the
+policies reach, and which one depends on the roads. A ride limit ``L`` (RMS body acceleration at most ``L``
+times the passive damper's, over an episode) is what a user states. Its Lagrangian relaxation is the same
+weighted reward with the weight as a multiplier ``lambda`` adapted during training by dual ascent:
+
+    reward  = power + lambda * comfort + travel + end_stop        (comfort = -(a / a_passive)^2 per step)
+    log lambda += rate * (mean ride^2 over the last window / L^2 - 1)
+
+so ``lambda`` rises while the policy rides rougher than the limit and falls while it rides softer. The mean
+is over steps, so it is the episode-level ride (the RMS over an episode is the root of the mean of the
+per-step squares), not each step's (the env's ``reward_mode="constrained"`` limits every 10 ms step and
+makes a policy timid).
+
+- ``RideConstraint``: an SB3 ``VecEnvWrapper`` that re-weights the env's reward with the current multiplier
+  and updates it; it adds ``ride2`` (the step's ``(a/a_passive)^2``) and ``ride_lambda`` to every info.
+- ``RelabelledReplayBuffer``: for SAC, a replay buffer that stores each transition's reward without its
+  comfort part and its ``ride2``, and re-weights them with the multiplier *at sampling time*, so old
+  transitions do not carry stale weights.
+- ``MultiplierCallback``: logs ``lambda`` and the window's ride to TensorBoard and to ``lagrange.csv``.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+from stable_baselines3.common.buffers import ReplayBuffer
+from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.type_aliases import ReplayBufferSamples
+from stable_baselines3.common.vec_env import VecEnvWrapper
+
+LAMBDA_RANGE = (1e-3, 1e3)  # the multiplier's bounds [-]
+
+
+class Multiplier:
+    """The Lagrange multiplier of the ride limit, in log space (dual ascent on the window's mean ride^2)."""
+
+    def __init__(self, limit: float, initial: float = 1.0, rate: float = 0.05, window: int = 20_000):
+        if not 0.1 <= limit <= 10.0:
+            raise ValueError(f"ride limit = {limit!r} is outside its valid range [0.1, 10] (times the passive RMS)")
+        if not LAMBDA_RANGE[0] <= initial <= LAMBDA_RANGE[1]:
+            raise ValueError(f"initial multiplier = {initial!r} is outside its valid range {LAMBDA_RANGE}")
+        self.limit, self.rate, self.window = float(limit), float(rate), int(window)
+        self.value = float(initial)
+        self._sum, self._n = 0.0, 0
+        self.last_ride = math.nan  # RMS ride over passive of the last full window
+        self.history: list[tuple[int, float, float]] = []  # (steps seen, lambda, window ride)
+        self.steps = 0
+
+    def observe(self, ride2: np.ndarray) -> None:
+        """Add the steps' ride^2 (one per car); update the multiplier at every full window."""
+        self._sum += float(np.sum(ride2))
+        self._n += int(np.size(ride2))
+        self.steps += int(np.size(ride2))
+        if self._n >= self.window:
+            mean = self._sum / self._n
+            self.last_ride = math.sqrt(mean)
+            step = self.rate * (mean / self.limit**2 - 1.0)
+            self.value = float(np.clip(self.value * math.exp(np.clip(step, -1.0, 1.0)), *LAMBDA_RANGE))
+            self.history.append((self.steps, self.value, self.last_ride))
+            self._sum, self._n = 0.0, 0
+
+
+class RideConstraint(VecEnvWrapper):
+    """The env's reward with ``multiplier.value`` in place of its comfort weight (module docstring). Needs the
+    infos of ``rhes_gym.vector.as_sb3`` (or of the single env): ``body_accel_rms_mps2`` and
+    ``passive_accel_rms_mps2`` of the step."""
+
+    def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float):
+        super().__init__(venv)
+        self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
+
+    def reset(self):
+        return self.venv.reset()
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
+        ride2 = np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
+        lam = self.multiplier.value
+        # the env's reward holds -w_env ride2; replace it by -lambda ride2
+        rewards = (rewards + (self.w_env - lam) * ride2).astype(np.float32)
+        for i, r2 in zip(infos, ride2):
+            i["ride2"], i["ride_lambda"] = float(r2), lam
+        self.multiplier.observe(ride2)
+        return obs, rewards, dones, infos
+
+
+class RelabelledReplayBuffer(ReplayBuffer):
+    """A replay buffer that re-weights the comfort part of each stored reward with the multiplier's value when
+    it is sampled (``reward = base - lambda * ride2``, ``base`` the reward without its comfort part)."""
+
+    def __init__(self, *args, multiplier: Multiplier | None = None, **kwargs):
+        super().__init__(*args, **kwargs)
+        if multiplier is None:
+            raise ValueError("RelabelledReplayBuffer needs multiplier= (the RideConstraint's Multiplier)")
+        self.multiplier = multiplier
+        self.ride2 = np.zeros((self.buffer_size, self.n_envs), dtype=np.float32)
+
+    def add(self, obs, next_obs, action, reward, done, infos) -> None:
+        ride2 = np.array([i["ride2"] for i in infos], dtype=np.float32)
+        lam = np.array([i["ride_lambda"] for i in infos], dtype=np.float32)
+        self.ride2[self.pos] = ride2
+        super().add(obs, next_obs, action, np.asarray(reward) + lam * ride2, done, infos)  # stores the base
+
+    def _get_samples(self, batch_inds, env=None) -> ReplayBufferSamples:
+        env_indices = np.random.randint(0, high=self.n_envs, size=(len(batch_inds),))
+        if self.optimize_memory_usage:
+            next_obs = self._normalize_obs(self.observations[(batch_inds + 1) % self.buffer_size, env_indices, :], env)
+        else:
+            next_obs = self._normalize_obs(self.next_observations[batch_inds, env_indices, :], env)
+        rewards = (self.rewards[batch_inds, env_indices]
+                   - self.multiplier.value * self.ride2[batch_inds, env_indices]).reshape(-1, 1)
+        data = (
+            self._normalize_obs(self.observations[batch_inds, env_indices, :], env),
+            self.actions[batch_inds, env_indices, :],
+            next_obs,
+            (self.dones[batch_inds, env_indices] * (1 - self.timeouts[batch_inds, env_indices])).reshape(-1, 1),
+            self._normalize_reward(rewards, env),
+        )
+        return ReplayBufferSamples(*tuple(map(self.to_torch, data)))
+
+
+class MultiplierCallback(BaseCallback):
+    """Logs the multiplier and the window's ride; writes ``lagrange.csv`` (steps, lambda, ride) at the end."""
+
+    def __init__(self, multiplier: Multiplier, path: Path | None = None):
+        super().__init__()
+        self.multiplier, self.path, self._logged = multiplier, path, 0
+
+    def _on_step(self) -> bool:
+        if len(self.multiplier.history) > self._logged:
+            self._logged = len(self.multiplier.history)
+            self.logger.record("constraint/lambda", self.multiplier.value)
+            self.logger.record("constraint/ride_vs_passive", self.multiplier.last_ride)
+        return True
+
+    def _on_training_end(self) -> None:
+        if self.path is not None:
+            with open(self.path, "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(["timesteps", "lambda", "ride_vs_passive"])
+                w.writerows(self.multiplier.history)

@@ -1,0 +1,312 @@
+"""The report of the learned-front study (``python -m agents.front``): ``FRONT.md``, one power/ride figure,
+``records.json`` (a row per controller and class, with the per-road values) and ``trials.json``.
+
+Units of comparison: a fixed setting, a rule or the passive damper is one controller; an RL *point* (an
+algorithm at a ride limit, or the conditioned policy at a weight) is the mean over its training seeds, road by
+road. At each ride level the unit of each family with the most power among those whose mean ride on the
+*selection* roads is at or below the level is picked there and scored on the *held-out* roads. Differences
+are paired road by road; an RL point's interval comes from a two-level bootstrap (training seeds, then roads,
+resampled with replacement), which covers both sources of variation.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+
+import numpy as np
+
+from ..stats import ci95, pareto_front
+
+LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)
+FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "conditioned SAC", "passive")
+STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:orange", "P"), "PPO": ("tab:blue", "o"),
+         "conditioned SAC": ("tab:purple", "D"), "passive": ("black", "*")}
+BOOTSTRAP = 2000
+RL_FAMILIES = ("SAC", "PPO", "conditioned SAC")
+
+
+def unit_of(rec: dict) -> str:
+    """The comparison unit of an episode record: the controller, or for RL its point (seeds pooled)."""
+    if rec["family"] == "conditioned SAC":
+        return f"conditioned SAC w={rec['weight']:g}"
+    if rec["family"] in RL_FAMILIES:
+        return f"{rec['family']} ride<={rec['limit']:.2f}"
+    return rec["controller"]
+
+
+def tables(episodes: list[dict], classes) -> dict:
+    """{class: {unit: {"family", "seeds": {train seed: {"power": [..], "accel": [..]}}, "roads": [...]}}}, the
+    per-road values in the order of the class's roads, and the passive damper's per road."""
+    out: dict = {}
+    for cls in classes:
+        recs = [r for r in episodes if r["road_class"] == cls]
+        roads = sorted({r["seed"] for r in recs})
+        idx = {s: k for k, s in enumerate(roads)}
+        units: dict = {}
+        for r in recs:
+            u = units.setdefault(unit_of(r), {"family": r["family"], "seeds": {}, "roads": roads})
+            d = u["seeds"].setdefault(r.get("train_seed", 0), {k: [math.nan] * len(roads) for k in
+                                                               ("power", "accel", "wk", "road_power", "travel", "tyre",
+                                                                "hits")})
+            k = idx[r["seed"]]
+            d["power"][k], d["accel"][k] = r["mean_power_w"], r["rms_body_accel_mps2"]
+            d["wk"][k] = r.get("wk_rms_body_accel_mps2", math.nan)
+            d["road_power"][k], d["travel"][k] = r["road_power_w"], r["rms_travel_m"]
+            d["tyre"][k], d["hits"][k] = r["rms_tyre_load_n"], r["end_stop_hits"]
+        out[cls] = units
+    return out
+
+
+def _seed_mean(unit: dict, key: str) -> np.ndarray:
+    return np.mean([np.asarray(v[key], float) for v in unit["seeds"].values()], axis=0)
+
+
+def summary(units: dict) -> dict:
+    """Per unit: power, ride (mean RMS over the passive's mean RMS), W_k ride, share, travel, tyre, hits, CIs."""
+    passive = units["passive damper"]["seeds"][0]
+    pa, pw = np.asarray(passive["accel"]), np.asarray(passive["wk"])
+    out = {}
+    for name, u in units.items():
+        p, a = _seed_mean(u, "power"), _seed_mean(u, "accel")
+        seeds = {s: {"power_w": float(np.mean(v["power"])), "ride": float(np.mean(v["accel"]) / pa.mean())}
+                 for s, v in u["seeds"].items()}
+        out[name] = {
+            "family": u["family"], "n_seeds": len(u["seeds"]), "episodes": int(p.size),
+            "mean_power_w": float(p.mean()), "ci95_power_w": ci95(p),
+            "rms_body_accel_mps2": float(a.mean()), "accel_vs_passive": float(a.mean() / pa.mean()),
+            "ci95_accel_vs_passive": ci95(a / pa),
+            "wk_vs_passive": float(np.nanmean(_seed_mean(u, "wk")) / np.nanmean(pw)) if np.isfinite(pw).any() else None,
+            "harvest_share": float(p.mean() / _seed_mean(u, "road_power").mean()),
+            "rms_travel_m": float(_seed_mean(u, "travel").mean()), "rms_tyre_load_n": float(_seed_mean(u, "tyre").mean()),
+            "end_stop_hits": int(np.sum([np.sum(v["hits"]) for v in u["seeds"].values()])),
+            "per_seed": seeds,
+        }
+    return out
+
+
+def pick(sel: dict, family: str, level: float) -> str | None:
+    """The unit of ``family`` with the most power on the selection roads among those riding at or below
+    ``level`` there (None if it has none)."""
+    ok = [n for n, s in sel.items() if s["family"] == family and s["accel_vs_passive"] <= level]
+    return max(ok, key=lambda n: sel[n]["mean_power_w"]) if ok else None
+
+
+def paired_interval(a_unit: dict, b_unit: dict, rng) -> tuple[float, float, float]:
+    """Mean paired power difference a - b [W] (seed means, road by road) and its 95 % interval: a two-level
+    bootstrap over a's (and b's) training seeds and the roads."""
+    a = np.array([v["power"] for v in a_unit["seeds"].values()], float)  # seeds x roads
+    b = np.array([v["power"] for v in b_unit["seeds"].values()], float)
+    diff = a.mean(0) - b.mean(0)
+    n = diff.size
+    stats = np.empty(BOOTSTRAP)
+    for k in range(BOOTSTRAP):
+        sa = a[rng.integers(0, a.shape[0], a.shape[0])]
+        sb = b[rng.integers(0, b.shape[0], b.shape[0])]
+        roads = rng.integers(0, n, n)
+        stats[k] = float((sa.mean(0) - sb.mean(0))[roads].mean())
+    lo, hi = np.percentile(stats, [2.5, 97.5])
+    return float(diff.mean()), float(lo), float(hi)
+
+
+def equal_ride(sel_units, test_units, sel_sum, test_sum, classes, seed=0) -> list[dict]:
+    """The table *power at equal ride*: per class and level, each family's pick and its paired differences
+    against the fixed and heuristic picks at that level."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for cls in classes:
+        for level in LEVELS:
+            picks = {f: pick(sel_sum[cls], f, level) for f in FAMILIES if f != "passive"}
+            for fam, name in picks.items():
+                row = {"road_class": cls, "level": level, "family": fam, "unit": name}
+                if name is not None and name in test_sum[cls]:
+                    t = test_sum[cls][name]
+                    row.update(power_w=t["mean_power_w"], ci95_power_w=t["ci95_power_w"], ride=t["accel_vs_passive"],
+                               n_seeds=t["n_seeds"], per_seed=t["per_seed"])
+                    for base in ("fixed", "heuristic"):
+                        other = picks.get(base)
+                        if fam != base and other is not None:
+                            m, lo, hi = paired_interval(test_units[cls][name], test_units[cls][other], rng)
+                            row[f"vs_{base}"] = {"mean": m, "lo": lo, "hi": hi, "against": other}
+                rows.append(row)
+    return rows
+
+
+def checks(rows, test_sum, classes) -> list[str]:
+    """The issue's acceptance items in words, from the table."""
+    out = []
+    for cls in [c for c in ("B", "C", "mixed") if c in classes]:
+        rl = [r for r in rows if r["road_class"] == cls and r["level"] == 1.0 and r["family"] in RL_FAMILIES
+              and r.get("power_w") is not None]
+        best = max(rl, key=lambda r: r["power_w"], default=None)
+        if best is None:
+            out.append(f"- class {cls}, ride 1.0: no RL point rides within 1.0 on the selection roads: not met.")
+            continue
+        parts = []
+        for base in ("fixed", "heuristic"):
+            d = best.get(f"vs_{base}")
+            parts.append("no " + base + " point" if d is None else
+                         f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}] vs the {base} pick")
+        ok = all(best.get(f"vs_{b}") is not None and best[f"vs_{b}"]["lo"] > 0 for b in ("fixed", "heuristic"))
+        out.append(f"- class {cls}, ride 1.0: best RL point {best['unit']} harvests {best['power_w']:.2f} W: "
+                   f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
+    for cls in classes:
+        worse = [r for r in rows if r["road_class"] == cls and r["family"] in ("SAC", "PPO") and r.get("vs_fixed")
+                 and r["vs_fixed"]["hi"] < 0]
+        out.append(f"- class {cls}: the RL front is " + ("nowhere measurably below the fixed front"
+                   if not worse else "below the fixed front at ride " +
+                   ", ".join(f"{r['level']:g} ({r['family']}: {r['vs_fixed']['mean']:+.2f} W)" for r in worse)) + ".")
+    if "C" in classes:
+        road = np.mean([s["mean_power_w"] / s["harvest_share"] for s in test_sum["C"].values()
+                        if s["harvest_share"] > 0]) if test_sum["C"] else math.nan
+        best = max((s for s in test_sum["C"].values() if s["accel_vs_passive"] <= 1.0),
+                   key=lambda s: s["harvest_share"], default=None)
+        if best is not None:
+            out.append(f"- class C, ride at most passive: the best controller harvests {100 * best['harvest_share']:.1f} % "
+                       f"of the road input (about {road:.1f} W); the target is 10 %: "
+                       f"{'met' if best['harvest_share'] >= 0.10 else 'not met'}.")
+    return out
+
+
+def figure(test_sum, classes, path: Path) -> Path:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    n = len(classes)
+    ncol = min(3, n)
+    nrow = math.ceil((n + 1) / ncol)
+    fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.8 * nrow), squeeze=False)
+    flat, handles = list(axes.flat), {}
+    for ax, cls in zip(flat, classes):
+        s = test_sum[cls]
+        fixed = {k: {"power_w": v["mean_power_w"], "accel_mps2": v["accel_vs_passive"]} for k, v in s.items()
+                 if v["family"] == "fixed"}
+        if fixed:
+            ax.scatter([p["accel_mps2"] for p in fixed.values()], [p["power_w"] for p in fixed.values()], s=10,
+                       c="0.75", zorder=1)
+            fr = [fixed[k] for k in pareto_front(fixed)]
+            (h,) = ax.plot([p["accel_mps2"] for p in fr], [p["power_w"] for p in fr], "-", c="0.35", lw=1.3, zorder=2)
+            handles.setdefault("fixed-setting front (fine grid)", h)
+        for fam in FAMILIES:
+            if fam == "fixed":
+                continue
+            colour, marker = STYLE[fam]
+            pts = sorted(((v["accel_vs_passive"], v) for v in s.values() if v["family"] == fam), key=lambda t: t[0])
+            if not pts:
+                continue
+            for _, v in pts:
+                h = ax.errorbar(v["accel_vs_passive"], v["mean_power_w"], xerr=v["ci95_accel_vs_passive"],
+                                yerr=v["ci95_power_w"], fmt=marker, color=colour, ms=7 if fam != "passive" else 12,
+                                mec="black", mew=0.4, capsize=4, elinewidth=1.2, zorder=4)
+                handles.setdefault(fam if fam != "passive" else "passive damper", h)
+                if fam in RL_FAMILIES and v["n_seeds"] > 1:
+                    ax.scatter([q["ride"] for q in v["per_seed"].values()], [q["power_w"] for q in v["per_seed"].values()],
+                               s=9, color=colour, alpha=0.45, zorder=3)
+            if fam in RL_FAMILIES and len(pts) > 1:
+                ax.plot([t[0] for t in pts], [t[1]["mean_power_w"] for t in pts], "--", color=colour, lw=1.0)
+        for level in LEVELS:
+            ax.axvline(level, color="0.85", lw=0.6, zorder=0)
+        ax.set_title(f"class {cls}, 10 m/s" if cls != "mixed" else "mixed roads, 10 m/s", fontsize=10)
+        ax.set_xlabel("RMS body acceleration / passive damper's [-]", fontsize=9)
+        ax.set_ylabel("mean regenerated power [W]", fontsize=9)
+        ax.grid(alpha=0.3)
+        ax.tick_params(labelsize=8)
+    for ax in flat[n:]:
+        ax.axis("off")
+    flat[n].legend(list(handles.values()), list(handles), loc="center", fontsize=8, frameon=False,
+                   title="bars: 95 % CI over roads; small points: training seeds", title_fontsize=7)
+    fig.suptitle("RHESSemiActive-v0: power against ride on held-out roads, learned and fixed fronts", fontsize=11)
+    fig.tight_layout(rect=(0, 0, 1, 0.96))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return path
+
+
+def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
+    lines = ["# The learned front: power at every level of ride comfort", "",
+             f"Generated by `{meta['command']}` (training {meta['train_s']:.0f} s, evaluation {meta['eval_s']:.0f} s). "
+             f"`RHESSemiActive-v0` (3 bar pre-charge, load + bypass), classes {', '.join(classes)} at 10 m/s. "
+             f"RL points: ride limits {', '.join(f'{x:g}' for x in meta['limits'])} times the passive damper's RMS "
+             "body acceleration, trained with an episode-level Lagrangian constraint (`agents/lagrangian.py`), "
+             "and one weight-conditioned SAC. How units are picked and compared: `agents/reports/front.py`.", "",
+             f"![power against ride]({fig_name})", "", "## Acceptance, in words", ""]
+    lines += checks(rows, test_sum, classes)
+    lines += ["", "## Power at equal ride", "",
+              "Per class and ride level (RMS body acceleration over the passive damper's), each family's pick: the "
+              "unit with the most power on the selection roads among those riding at or below the level there. "
+              "Each cell: its held-out power [W] (ride), and for the learned families its paired power difference "
+              "against the fixed pick, with the 95 % interval over training seeds and roads (two-level bootstrap). "
+              "`-`: the family has no unit at or below that level.", ""]
+    fams = [f for f in FAMILIES if f != "passive"]
+    lines += ["| class | ride | " + " | ".join(fams) + " |", "|---|---|" + "---|" * len(fams)]
+
+    def cell(r):
+        if r is None or r.get("power_w") is None:
+            return "-"
+        text = f"{r['power_w']:.2f} ({r['ride']:.2f})"
+        d = r.get("vs_fixed") if r["family"] != "fixed" else None
+        return text + (f"; {d['mean']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]" if d else "")
+
+    for cls in classes:
+        for level in LEVELS:
+            here = {r["family"]: r for r in rows if r["road_class"] == cls and r["level"] == level}
+            lines.append(f"| {cls} | {level:g} | " + " | ".join(cell(here.get(f)) for f in fams) + " |")
+    lines += ["", "Against the heuristic pick at the same level (paired power difference [W], 95 % interval):", "",
+              "| class | ride | " + " | ".join(f for f in fams if f not in ("fixed", "heuristic")) + " |",
+              "|---|---|" + "---|" * len([f for f in fams if f not in ("fixed", "heuristic")])]
+    for cls in classes:
+        for level in LEVELS:
+            here = {r["family"]: r for r in rows if r["road_class"] == cls and r["level"] == level}
+            cells = []
+            for f in fams:
+                if f in ("fixed", "heuristic"):
+                    continue
+                d = (here.get(f) or {}).get("vs_heuristic")
+                cells.append("-" if d is None else f"{d['mean']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]")
+            lines.append(f"| {cls} | {level:g} | " + " | ".join(cells) + " |")
+    lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
+              "|---|---|---|---|---|---|---|---|"]
+    for t in trials:
+        lines.append(f"| {t['trial']['algo'].upper()} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
+                     f"{t['wall_time_s']} | {t['power_w']:.2f} | {t['ride_vs_passive']:.3f} | {t['score']:.2f} |")
+    if meta.get("shipped"):
+        lines += ["", f"Shipped ({len(meta['shipped'])} policies, rl-zoo3 layout): " +
+                  ", ".join(f"`{p}`" for p in meta["shipped"][:3]) + (" ..." if len(meta["shipped"]) > 3 else "")]
+    return "\n".join(lines) + "\n"
+
+
+def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    classes = meta["classes"]
+    sel_units, test_units = tables(records["selection"], classes), tables(records["held_out"], classes)
+    sel_sum = {c: summary(sel_units[c]) for c in classes}
+    test_sum = {c: summary(test_units[c]) for c in classes}
+    rows = equal_ride(sel_units, test_units, sel_sum, test_sum, classes)
+    fig = figure(test_sum, classes, out / "front_power_ride.png")
+    flat = []
+    for name, by in (("held_out", test_units), ("selection", sel_units)):
+        for cls in classes:
+            for unit, u in by[cls].items():
+                for seed, v in u["seeds"].items():
+                    recs = [r for r in records[name] if r["road_class"] == cls and unit_of(r) == unit
+                            and r.get("train_seed", 0) == seed]
+                    r0 = recs[0]
+                    p = np.asarray(v["power"], float)
+                    flat.append({"set": name, "env_id": r0["env_id"], "env_kwargs": r0.get("env_kwargs", {}),
+                                 "controller": r0["controller"], "unit": unit, "family": u["family"],
+                                 "algo": r0.get("algo"), "training_seed": r0.get("train_seed"),
+                                 "trade_off_point": r0.get("point"), "road_class": cls, "speed": r0["speed"],
+                                 "episodes": int(p.size), "mean_power_w": float(p.mean()), "ci95_power_w": ci95(p),
+                                 "rms_body_accel_mps2": float(np.mean(v["accel"])),
+                                 "accel_vs_passive": float(np.mean(v["accel"]) /
+                                                           np.mean(by[cls]["passive damper"]["seeds"][0]["accel"])),
+                                 "road_seeds": u["roads"], "power_w_by_road": v["power"],
+                                 "rms_accel_by_road": v["accel"]})
+    (out / "records.json").write_text(json.dumps(flat, indent=0))
+    (out / "trials.json").write_text(json.dumps({"trials": trials, "sets": sets, "equal_ride": rows}, indent=1))
+    md = out / "FRONT.md"
+    md.write_text(markdown(rows, test_sum, trials, meta, fig.name, classes))
+    return [md, fig, out / "records.json", out / "trials.json"]

@@ -1,0 +1,131 @@
+"""The learned-front study (``python -m agents.front``) on its tiny budget through Ray Tune, the same files a
+full run writes, resuming without retraining; and its pieces: the ride constraint's multiplier, the
+relabelling replay buffer, the power-at-equal-ride picks and the two-level bootstrap.
+
+The tiny run is marked ``ray`` (needs the ``[ray]`` extra, which ``.ci/run`` installs); the pieces are not."""
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+
+
+@pytest.mark.ray
+def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
+    pytest.importorskip("ray.tune", reason="the [ray] extra is not installed: pip install -e '.[ray]'")
+    out = tmp_path / "front"
+    cmd = [sys.executable, "-m", "agents.front", "--points", "2", "--seeds", "1", "--timesteps", "2000",
+           "--episodes", "2", "--out", str(out), "--no-progress"]
+    t0 = time.perf_counter()
+    proc = subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=900)
+    first = time.perf_counter() - t0
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-5000:]
+    for name in ("FRONT.md", "front_power_ride.png", "records.json", "trials.json"):
+        assert (out / name).is_file(), name
+    trials = json.loads((out / "trials.json").read_text())["trials"]
+    points = {(t["trial"]["algo"], t["point"]) for t in trials}
+    assert points == {("sac", "ride_1.00"), ("sac", "ride_1.30"), ("ppo", "ride_1.00"), ("ppo", "ride_1.30"),
+                      ("sac", "conditioned")}
+    for t in trials:  # each trial is a train.py run folder
+        run = out / "runs" / t["trial"]["algo"] / f"{t['point']}_s0"
+        assert (run / "best_model.zip").is_file() and (run / "RHESSemiActive-v0" / "args.yml").is_file()
+        if t["point"] != "conditioned":
+            assert (run / "lagrange.csv").is_file()
+    recs = json.loads((out / "records.json").read_text())
+    keys = {"env_id", "env_kwargs", "controller", "family", "algo", "training_seed", "trade_off_point", "road_class",
+            "speed", "episodes", "mean_power_w", "ci95_power_w", "rms_body_accel_mps2", "accel_vs_passive", "road_seeds"}
+    assert recs and keys <= set(recs[0])
+    held = [r for r in recs if r["set"] == "held_out"]
+    assert {r["road_class"] for r in held} == {"A", "B", "C", "D", "mixed"}
+    assert {r["episodes"] for r in held if r["road_class"] == "mixed"} == {4}  # mixed: twice the roads
+    assert {"fixed", "heuristic", "passive", "SAC", "PPO", "conditioned SAC"} <= {r["family"] for r in held}
+    text = (out / "FRONT.md").read_text()
+    assert "Power at equal ride" in text and "class C, ride 1.0" in text
+    # resumable: a second run trains nothing and evaluates again
+    proc = subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=900)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "training 0 s" in proc.stdout or "training" not in proc.stdout.split("front: ")[0]
+    assert "trials on Ray Tune" not in proc.stdout  # nothing left to train
+    print(f"tiny front run: {first:.0f} s")
+
+
+def test_front_without_ray_says_which_extra(tmp_path):
+    code = ("import sys; sys.modules['ray'] = None\n"
+            "from agents.front import run_trials, Trial\n"
+            "from pathlib import Path\n"
+            "run_trials([Trial('sac', 1.0, 0, 10)], Path(sys.argv[1]), 1, None, False)\n")
+    proc = subprocess.run([sys.executable, "-c", code, str(tmp_path)], cwd=ROOT, env=ENV, capture_output=True,
+                          text=True, timeout=300)
+    assert proc.returncode != 0 and "pip install -e '.[ray]'" in proc.stderr
+    assert len([line for line in proc.stderr.strip().splitlines() if line]) == 1  # one line, no traceback
+
+
+def test_front_refuses_bad_flags_by_name():
+    for args, text in ((["--points", "7"], "points = 7 is outside its valid range [1, 5]"),
+                       (["--algo", "a2c"], "--algo 'a2c' is not valid"),
+                       (["--classes", "A,Z"], "'Z' is not one of"),
+                       (["--seeds", "0"], "--seeds 0 is outside its valid range")):
+        proc = subprocess.run([sys.executable, "-m", "agents.front", *args], cwd=ROOT, env=ENV, capture_output=True,
+                              text=True, timeout=120)
+        assert proc.returncode == 2 and text in proc.stderr, (args, proc.stderr[-500:])
+
+
+def test_the_multiplier_rises_above_the_limit_and_falls_below_it():
+    from agents.lagrangian import Multiplier
+
+    m = Multiplier(1.0, initial=1.0, rate=0.1, window=100)
+    for _ in range(10):
+        m.observe(np.full(100, 1.5**2))  # riding at 1.5 times passive: too rough
+    assert m.value > 1.0 and m.last_ride == pytest.approx(1.5)
+    high = m.value
+    for _ in range(10):
+        m.observe(np.full(100, 0.5**2))
+    assert m.value < high and len(m.history) == 20
+    with pytest.raises(ValueError, match="ride limit = 50"):
+        Multiplier(50.0)
+
+
+def test_the_replay_buffer_reweighs_stored_rewards_with_the_current_multiplier():
+    import gymnasium as gym
+
+    from agents.lagrangian import Multiplier, RelabelledReplayBuffer
+
+    m = Multiplier(1.0, initial=2.0)
+    space = gym.spaces.Box(-1, 1, (3,))
+    buf = RelabelledReplayBuffer(10, space, gym.spaces.Box(-1, 1, (1,)), device="cpu", n_envs=2, multiplier=m)
+    base, ride2 = np.array([1.0, 0.5]), np.array([0.25, 1.0])
+    infos = [{"ride2": r, "ride_lambda": 2.0} for r in ride2]
+    buf.add(np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((2, 1)), base - 2.0 * ride2, np.zeros(2), infos)
+    m.value = 0.5
+    s = buf._get_samples(np.zeros(64, dtype=int))
+    got = set(np.round(s.rewards.numpy().ravel(), 6))
+    assert got <= set(np.round(base - 0.5 * ride2, 6)) and len(got) == 2  # re-weighted at 0.5, both cars
+
+
+def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_roads():
+    from agents.reports.front import paired_interval, pick
+
+    sel = {"fixed a": {"family": "fixed", "accel_vs_passive": 0.98, "mean_power_w": 0.5},
+           "fixed b": {"family": "fixed", "accel_vs_passive": 1.2, "mean_power_w": 20.0},
+           "SAC ride<=1.00": {"family": "SAC", "accel_vs_passive": 1.01, "mean_power_w": 9.0}}
+    assert pick(sel, "fixed", 1.0) == "fixed a" and pick(sel, "fixed", 1.3) == "fixed b"
+    assert pick(sel, "SAC", 1.0) is None and pick(sel, "SAC", 1.1) == "SAC ride<=1.00"
+    rng = np.random.default_rng(0)
+    roads = rng.normal(0, 1, 30)
+    b = {"seeds": {0: {"power": list(4.0 + roads)}}}
+    # three training seeds 2 W apart, each 1 W above b on average: the paired difference is the same on every
+    # road, so an interval over roads alone would be about 0 W wide; over seeds and roads it is not
+    a = {"seeds": {s: {"power": list(5.0 + off + roads + rng.normal(0, 0.01, 30))} for s, off in enumerate((-2, 0, 2))}}
+    m, lo, hi = paired_interval(a, b, np.random.default_rng(1))
+    assert m == pytest.approx(1.0, abs=0.01) and lo < m < hi and hi - lo > 1.5
+    one = {"seeds": {0: a["seeds"][1]}}
+    m1, lo1, hi1 = paired_interval(one, b, np.random.default_rng(1))
+    assert m1 == pytest.approx(1.0, abs=0.01) and hi1 - lo1 < 0.05
