@@ -56,7 +56,28 @@ def read_curve(run: Path) -> dict:
             "vec_env": cfg["hyperparams"].get("vec_env")}
 
 
-def plot(curves: dict, path: Path) -> None:
+def references() -> dict:
+    """Episode rewards of the baselines on the same 8 evaluation roads: {name: mean reward}."""
+    import gymnasium as gym
+
+    sys.path.insert(0, str(ROOT))
+    import rhes_gym  # noqa: F401
+    from agents.controllers import ControllerSpec
+    from agents.harness import build, play
+    from agents.training import eval_roads
+
+    out = {}
+    for spec in (ControllerSpec.fixed(load=200.0, bypass=0.5),
+                 ControllerSpec.rule("SkyhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.25, soft_bypass=1.0),
+                 ControllerSpec.passive()):
+        env = gym.make("RHESSemiActive-v0", **({"damper": "passive"} if spec.family == "passive" else {}))
+        roads = eval_roads(env, 8, ["A", "B", "C", "D", "mixed"])
+        ctrl = build(spec, env)
+        out[spec.name] = sum(play(env, ctrl, c, None, s)[0].reward for c, s in roads) / len(roads)
+    return out
+
+
+def plot(curves: dict, path: Path, refs: dict | None = None) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -70,13 +91,20 @@ def plot(curves: dict, path: Path) -> None:
                 ax.plot([w / 60 for w in c["wall_s"]], c["mean_reward"], color=colors[setup], lw=1.2,
                         marker="o", ms=2.5, label=f"{setup} set-up" if k == 0 else None)
         ax.axvline(10, color="k", lw=0.6, ls=":")
+        for (name, value), ls in zip((refs or {}).items(), ("--", "-.", ":")):
+            ax.axhline(value, color="tab:green" if name.startswith("fixed") else "tab:red" if "sky" in name else "k",
+                       lw=0.9, ls=ls, label=name)
         ax.set_title(algo.upper())
         ax.set_xlabel("wall time [min]")
         ax.grid(alpha=0.3)
-        ax.legend(loc="lower right", fontsize=8)
-    axes[0].set_ylabel("mean episode reward, 8 fixed roads")
+    axes[0].set_ylabel("mean episode reward, 8 fixed roads (A-D, mixed)")
     fig.suptitle("RHESSemiActive-v0: evaluation reward against wall time, one line per seed", fontsize=10)
-    fig.tight_layout()
+    handles = {}
+    for ax in axes:
+        for h, lab in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(lab, h)
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=130)
 
@@ -119,10 +147,12 @@ def main(argv=None) -> int:
         for setup in setups:
             for seed in range(args.seeds):
                 run = log_dir / algo / f"{setup}_s{seed}"
-                if (run / "evaluations.csv").is_file():
+                cfg = run / "RHESSemiActive-v0" / "run.yml"
+                if cfg.is_file() and "wall_time_s" in (yaml.safe_load(cfg.read_text()) or {}):  # complete runs
                     curves.setdefault(algo, {}).setdefault(setup, {})[seed] = read_curve(run)
-    plot(curves, Path(args.out))
-    Path(args.json).write_text(json.dumps(curves, indent=1))
+    refs = references()
+    plot(curves, Path(args.out), refs)
+    Path(args.json).write_text(json.dumps({"curves": curves, "references": refs}, indent=1))
     print(f"wrote {args.out} and {args.json}")
     if args.markdown:
         print(markdown(curves))
