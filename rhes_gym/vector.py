@@ -163,7 +163,10 @@ class RHESVectorEnv(VectorEnv):
         infos = self._step_infos(moving, pending)
         done = terminated | truncated
         if self.metadata["autoreset_mode"] == AutoresetMode.SAME_STEP and done.any():
-            infos["final_obs"] = np.array([obs[i].copy() if done[i] else None for i in range(self.num_envs)], dtype=object)
+            final = np.empty(self.num_envs, dtype=object)  # filled one by one: np.array of equal-shape arrays
+            for i in np.flatnonzero(done):                 # would make a 2-D object array of scalars
+                final[i] = obs[i].copy()
+            infos["final_obs"] = final
             infos["_final_obs"] = done.copy()
             infos["final_info"] = {k: v for k, v in infos.items() if k != "final_obs"}
             infos["_final_info"] = done.copy()

@@ -128,8 +128,12 @@ def test_same_step_autoreset_reports_the_final_observation():
     for _ in range(200):
         obs, r, term, trunc, infos = envs.step(envs.action_space.sample())
         if (term | trunc).any():
-            i = int(np.argmax(term | trunc))
-            assert infos["_final_obs"][i] and infos["final_obs"][i].shape == envs.single_observation_space.shape
+            assert (term | trunc).all()  # equal speeds and lengths: every car ends at this step
+            for i in range(3):  # each a float observation, even when all cars end together
+                final = infos["final_obs"][i]
+                assert infos["_final_obs"][i] and final.shape == envs.single_observation_space.shape
+                assert final.dtype == np.float32
+            i = 0
             assert "ledger_residual_rel" in infos["final_info"]
             assert not np.array_equal(obs[i], infos["final_obs"][i])  # already the next episode's first
             return
