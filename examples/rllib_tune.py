@@ -36,6 +36,15 @@ def rank_by_physics(trials: list[dict], ride_limit: float) -> list[dict]:
     return sorted(trials, key=key)
 
 
+def last_logged(result, key: str) -> float:
+    """A trial's last logged value of an env-runner metric (iterations in which no episode ended log none)."""
+    df = result.metrics_dataframe
+    col = f"env_runners/{key}"
+    if df is not None and col in df and df[col].notna().any():
+        return float(df[col].dropna().iloc[-1])
+    return float((result.metrics or {}).get("env_runners", {}).get(key, math.nan))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--env", default="rhes_gym:RHES-v0")
@@ -63,11 +72,10 @@ def main(argv=None) -> int:
     grid = tuner.fit()
     trials = []
     for res in grid:
-        runners = (res.metrics or {}).get("env_runners", {})
         trials.append({"comfort_weight": res.config["env_config"]["comfort_weight"],
-                       "return": float(runners.get("episode_return_mean", math.nan)),
-                       "power_w": float(runners.get("power_w", math.nan)),
-                       "ride_vs_passive": float(runners.get("ride_vs_passive", math.nan))})
+                       **{k: last_logged(res, key) for k, key in (("return", "episode_return_mean"),
+                                                                  ("power_w", "power_w"),
+                                                                  ("ride_vs_passive", "ride_vs_passive"))}})
     ray.shutdown()
     ranked = rank_by_physics(trials, args.ride_limit)
     print(f"{'rank':>4s} {'weight':>7s} {'return':>9s} {'power W':>8s} {'ride/passive':>12s}  within {args.ride_limit:g}")

@@ -154,10 +154,11 @@ def test_evaluate_scores_with_the_models_training_reward_unless_overridden(train
 
     heavy = tmp_path / "heavy"
     shutil.copytree(trained["ppo"], heavy)
-    args = heavy / "RHESSemiActive-v0" / "args.yml"
-    cfg = yaml.safe_load(args.read_text())
-    cfg["env_kwargs"]["comfort_weight"] = 2.0
-    args.write_text(yaml.safe_dump(cfg))
+    for name in ("args.yml", "run.yml"):  # as train.py would have written them at --comfort-weight 2
+        path = heavy / "RHESSemiActive-v0" / name
+        cfg = yaml.safe_load(path.read_text())
+        cfg["env_kwargs"]["comfort_weight"] = 2.0
+        path.write_text(yaml.safe_dump(cfg))
     said = []
     assert scoring_kwargs("RHESSemiActive-v0", [heavy], warn=said.append) == {"comfort_weight": 2.0}
     assert "scoring every RHESSemiActive-v0 controller with {'comfort_weight': 2.0}" in said[-1]
@@ -210,6 +211,11 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
 
     models = shipped_models(env_id)
     assert {m.algo for m in models} == {"ppo", "sac"}
+    if env_id == "RHESSemiActive-v0":  # and the SAC trained on randomised cars (agents.robustness)
+        from agents.robustness import ROBUST_DIR
+
+        models += shipped_models(env_id, ROBUST_DIR)
+        assert len(models) == 3
     for files in models:
         rec = yaml.safe_load((files.params_dir / "record.yml").read_text())
         ep = Episode(env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"])

@@ -49,11 +49,16 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     assert {"fixed", "heuristic", "passive", "SAC", "PPO", "conditioned SAC"} <= {r["family"] for r in held}
     text = (out / "FRONT.md").read_text()
     assert "Power at equal ride" in text and "class C, ride 1.0" in text
-    # resumable: a second run trains nothing and evaluates again
-    proc = subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=900)
-    assert proc.returncode == 0, proc.stderr[-3000:]
-    assert "training 0 s" in proc.stdout or "training" not in proc.stdout.split("front: ")[0]
-    assert "trials on Ray Tune" not in proc.stdout  # nothing left to train
+    # resumable: every trial's run folder is complete, so a second run trains nothing (no Ray is started)
+    from agents.front import choose_limits, run_trials, trial_done, trials_of
+
+    trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True)
+    assert all(trial_done(t, out / "runs") for t in trials)
+    t1 = time.perf_counter()
+    again = run_trials(trials, out / "runs", 2, None, False)
+    assert len(again) == 5 and time.perf_counter() - t1 < 30
+    assert {r["point"] for r in again} == {"ride_1.00", "ride_1.30", "conditioned"}
+    assert (out / "runs" / "episodes.json").is_file()  # --report-only rewrites the report from it
     print(f"tiny front run: {first:.0f} s")
 
 

@@ -45,7 +45,7 @@ def test_the_batched_env_is_what_the_env_runners_get():
 
 
 def test_a_tune_sweep_over_the_comfort_weight_is_ranked_by_physics():
-    """examples/rllib_tune.py: two comfort weights through Ray Tune, one iteration each, ranked by power within
+    """examples/rllib_tune.py: two comfort weights through Ray Tune, two iterations each, ranked by power within
     the ride limit (not by episode return, whose scale follows the weight)."""
     env = {**os.environ, "PYTHONPATH": str(ROOT), "RAY_DEDUP_LOGS": "0"}
     proc = subprocess.run([sys.executable, str(ROOT / "examples" / "rllib_tune.py"), "--weights", "0.02", "1.0",
