@@ -40,7 +40,7 @@ def main() -> None:
     ap.add_argument("--loads", type=int, default=13)
     ap.add_argument("--weights", type=float, nargs="*", default=[0.01, 0.05])
     args = ap.parse_args()
-    default_w = gym.make("RHES-v0").unwrapped.weights["comfort"]
+    default_w = gym.make("RHES-v0").unwrapped.reward_spec.comfort_weight
     weights = [default_w] + [w for w in args.weights if w != default_w]
     loads = np.geomspace(2.0, 500.0, args.loads)
     seeds = list(range(10_000, 10_000 + args.seeds))

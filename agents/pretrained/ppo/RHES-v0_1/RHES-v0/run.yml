@@ -1,23 +1,23 @@
 env_id: RHES-v0
 algo: ppo
 seed: 0
-timesteps: 300000
-n_envs: 4
+conf_file: null
+timesteps: 1000000
+n_envs: 64
 env_kwargs: {}
 hyperparams:
   policy: MlpPolicy
-  n_envs: 4
-  n_timesteps: 300000
+  n_envs: 64
+  n_timesteps: 1000000
   normalize:
     norm_obs: true
     norm_reward: false
-  vec_env: dummy
-  n_steps: 1024
-  batch_size: 256
+  n_steps: 64
+  batch_size: 1024
   n_epochs: 10
-  gamma: 0.95
-  gae_lambda: 0.9
-  learning_rate: 0.0003
+  gamma: 0.995
+  gae_lambda: 0.95
+  learning_rate: 0.001
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -25,8 +25,15 @@ hyperparams:
     - 64
     - 64
     log_std_init: -1.0
-  eval_freq: 30000
+  vec_env: batched
+  eval_freq: 100000
   eval_roads: 8
+  eval_classes:
+  - A
+  - B
+  - C
+  - D
+  - mixed
 eval_roads:
 - - A
   - 2000500
@@ -36,22 +43,24 @@ eval_roads:
   - 2000502
 - - D
   - 2000503
-- - A
+- - mixed
   - 2000504
-- - B
+- - A
   - 2000505
-- - C
+- - B
   - 2000506
-- - D
+- - C
   - 2000507
-eval_freq: 30000
+eval_freq: 100000
 versions:
-  rhes_gym: 0.1.0
+  rhes_gym: 0.2.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 380.5
-best_eval_reward: 576.0212143731667
+wall_time_s: 97.3
+trained_timesteps: 1003520
+best_eval_reward: 583.2044757066308
+best_eval_score: 583.2044757066308
 shipped_from:
-  run: RHES-v0_ppo_s0
-  model: best_model
+  run: /work/runs/ship/ppo/ppo_v0
+  model: best_model.zip

@@ -1,13 +1,13 @@
-batch_size: 256
+batch_size: 1024
 clip_range: 0.2
 ent_coef: 0.0
-gae_lambda: 0.9
-gamma: 0.95
-learning_rate: 0.0003
-n_envs: 4
+gae_lambda: 0.95
+gamma: 0.995
+learning_rate: 0.001
+n_envs: 64
 n_epochs: 10
-n_steps: 1024
-n_timesteps: 1200000
+n_steps: 64
+n_timesteps: 3000000
 normalize:
   norm_obs: true
   norm_reward: false

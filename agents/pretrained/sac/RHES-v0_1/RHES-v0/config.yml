@@ -1,10 +1,17 @@
 batch_size: 256
 buffer_size: 200000
+env_kwargs:
+  road_classes:
+  - A
+  - B
+  - C
+  - D
+  - mixed
 gamma: 0.95
-gradient_steps: 1
+gradient_steps: 2
 learning_rate: 0.001
 learning_starts: 5000
-n_envs: 2
+n_envs: 8
 n_timesteps: 60000
 normalize:
   norm_obs: true
@@ -15,4 +22,4 @@ policy_kwargs:
   - 64
   - 64
 tau: 0.01
-train_freq: 2
+train_freq: 1

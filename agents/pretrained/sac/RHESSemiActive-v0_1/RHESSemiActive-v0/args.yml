@@ -1,9 +1,15 @@
 algo: sac
 env: RHESSemiActive-v0
-env_kwargs: {}
+env_kwargs:
+  road_classes:
+  - A
+  - B
+  - C
+  - D
+  - mixed
 seed: 0
 n_timesteps: 100000
 gym_packages:
 - rhes_gym
-log_folder: runs
+log_folder: /work/main/runs/learning_curves
 trained_by: train.py

@@ -1,32 +1,46 @@
 env_id: RHESSemiActive-v0
 algo: sac
 seed: 0
+conf_file: null
 timesteps: 100000
-n_envs: 2
-env_kwargs: {}
+n_envs: 8
+env_kwargs:
+  road_classes: &id001
+  - A
+  - B
+  - C
+  - D
+  - mixed
 hyperparams:
   policy: MlpPolicy
-  n_envs: 2
+  n_envs: 8
   n_timesteps: 100000
   normalize:
     norm_obs: true
     norm_reward: false
-  vec_env: dummy
   learning_rate: 0.001
   buffer_size: 200000
   batch_size: 256
   learning_starts: 5000
-  train_freq: 2
-  gradient_steps: 1
+  train_freq: 1
+  gradient_steps: 2
   gamma: 0.95
   tau: 0.01
   policy_kwargs:
     net_arch:
     - 64
     - 64
-    use_sde: false
+  env_kwargs:
+    road_classes: *id001
+  vec_env: batched
   eval_freq: 10000
   eval_roads: 8
+  eval_classes:
+  - A
+  - B
+  - C
+  - D
+  - mixed
 eval_roads:
 - - A
   - 2000500
@@ -36,22 +50,24 @@ eval_roads:
   - 2000502
 - - D
   - 2000503
-- - A
+- - mixed
   - 2000504
-- - B
+- - A
   - 2000505
-- - C
+- - B
   - 2000506
-- - D
+- - C
   - 2000507
 eval_freq: 10000
 versions:
-  rhes_gym: 0.1.0
+  rhes_gym: 0.2.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 644.4
-best_eval_reward: -908.4881448717606
+wall_time_s: 170.2
+trained_timesteps: 100000
+best_eval_reward: -876.635591653333
+best_eval_score: -876.635591653333
 shipped_from:
-  run: RHESSemiActive-v0_sac_s0
-  model: best_model
+  run: runs/learning_curves/sac/new_s0
+  model: best_model.zip
