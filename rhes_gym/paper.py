@@ -178,6 +178,7 @@ def road_figure(pairs, path):
         ax[1].plot(d["t"], d["x_us"] * 1e3, lw=0.5, color="C1", alpha=0.8, label="wheel $x_{us}$")
         ax[2].plot(d["t"], d["damping_force"] / 1e3, lw=0.5, color="C2")
         ax[3].plot(d["t"], d["power"], lw=0.5, color="C3")
+        ax[3].set_ylim(0.0, 1.6 * float(max(d["power"])))  # room above the trace for the figures' box
         ax[0].set_title(f"({'abcdefgh'[col]}) class {r['value']}, {SPEED:g} m/s", fontsize=10)
         text = (f"mean {r['mean_power_w']:.2f} W, peak {r['peak_power_w']:.1f} W (here)\n"
                 f"mean {_fmt(r['paper_mean_power_w'])} W, peak {_fmt(r['paper_peak_power_w'])} W (paper)\n"
