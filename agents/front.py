@@ -166,6 +166,8 @@ def WeightConditioned(venv, w_env: float, seed: int):  # noqa: N802 (a class bui
     import gymnasium as gym
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
+    from .lagrangian import ride2_of
+
     class _WeightConditioned(VecEnvWrapper):
         def __init__(self):
             low = np.append(venv.observation_space.low, np.float32(math.log10(WEIGHT_RANGE[0])))
@@ -187,7 +189,7 @@ def WeightConditioned(venv, w_env: float, seed: int):  # noqa: N802 (a class bui
 
         def step_wait(self):
             obs, rewards, dones, infos = self.venv.step_wait()
-            ride2 = np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
+            ride2 = ride2_of(infos)
             rewards = (rewards + (w_env - self.w) * ride2).astype(np.float32)
             for k in np.flatnonzero(dones):  # the terminal observation carries the episode's own weight
                 infos[k]["terminal_observation"] = np.append(infos[k]["terminal_observation"],

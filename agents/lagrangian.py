@@ -66,6 +66,11 @@ class Multiplier:
             self._sum, self._n = 0.0, 0
 
 
+def ride2_of(infos) -> np.ndarray:
+    """Each car's step ride^2, ``(a_rms / a_passive)^2``, from SB3 infos (``rhes_gym.vector.as_sb3``'s keys)."""
+    return np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
+
+
 class RideConstraint(VecEnvWrapper):
     """The env's reward with ``multiplier.value`` in place of its comfort weight (module docstring). Needs the
     infos of ``rhes_gym.vector.as_sb3`` (or of the single env): ``body_accel_rms_mps2`` and
@@ -80,7 +85,7 @@ class RideConstraint(VecEnvWrapper):
 
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
-        ride2 = np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
+        ride2 = ride2_of(infos)
         lam = self.multiplier.value
         # the env's reward holds -w_env ride2; replace it by -lambda ride2
         rewards = (rewards + (self.w_env - lam) * ride2).astype(np.float32)

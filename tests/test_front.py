@@ -8,7 +8,6 @@ import json
 import os
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -24,9 +23,7 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     out = tmp_path / "front"
     cmd = [sys.executable, "-m", "agents.front", "--points", "2", "--seeds", "1", "--timesteps", "2000",
            "--episodes", "2", "--out", str(out), "--no-progress"]
-    t0 = time.perf_counter()
     proc = subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=900)
-    first = time.perf_counter() - t0
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-5000:]
     for name in ("FRONT.md", "front_power_ride.png", "records.json", "trials.json"):
         assert (out / name).is_file(), name
@@ -54,12 +51,13 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
 
     trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True)
     assert all(trial_done(t, out / "runs") for t in trials)
-    t1 = time.perf_counter()
+    stamps = {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns for t in trials}
     again = run_trials(trials, out / "runs", 2, None, False)
-    assert len(again) == 5 and time.perf_counter() - t1 < 30
+    assert len(again) == 5
+    assert stamps == {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns
+                      for t in trials}  # no trial written again
     assert {r["point"] for r in again} == {"ride_1.00", "ride_1.30", "conditioned"}
     assert (out / "runs" / "episodes.json").is_file()  # --report-only rewrites the report from it
-    print(f"tiny front run: {first:.0f} s")
 
 
 def test_front_without_ray_says_which_extra(tmp_path):
