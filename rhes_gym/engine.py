@@ -54,7 +54,8 @@ CF_SCALE = CF_SPEC + N_SPEC  # + k: the scale of the k-th observed sensor
 N_SENSORS = 11  # rhes_gym.env.FULL_SENSORS
 CF_PREV_DIST = CF_SCALE + N_SENSORS  # [m] how far the road preview reaches ahead of the wheel
 CF_PREV_SCALE = CF_PREV_DIST + 1  # [m] the preview heights' scale
-N_CFG = CF_PREV_SCALE + 1
+CF_OPEN_EXP = CF_PREV_SCALE + 1  # [-] the openings' curve: opening = ((a + 1) / 2) ** CF_OPEN_EXP
+N_CFG = CF_OPEN_EXP + 1
 # Shared int settings (ICFG): the action's inputs (0 load, 1 valve, 2 bypass) and the observed sensors
 IC_NACT, IC_NSENS, IC_VALVE_ACT, IC_BYPASS_ACT = range(4)
 IC_ACT = 4  # + j, 3 slots
@@ -66,7 +67,7 @@ N_ICFG = IC_NPREV + 1
 @njit(cache=True, error_model="numpy")
 def apply_action(i, A, CMD, LAST, CFG, ICFG):
     """Clip car i's action to [-1, 1] and map it onto its commands: the load on a log scale over
-    [CF_LO, CF_HI] ohm, the openings linearly over [0, 1]."""
+    [CF_LO, CF_HI] ohm, the openings as ((a + 1) / 2) ** CF_OPEN_EXP over [0, 1] (linear at 1)."""
     lo, hi = CFG[CF_LO], CFG[CF_HI]
     for j in range(ICFG[IC_NACT]):
         v = A[i, j]
@@ -76,7 +77,7 @@ def apply_action(i, A, CMD, LAST, CFG, ICFG):
         if inp == 0:
             CMD[i, 0] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
         else:
-            CMD[i, inp] = (v + 1.0) / 2.0
+            CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
 
 
 @njit(cache=True, error_model="numpy")

@@ -91,7 +91,9 @@ class RHESEnv(gym.Env):
     ``Box(-1, 1, (n,), float32)``, one entry per input of ``action_mode`` (``"load"``, ``"valve"``,
     ``"bypass"`` or combinations with ``+`` such as ``"load+bypass"``), in that order:
     - load: ``R_L = R_min (R_max / R_min)^((a + 1) / 2)``, log scale over ``load_range`` (default 2-500 ohm);
-    - valve / bypass: opening ``(a + 1) / 2`` in [0, 1]; the valves follow with a 3 ms first-order lag.
+    - valve / bypass: opening ``((a + 1) / 2) ** opening_exponent`` in [0, 1] (linear by default; at 3 half of
+      the action range opens at most 12.5 %, where the front of power against comfort bends); the valves
+      follow with a 3 ms first-order lag.
     Inputs that are not actions are held at the ``load``, ``valve`` and ``bypass`` kwargs. Actions outside
     [-1, 1] are clipped to it; a NaN or inf action raises ``ValueError``.
 
@@ -142,7 +144,7 @@ class RHESEnv(gym.Env):
     says which. A ``TimeLimit`` of ``max_episode_steps`` is registered as a safety cap only.
 
     ## Arguments
-    ``params`` (RHESParams), ``precharge`` (Pa, absolute; overrides the accumulator's), ``action_mode``, ``load_range`` (ohm), ``load`` (ohm), ``valve``, ``bypass``,
+    ``params`` (RHESParams), ``precharge`` (Pa, absolute; overrides the accumulator's), ``action_mode``, ``load_range`` (ohm), ``load`` (ohm), ``valve``, ``bypass``, ``opening_exponent`` (1-5),
     ``road_classes``, ``speed`` (m/s, or a (low, high) range), ``episode_length`` and ``warmup_distance``
     (m), ``mixed_segment`` (m), ``control_interval`` (s), ``power_weight``, ``comfort_weight``,
     ``travel_weight``, ``end_stop_penalty``, ``reward_mode``, ``comfort_limit``, ``constraint_penalty``,
@@ -151,8 +153,8 @@ class RHESEnv(gym.Env):
     (m, points), ``obs_delay`` (control steps).
 
     ## Version History
-    - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0 (off by default: the
-      episodes of v0 are unchanged).
+    - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0, opening_exponent in
+      0.3.0 (off by default: the episodes of v0 are unchanged).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
@@ -189,6 +191,7 @@ class RHESEnv(gym.Env):
         randomize: dict | None = None,
         preview=None,
         obs_delay: int = 0,
+        opening_exponent: float = 1.0,
     ):
         # Validate every argument before anything is built: a refused value leaves no half-made env.
         if params is not None and not isinstance(params, RHESParams):
@@ -203,6 +206,7 @@ class RHESEnv(gym.Env):
         self.load = V.number("load", load, *self.load_range, "ohm")
         self.valve = V.number("valve", valve, 0.0, 1.0)
         self.bypass = V.number("bypass", bypass, 0.0, 1.0)
+        self.opening_exponent = V.number("opening_exponent", opening_exponent, 1.0, 5.0)
         self.road_classes = parse_road_classes(road_classes)
         if isinstance(speed, (tuple, list)):
             self.speed_range = V.pair("speed", speed, *SPEED_RANGE, "m/s")
@@ -281,6 +285,7 @@ class RHESEnv(gym.Env):
             icfg[E.IC_SENS + k] = full.index(name)
             cfg[E.CF_SCALE + k] = SENSOR_SCALE[name]
         cfg[E.CF_PREV_DIST], cfg[E.CF_PREV_SCALE], icfg[E.IC_NPREV] = self.preview[0], PREVIEW_SCALE, self.preview[1]
+        cfg[E.CF_OPEN_EXP] = self.opening_exponent
         return cfg, icfg
 
     def _cars(self) -> E.Cars:
@@ -447,7 +452,7 @@ class RHESEnv(gym.Env):
             if name == "load":
                 a[i] = 2.0 * math.log(load / lo) / math.log(hi / lo) - 1.0 if hi > lo else 0.0
             else:
-                a[i] = 2.0 * cmd[ACTION_INPUTS.index(name)] - 1.0
+                a[i] = 2.0 * cmd[ACTION_INPUTS.index(name)] ** (1.0 / self.opening_exponent) - 1.0
         return a
 
     def check_actions(self, actions, n: int) -> np.ndarray:

@@ -113,6 +113,18 @@ def test_load_map_is_log_scale_over_the_range():
     assert info["load_ohm"] == pytest.approx(math.sqrt(2.0 * 500.0))
 
 
+def test_opening_exponent_curves_the_openings_and_action_of_inverts_it():
+    env = gym.make("RHESSemiActive-v0", opening_exponent=3.0).unwrapped
+    env.reset(seed=0)
+    for a, opening in ((0.0, 0.125), (-0.5, 0.015625), (1.0, 1.0), (-1.0, 0.0)):
+        _, _, _, _, info = env.step(np.array([0.0, a], dtype=np.float32))
+        assert info["bypass"] == pytest.approx(opening, abs=1e-12)
+        assert env.action_of(200.0, 1.0, opening)[1] == pytest.approx(a, abs=1e-9)
+    linear = gym.make("RHESSemiActive-v0").unwrapped
+    linear.reset(seed=0)
+    assert linear.step(np.array([0.0, 0.0], dtype=np.float32))[4]["bypass"] == 0.5
+
+
 def test_episode_is_the_road_length_at_any_speed():
     for speed in (5.0, 20.0):
         env = gym.make("RHES-v0", speed=speed, episode_length=20.0)
@@ -185,6 +197,7 @@ def test_sensors_noise_and_passive_damper():
         (dict(load_range=(500.0, 2.0)), "low <= high"),
         (dict(load=1000.0), r"load = 1000.0 ohm is outside its valid range \[2, 500\]"),
         (dict(valve=2.0), "valve = 2.0"),
+        (dict(opening_exponent=0.5), r"opening_exponent = 0.5 is outside its valid range \[1, 5\]"),
         (dict(speed=0.0), r"speed = 0.0 m/s is outside its valid range \[1, 60\]"),
         (dict(speed=(5.0, 100.0)), r"speed\[1\] = 100.0"),
         (dict(road_classes="XY"), "road_classes entry 'X'"),
