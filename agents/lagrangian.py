@@ -6,10 +6,13 @@ policies reach, and which one depends on the roads. A ride limit ``L`` (RMS body
 times the passive damper's, over an episode) is what a user states. Its Lagrangian relaxation is the same
 weighted reward with the weight as a multiplier ``lambda`` adapted during training by dual ascent:
 
-    reward  = power + lambda * comfort + travel + end_stop        (comfort = -(a / a_passive)^2 per step)
+    reward  = (power + lambda * comfort + travel + end_stop) / (1 + lambda)   (comfort = -(a / a_passive)^2)
     log lambda += rate * (mean ride^2 over the last window / L^2 - 1)
 
-so ``lambda`` rises while the policy rides rougher than the limit and falls while it rides softer. The mean
+so ``lambda`` rises while the policy rides rougher than the limit and falls while it rides softer. The
+division by ``1 + lambda`` keeps the reward's scale bounded whatever the multiplier (the same optimum): without
+it, PPO at limit 1.0 drove lambda to its bound of 1000 and still rode at 1.23-1.25 times passive over 1 M
+steps, its policy gradient lost beside the value loss under the shared gradient-norm clip. The mean
 is over steps, so it is the episode-level ride (the RMS over an episode is the root of the mean of the
 per-step squares), not each step's (the env's ``reward_mode="constrained"`` limits every 10 ms step and
 makes a policy timid).
@@ -87,8 +90,8 @@ class RideConstraint(VecEnvWrapper):
         obs, rewards, dones, infos = self.venv.step_wait()
         ride2 = ride2_of(infos)
         lam = self.multiplier.value
-        # the env's reward holds -w_env ride2; replace it by -lambda ride2
-        rewards = (rewards + (self.w_env - lam) * ride2).astype(np.float32)
+        # the env's reward holds -w_env ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
+        rewards = ((rewards + (self.w_env - lam) * ride2) / (1.0 + lam)).astype(np.float32)
         for i, r2 in zip(infos, ride2):
             i["ride2"], i["ride_lambda"] = float(r2), lam
         self.multiplier.observe(ride2)
@@ -97,7 +100,8 @@ class RideConstraint(VecEnvWrapper):
 
 class RelabelledReplayBuffer(ReplayBuffer):
     """A replay buffer that re-weights the comfort part of each stored reward with the multiplier's value when
-    it is sampled (``reward = base - lambda * ride2``, ``base`` the reward without its comfort part)."""
+    it is sampled (``reward = (base - lambda * ride2) / (1 + lambda)``, ``base`` the reward without its comfort
+    part)."""
 
     def __init__(self, *args, multiplier: Multiplier | None = None, **kwargs):
         super().__init__(*args, **kwargs)
@@ -110,7 +114,8 @@ class RelabelledReplayBuffer(ReplayBuffer):
         ride2 = np.array([i["ride2"] for i in infos], dtype=np.float32)
         lam = np.array([i["ride_lambda"] for i in infos], dtype=np.float32)
         self.ride2[self.pos] = ride2
-        super().add(obs, next_obs, action, np.asarray(reward) + lam * ride2, done, infos)  # stores the base
+        base = np.asarray(reward) * (1.0 + lam) + lam * ride2  # undo RideConstraint's weighting: the base
+        super().add(obs, next_obs, action, base, done, infos)
 
     def _get_samples(self, batch_inds, env=None) -> ReplayBufferSamples:
         env_indices = np.random.randint(0, high=self.n_envs, size=(len(batch_inds),))
@@ -118,8 +123,9 @@ class RelabelledReplayBuffer(ReplayBuffer):
             next_obs = self._normalize_obs(self.observations[(batch_inds + 1) % self.buffer_size, env_indices, :], env)
         else:
             next_obs = self._normalize_obs(self.next_observations[batch_inds, env_indices, :], env)
-        rewards = (self.rewards[batch_inds, env_indices]
-                   - self.multiplier.value * self.ride2[batch_inds, env_indices]).reshape(-1, 1)
+        lam = self.multiplier.value
+        rewards = ((self.rewards[batch_inds, env_indices] - lam * self.ride2[batch_inds, env_indices])
+                   / (1.0 + lam)).reshape(-1, 1)
         data = (
             self._normalize_obs(self.observations[batch_inds, env_indices, :], env),
             self.actions[batch_inds, env_indices, :],
