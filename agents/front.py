@@ -8,7 +8,7 @@ observation); then drives every trained policy, a fine grid of fixed settings, t
 the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``agents/reports/front.py``).
 
     pip install -e ".[ray]"
-    python -m agents.front                                        # the full study (hours; resumable)
+    python -m agents.front --ship agents/pretrained/front        # the full study (hours; resumable)
     python -m agents.front --points 2 --seeds 1 --timesteps 2000 --episodes 2 --out /tmp/front   # a tiny run
     python -m agents.front --address auto                         # on a running Ray cluster
 
@@ -35,11 +35,12 @@ import numpy as np
 import yaml
 
 from .controllers import ControllerSpec
-from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, run_episodes
+from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes
 from .training import TrainingHooks
 
 ROOT = Path(__file__).resolve().parents[1]
 ENV_ID = "RHESSemiActive-v0"
+SHIPPED_FRONT = ROOT / "agents" / "pretrained" / "front"  # --ship's destination for the study's own front
 LIMITS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride limits [times the passive damper's RMS body acceleration]
 PRIORITY = (1.0, 1.3, 0.95, 1.2, 1.1)  # which limits a study with fewer points keeps first
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
@@ -54,6 +55,14 @@ CLASSES = ("A", "B", "C", "D", "mixed")
 # The dual ascent of the ride constraint: the multiplier starts small (power first: the policy finds the
 # harvesting regime before the constraint bites), and moves by up to exp(rate * (ride^2 / L^2 - 1)) per window
 DUAL = {"initial": 0.05, "rate": 1.0, "window": {"sac": 5_000, "ppo": 32_768}}
+# The study's env: RHESSemiActive-v0 with the bypass opening ((a + 1) / 2)^3, so half of the action range covers
+# openings 0-12.5 %, where the fixed front bends (class C: 22.3 W closed, 12.9 W at 0.1 with 200 ohm): the
+# resolution sits where the trade-off is decided. One probe seed (benchmarks/front_ablation.py, limit 1.3):
+# 11.8 W at 10 k steps with it, 1.3 W without; neither seed's periodic evaluations settle within 40 k steps
+FRONT_ENV_KWARGS = {"opening_exponent": 3.0}
+# Env steps per trial unless --timesteps: SAC's periodic evaluations (every 10 k steps) found the points
+# of the probes within 20-40 k steps; PPO's batched recipe takes more samples (64 cars)
+STUDY_TIMESTEPS = {"sac": 60_000, "ppo": 1_000_000}
 SEED_BASE = 50_000  # this study's held-out roads: HELD_OUT_SEED + SEED_BASE + k (selection: TRAIN_SEED + ...)
 
 
@@ -75,6 +84,11 @@ class Trial:
     limit: float | None
     seed: int
     timesteps: int | None = None
+    opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]  # the env's bypass curve for this policy
+
+    @property
+    def env_kwargs(self) -> dict:
+        return {**FRONT_ENV_KWARGS, "opening_exponent": float(self.opening_exponent)}
 
     @property
     def point(self) -> str:
@@ -84,13 +98,16 @@ class Trial:
         return runs / self.algo / f"{self.point}_s{self.seed}"
 
 
-def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool) -> list[Trial]:
+def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
+              opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]) -> list[Trial]:
     out = []
     for algo in algos:
         lims = limits if algo == "sac" else [x for x in limits if x in sorted(PRIORITY[:ppo_points])] or limits[:1]
-        out += [Trial(algo, lim, s, timesteps) for lim in lims for s in range(seeds)]
+        steps = STUDY_TIMESTEPS[algo] if timesteps is None else timesteps
+        out += [Trial(algo, lim, s, steps, opening_exponent) for lim in lims for s in range(seeds)]
     if conditioned:
-        out.append(Trial("sac", None, 0, None if timesteps is None else 3 * timesteps))
+        steps = 3 * (STUDY_TIMESTEPS["sac"] if timesteps is None else timesteps)
+        out.append(Trial("sac", None, 0, steps, opening_exponent))
     return out
 
 
@@ -219,8 +236,8 @@ def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
     from .training import train
 
     # train() writes <log_dir>/<algo>/<run_name>: the trial's folder is <runs>/<algo>/<point>_s<seed>
-    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, {}, {}, progress=progress,
-          run_name=run.name, hooks=hooks)
+    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.env_kwargs, {},
+          progress=progress, run_name=run.name, hooks=hooks)
 
 
 def trial_done(trial: Trial, runs: Path) -> bool:
@@ -264,7 +281,9 @@ def warm_cache() -> None:
 
 def run_trials(trials: list[Trial], runs: Path, cpus: int, address: str | None, progress: bool) -> list[dict]:
     """Train the trials that are not complete on Ray Tune (one CPU each); every trial's result."""
-    pending = [t for t in trials if not trial_done(t, runs)]
+    # the longest first (the conditioned policy, then PPO), so that the two queues end together
+    pending = sorted((t for t in trials if not trial_done(t, runs)),
+                     key=lambda t: (t.limit is not None, t.algo != "ppo"))
     if pending:
         try:
             import ray
@@ -308,7 +327,8 @@ def rl_specs(trials: list[Trial], runs: Path) -> list[tuple[ControllerSpec, dict
     out = []
     for t in trials:
         path = str((t.run_dir(runs) / "best_model.zip").resolve())
-        meta = {"family": t.algo.upper(), "algo": t.algo, "train_seed": t.seed, "point": t.point, "limit": t.limit}
+        meta = {"family": t.algo.upper(), "algo": t.algo, "train_seed": t.seed, "point": t.point, "limit": t.limit,
+                "env_kwargs": t.env_kwargs}
         if t.limit is None:
             for w in CONDITIONED_EVAL_WEIGHTS:
                 spec = ControllerSpec("rl", "sb3", (("path", path), ("weight", w)), algo=t.algo,
@@ -335,7 +355,9 @@ def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, w
     out = {}
     for name, roads in sets.items():
         wk = name == "held_out" and episodes >= WK_MIN_ROADS
-        eps = [Episode(ENV_ID, s, c, 10.0, seed, wk=wk) for s in specs for c, seed in roads]
+        # each RL policy acts through the opening curve it was trained with; the baselines through the env's own
+        eps = [Episode(ENV_ID, s, c, 10.0, seed, env_kwargs(**meta[s.name]["env_kwargs"]) if s.name in meta else (),
+                       wk=wk) for s in specs for c, seed in roads]
         recs = run_episodes(eps, workers, progress, desc=f"front: {name} roads")
         out[name] = [{**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)})} for r in recs]
     return out, sets
@@ -356,13 +378,18 @@ def main(argv=None) -> int:
     ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
     ap.add_argument("--ppo-points", type=int, default=2, help="of these, how many PPO trains at (default 2)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
-    ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the yml's)")
+    ap.add_argument("--timesteps", type=int, default=None,
+                    help=f"env steps per trial (default {STUDY_TIMESTEPS}; the conditioned policy 3 times SAC's)")
     ap.add_argument("--no-conditioned", action="store_true", help="skip the weight-conditioned policy")
     ap.add_argument("--classes", default=",".join(CLASSES), help="road classes (default A,B,C,D,mixed)")
     ap.add_argument("--episodes", type=int, default=20, help="held-out roads per class (mixed: twice)")
     ap.add_argument("--select-episodes", type=int, default=None,
                     help="selection roads per class (default: min(4, --episodes))")
-    ap.add_argument("--out", default=str(ROOT / "docs" / "front"), help="report folder (default docs/front)")
+    ap.add_argument("--out", default=str(ROOT / "docs" / "front"), help="records and figures (default docs/front)")
+    ap.add_argument("--report", default=None, help="the markdown report (default docs/FRONT.md for the default "
+                    "--out, else <out>/FRONT.md)")
+    ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
+                    help="the RL policies' bypass curve, opening = ((a + 1) / 2)^x (default %(default)g; 1: linear)")
     ap.add_argument("--runs", default=None, help="trial run folders (default <out>/../../runs/front)")
     ap.add_argument("--ship", default=None, metavar="DEST", help="ship the trained policies in the zoo layout "
                     "under DEST/<point>/ (the study's own: agents/pretrained/front)")
@@ -394,8 +421,13 @@ def main(argv=None) -> int:
     runs = Path(args.runs) if args.runs else (out.parent.parent / "runs" / "front" if out.name == "front" and
                                               out.parent.name == "docs" else out / "runs")
     select = args.select_episodes or min(4, args.episodes)
+    if not 1.0 <= args.opening_exponent <= 5.0:
+        ap.error(f"--opening-exponent {args.opening_exponent} is outside its valid range [1, 5]")
+    default_out = out.resolve() == (ROOT / "docs" / "front").resolve()
+    report = Path(args.report) if args.report else (ROOT / "docs" / "FRONT.md" if default_out else out / "FRONT.md")
     t0 = time.perf_counter()
-    trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned)
+    trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned,
+                       args.opening_exponent)
     cache = runs / "episodes.json"
     if args.report_only:
         if not cache.is_file():
@@ -403,19 +435,22 @@ def main(argv=None) -> int:
         saved = json.loads(cache.read_text())
         records, sets, results, t_train, t_eval = (saved["records"], saved["sets"], saved["results"],
                                                     saved["train_s"], saved["eval_s"])
+        # the command that trained and evaluated (a study run before it was saved: the study's defaults)
+        command = f"{saved.get('command', 'python -m agents.front')}; report: {command.strip()}"
     else:
         results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
         t_train = time.perf_counter() - t0
         records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress)
         t_eval = time.perf_counter() - t0 - t_train
         cache.write_text(json.dumps({"records": records, "sets": sets, "results": results, "train_s": t_train,
-                                     "eval_s": t_eval}))
+                                     "eval_s": t_eval, "command": command.strip()}))
     from .reports.front import write_report
 
     shipped = ship_front(trials, runs, Path(args.ship)) if args.ship else []
     paths = write_report(out, records, results, sets, {"command": command.strip(), "train_s": t_train,
                                                         "eval_s": t_eval, "limits": limits, "classes": classes,
-                                                        "shipped": [str(p) for p in shipped]})
+                                                        "shipped": [str(p) for p in shipped],
+                                                        "opening_exponent": args.opening_exponent}, report)
     print(f"front: {len(trials)} trials, training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote "
           + ", ".join(str(p) for p in paths))
     return 0

@@ -16,7 +16,7 @@ from pathlib import Path
 import yaml
 
 from .controllers import ControllerSpec
-from .harness import HELD_OUT_SEED, Episode, run_episode
+from .harness import HELD_OUT_SEED, Episode, env_kwargs, run_episode
 from .models import PRETRAINED, _read_yaml
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
@@ -28,6 +28,12 @@ def run_params(run_dir: Path) -> tuple[dict, Path]:
     if len(found) != 1:
         raise FileNotFoundError(f"run_dir = {str(run_dir)!r} is not a train.py run (no <env_id>/args.yml in it)")
     return _read_yaml(found[0]), found[0].parent
+
+
+def record_kwargs(args: dict) -> dict:
+    """The env kwargs a model must be played with (its args.yml's, but the road classes of training: the record
+    road fixes its class), such as the front's ``opening_exponent``."""
+    return {k: v for k, v in (args.get("env_kwargs") or {}).items() if k != "road_classes"}
 
 
 def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int = 1) -> Path:
@@ -52,10 +58,12 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int
     run = _read_yaml(params / "run.yml") if (params / "run.yml").is_file() else {}
     run["shipped_from"] = {"run": str(run_dir), "model": src_zip.name}
     (dest / env_id / "run.yml").write_text(yaml.safe_dump(run, sort_keys=False))
-    ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD)
+    kwargs = record_kwargs(args)
+    ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD,
+                 env_kwargs=env_kwargs(**kwargs))
     rec = run_episode(ep)
-    record = {**RECORD_ROAD, "episode_reward": rec.reward, "mean_power_w": rec.mean_power_w,
-              "rms_body_accel_mps2": rec.rms_body_accel_mps2}
+    record = {**RECORD_ROAD, **({"env_kwargs": kwargs} if kwargs else {}), "episode_reward": rec.reward,
+              "mean_power_w": rec.mean_power_w, "rms_body_accel_mps2": rec.rms_body_accel_mps2}
     (dest / env_id / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return dest
 

@@ -206,7 +206,6 @@ def test_pareto_front_and_front_interpolation():
 
 @pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])
 def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
-    from agents.harness import Episode, run_episode
     from agents.models import shipped_models
 
     models = shipped_models(env_id)
@@ -216,10 +215,30 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
 
         models += shipped_models(env_id, ROBUST_DIR)
         assert len(models) == 3
+    assert_records_reproduced(models)
+
+
+def assert_records_reproduced(models):
+    from agents.harness import Episode, env_kwargs, run_episode
+
     for files in models:
         rec = yaml.safe_load((files.params_dir / "record.yml").read_text())
-        ep = Episode(env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"])
+        ep = Episode(files.env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"],
+                     env_kwargs(**rec.get("env_kwargs", {})))
         assert run_episode(ep).reward == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), files.zip
+
+
+def test_the_shipped_front_reproduces_its_records():
+    from agents.front import FRONT_ENV_KWARGS, SHIPPED_FRONT
+    from agents.models import shipped_models
+
+    points = sorted(p for p in SHIPPED_FRONT.iterdir() if p.is_dir())
+    assert len(points) >= 5, points
+    for point in points:
+        models = shipped_models("RHESSemiActive-v0", point)
+        assert len(models) >= 3, point  # every training seed of the point
+        assert all(m.env_kwargs["opening_exponent"] == FRONT_ENV_KWARGS["opening_exponent"] for m in models)
+        assert_records_reproduced(models)
 
 
 def test_the_acceptance_checks_read_the_records():

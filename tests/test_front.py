@@ -44,8 +44,12 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     assert {r["road_class"] for r in held} == {"A", "B", "C", "D", "mixed"}
     assert {r["episodes"] for r in held if r["road_class"] == "mixed"} == {4}  # mixed: twice the roads
     assert {"fixed", "heuristic", "passive", "SAC", "PPO", "conditioned SAC"} <= {r["family"] for r in held}
+    for r in held:  # the RL policies act through the study's bypass curve, the baselines through the env's own
+        rl = r["family"] in ("SAC", "PPO", "conditioned SAC")
+        assert r["env_kwargs"].get("opening_exponent") == (3.0 if rl else None), r
     text = (out / "FRONT.md").read_text()
-    assert "Power at equal ride" in text and "class C, ride 1.0" in text
+    assert "Power at equal ride" in text and "class C, ride 1.0" in text and "## Per controller" in text
+    assert "](front_power_ride.png)" in text
     # resumable: every trial's run folder is complete, so a second run trains nothing (no Ray is started)
     from agents.front import choose_limits, run_trials, trial_done, trials_of
 
@@ -75,7 +79,8 @@ def test_front_refuses_bad_flags_by_name():
     for args, text in ((["--points", "7"], "points = 7 is outside its valid range [1, 5]"),
                        (["--algo", "a2c"], "--algo 'a2c' is not valid"),
                        (["--classes", "A,Z"], "'Z' is not one of"),
-                       (["--seeds", "0"], "--seeds 0 is outside its valid range")):
+                       (["--seeds", "0"], "--seeds 0 is outside its valid range"),
+                       (["--opening-exponent", "9"], "--opening-exponent 9.0 is outside its valid range [1, 5]")):
         proc = subprocess.run([sys.executable, "-m", "agents.front", *args], cwd=ROOT, env=ENV, capture_output=True,
                               text=True, timeout=120)
         assert proc.returncode == 2 and text in proc.stderr, (args, proc.stderr[-500:])
@@ -106,11 +111,28 @@ def test_the_replay_buffer_reweighs_stored_rewards_with_the_current_multiplier()
     buf = RelabelledReplayBuffer(10, space, gym.spaces.Box(-1, 1, (1,)), device="cpu", n_envs=2, multiplier=m)
     base, ride2 = np.array([1.0, 0.5]), np.array([0.25, 1.0])
     infos = [{"ride2": r, "ride_lambda": 2.0} for r in ride2]
-    buf.add(np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((2, 1)), base - 2.0 * ride2, np.zeros(2), infos)
+    # RideConstraint's reward at lambda 2: (base - 2 ride2) / 3
+    buf.add(np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((2, 1)), (base - 2.0 * ride2) / 3.0, np.zeros(2), infos)
     m.value = 0.5
     s = buf._get_samples(np.zeros(64, dtype=int))
-    got = set(np.round(s.rewards.numpy().ravel(), 6))
-    assert got <= set(np.round(base - 0.5 * ride2, 6)) and len(got) == 2  # re-weighted at 0.5, both cars
+    got = np.unique(np.round(s.rewards.numpy().ravel().astype(float), 5))
+    assert got == pytest.approx(np.sort((base - 0.5 * ride2) / 1.5), abs=1e-5)  # re-weighted at 0.5, both cars
+
+
+def test_the_constraint_reward_is_the_lagrangian_over_one_plus_lambda():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.lagrangian import Multiplier, RideConstraint
+
+    m = Multiplier(1.0, initial=1000.0)
+    venv = RideConstraint(DummyVecEnv([lambda: gym.make("RHESSemiActive-v0")]), m, 1.0)
+    venv.seed(0)
+    venv.reset()
+    _, reward, _, infos = venv.step(np.zeros((1, 2), dtype=np.float32))
+    terms = infos[0]["rewards"]
+    expect = (terms["power"] + terms["travel"] + terms["end_stop"] - 1000.0 * infos[0]["ride2"]) / 1001.0
+    assert reward[0] == pytest.approx(expect, rel=1e-5) and abs(reward[0]) < 10.0  # bounded at any multiplier
 
 
 def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_roads():

@@ -47,3 +47,12 @@ def test_the_zoo_plays_each_shipped_model(algo, env_id, tmp_path):
               str(ROOT / "agents" / "pretrained"), "--no-render", "-n", "1100", cwd=tmp_path)
     assert f"pretrained/{algo}/{env_id}_1/{env_id}.zip" in out and "Loading running average" in out
     assert "Episode Length 1000" in out and "Mean reward" in out, out[-2000:]  # a whole episode played
+
+
+@pytest.mark.parametrize("point,algo", [("ride_1.00", "sac"), ("ride_1.00", "ppo")])
+def test_the_zoo_plays_a_shipped_front_point_with_its_env_kwargs(point, algo, tmp_path):
+    folder = ROOT / "agents" / "pretrained" / "front" / point
+    out = zoo("rl_zoo3.enjoy", "--algo", algo, "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
+              str(folder), "--exp-id", "2", "--no-render", "-n", "1100", cwd=tmp_path)
+    assert f"{point}/{algo}/RHESSemiActive-v0_2/RHESSemiActive-v0.zip" in out, out[-2000:]
+    assert "Episode Length 1000" in out, out[-2000:]  # a whole episode, played with the opening curve of args.yml

@@ -64,32 +64,39 @@ def _seed_mean(unit: dict, key: str) -> np.ndarray:
 
 
 def summary(units: dict) -> dict:
-    """Per unit: power, ride (mean RMS over the passive's mean RMS), W_k ride, share, travel, tyre, hits, CIs."""
+    """Per unit (seed means, road by road): power, ride (mean RMS over the passive's mean RMS), W_k ride, harvest
+    share, travel, tyre load, end-stop hits, each with its 95 % half-width over the roads."""
     passive = units["passive damper"]["seeds"][0]
     pa, pw = np.asarray(passive["accel"]), np.asarray(passive["wk"])
+    has_wk = bool(np.isfinite(pw).all())
     out = {}
     for name, u in units.items():
         p, a = _seed_mean(u, "power"), _seed_mean(u, "accel")
+        share = p / _seed_mean(u, "road_power")
         seeds = {s: {"power_w": float(np.mean(v["power"])), "ride": float(np.mean(v["accel"]) / pa.mean())}
                  for s, v in u["seeds"].items()}
+        wk = _seed_mean(u, "wk")
         out[name] = {
             "family": u["family"], "n_seeds": len(u["seeds"]), "episodes": int(p.size),
             "mean_power_w": float(p.mean()), "ci95_power_w": ci95(p),
             "rms_body_accel_mps2": float(a.mean()), "accel_vs_passive": float(a.mean() / pa.mean()),
             "ci95_accel_vs_passive": ci95(a / pa),
-            "wk_vs_passive": float(np.nanmean(_seed_mean(u, "wk")) / np.nanmean(pw)) if np.isfinite(pw).any() else None,
-            "harvest_share": float(p.mean() / _seed_mean(u, "road_power").mean()),
-            "rms_travel_m": float(_seed_mean(u, "travel").mean()), "rms_tyre_load_n": float(_seed_mean(u, "tyre").mean()),
-            "end_stop_hits": int(np.sum([np.sum(v["hits"]) for v in u["seeds"].values()])),
+            "wk_vs_passive": float(wk.mean() / pw.mean()) if has_wk else None,
+            "ci95_wk_vs_passive": ci95(wk / pw) if has_wk else None,
+            "harvest_share": float(p.mean() / _seed_mean(u, "road_power").mean()), "ci95_harvest_share": ci95(share),
+            "rms_travel_m": float(_seed_mean(u, "travel").mean()), "ci95_rms_travel_m": ci95(_seed_mean(u, "travel")),
+            "rms_tyre_load_n": float(_seed_mean(u, "tyre").mean()), "ci95_rms_tyre_load_n": ci95(_seed_mean(u, "tyre")),
+            "end_stop_hits": float(_seed_mean(u, "hits").mean()), "ci95_end_stop_hits": ci95(_seed_mean(u, "hits")),
             "per_seed": seeds,
         }
     return out
 
 
 def pick(sel: dict, family: str, level: float) -> str | None:
-    """The unit of ``family`` with the most power on the selection roads among those riding at or below
-    ``level`` there (None if it has none)."""
-    ok = [n for n, s in sel.items() if s["family"] == family and s["accel_vs_passive"] <= level]
+    """The unit of ``family`` (``"RL"``: of any learned family) with the most power on the selection roads
+    among those riding at or below ``level`` there (None if it has none)."""
+    fams = RL_FAMILIES if family == "RL" else (family,)
+    ok = [n for n, s in sel.items() if s["family"] in fams and s["accel_vs_passive"] <= level]
     return max(ok, key=lambda n: sel[n]["mean_power_w"]) if ok else None
 
 
@@ -117,7 +124,7 @@ def equal_ride(sel_units, test_units, sel_sum, test_sum, classes, seed=0) -> lis
     rows = []
     for cls in classes:
         for level in LEVELS:
-            picks = {f: pick(sel_sum[cls], f, level) for f in FAMILIES if f != "passive"}
+            picks = {f: pick(sel_sum[cls], f, level) for f in (*FAMILIES, "RL") if f != "passive"}
             for fam, name in picks.items():
                 row = {"road_class": cls, "level": level, "family": fam, "unit": name}
                 if name is not None and name in test_sum[cls]:
@@ -137,9 +144,8 @@ def checks(rows, test_sum, classes) -> list[str]:
     """The issue's acceptance items in words, from the table."""
     out = []
     for cls in [c for c in ("B", "C", "mixed") if c in classes]:
-        rl = [r for r in rows if r["road_class"] == cls and r["level"] == 1.0 and r["family"] in RL_FAMILIES
-              and r.get("power_w") is not None]
-        best = max(rl, key=lambda r: r["power_w"], default=None)
+        best = next((r for r in rows if r["road_class"] == cls and r["level"] == 1.0 and r["family"] == "RL"
+                     and r.get("power_w") is not None), None)  # the RL point picked on the selection roads
         if best is None:
             out.append(f"- class {cls}, ride 1.0: no RL point rides within 1.0 on the selection roads: not met.")
             continue
@@ -152,20 +158,26 @@ def checks(rows, test_sum, classes) -> list[str]:
         out.append(f"- class {cls}, ride 1.0: best RL point {best['unit']} harvests {best['power_w']:.2f} W: "
                    f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
     for cls in classes:
-        worse = [r for r in rows if r["road_class"] == cls and r["family"] in ("SAC", "PPO") and r.get("vs_fixed")
-                 and r["vs_fixed"]["hi"] < 0]
-        out.append(f"- class {cls}: the RL front is " + ("nowhere measurably below the fixed front"
-                   if not worse else "below the fixed front at ride " +
-                   ", ".join(f"{r['level']:g} ({r['family']}: {r['vs_fixed']['mean']:+.2f} W)" for r in worse)) + ".")
+        # the RL front at a level: the learned point picked there on the selection roads, of any learned family
+        both = [r for r in rows if r["road_class"] == cls and r["family"] == "RL" and r.get("vs_fixed")]
+        worse = [r for r in both if r["vs_fixed"]["hi"] < 0]
+        out.append(f"- class {cls}: at {len(both)} ride levels with both fronts, the RL front is " +
+                   ("nowhere measurably below the fixed front" if not worse else "below the fixed front at ride " +
+                    ", ".join(f"{r['level']:g} ({r['unit']}: {r['vs_fixed']['mean']:+.2f} W "
+                              f"[{r['vs_fixed']['lo']:+.2f}, {r['vs_fixed']['hi']:+.2f}])" for r in worse))
+                   + (": met." if not worse else ": not met."))
     if "C" in classes:
-        road = np.mean([s["mean_power_w"] / s["harvest_share"] for s in test_sum["C"].values()
-                        if s["harvest_share"] > 0]) if test_sum["C"] else math.nan
-        best = max((s for s in test_sum["C"].values() if s["accel_vs_passive"] <= 1.0),
-                   key=lambda s: s["harvest_share"], default=None)
-        if best is not None:
-            out.append(f"- class C, ride at most passive: the best controller harvests {100 * best['harvest_share']:.1f} % "
-                       f"of the road input (about {road:.1f} W); the target is 10 %: "
-                       f"{'met' if best['harvest_share'] >= 0.10 else 'not met'}.")
+        # the target: at ride no worse than the passive damper's on class C, harvest at least 10 % of the road's
+        # input; each family's pick at level 1.0 (chosen on the selection roads), its share on the held-out roads
+        here = [r for r in rows if r["road_class"] == "C" and r["level"] == 1.0 and r.get("power_w") is not None
+                and r["family"] != "RL"]
+        for r in sorted(here, key=lambda r: -r["power_w"]):
+            t = test_sum["C"][r["unit"]]
+            ok = t["harvest_share"] >= 0.10 and t["accel_vs_passive"] <= 1.0
+            out.append(f"- class C, ride at most passive, {r['family']}: {r['unit']} harvests "
+                       f"{100 * t['harvest_share']:.1f} ± {100 * t['ci95_harvest_share']:.1f} % of the road's input "
+                       f"at ride {t['accel_vs_passive']:.3f} on the held-out roads; target 10 %: "
+                       f"{'met' if ok else 'not met'}.")
     return out
 
 
@@ -225,6 +237,46 @@ def figure(test_sum, classes, path: Path) -> Path:
     return path
 
 
+def method(meta, trials) -> list[str]:
+    """The study's training choices, from the study's own constants, and the probes that led to them."""
+    from .. import front as F
+
+    by_algo: dict = {}
+    for t in trials:
+        by_algo.setdefault(t["trial"]["algo"].upper(), []).append(t)
+    steps = "; ".join(f"{a}: {len(ts)} trials of {ts[0]['trial']['timesteps']:,} steps, "
+                      f"{np.mean([t['wall_time_s'] or 0 for t in ts]):.0f} s each on one core"
+                      for a, ts in by_algo.items())
+    return [
+        "- **Ride limits, not comfort weights.** A weight reaches only the points of the front's convex hull "
+        "(the fixed front is not convex in ride^2: time-sharing two fixed settings beats the partial openings "
+        "between them), and which ride a weight gives depends on the roads; a user states a ride. Each point "
+        "maximises power subject to the *episode's* RMS body acceleration at most L times the passive "
+        "damper's, by an adapted Lagrange multiplier (`agents/lagrangian.py`): the env's per-step "
+        "`reward_mode=\"constrained\"` penalises each 10 ms step's ride and made the policy timid "
+        "(0.37 W at limit 1.0 in the issue's probe).",
+        f"- **The multiplier starts small** ({F.DUAL['initial']:g}; dual ascent on log lambda with rate "
+        f"{F.DUAL['rate']:g} per window of {F.DUAL['window']['sac']:,} SAC / {F.DUAL['window']['ppo']:,} PPO "
+        "transitions): power first, so the policy finds the harvesting regime before the constraint bites. "
+        "Started at 1 (the env's weight), SAC at limit 1.0 stayed in the soft regime (0.40 W at ride 0.999 on "
+        "the 8 evaluation roads); started at 0.05, 6.62 W at ride 0.999 after 20 k steps (one seed each, "
+        "an earlier sitting's probes with this trial code).",
+        f"- **A bypass curve** `opening = ((a + 1) / 2)^{meta.get('opening_exponent', 3):g}` (env kwarg "
+        "`opening_exponent`): half of the action range covers openings 0-12.5 %, where the fixed front bends. "
+        "`python benchmarks/front_ablation.py` (limit 1.3, seed 0, 40 k steps): with the curve the policy "
+        "harvested 11.8 W (ride 1.32) at its first evaluation, 1.3 W (ride 1.04) without; neither settled "
+        "within 40 k steps (linear: 9.3, 13.4, 4.2 W at rides 1.09, 2.25, 1.15; cubic: 14.0, 21.6, 5.6 W at "
+        "1.53, 2.07, 1.05), so the curve is chosen for the front's geometry more than on that one seed.",
+        "- **The deterministic policy rides rougher than the stochastic one it was trained as** (at 30 k steps "
+        "of that probe: training window 1.54, deterministic evaluation 2.07 times passive): the multiplier "
+        "follows the training ride, so each trial keeps the periodic evaluation (8 roads of classes A-D and "
+        "mixed) with the most power at or below its limit (`ConstraintHooks.score`), never the one with the "
+        "best episode reward.",
+        f"- **Budgets**: {steps}. SAC trains on classes A-D and mixed roads, PPO on A-D (its recipe: mixed "
+        "roads in PPO's training lowered its evaluation reward, docs/PERFORMANCE.md).",
+    ]
+
+
 def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
     lines = ["# The learned front: power at every level of ride comfort", "",
              f"Generated by `{meta['command']}` (training {meta['train_s']:.0f} s, evaluation {meta['eval_s']:.0f} s). "
@@ -234,14 +286,16 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
              "and one weight-conditioned SAC. How units are picked and compared: `agents/reports/front.py`.", "",
              f"![power against ride]({fig_name})", "", "## Acceptance, in words", ""]
     lines += checks(rows, test_sum, classes)
+    lines += ["", "## How the points were trained, and what mattered", ""] + method(meta, trials)
     lines += ["", "## Power at equal ride", "",
               "Per class and ride level (RMS body acceleration over the passive damper's), each family's pick: the "
               "unit with the most power on the selection roads among those riding at or below the level there. "
               "Each cell: its held-out power [W] (ride), and for the learned families its paired power difference "
               "against the fixed pick, with the 95 % interval over training seeds and roads (two-level bootstrap). "
               "`-`: the family has no unit at or below that level.", ""]
-    fams = [f for f in FAMILIES if f != "passive"]
-    lines += ["| class | ride | " + " | ".join(fams) + " |", "|---|---|" + "---|" * len(fams)]
+    fams = [f for f in FAMILIES if f != "passive"] + ["RL"]
+    lines += ["| class | ride | " + " | ".join(f if f != "RL" else "best RL" for f in fams) + " |",
+              "|---|---|" + "---|" * len(fams)]
 
     def cell(r):
         if r is None or r.get("power_w") is None:
@@ -255,7 +309,8 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
             here = {r["family"]: r for r in rows if r["road_class"] == cls and r["level"] == level}
             lines.append(f"| {cls} | {level:g} | " + " | ".join(cell(here.get(f)) for f in fams) + " |")
     lines += ["", "Against the heuristic pick at the same level (paired power difference [W], 95 % interval):", "",
-              "| class | ride | " + " | ".join(f for f in fams if f not in ("fixed", "heuristic")) + " |",
+              "| class | ride | " + " | ".join(f if f != "RL" else "best RL" for f in fams
+                                               if f not in ("fixed", "heuristic")) + " |",
               "|---|---|" + "---|" * len([f for f in fams if f not in ("fixed", "heuristic")])]
     for cls in classes:
         for level in LEVELS:
@@ -267,6 +322,31 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
                 d = (here.get(f) or {}).get("vs_heuristic")
                 cells.append("-" if d is None else f"{d['mean']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]")
             lines.append(f"| {cls} | {level:g} | " + " | ".join(cells) + " |")
+    lines += ["", "## Per controller", "",
+              "Per class, the units picked at some ride level, and the passive damper, on the held-out roads: each "
+              "value is the mean over the roads (an RL point: of its seed means) with its 95 % half-width. Ride and "
+              "W_k ride: RMS and ISO 2631-1 W_k-weighted RMS body acceleration over the passive damper's; share: "
+              "regenerated power over the road's input power; hits: end-stop impacts per episode. Every "
+              "controller's values are in `records.json` and `trials.json`.", "",
+              "| class | unit | seeds | power [W] | ride | W_k ride | share [%] | travel [mm] | tyre load [N] | hits |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+
+    def pm(v, ci, fmt):
+        return "-" if v is None else f"{v:{fmt}} ± {ci:{fmt}}"
+
+    for cls in classes:
+        picked = sorted({r["unit"] for r in rows if r["road_class"] == cls and r.get("power_w") is not None
+                         and r["family"] != "RL"},
+                        key=lambda n: test_sum[cls][n]["accel_vs_passive"]) + ["passive damper"]
+        for name in picked:
+            t = test_sum[cls][name]
+            lines.append(f"| {cls} | {name} | {t['n_seeds']} | {pm(t['mean_power_w'], t['ci95_power_w'], '.2f')} | "
+                         f"{pm(t['accel_vs_passive'], t['ci95_accel_vs_passive'], '.3f')} | "
+                         f"{pm(t['wk_vs_passive'], t['ci95_wk_vs_passive'] or 0.0, '.3f')} | "
+                         f"{pm(100 * t['harvest_share'], 100 * t['ci95_harvest_share'], '.1f')} | "
+                         f"{pm(1e3 * t['rms_travel_m'], 1e3 * t['ci95_rms_travel_m'], '.1f')} | "
+                         f"{pm(t['rms_tyre_load_n'], t['ci95_rms_tyre_load_n'], '.0f')} | "
+                         f"{pm(t['end_stop_hits'], t['ci95_end_stop_hits'], '.2f')} |")
     lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
               "|---|---|---|---|---|---|---|---|"]
     for t in trials:
@@ -278,7 +358,12 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes) -> str:
     return "\n".join(lines) + "\n"
 
 
-def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict) -> list[Path]:
+def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict,
+                 report: Path | None = None) -> list[Path]:
+    """Write ``records.json``, ``trials.json`` and the figure into ``out``, the markdown to ``report`` (default
+    ``out/FRONT.md``); returns the paths."""
+    import os
+
     out.mkdir(parents=True, exist_ok=True)
     classes = meta["classes"]
     sel_units, test_units = tables(records["selection"], classes), tables(records["held_out"], classes)
@@ -307,6 +392,7 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
                                  "rms_accel_by_road": v["accel"]})
     (out / "records.json").write_text(json.dumps(flat, indent=0))
     (out / "trials.json").write_text(json.dumps({"trials": trials, "sets": sets, "equal_ride": rows}, indent=1))
-    md = out / "FRONT.md"
-    md.write_text(markdown(rows, test_sum, trials, meta, fig.name, classes))
+    md = Path(report) if report is not None else out / "FRONT.md"
+    md.parent.mkdir(parents=True, exist_ok=True)
+    md.write_text(markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes))
     return [md, fig, out / "records.json", out / "trials.json"]
