@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -945.4254012252212
+mean_power_w: 0.639354969407453
+rms_body_accel_mps2: 0.8239230383527555

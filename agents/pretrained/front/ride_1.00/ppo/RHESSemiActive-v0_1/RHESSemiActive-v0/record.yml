@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -979.417497862596
+mean_power_w: 1.6674373746792293
+rms_body_accel_mps2: 0.847923751231773

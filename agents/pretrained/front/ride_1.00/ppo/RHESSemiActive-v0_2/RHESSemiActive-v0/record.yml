@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -906.8797632577548
+mean_power_w: 3.883017552105798
+rms_body_accel_mps2: 0.8380364229158284

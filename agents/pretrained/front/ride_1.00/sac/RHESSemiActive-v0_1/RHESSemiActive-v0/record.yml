@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -963.9802227246729
+mean_power_w: 0.4436408022676871
+rms_body_accel_mps2: 0.8300092359682387

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1037.8382538733954
+mean_power_w: 0.7083337893745216
+rms_body_accel_mps2: 0.8633112361935437

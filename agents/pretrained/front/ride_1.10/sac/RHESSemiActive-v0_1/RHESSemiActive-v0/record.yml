@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -921.5286364074325
+mean_power_w: 1.9575407937615505
+rms_body_accel_mps2: 0.8261702930132337

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -2278.232555651489
+mean_power_w: 20.375282897769015
+rms_body_accel_mps2: 1.3893859965251818

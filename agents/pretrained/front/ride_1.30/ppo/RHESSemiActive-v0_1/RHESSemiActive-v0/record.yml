@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1214.6538272575367
+mean_power_w: 13.055236385158603
+rms_body_accel_mps2: 1.0312520741119762

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1202.194716816363
+mean_power_w: 14.988329427728324
+rms_body_accel_mps2: 1.0415837983221423
