@@ -84,22 +84,58 @@ class RHESVectorEnv(VectorEnv):
         self._steps = np.zeros(n, dtype=np.int64)
         self._past = np.zeros((n, self.proto.obs_delay + 1, len(self.proto._sensor_names)))  # obs_delay's line
         self._started = False
+        self._obs = np.zeros(self.observation_space.shape, dtype=np.float32)  # the last observations returned
 
     # ------------------------------------------------------------------------------------------- reset
     def reset(self, *, seed=None, options=None):
-        """Reset every car: car i from ``seed + i`` (or from its own generator's next draws)."""
-        super().reset(seed=seed)
+        """Reset every car: car i from ``seed + i``, or from ``seed[i]`` when ``seed`` is a sequence of
+        ``num_envs`` seeds (as Gymnasium's SyncVectorEnv takes them), or from its own generator's next draws.
+        ``options["reset_mask"]`` (a bool array, one entry per car; Gymnasium's partial reset) resets only the
+        cars it marks; the others keep their episode and their last observation."""
+        mask = None
+        if isinstance(options, dict) and "reset_mask" in options:
+            options = dict(options)
+            mask = self._reset_mask(options.pop("reset_mask"))
+        seeds = self._seeds(seed)
         options = self.proto.check_options(options)
-        if seed is not None:
-            seed = V.seed(seed)
-            self._rngs = [seeding.np_random(seed + i)[0] for i in range(self.num_envs)]
+        cars = self.cars.all_cars if mask is None else np.flatnonzero(mask)
+        super().reset(seed=None if seeds is None else seeds[int(cars[0])])
+        if seeds is not None:
+            for i in cars:
+                self._rngs[i] = seeding.np_random(seeds[i])[0]
         elif self._rngs[0] is None:
             self._rngs = [seeding.np_random(None)[0] for _ in range(self.num_envs)]
-        self._reset_cars(self.cars.all_cars, options)
-        self._pending[:] = False
+        self._reset_cars(cars, options)
+        self._pending[cars] = False
         self._started = True
-        infos = self._reset_infos(self.cars.all_cars)
-        return self._observations(self.cars.all_cars, fresh=True), infos
+        infos = self._reset_infos(cars)
+        obs = self._obs.copy() if mask is not None else np.zeros(self.observation_space.shape, dtype=np.float32)
+        obs[cars] = self._observations(cars, fresh=True)
+        self._obs = obs
+        return obs.copy(), infos
+
+    def _reset_mask(self, mask) -> np.ndarray:
+        """A partial reset's mask, checked: one bool per car, at least one set, after a full reset."""
+        m = np.asarray(mask)
+        if m.dtype != np.bool_ or m.shape != (self.num_envs,):
+            raise ValueError(f"options['reset_mask'] must be a bool array of shape ({self.num_envs},), one entry per "
+                             f"car; got {m.dtype} of shape {m.shape}")
+        if not m.any():
+            raise ValueError("options['reset_mask'] marks no car; mark at least one")
+        if not self._started and not m.all():
+            raise ValueError("options['reset_mask']: the first reset must reset every car (no car has an episode)")
+        return m
+
+    def _seeds(self, seed) -> list[int] | None:
+        """Each car's seed, checked before anything is reset."""
+        if seed is None:
+            return None
+        if isinstance(seed, (list, tuple, np.ndarray)):
+            if len(seed) != self.num_envs:
+                raise ValueError(f"seed has {len(seed)} entries; give one per car ({self.num_envs}) or one int")
+            return [V.seed(s, f"seed[{i}]") for i, s in enumerate(seed)]
+        seed = V.seed(seed)
+        return [seed + i for i in range(self.num_envs)]
 
     def _reset_cars(self, cars: np.ndarray, options: dict) -> None:
         """Draw, place and warm up the given cars (the warm-up in one compiled call)."""
@@ -177,6 +213,7 @@ class RHESVectorEnv(VectorEnv):
                 infos["randomized"], infos["_randomized"] = self._randomized(ended), done.copy()
             done = np.zeros_like(done)
         self._pending = done
+        self._obs = obs.copy()  # what a partial reset returns for the cars it leaves alone
         return obs, rewards, terminated, truncated, infos
 
     def _step_infos(self, moving: np.ndarray, pending: np.ndarray) -> dict:

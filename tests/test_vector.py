@@ -76,6 +76,63 @@ def test_each_car_is_bitwise_the_single_env_of_its_seed_through_resets():
     assert drive_both() >= 10  # many episodes ended (impacts on F and H, truncation) and restarted
 
 
+def test_a_list_of_seeds_seeds_each_car_as_the_single_env_of_that_seed():
+    """reset(seed=[s_0, s_1, ...]) as Gymnasium's SyncVectorEnv takes it: car i is the single env of s_i."""
+    seeds = [11, 4, 900]
+    envs = RHESVectorEnv(num_envs=3, **KW)
+    obs, infos = envs.reset(seed=seeds, options={"road_class": "C", "speed": 12.0})
+    # 30 steps: the 4 m episode at 12 m/s lasts 33
+    actions = np.random.default_rng(2).uniform(-1, 1, size=(30, 3, 2)).astype(np.float32)
+    for i, s in enumerate(seeds):
+        env = gym.make("RHES-v0", **KW)
+        o, info = env.reset(seed=s, options={"road_class": "C", "speed": 12.0})
+        np.testing.assert_array_equal(obs[i], o)
+        assert infos["road_class"][i] == "C" and infos["speed_mps"][i] == info["speed_mps"] == 12.0
+    batch = [envs.step(a)[0] for a in actions]
+    for i, s in enumerate(seeds):
+        env = gym.make("RHES-v0", **KW)
+        env.reset(seed=s, options={"road_class": "C", "speed": 12.0})
+        for k, a in enumerate(actions):
+            np.testing.assert_array_equal(batch[k][i], env.step(a[i])[0])
+    with pytest.raises(ValueError, match=r"seed has 2 entries; give one per car \(3\) or one int"):
+        envs.reset(seed=[1, 2])
+    with pytest.raises(ValueError, match=r"seed\[1\] = -5 is outside its valid range"):
+        envs.reset(seed=[1, -5, 3])
+
+
+def test_a_partial_reset_restarts_only_the_marked_cars():
+    """options["reset_mask"] (Gymnasium's partial reset): the marked cars are the single env reset with their
+    seeds and options; the others carry on as if nothing happened, their observations unchanged."""
+    envs = RHESVectorEnv(num_envs=3, **KW)
+    singles = [gym.make("RHES-v0", **KW) for _ in range(3)]
+    envs.reset(seed=[5, 6, 7], options={"road_class": "C", "speed": 10.0})
+    for i, env in enumerate(singles):
+        env.reset(seed=5 + i, options={"road_class": "C", "speed": 10.0})
+    rng = np.random.default_rng(3)
+    for _ in range(5):
+        a = rng.uniform(-1, 1, size=(3, 2)).astype(np.float32)
+        last = envs.step(a)[0]
+        for i, env in enumerate(singles):
+            env.step(a[i])
+    mask = np.array([False, True, False])
+    obs, infos = envs.reset(seed=[0, 40, 0], options={"reset_mask": mask, "road_class": "mixed", "speed": 14.0})
+    o1, info1 = singles[1].reset(seed=40, options={"road_class": "mixed", "speed": 14.0})
+    np.testing.assert_array_equal(obs[1], o1)
+    np.testing.assert_array_equal(obs[[0, 2]], last[[0, 2]])
+    assert infos["_speed_mps"].tolist() == [False, True, False] and infos["speed_mps"][1] == 14.0
+    for _ in range(20):
+        a = rng.uniform(-1, 1, size=(3, 2)).astype(np.float32)
+        obs = envs.step(a)[0]
+        for i, env in enumerate(singles):
+            np.testing.assert_array_equal(obs[i], env.step(a[i])[0])
+    with pytest.raises(ValueError, match=r"reset_mask'\] must be a bool array of shape \(3,\)"):
+        envs.reset(options={"reset_mask": np.array([1, 0, 1])})
+    with pytest.raises(ValueError, match="marks no car"):
+        envs.reset(options={"reset_mask": np.zeros(3, dtype=bool)})
+    with pytest.raises(ValueError, match="the first reset must reset every car"):
+        RHESVectorEnv(num_envs=3, **KW).reset(options={"reset_mask": mask})
+
+
 def test_bad_input_is_refused_before_any_car_moves():
     with pytest.raises(ValueError, match=r"num_envs = 0 is outside its valid range"):
         RHESVectorEnv(num_envs=0)
