@@ -302,6 +302,7 @@ def run_trials(trials: list[Trial], runs: Path, cpus: int, address: str | None, 
             tune.with_resources(_trainable, {"cpu": 1}),
             param_space={"trial": tune.grid_search([dataclasses.asdict(t) for t in pending]),
                          "runs": str(runs.resolve())},
+            tune_config=tune.TuneConfig(reuse_actors=True),  # a trial's worker keeps torch, SB3 and numba loaded
             run_config=tune.RunConfig(name="front", storage_path=str((runs / "ray_results").resolve()),
                                       verbose=1 if progress else 0),
         )
@@ -352,14 +353,17 @@ def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, w
     meta = {s.name: m for s, m in rl}
     sets = {"selection": road_list(classes, select_episodes, TRAIN_SEED + SEED_BASE),
             "held_out": road_list(classes, episodes, HELD_OUT_SEED + SEED_BASE)}
-    out = {}
+    eps, names = [], []
     for name, roads in sets.items():
         wk = name == "held_out" and episodes >= WK_MIN_ROADS
         # each RL policy acts through the opening curve it was trained with; the baselines through the env's own
-        eps = [Episode(ENV_ID, s, c, 10.0, seed, env_kwargs(**meta[s.name]["env_kwargs"]) if s.name in meta else (),
-                       wk=wk) for s in specs for c, seed in roads]
-        recs = run_episodes(eps, workers, progress, desc=f"front: {name} roads")
-        out[name] = [{**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)})} for r in recs]
+        eps += [Episode(ENV_ID, s, c, 10.0, seed, env_kwargs(**meta[s.name]["env_kwargs"]) if s.name in meta else (),
+                        wk=wk) for s in specs for c, seed in roads]
+        names += [name] * (len(eps) - len(names))
+    recs = run_episodes(eps, workers, progress, desc="front: selection and held-out roads")  # one pool for both
+    out = {name: [] for name in sets}
+    for name, r in zip(names, recs):
+        out[name].append({**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)})})
     return out, sets
 
 

@@ -221,6 +221,185 @@ def _replay(env, commands, passive: bool, keep_trace: bool):
     return float(np.sqrt(np.mean(wk[scored] ** 2))), float(np.sqrt(np.mean(d["a_s"][scored] ** 2))), trace
 
 
+# ------------------------------------------------------------------------------- many roads in one batch
+BATCH_CARS = 64  # the most episodes of one controller played together in one batched env
+
+
+def batchable(ep: Episode) -> bool:
+    """Whether ``ep`` can be played as a car of the batched env (``rhes_gym.vector``): the fast solver, no
+    time trace (the trace's per-sample outputs come from ``simulate``)."""
+    kw = dict(ep.env_kwargs)
+    return not ep.trace and kw.get("solver", "fast") == "fast" and kw.get("render_mode") is None
+
+
+def _venv(env_id: str, kwargs: tuple, passive: bool, n: int, threads: int | None):
+    key = ("vector", env_id, kwargs, passive, n, threads)
+    venv = _ENVS.get(key)
+    if venv is None:
+        import rhes_gym  # noqa: F401  (registers the ids)
+
+        kw = dict(kwargs)
+        if passive:
+            kw["damper"] = "passive"
+        venv = _ENVS[key] = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point",
+                                         num_threads=threads, **kw).unwrapped
+    return venv
+
+
+def run_batch(eps: list[Episode], threads: int | None = 1) -> list[EpisodeRecord]:
+    """Play episodes of one controller and env on one batched env, car i on ``eps[i]``'s road:
+    the same records as ``run_episode`` gives one by one (car i is bitwise the single env of its seed; an
+    SB3 policy's batched forward pass may differ from its one-row pass in the last bits)."""
+    if len(eps) == 1 and not batchable(eps[0]):
+        return [run_episode(eps[0])]
+    e0 = eps[0]
+    passive = e0.controller.family == "passive"
+    venv = _venv(e0.env_id, e0.env_kwargs, passive, len(eps), threads)
+    key = (e0.controller, e0.env_id, e0.env_kwargs)
+    ctrl = _CONTROLLERS.get(key)
+    if ctrl is None:
+        ctrl = _CONTROLLERS[key] = build(e0.controller, venv.proto)
+    obs = _reset_roads(venv, eps)
+    episodes = list(venv._episodes)  # each car's first episode (an ended car starts another, not scored)
+    sums = _BatchSums(len(eps))
+    actions, start = [], np.ones(len(eps), dtype=bool)
+    while sums.alive.any():
+        action, _ = ctrl.predict(obs, episode_start=start, deterministic=True)
+        start[:] = False
+        action = np.asarray(action, dtype=np.float64).reshape(len(eps), -1)
+        if e0.wk:
+            actions.append(action)
+        obs, reward, term, trunc, info = venv.step(action)
+        sums.add(reward, term, trunc, info)
+    recs = [sums.record(i, e, episodes[i].speed) for i, e in enumerate(eps)]
+    if e0.wk:
+        wk, rms = _replay_batch(venv.proto, episodes, np.array(actions), sums.steps, passive)
+        for i, rec in enumerate(recs):
+            rec.wk_rms_body_accel_mps2, rec.replay_rms_body_accel_mps2 = float(wk[i]), float(rms[i])
+    return recs
+
+
+def _road_options(ep: Episode) -> dict:
+    return {"road_class": ep.road_class} if ep.speed is None else {"road_class": ep.road_class, "speed": ep.speed}
+
+
+def _reset_roads(venv, eps: list[Episode]) -> np.ndarray:
+    """Car i on ``eps[i]``'s road: every car reset from its episode's seed, the cars of each further road class
+    (or speed) again with theirs (Gymnasium's partial reset, ``options["reset_mask"]``)."""
+    seeds = [e.seed for e in eps]
+    kinds = [(e.road_class, e.speed) for e in eps]
+    order = sorted(set(kinds), key=lambda k: -kinds.count(k))  # the largest group in the full reset
+    obs, _ = venv.reset(seed=seeds, options=_road_options(eps[kinds.index(order[0])]))
+    for kind in order[1:]:
+        mask = np.array([k == kind for k in kinds])
+        obs, _ = venv.reset(seed=seeds, options={"reset_mask": mask, **_road_options(eps[kinds.index(kind)])})
+    return obs
+
+
+class _BatchSums:
+    """``_Sums`` for a batch: each car's sums over its first episode."""
+
+    def __init__(self, n: int):
+        self.alive = np.ones(n, dtype=bool)
+        self.terms = {k: np.zeros(n) for k in TERMS}
+        self.reward, self.energy, self.road_energy = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.acc2, self.tyre2, self.trav2 = np.zeros(n), np.zeros(n), np.zeros(n)
+        self.hits, self.steps = np.zeros(n, dtype=np.int64), np.zeros(n, dtype=np.int64)
+        self.in_contact = np.zeros(n, dtype=bool)
+        self.terminated = np.zeros(n, dtype=bool)
+        self.termination = [""] * n
+
+    def add(self, reward, term, trunc, info):
+        a = self.alive  # every live car stepped (a car is reset only after its episode ended)
+        self.reward[a] += reward[a]
+        for k in TERMS:
+            self.terms[k][a] += info["rewards"][k][a]
+        self.energy[a] += info["power_w"][a]
+        self.road_energy[a] += info["road_power_w"][a]
+        self.acc2[a] += info["body_accel_rms_mps2"][a] ** 2
+        self.tyre2[a] += info["dynamic_tyre_load_n"][a] ** 2
+        self.trav2[a] += info["travel_m"][a] ** 2
+        contact = info["penetration_m"] > 0.0
+        self.hits[a] += (contact & ~self.in_contact)[a]
+        self.in_contact = contact
+        self.steps[a] += 1
+        ended = a & (term | trunc)
+        for i in np.flatnonzero(ended & term):
+            self.terminated[i] = True
+            self.termination[i] = info["termination"][i] or ""
+        self.alive = a & ~ended
+
+    def record(self, i: int, ep: Episode, speed: float) -> EpisodeRecord:
+        n = int(self.steps[i])
+        return EpisodeRecord(
+            env_id=ep.env_id, controller=ep.controller.name, family=ep.controller.family, algo=ep.controller.algo,
+            road_class=ep.road_class, speed=float(speed), seed=ep.seed, steps=n, reward=float(self.reward[i]),
+            terms={k: float(v[i]) for k, v in self.terms.items()}, mean_power_w=float(self.energy[i] / n),
+            road_power_w=float(self.road_energy[i] / n), rms_body_accel_mps2=math.sqrt(self.acc2[i] / n),
+            rms_tyre_load_n=math.sqrt(self.tyre2[i] / n), rms_travel_m=math.sqrt(self.trav2[i] / n),
+            end_stop_hits=int(self.hits[i]), terminated=bool(self.terminated[i]),
+            termination=self.termination[i], env_kwargs=dict(ep.env_kwargs),
+        )
+
+
+def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passive: bool):
+    """``_replay`` for a batch, on the compiled engine: each car re-driven open loop on its road from rest
+    through its warm-up at the held inputs, then its actions (``actions[k, i]``: car i's at step k), in
+    sub-steps of 1 / REPLAY_OVERSAMPLE of the interval, its body acceleration read at every sub-step's end.
+    Returns each car's W_k-weighted and plain RMS body acceleration [m/s^2] over its scored steps."""
+    from scipy import signal
+
+    from rhes_gym import engine as E
+    from rhes_gym.comfort import wk_sos
+    from rhes_gym.env import FULL_SENSORS
+
+    n = len(episodes)
+    sub = REPLAY_OVERSAMPLE
+    cfg, icfg = proto.engine_config()
+    cfg[E.CF_CLIP] = np.inf  # the replay reads a raw sensor, unclipped
+    icfg[E.IC_SENS], cfg[E.CF_SCALE] = [name for name, _, _ in FULL_SENSORS].index("body_accel"), 1.0
+    cars = E.Cars(n, len(proto.action_inputs), len(proto.observation_names), cfg, icfg, proto._p, parallel=True)
+    for i, ep in enumerate(episodes):
+        proto.place_car(cars, i, ep)
+    held = np.repeat(proto.action_of(proto.load, proto.valve, proto.bypass)[None, :], n, axis=0)
+    out_wk, out_rms = np.zeros(n), np.zeros(n)
+    # cars of one warm-up schedule together (one speed per batch but for random-speed episodes)
+    schedules = [proto.warmup_schedule(ep.speed) for ep in episodes]
+    for sched in sorted(set(schedules)):
+        group = np.array([i for i, s in enumerate(schedules) if s == sched], dtype=np.int64)
+        n_w, t_w = sched
+        cars.start(group, np.zeros(group.size, dtype=np.int64), np.zeros(group.size))
+        k_end = int(steps[group].max())
+        a_s = np.zeros((sub * (n_w + k_end) + 1, group.size))
+        a_s[0] = cars.OBS[group, 0]
+        row = 1
+        cars.CFG[E.CF_DT] = t_w / (sub * n_w) if n_w else 0.0
+        for _ in range(sub * n_w):
+            cars.step(group, held[group])
+            a_s[row] = cars.OBS[group, 0]
+            row += 1
+        cars.CFG[E.CF_DT] = proto.dt / sub
+        for k in range(k_end):
+            for _ in range(sub):
+                cars.step(group, actions[k, group])
+                a_s[row] = cars.OBS[group, 0]
+                row += 1
+        first = sub * n_w  # the first observation's sample
+        lasts = first + sub * steps[group] + 1  # each car's samples end with its episode
+        valid = np.arange(a_s.shape[0])[:, None] < lasts[None, :]
+        if not np.isfinite(a_s[valid]).all():
+            j = int(np.argmin(np.where(valid, np.isfinite(a_s), True).all(axis=0)))
+            raise FloatingPointError(f"the W_k replay of car {group[j]} ({episodes[group[j]].road_class} road) left "
+                                     "the model's validity; replay it alone with harness.run_episode")
+        a_s[~valid] = 0.0  # after a car's episode: not scored, kept out of the filter
+        wk = signal.sosfilt(wk_sos(sub / proto.dt), a_s, axis=0)
+        for j, i in enumerate(group):
+            last = int(lasts[j])
+            out_wk[i] = np.sqrt(np.mean(wk[first:last, j] ** 2))
+            out_rms[i] = np.sqrt(np.mean(a_s[first:last, j] ** 2))
+    return out_wk, out_rms
+
+
 def _worker_init():
     # one BLAS / torch thread per worker: the workers are the parallelism
     os.environ.setdefault("OMP_NUM_THREADS", "1")
@@ -232,24 +411,50 @@ def _worker_init():
         pass
 
 
+def batches(episodes: list[Episode]) -> list[list[int]]:
+    """The episodes' indices in batches: those of one controller and env (and W_k or not) together, at most
+    BATCH_CARS a batch; an episode that cannot be batched alone."""
+    groups: dict = {}
+    out = []
+    for k, ep in enumerate(episodes):
+        if not batchable(ep):
+            out.append([k])
+            continue
+        key = (ep.env_id, ep.controller, ep.env_kwargs, ep.wk)
+        groups.setdefault(key, []).append(k)
+    for ks in groups.values():
+        out += [ks[j : j + BATCH_CARS] for j in range(0, len(ks), BATCH_CARS)]
+    return sorted(out)
+
+
+def _run_batch_worker(eps):
+    return run_batch(eps, threads=1)  # the workers are the parallelism
+
+
 def run_episodes(episodes: list[Episode], n_workers: int | None = None, progress: bool = True,
                  desc: str = "episodes") -> list[EpisodeRecord]:
-    """Play every episode (on ``n_workers`` processes, default all cores); the records in order."""
+    """Play every episode (on ``n_workers`` processes, default all cores), the roads of one controller
+    together on the batched env (``run_batch``); the records in the order given."""
     from tqdm.auto import tqdm
 
     n_workers = n_workers or os.cpu_count() or 1
+    # the policies' batches (a forward pass a step besides the cars) first, so no worker ends long after the other
+    jobs = sorted(batches(episodes), key=lambda ks: episodes[ks[0]].controller.family != "rl")
     bar = tqdm(total=len(episodes), desc=desc, unit="ep", disable=not progress)
-    out = []
-    if n_workers == 1 or len(episodes) < 2:
-        for ep in episodes:
-            out.append(run_episode(ep))
-            bar.update()
+    out: list = [None] * len(episodes)
+
+    def collect(ks, recs):
+        for k, rec in zip(ks, recs):
+            out[k] = rec
+        bar.update(len(ks))
+
+    if n_workers == 1 or len(jobs) < 2:
+        for ks in jobs:
+            collect(ks, run_batch([episodes[k] for k in ks], threads=None))
     else:
-        # chunks keep the episodes of one controller together, so each worker reuses what it built
-        chunk = max(1, min(8, len(episodes) // (8 * n_workers)))
         with mp.get_context("spawn").Pool(n_workers, initializer=_worker_init) as pool:
-            for rec in pool.imap(run_episode, episodes, chunksize=chunk):
-                out.append(rec)
-                bar.update()
+            work = [[episodes[k] for k in ks] for ks in jobs]
+            for ks, recs in zip(jobs, pool.imap(_run_batch_worker, work)):
+                collect(ks, recs)
     bar.close()
     return out

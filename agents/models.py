@@ -178,7 +178,8 @@ class SB3Controller:
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
         obs = np.asarray(observation, dtype=np.float32)
         if self.condition is not None:  # the conditioned policy sees log10 of its weight after the env's entries
-            obs = np.append(obs, np.float32(math.log10(self.condition)))
+            feature = np.full(obs.shape[:-1] + (1,), math.log10(self.condition), dtype=np.float32)
+            obs = np.concatenate([obs, feature], axis=-1)  # one observation or a batch
         if self._norm is not None:
             obs = self._norm.normalize_obs(obs)
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)

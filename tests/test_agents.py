@@ -124,6 +124,40 @@ def test_a_trained_model_is_scored_like_a_baseline(trained):
     assert ctrl._norm is not None  # the VecNormalize statistics were found next to the model
 
 
+def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
+    """run_episodes plays a controller's roads (of every class) together on the batched env: a baseline's
+    records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-7
+    (the same 1 ms step cuts; the times are summed differently); an SB3 policy's batched forward pass moves
+    its figures by a few 1e-6 at most; the records come back in the given order."""
+    from agents.controllers import ControllerSpec
+    from agents.harness import Episode, batches, env_kwargs, run_batch, run_episode, run_episodes
+
+    kw = env_kwargs(episode_length=20.0)
+    specs = [ControllerSpec.fixed(load=200.0, bypass=0.1), ControllerSpec.passive(),
+             ControllerSpec.rule("SkyhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.1, soft_bypass=1.0),
+             ControllerSpec.sb3(str(trained["sac"] / "best_model.zip"), "sac", label="sac")]
+    for spec in specs:
+        eps = [Episode("RHESSemiActive-v0", spec, c, 10.0, 7 + k, kw, wk=True) for c in ("C", "mixed") for k in (0, 1)]
+        one = [run_episode(e).to_dict() for e in eps]
+        batch = [r.to_dict() for r in run_batch(eps)]  # two classes in one batch: a partial reset
+        for a, b in zip(one, batch):
+            wk_a, wk_b = a.pop("wk_rms_body_accel_mps2"), b.pop("wk_rms_body_accel_mps2")
+            assert wk_b == pytest.approx(wk_a, rel=1e-7)
+            assert b.pop("replay_rms_body_accel_mps2") == pytest.approx(a.pop("replay_rms_body_accel_mps2"), rel=1e-7)
+            if spec.family == "rl":
+                assert b["mean_power_w"] == pytest.approx(a["mean_power_w"], rel=1e-5)
+                assert b["reward"] == pytest.approx(a["reward"], rel=1e-5)
+            else:
+                assert a == b
+    traced = Episode("RHESSemiActive-v0", specs[0], "C", 10.0, 8, kw, trace=True)
+    mixed = [Episode("RHESSemiActive-v0", specs[0], "C", 10.0, 7 + k, kw) for k in range(3)] + [traced]
+    assert batches(mixed[::-1]) == [[0], [1, 2, 3]]  # the traced episode alone, the others together
+    recs = run_episodes(mixed[::-1], n_workers=2, progress=False)
+    assert [r.seed for r in recs] == [8, 9, 8, 7] and recs[0].trace is not None and recs[1].trace is None
+    plain = ("trace", "wk_rms_body_accel_mps2", "replay_rms_body_accel_mps2")
+    assert recs[2].to_dict() == {k: v for k, v in recs[0].to_dict().items() if k not in plain}  # one road, both ways
+
+
 def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     model = trained["ppo"] / "best_model.zip"
     proc = run("evaluate.py", "--env", "RHESSemiActive-v0", "--model", str(model), "--seeds", "2", "--fast-seeds",

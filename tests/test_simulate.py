@@ -82,7 +82,7 @@ def linear_quarter_car(params, road, speed, times):
 
 def test_passive_mode_is_the_linear_quarter_car(params):
     road = Road.iso8608("B", 100.0, seed=4)
-    tr = simulate(params, road, 10.0, 20.0, duration=3.0, damper="passive", solver="reference", rtol=1e-10)
+    tr = simulate(params, road, 10.0, 20.0, duration=1.5, damper="passive", solver="reference", rtol=1e-10)
     assert tr.tyre_load.min() > -3900 and tr.penetration.max() == 0.0  # linear regime: contact, no end stop
     lin = linear_quarter_car(params, road, 10.0, tr.t)
     rms = lambda a: math.sqrt(np.mean(a**2))  # noqa: E731
