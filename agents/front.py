@@ -454,7 +454,8 @@ def main(argv=None) -> int:
     paths = write_report(out, records, results, sets, {"command": command.strip(), "train_s": t_train,
                                                         "eval_s": t_eval, "limits": limits, "classes": classes,
                                                         "shipped": [str(p) for p in shipped],
-                                                        "opening_exponent": args.opening_exponent}, report)
+                                                        "opening_exponent": args.opening_exponent,
+                                                        "cpus": args.cpus}, report)
     print(f"front: {len(trials)} trials, training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote "
           + ", ".join(str(p) for p in paths))
     return 0
