@@ -154,3 +154,19 @@ def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_ro
     one = {"seeds": {0: a["seeds"][1]}}
     m1, lo1, hi1 = paired_interval(one, b, np.random.default_rng(1))
     assert m1 == pytest.approx(1.0, abs=0.01) and hi1 - lo1 < 0.05
+
+
+def test_the_hindsight_figure_takes_each_roads_best_within_the_ride():
+    from agents.reports.front import hindsight
+
+    def unit(power, accel):
+        return {"seeds": {0: {"power": power, "accel": accel, "road_power": [40.0, 50.0]}}}
+
+    units = {"passive damper": unit([0.0, 0.0], [1.0, 2.0]),
+             "fixed hard": unit([20.0, 30.0], [1.3, 2.6]),  # too rough on both roads
+             "rule": unit([4.0, 1.0], [0.99, 1.9]),
+             "PPO ride<=1.00": {"seeds": {0: {"power": [2.0, 6.0], "accel": [0.9, 2.0], "road_power": [40.0, 50.0]},
+                                          1: {"power": [9.0, 9.0], "accel": [1.2, 2.2], "road_power": [40.0, 50.0]}}}}
+    h = hindsight(units)
+    assert h["power_w"] == pytest.approx((4.0 + 6.0) / 2)  # road 1: the rule; road 2: PPO's seed 0 at exactly 1.0
+    assert h["share"] == pytest.approx((4.0 / 40.0 + 6.0 / 50.0) / 2) and h["units"] == ["PPO ride<=1.00", "rule"]
