@@ -43,6 +43,9 @@ ENV_ID = "RHESSemiActive-v0"
 SHIPPED_FRONT = ROOT / "agents" / "pretrained" / "front"  # --ship's destination for the study's own front
 LIMITS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride limits [times the passive damper's RMS body acceleration]
 PRIORITY = (1.0, 1.3, 0.95, 1.2, 1.1)  # which limits a study with fewer points keeps first
+# PPO's limits, in the order --ppo-points takes them: the ends of the front, then where the fixed front bends
+# (rides 1.1-1.2 on classes C and D: the first study's PPO at 1.0 and 1.3 left the learned front below it there)
+PPO_PRIORITY = (1.0, 1.3, 1.2, 1.1, 0.95)
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
 WEIGHT_RANGE = (0.01, 10.0)  # the conditioned policy's comfort weights, drawn log-uniform per episode
 CONDITIONED_EVAL_WEIGHTS = (0.01, 0.1, 0.3, 1.0, 10.0)
@@ -102,7 +105,7 @@ def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned
               opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]) -> list[Trial]:
     out = []
     for algo in algos:
-        lims = limits if algo == "sac" else [x for x in limits if x in sorted(PRIORITY[:ppo_points])] or limits[:1]
+        lims = limits if algo == "sac" else [x for x in limits if x in PPO_PRIORITY[:ppo_points]] or limits[:1]
         steps = STUDY_TIMESTEPS[algo] if timesteps is None else timesteps
         out += [Trial(algo, lim, s, steps, opening_exponent) for lim in lims for s in range(seeds)]
     if conditioned:
@@ -346,8 +349,35 @@ def road_list(classes, per_class: int, base: int) -> list[tuple[str, int]]:
     return [(c, base + k) for c in classes for k in range(2 * per_class if c == "mixed" else per_class)]
 
 
-def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, workers: int, progress: bool):
-    """Every controller on the selection roads and on the held-out roads; the per-episode records."""
+def _episode_key(name: str, controller: str, road_class: str, seed: int, wk: bool, kwargs: dict) -> tuple:
+    return name, controller, road_class, int(seed), bool(wk), tuple(sorted(kwargs.items()))
+
+
+def reusable(runs: Path) -> dict:
+    """The last evaluation's records (``<runs>/episodes.json``) by episode, those of a policy only if its model
+    file is older than that evaluation (a retrained trial is evaluated again)."""
+    cache = runs / "episodes.json"
+    if not cache.is_file():
+        return {}
+    stamp = cache.stat().st_mtime_ns
+    saved = json.loads(cache.read_text())
+    out = {}
+    for name, recs in saved.get("records", {}).items():
+        for r in recs:
+            model = r.get("model")
+            if model is None and "train_seed" in r:  # a policy's record written before records named their model
+                model = str(runs / r["algo"] / f"{r['point']}_s{r['train_seed']}" / "best_model.zip")
+            if model is not None and not (Path(model).is_file() and Path(model).stat().st_mtime_ns < stamp):
+                continue
+            out[_episode_key(name, r["controller"], r["road_class"], r["seed"], "wk_rms_body_accel_mps2" in r,
+                             r.get("env_kwargs", {}))] = r
+    return out
+
+
+def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, workers: int, progress: bool,
+             reuse: dict | None = None):
+    """Every controller on the selection roads and on the held-out roads; the per-episode records. Episodes in
+    ``reuse`` (``reusable``) are not played again."""
     rl = rl_specs(trials, runs)
     specs = baselines() + [s for s, _ in rl]
     meta = {s.name: m for s, m in rl}
@@ -360,10 +390,22 @@ def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, w
         eps += [Episode(ENV_ID, s, c, 10.0, seed, env_kwargs(**meta[s.name]["env_kwargs"]) if s.name in meta else (),
                         wk=wk) for s in specs for c, seed in roads]
         names += [name] * (len(eps) - len(names))
-    recs = run_episodes(eps, workers, progress, desc="front: selection and held-out roads")  # one pool for both
+    reuse = reuse or {}
+    keys = [_episode_key(n, e.controller.name, e.road_class, e.seed, e.wk, dict(e.env_kwargs))
+            for n, e in zip(names, eps)]
+    todo = [k for k, key in enumerate(keys) if key not in reuse]
+    if len(todo) < len(eps):
+        print(f"front: {len(eps) - len(todo)} of {len(eps)} episodes from the last evaluation, {len(todo)} to play",
+              flush=True)
+    played = iter(run_episodes([eps[k] for k in todo], workers, progress, desc="front: selection and held-out roads"))
     out = {name: [] for name in sets}
-    for name, r in zip(names, recs):
-        out[name].append({**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)})})
+    for name, ep, key in zip(names, eps, keys):
+        if key in reuse:
+            out[name].append(reuse[key])
+            continue
+        r = next(played)
+        extra = {"model": ep.controller.kwargs()["path"]} if ep.controller.family == "rl" else {}
+        out[name].append({**r.to_dict(), **meta.get(r.controller, {"family": family_of(r.controller)}), **extra})
     return out, sets
 
 
@@ -380,7 +422,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--algo", default="sac,ppo", help="algorithms, comma-separated (default sac,ppo)")
     ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
-    ap.add_argument("--ppo-points", type=int, default=2, help="of these, how many PPO trains at (default 2)")
+    ap.add_argument("--ppo-points", type=int, default=4, help=f"of these, how many PPO trains at, in the order "
+                    f"{PPO_PRIORITY} (default 4)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
     ap.add_argument("--timesteps", type=int, default=None,
                     help=f"env steps per trial (default {STUDY_TIMESTEPS}; the conditioned policy 3 times SAC's)")
@@ -401,6 +444,8 @@ def main(argv=None) -> int:
     ap.add_argument("--cpus", type=int, default=os.cpu_count() or 1, help="CPUs for local trials and evaluation")
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report from the last evaluation's episodes (<runs>/episodes.json)")
+    ap.add_argument("--re-evaluate", action="store_true", help="play every episode again (default: reuse the last "
+                    "evaluation's episodes of unchanged controllers, <runs>/episodes.json)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     command = "python -m agents.front " + " ".join(argv if argv is not None else sys.argv[1:])
@@ -444,7 +489,8 @@ def main(argv=None) -> int:
     else:
         results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
         t_train = time.perf_counter() - t0
-        records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress)
+        records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress,
+                                 {} if args.re_evaluate else reusable(runs))
         t_eval = time.perf_counter() - t0 - t_train
         cache.write_text(json.dumps({"records": records, "sets": sets, "results": results, "train_s": t_train,
                                      "eval_s": t_eval, "command": command.strip()}))
