@@ -20,6 +20,7 @@ from .harness import HELD_OUT_SEED, Episode, env_kwargs, run_episode
 from .models import PRETRAINED, _read_yaml
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def run_params(run_dir: Path) -> tuple[dict, Path]:
@@ -56,7 +57,10 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int
     for name in ("args.yml", "config.yml"):
         shutil.copy(params / name, dest / env_id / name)
     run = _read_yaml(params / "run.yml") if (params / "run.yml").is_file() else {}
-    run["shipped_from"] = {"run": str(run_dir), "model": src_zip.name}
+    source = Path(run_dir).resolve()
+    # the run folder relative to the repository (a shipped file names no machine's paths)
+    where = source.relative_to(ROOT) if source.is_relative_to(ROOT) else source
+    run["shipped_from"] = {"run": where.as_posix(), "model": src_zip.name}
     (dest / env_id / "run.yml").write_text(yaml.safe_dump(run, sort_keys=False))
     kwargs = record_kwargs(args)
     ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD,

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1062.8423502567564
+mean_power_w: 3.5527704611037763
+rms_body_accel_mps2: 0.8985977129070364

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1093.1990882844755
+mean_power_w: 3.57054728311833
+rms_body_accel_mps2: 0.9106217819792389

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1241.396096061129
+mean_power_w: 16.666431269173977
+rms_body_accel_mps2: 1.0671798739156164
