@@ -4,6 +4,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 
 def run(*args, timeout=600):
     return subprocess.run([sys.executable, "-m", "rhes_gym", *args], capture_output=True, text=True, timeout=timeout)
@@ -27,6 +29,7 @@ def test_simulate_bad_input_is_a_clear_error():
     assert out.returncode == 2 and "speed = -3.0" in out.stderr
 
 
+@pytest.mark.slow  # about 60 s of reference-solver cases
 def test_sensitivity_and_precharge_subcommands():
     out = run("sensitivity", "--duration", "0.05", "--jobs", "1")
     assert out.returncode == 0, out.stderr

@@ -294,7 +294,7 @@ def test_mixed_roads_are_normalised_by_their_mean_roughness():
     assert -1.6 < np.mean(means) < -0.6, means
 
 
-@pytest.mark.parametrize("road_class", ["G", "H"])
+@pytest.mark.parametrize("road_class", ["G", pytest.param("H", marks=pytest.mark.slow)])  # H: 61 s of reference
 def test_both_solvers_end_an_impact_episode_within_one_step(road_class):
     """The reference solver finds end-stop impacts inside a control interval, as the fast one does."""
     ends = {}

@@ -80,6 +80,7 @@ def linear_quarter_car(params, road, speed, times):
     return sol.y
 
 
+@pytest.mark.slow  # 1.5 s of reference solver at rtol 1e-10: about 35 s
 def test_passive_mode_is_the_linear_quarter_car(params):
     road = Road.iso8608("B", 100.0, seed=4)
     tr = simulate(params, road, 10.0, 20.0, duration=1.5, damper="passive", solver="reference", rtol=1e-10)

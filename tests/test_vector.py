@@ -206,6 +206,7 @@ def test_render_of_one_car():
     envs.close()
 
 
+@pytest.mark.slow  # two cold compiles of every kernel at once: about 110 s
 def test_two_processes_compile_a_cold_cache_together(tmp_path):
     """numba's cache compiled by two processes starting at once (Ray workers, SubprocVecEnv): no crash, and
     both then step the batched env."""
