@@ -354,13 +354,20 @@ def _episode_key(name: str, controller: str, road_class: str, seed: int, wk: boo
 
 
 def reusable(runs: Path) -> dict:
-    """The last evaluation's records (``<runs>/episodes.json``) by episode, those of a policy only if its model
-    file is older than that evaluation (a retrained trial is evaluated again)."""
+    """The last evaluation's records (``<runs>/episodes.json``) by episode if the same rhes-gym version wrote
+    them, those of a policy only if its model file is older than that evaluation (a retrained trial is
+    evaluated again)."""
     cache = runs / "episodes.json"
     if not cache.is_file():
         return {}
+    from rhes_gym import __version__
+
     stamp = cache.stat().st_mtime_ns
     saved = json.loads(cache.read_text())
+    if saved.get("version") != __version__:  # another simulator's episodes: play them all again
+        print(f"front: {cache} was written by rhes-gym {saved.get('version', 'before 0.4.0')}, this is "
+              f"{__version__}: every episode is played again", flush=True)
+        return {}
     out = {}
     for name, recs in saved.get("records", {}).items():
         for r in recs:
@@ -492,8 +499,10 @@ def main(argv=None) -> int:
         records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress,
                                  {} if args.re_evaluate else reusable(runs))
         t_eval = time.perf_counter() - t0 - t_train
+        from rhes_gym import __version__
+
         cache.write_text(json.dumps({"records": records, "sets": sets, "results": results, "train_s": t_train,
-                                     "eval_s": t_eval, "command": command.strip()}))
+                                     "eval_s": t_eval, "command": command.strip(), "version": __version__}))
     from .reports.front import write_report
 
     shipped = ship_front(trials, runs, Path(args.ship)) if args.ship else []

@@ -170,3 +170,24 @@ def test_the_hindsight_figure_takes_each_roads_best_within_the_ride():
     h = hindsight(units)
     assert h["power_w"] == pytest.approx((4.0 + 6.0) / 2)  # road 1: the rule; road 2: PPO's seed 0 at exactly 1.0
     assert h["share"] == pytest.approx((4.0 / 40.0 + 6.0 / 50.0) / 2) and h["units"] == ["PPO ride<=1.00", "rule"]
+
+
+def test_the_evaluation_reuses_only_what_is_still_valid(tmp_path):
+    """An earlier evaluation's episodes are reused only if this version wrote them, a policy's only if its
+    model file is older than them."""
+    from agents.front import reusable
+    from rhes_gym import __version__
+
+    model = tmp_path / "ppo" / "ride_1.00_s0" / "best_model.zip"
+    model.parent.mkdir(parents=True)
+    model.write_bytes(b"zip")
+    base = {"controller": "fixed load=200 bypass=0", "road_class": "C", "seed": 3, "env_kwargs": {}}
+    rl = {"controller": "PPO ride<=1.00 s0", "road_class": "C", "seed": 3, "env_kwargs": {"opening_exponent": 3.0},
+          "algo": "ppo", "point": "ride_1.00", "train_seed": 0, "wk_rms_body_accel_mps2": 0.8}
+    cache = tmp_path / "episodes.json"
+    cache.write_text(json.dumps({"records": {"held_out": [base, rl]}, "version": __version__}))
+    assert {k[1] for k in reusable(tmp_path)} == {base["controller"], rl["controller"]}
+    os.utime(model, ns=(cache.stat().st_mtime_ns + 10**9,) * 2)  # the policy was retrained since
+    assert {k[1] for k in reusable(tmp_path)} == {base["controller"]}
+    cache.write_text(json.dumps({"records": {"held_out": [base]}, "version": "0.0.1"}))
+    assert reusable(tmp_path) == {}
