@@ -145,14 +145,32 @@ class _Sums:
         self.in_contact = contact
         self.steps += 1
 
+    def record(self, env_id: str, spec: ControllerSpec | None, road_class: str, speed: float, seed: int,
+               terminated: bool, termination: str) -> EpisodeRecord:
+        """The episode's record from these sums."""
+        n = self.steps
+        return EpisodeRecord(
+            env_id=env_id, controller=spec.name if spec else "", family=spec.family if spec else "rl",
+            algo=spec.algo if spec else None, road_class=road_class, speed=float(speed), seed=seed, steps=n,
+            reward=float(self.reward), terms={k: float(v) for k, v in self.terms.items()},
+            mean_power_w=float(self.energy / n), road_power_w=float(self.road_energy / n),
+            rms_body_accel_mps2=math.sqrt(self.acc2 / n), rms_tyre_load_n=math.sqrt(self.tyre2 / n),
+            rms_travel_m=math.sqrt(self.trav2 / n), end_stop_hits=int(self.hits), terminated=bool(terminated),
+            termination=termination,
+        )
+
+
+def _road_options(road_class: str, speed: float | None) -> dict:
+    """The reset options of a road: its class, and its speed unless drawn from the env's range (None)."""
+    return {"road_class": road_class} if speed is None else {"road_class": road_class, "speed": speed}
+
 
 def play(env, ctrl, road_class: str, speed: float | None, seed: int, spec: ControllerSpec | None = None,
          env_id: str = "", keep_commands: bool = False) -> tuple[EpisodeRecord, list]:
     """One deterministic episode of ``ctrl`` (anything with SB3's ``predict``) on ``env`` (a gym env) on the
     road of (class, speed, seed); ``speed=None`` draws it from the env's range. Returns its record, named
     after ``spec`` when given, and (if asked) the per-step commands (ohm, -, -)."""
-    options = {"road_class": road_class} if speed is None else {"road_class": road_class, "speed": speed}
-    obs, info = env.reset(seed=seed, options=options)
+    obs, info = env.reset(seed=seed, options=_road_options(road_class, speed))
     sums, commands = _Sums(), []
     start, done = True, False
     while not done:
@@ -163,15 +181,7 @@ def play(env, ctrl, road_class: str, speed: float | None, seed: int, spec: Contr
         if keep_commands:
             commands.append((info["load_ohm"], info["valve"], info["bypass"]))
         done = term or trunc
-    n = sums.steps
-    rec = EpisodeRecord(
-        env_id=env_id, controller=spec.name if spec else "", family=spec.family if spec else "rl",
-        algo=spec.algo if spec else None, road_class=road_class, speed=env.unwrapped.speed, seed=seed, steps=n,
-        reward=sums.reward, terms=dict(sums.terms), mean_power_w=sums.energy / n, road_power_w=sums.road_energy / n,
-        rms_body_accel_mps2=math.sqrt(sums.acc2 / n), rms_tyre_load_n=math.sqrt(sums.tyre2 / n),
-        rms_travel_m=math.sqrt(sums.trav2 / n), end_stop_hits=int(sums.hits), terminated=bool(term),
-        termination=info.get("termination", ""),
-    )
+    rec = sums.record(env_id, spec, road_class, env.unwrapped.speed, seed, term, info.get("termination", ""))
     return rec, commands
 
 
@@ -279,20 +289,16 @@ def run_batch(eps: list[Episode], threads: int | None = 1) -> list[EpisodeRecord
     return recs
 
 
-def _road_options(ep: Episode) -> dict:
-    return {"road_class": ep.road_class} if ep.speed is None else {"road_class": ep.road_class, "speed": ep.speed}
-
-
 def _reset_roads(venv, eps: list[Episode]) -> np.ndarray:
     """Car i on ``eps[i]``'s road: every car reset from its episode's seed, the cars of each further road class
     (or speed) again with theirs (Gymnasium's partial reset, ``options["reset_mask"]``)."""
     seeds = [e.seed for e in eps]
     kinds = [(e.road_class, e.speed) for e in eps]
     order = sorted(set(kinds), key=lambda k: -kinds.count(k))  # the largest group in the full reset
-    obs, _ = venv.reset(seed=seeds, options=_road_options(eps[kinds.index(order[0])]))
+    obs, _ = venv.reset(seed=seeds, options=_road_options(*order[0]))
     for kind in order[1:]:
         mask = np.array([k == kind for k in kinds])
-        obs, _ = venv.reset(seed=seeds, options={"reset_mask": mask, **_road_options(eps[kinds.index(kind)])})
+        obs, _ = venv.reset(seed=seeds, options={"reset_mask": mask, **_road_options(*kind)})
     return obs
 
 
@@ -330,16 +336,16 @@ class _BatchSums:
         self.alive = a & ~ended
 
     def record(self, i: int, ep: Episode, speed: float) -> EpisodeRecord:
-        n = int(self.steps[i])
-        return EpisodeRecord(
-            env_id=ep.env_id, controller=ep.controller.name, family=ep.controller.family, algo=ep.controller.algo,
-            road_class=ep.road_class, speed=float(speed), seed=ep.seed, steps=n, reward=float(self.reward[i]),
-            terms={k: float(v[i]) for k, v in self.terms.items()}, mean_power_w=float(self.energy[i] / n),
-            road_power_w=float(self.road_energy[i] / n), rms_body_accel_mps2=math.sqrt(self.acc2[i] / n),
-            rms_tyre_load_n=math.sqrt(self.tyre2[i] / n), rms_travel_m=math.sqrt(self.trav2[i] / n),
-            end_stop_hits=int(self.hits[i]), terminated=bool(self.terminated[i]),
-            termination=self.termination[i], env_kwargs=dict(ep.env_kwargs),
-        )
+        """Car i's record, built as ``play`` builds one (``_Sums.record``)."""
+        car = _Sums()
+        car.terms = {k: v[i] for k, v in self.terms.items()}
+        car.reward, car.energy, car.road_energy = self.reward[i], self.energy[i], self.road_energy[i]
+        car.acc2, car.tyre2, car.trav2 = self.acc2[i], self.tyre2[i], self.trav2[i]
+        car.hits, car.steps = int(self.hits[i]), int(self.steps[i])
+        rec = car.record(ep.env_id, ep.controller, ep.road_class, speed, ep.seed, self.terminated[i],
+                         self.termination[i])
+        rec.env_kwargs = dict(ep.env_kwargs)
+        return rec
 
 
 def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passive: bool):
