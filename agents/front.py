@@ -425,7 +425,7 @@ def family_of(name: str) -> str:
 
 
 # -------------------------------------------------------------------------------------------------- CLI
-def main(argv=None) -> int:
+def _parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--algo", default="sac,ppo", help="algorithms, comma-separated (default sac,ppo)")
     ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
@@ -454,6 +454,11 @@ def main(argv=None) -> int:
     ap.add_argument("--re-evaluate", action="store_true", help="play every episode again (default: reuse the last "
                     "evaluation's episodes of unchanged controllers, <runs>/episodes.json)")
     ap.add_argument("--no-progress", action="store_true")
+    return ap
+
+
+def main(argv=None) -> int:
+    ap = _parser()
     args = ap.parse_args(argv)
     command = "python -m agents.front " + " ".join(argv if argv is not None else sys.argv[1:])
     algos = [a.strip() for a in args.algo.split(",") if a.strip()]
