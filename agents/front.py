@@ -46,6 +46,18 @@ PRIORITY = (1.0, 1.3, 0.95, 1.2, 1.1)  # which limits a study with fewer points 
 # PPO's limits, in the order --ppo-points takes them: the ends of the front, then where the fixed front bends
 # (rides 1.1-1.2 on classes C and D: the first study's PPO at 1.0 and 1.3 left the learned front below it there)
 PPO_PRIORITY = (1.0, 1.3, 1.2, 1.1, 0.95)
+# The residual policies' limits, in the order --residual-points takes them: where the rule leads (rides 0.95-1.1
+# on classes B-D) and a policy from scratch settled below it
+RESIDUAL_PRIORITY = (1.0, 1.1, 0.95)
+# The rule a residual policy corrects (agents.residual): the best on/off skyhook at ride 1.0 on the first study's
+# selection roads (200 ohm with the bypass 25 % open when hard, 500 ohm fully open when soft), reach 1
+RESIDUAL_WRAPPER = {"agents.residual.ResidualRule": {"rule": "SkyhookRule", "scale": 1.0}}
+# ... trained with less exploration noise for SAC (target entropy -6 instead of -dim(action) = -2: the noisy
+# policy's ride is what the multiplier constrains, the deterministic one is what is scored) and evaluated more
+# often (the periodic evaluations are the checkpoints the best model is chosen from). Probes at limit 1.0, seed 0,
+# the 8 evaluation roads (the rule there: 2.78 W at ride 0.964): SAC with -2, every 10 k steps: 2.99, 2.16,
+# 1.48 W (rides 0.96, 0.93, 0.92); with -6 every 5 k: 2.61, 3.02, 3.47, 1.88, 7.86 W (0.96-0.99) to 25 k steps
+RESIDUAL_HYPERPARAMS = {"sac": {"target_entropy": -6.0, "eval_freq": 5_000}, "ppo": {"eval_freq": 100_000}}
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
 WEIGHT_RANGE = (0.01, 10.0)  # the conditioned policy's comfort weights, drawn log-uniform per episode
 CONDITIONED_EVAL_WEIGHTS = (0.01, 0.1, 0.3, 1.0, 10.0)
@@ -58,6 +70,7 @@ CLASSES = ("A", "B", "C", "D", "mixed")
 # The dual ascent of the ride constraint: the multiplier starts small (power first: the policy finds the
 # harvesting regime before the constraint bites), and moves by up to exp(rate * (ride^2 / L^2 - 1)) per window
 DUAL = {"initial": 0.05, "rate": 1.0, "window": {"sac": 5_000, "ppo": 32_768}}
+
 # The study's env: RHESSemiActive-v0 with the bypass opening ((a + 1) / 2)^3, so half of the action range covers
 # openings 0-12.5 %, where the fixed front bends (class C: 22.3 W closed, 12.9 W at 0.1 with 200 ohm): the
 # resolution sits where the trade-off is decided. One probe seed (benchmarks/front_ablation.py, limit 1.3):
@@ -88,6 +101,7 @@ class Trial:
     seed: int
     timesteps: int | None = None
     opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]  # the env's bypass curve for this policy
+    residual: bool = False  # the policy's action corrects the skyhook rule's (RESIDUAL_WRAPPER)
 
     @property
     def env_kwargs(self) -> dict:
@@ -97,17 +111,32 @@ class Trial:
     def point(self) -> str:
         return point_name(self.limit)
 
+    @property
+    def family(self) -> str:
+        return ("residual " if self.residual else "") + self.algo.upper()
+
+    @property
+    def hyperparams(self) -> dict:
+        """What the trial adds to the algorithm's hyperparameter file (written to its config.yml)."""
+        return {"env_wrapper": [RESIDUAL_WRAPPER], **RESIDUAL_HYPERPARAMS[self.algo]} if self.residual else {}
+
     def run_dir(self, runs: Path) -> Path:
-        return runs / self.algo / f"{self.point}_s{self.seed}"
+        return runs / self.algo / f"{'residual_' if self.residual else ''}{self.point}_s{self.seed}"
+
+    def ship_dir(self, dest: Path) -> Path:
+        """Its zoo folder's root: ``<dest>/<point>`` (a residual policy: ``<dest>/residual_<point>``)."""
+        return dest / f"{'residual_' if self.residual else ''}{self.point}"
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
-              opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]) -> list[Trial]:
+              opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"], residual_points: int = 0) -> list[Trial]:
     out = []
     for algo in algos:
         lims = limits if algo == "sac" else [x for x in limits if x in PPO_PRIORITY[:ppo_points]] or limits[:1]
         steps = STUDY_TIMESTEPS[algo] if timesteps is None else timesteps
         out += [Trial(algo, lim, s, steps, opening_exponent) for lim in lims for s in range(seeds)]
+        res = [x for x in limits if x in RESIDUAL_PRIORITY[:residual_points]]
+        out += [Trial(algo, lim, s, steps, opening_exponent, residual=True) for lim in res for s in range(seeds)]
     if conditioned:
         steps = 3 * (STUDY_TIMESTEPS["sac"] if timesteps is None else timesteps)
         out.append(Trial("sac", None, 0, steps, opening_exponent))
@@ -239,8 +268,8 @@ def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
     from .training import train
 
     # train() writes <log_dir>/<algo>/<run_name>: the trial's folder is <runs>/<algo>/<point>_s<seed>
-    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.env_kwargs, {},
-          progress=progress, run_name=run.name, hooks=hooks)
+    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.env_kwargs,
+          trial.hyperparams, progress=progress, run_name=run.name, hooks=hooks)
 
 
 def trial_done(trial: Trial, runs: Path) -> bool:
@@ -331,7 +360,7 @@ def rl_specs(trials: list[Trial], runs: Path) -> list[tuple[ControllerSpec, dict
     out = []
     for t in trials:
         path = str((t.run_dir(runs) / "best_model.zip").resolve())
-        meta = {"family": t.algo.upper(), "algo": t.algo, "train_seed": t.seed, "point": t.point, "limit": t.limit,
+        meta = {"family": t.family, "algo": t.algo, "train_seed": t.seed, "point": t.point, "limit": t.limit,
                 "env_kwargs": t.env_kwargs}
         if t.limit is None:
             for w in CONDITIONED_EVAL_WEIGHTS:
@@ -339,7 +368,7 @@ def rl_specs(trials: list[Trial], runs: Path) -> list[tuple[ControllerSpec, dict
                                       label=f"conditioned SAC w={w:g} s{t.seed}")
                 out.append((spec, {**meta, "family": "conditioned SAC", "weight": w}))
         else:
-            label = f"{t.algo.upper()} ride<={t.limit:.2f} s{t.seed}"
+            label = f"{t.family} ride<={t.limit:.2f} s{t.seed}"
             out.append((ControllerSpec.sb3(path, t.algo, label=label), meta))
     return out
 
@@ -431,6 +460,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
     ap.add_argument("--ppo-points", type=int, default=4, help=f"of these, how many PPO trains at, in the order "
                     f"{PPO_PRIORITY} (default 4)")
+    ap.add_argument("--residual-points", type=int, default=2, help=f"ride limits at which each algorithm also "
+                    f"trains a residual policy on the skyhook rule (agents.residual), in the order {RESIDUAL_PRIORITY} "
+                    "(default 2; 0: none)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
     ap.add_argument("--timesteps", type=int, default=None,
                     help=f"env steps per trial (default {STUDY_TIMESTEPS}; the conditioned policy 3 times SAC's)")
@@ -468,6 +500,8 @@ def main(argv=None) -> int:
     for name in ("seeds", "episodes", "cpus", "ppo_points"):
         if getattr(args, name) < 1:
             ap.error(f"--{name.replace('_', '-')} {getattr(args, name)} is outside its valid range [1, inf)")
+    if not 0 <= args.residual_points <= len(RESIDUAL_PRIORITY):
+        ap.error(f"--residual-points {args.residual_points} is outside its valid range [0, {len(RESIDUAL_PRIORITY)}]")
     if args.timesteps is not None and args.timesteps < 1:
         ap.error(f"--timesteps {args.timesteps} is outside its valid range [1, inf)")
     classes = [c.strip() for c in args.classes.split(",") if c.strip()]
@@ -488,7 +522,7 @@ def main(argv=None) -> int:
     report = Path(args.report) if args.report else (ROOT / "docs" / "FRONT.md" if default_out else out / "FRONT.md")
     t0 = time.perf_counter()
     trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned,
-                       args.opening_exponent)
+                       args.opening_exponent, args.residual_points)
     cache = runs / "episodes.json"
     if args.report_only:
         if not cache.is_file():
@@ -525,7 +559,7 @@ def ship_front(trials, runs: Path, dest: Path) -> list[Path]:
     """The constrained policies in rl-zoo3's layout: ``<dest>/<point>/<algo>/RHESSemiActive-v0_<seed+1>/``."""
     from .ship import ship
 
-    return [ship(t.run_dir(runs), dest_root=dest / t.point, exp_id=t.seed + 1) for t in trials if t.limit is not None]
+    return [ship(t.run_dir(runs), dest_root=t.ship_dir(dest), exp_id=t.seed + 1) for t in trials if t.limit is not None]
 
 
 if __name__ == "__main__":

@@ -118,7 +118,7 @@ def build(spec: ControllerSpec, env):
     if spec.family == "rl":
         from .models import SB3Controller
 
-        return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("weight"))
+        return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("weight"), env)
     return getattr(baselines, spec.factory)(env, **spec.kwargs())
 
 

@@ -67,12 +67,13 @@ def algo_of_zip(path: Path) -> str:
 
 @dataclass(frozen=True)
 class ModelFiles:
-    """A model's files and what its run recorded: ``config`` is its ``args.yml`` with ``run.yml`` over it
-    (empty if there are none)."""
+    """A model's files and what its run recorded: ``config`` is its ``args.yml`` with ``run.yml`` over it,
+    ``hyperparams`` its ``config.yml`` (the zoo's; empty if there are none)."""
 
     zip: Path
     normaliser: Path | None
     config: dict = field(default_factory=dict)
+    hyperparams: dict = field(default_factory=dict)
 
     @functools.cached_property
     def algo(self) -> str:
@@ -127,12 +128,14 @@ def model_files(path) -> ModelFiles:
         norm = params / "vecnormalize.pkl"
     else:
         norm = None
-    config = {}
+    config, hyperparams = {}, {}
     if params is not None:
         for name in ("args.yml", "run.yml"):
             if (params / name).is_file():
                 config.update(_read_yaml(params / name))
-    return ModelFiles(p, norm, config)
+        if (params / "config.yml").is_file():
+            hyperparams = _read_yaml(params / "config.yml")
+    return ModelFiles(p, norm, config, hyperparams)
 
 
 def shipped_models(env_id: str, root: Path = PRETRAINED) -> list[ModelFiles]:
@@ -157,16 +160,28 @@ def check_model(path, env) -> ModelFiles:
 
 
 class SB3Controller:
-    """An SB3 model with its saved observation normaliser, behind the same ``predict`` as the baselines."""
+    """An SB3 model with its saved observation normaliser, behind the same ``predict`` as the baselines. A
+    model trained inside an action wrapper (its ``config.yml``'s ``env_wrapper``, such as
+    ``agents.residual.ResidualRule``) acts through it: ``env`` (the env it drives) is then needed."""
 
     family = "rl"
 
-    def __init__(self, path, condition: float | None = None):
+    def __init__(self, path, condition: float | None = None, env=None):
         from stable_baselines3 import PPO, SAC
+
+        from .training import env_wrappers
 
         self.condition = condition  # a weight-conditioned policy's comfort weight (agents.front), else None
         files = model_files(path)
         self.files = files
+        self._compose = []  # innermost first: the agent's action passes the outermost wrapper first
+        for cls, kwargs in env_wrappers(files.hyperparams):
+            if not hasattr(cls, "controller"):
+                raise ValueError(f"model {str(path)!r} was trained inside env_wrapper {cls.__name__}, which has no "
+                                 "controller form for evaluation")
+            if env is None:
+                raise ValueError(f"model {str(path)!r} acts through {cls.__name__}: SB3Controller needs env=")
+            self._compose.append(cls.controller(getattr(env, "unwrapped", env), **kwargs).compose)
         self.model = {"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu")
         self._norm = None
         if files.normaliser is not None:  # SB3's VecNormalize as train.py saved it, without its env
@@ -180,8 +195,12 @@ class SB3Controller:
         if self.condition is not None:  # the conditioned policy sees log10 of its weight after the env's entries
             feature = np.full(obs.shape[:-1] + (1,), math.log10(self.condition), dtype=np.float32)
             obs = np.concatenate([obs, feature], axis=-1)  # one observation or a batch
+        raw = np.asarray(observation, dtype=np.float32)
         if self._norm is not None:
             obs = self._norm.normalize_obs(obs)
-        return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        action, state = self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
+        for compose in reversed(self._compose):
+            action = compose(raw, action)
+        return action, state
 
 

@@ -39,7 +39,7 @@ ALGOS = ("ppo", "sac")
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
 PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
-META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs") + PROJECT_KEYS
+META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "env_wrapper") + PROJECT_KEYS
 
 
 def _entry(table: dict, env_id: str, path) -> dict:
@@ -100,6 +100,34 @@ def check_hyperparams(hp: dict) -> None:
     for key, (lo, hi, whole) in NUMERIC.items():
         if key in hp:
             (V.integer if whole else V.number)(key, hp[key], lo, hi)
+
+
+def env_wrappers(hp: dict) -> list[tuple[type, dict]]:
+    """The zoo's ``env_wrapper`` hyperparameter as (class, kwargs) pairs: a dotted class name, a one-entry
+    mapping of one to its kwargs, or a list of either (applied in order), with a clear error for a name that
+    does not import."""
+    import importlib
+
+    given = hp.get("env_wrapper")
+    if given is None:
+        return []
+    out = []
+    for item in given if isinstance(given, list) else [given]:
+        name, kwargs = next(iter(item.items())) if isinstance(item, dict) and len(item) == 1 else (item, {})
+        module, _, cls = str(name).rpartition(".")
+        try:
+            out.append((getattr(importlib.import_module(module), cls), dict(kwargs or {})))
+        except (ImportError, AttributeError, ValueError):
+            raise ValueError(f"env_wrapper = {item!r}: {name!r} is not an importable class "
+                             "(a dotted name such as agents.residual.ResidualRule)") from None
+    return out
+
+
+def wrap_env(env, wrappers):
+    """``env`` inside ``env_wrappers``' wrappers, innermost first."""
+    for cls, kwargs in wrappers:
+        env = cls(env, **kwargs)
+    return env
 
 
 def check_env_id(env_id: str) -> None:
@@ -273,7 +301,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
-    venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"))
+    wrappers = env_wrappers(hp)
+    venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"), wrappers)
     hooks = hooks or TrainingHooks()
     venv = hooks.wrap_venv(venv, run_dir)
     normalize = hp.get("normalize", False)
@@ -284,7 +313,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     params_dir = run_dir / env_id
     params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
-    eval_env = gym.make(env_id, **env_kwargs)
+    eval_env = wrap_env(gym.make(env_id, **env_kwargs), wrappers)
     roads = eval_roads(eval_env, int(hp.get("eval_roads", 8)), hp.get("eval_classes"))
     eval_freq = int(hp.get("eval_freq", max(timesteps // 10, 1)))
     args = {"algo": algo, "env": env_id, "env_kwargs": env_kwargs, "seed": seed, "n_timesteps": timesteps,
@@ -350,10 +379,13 @@ def _write_yaml(path: Path, data: dict) -> None:
 VEC_ENVS = ("batched", "dummy", "subproc")
 
 
-def make_training_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict, kind: str = "batched"):
+def make_training_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict, kind: str = "batched",
+                      wrappers=()):
     """The SB3 ``VecEnv`` of ``n_envs`` cars seeded ``seed + i``: ``batched`` is ``rhes_gym.vector``'s one
     compiled call for all cars (``as_sb3``); ``dummy`` and ``subproc`` are SB3's own vector envs over single
-    envs (the set-up before the batched engine, kept for comparison: car i's episodes are the same in all three)."""
+    envs (the set-up before the batched engine, kept for comparison: car i's episodes are the same in all three).
+    ``wrappers`` (``env_wrappers``) wrap each single env; on the batched env, through each wrapper class's
+    ``vec_env_wrapper(venv, env, **kwargs)`` (a wrapper without one is refused: use vec_env dummy)."""
     import gymnasium as gym
     from stable_baselines3.common.env_util import make_vec_env
     from stable_baselines3.common.vec_env import DummyVecEnv, SubprocVecEnv, VecMonitor
@@ -363,11 +395,21 @@ def make_training_env(env_id: str, n_envs: int, seed: int, env_kwargs: dict, kin
     if kind not in VEC_ENVS:
         raise ValueError(f"vec_env = {kind!r} is not valid; choose one of {VEC_ENVS}")
     if kind == "batched":
-        venv = VecMonitor(as_sb3(gym.make_vec(env_id, num_envs=n_envs, **env_kwargs)))
+        for cls, _ in wrappers:
+            if not hasattr(cls, "vec_env_wrapper"):
+                raise ValueError(f"env_wrapper {cls.__module__}.{cls.__name__} has no vec_env_wrapper for the "
+                                 "batched env; set vec_env: dummy (or subproc) to train with it")
+        venv = as_sb3(gym.make_vec(env_id, num_envs=n_envs, **env_kwargs))
+        if wrappers:
+            layout = gym.make(env_id, **env_kwargs).unwrapped  # the rule's observation and action layout
+            for cls, kwargs in wrappers:
+                venv = cls.vec_env_wrapper(venv, layout, **kwargs)
+        venv = VecMonitor(venv)
         venv.seed(seed)
         return venv
     cls = SubprocVecEnv if kind == "subproc" and n_envs > 1 else DummyVecEnv
-    return make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=cls)
+    return make_vec_env(env_id, n_envs=n_envs, seed=seed, env_kwargs=env_kwargs, vec_env_cls=cls,
+                        wrapper_class=(lambda env: wrap_env(env, wrappers)) if wrappers else None)
 
 
 def _version(module: str) -> str:

@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
@@ -28,14 +29,17 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     for name in ("FRONT.md", "front_power_ride.png", "records.json", "trials.json"):
         assert (out / name).is_file(), name
     trials = json.loads((out / "trials.json").read_text())["trials"]
-    points = {(t["trial"]["algo"], t["point"]) for t in trials}
-    assert points == {("sac", "ride_1.00"), ("sac", "ride_1.30"), ("ppo", "ride_1.00"), ("ppo", "ride_1.30"),
-                      ("sac", "conditioned")}
+    points = {(t["trial"]["algo"], t["point"], t["trial"]["residual"]) for t in trials}
+    assert points == {("sac", "ride_1.00", False), ("sac", "ride_1.30", False), ("ppo", "ride_1.00", False),
+                      ("ppo", "ride_1.30", False), ("sac", "conditioned", False),
+                      ("sac", "ride_1.00", True), ("ppo", "ride_1.00", True)}  # residual: at 1.0 of the two limits
     for t in trials:  # each trial is a train.py run folder
-        run = out / "runs" / t["trial"]["algo"] / f"{t['point']}_s0"
+        run = out / "runs" / t["trial"]["algo"] / f"{'residual_' if t['trial']['residual'] else ''}{t['point']}_s0"
         assert (run / "best_model.zip").is_file() and (run / "RHESSemiActive-v0" / "args.yml").is_file()
         if t["point"] != "conditioned":
             assert (run / "lagrange.csv").is_file()
+        wrapper = yaml.safe_load((run / "RHESSemiActive-v0" / "config.yml").read_text()).get("env_wrapper")
+        assert (wrapper is not None) == t["trial"]["residual"]  # what rl_zoo3.enjoy applies to the env
     recs = json.loads((out / "records.json").read_text())
     keys = {"env_id", "env_kwargs", "controller", "family", "algo", "training_seed", "trade_off_point", "road_class",
             "speed", "episodes", "mean_power_w", "ci95_power_w", "rms_body_accel_mps2", "accel_vs_passive", "road_seeds"}
@@ -43,9 +47,10 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     held = [r for r in recs if r["set"] == "held_out"]
     assert {r["road_class"] for r in held} == {"A", "B", "C", "D", "mixed"}
     assert {r["episodes"] for r in held if r["road_class"] == "mixed"} == {4}  # mixed: twice the roads
-    assert {"fixed", "heuristic", "passive", "SAC", "PPO", "conditioned SAC"} <= {r["family"] for r in held}
+    rl_families = {"SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC"}
+    assert {"fixed", "heuristic", "passive"} | rl_families <= {r["family"] for r in held}
     for r in held:  # the RL policies act through the study's bypass curve, the baselines through the env's own
-        rl = r["family"] in ("SAC", "PPO", "conditioned SAC")
+        rl = r["family"] in rl_families
         assert r["env_kwargs"].get("opening_exponent") == (3.0 if rl else None), r
     text = (out / "FRONT.md").read_text()
     assert "Power at equal ride" in text and "class C, ride 1.0" in text and "## Per controller" in text
@@ -53,11 +58,11 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     # resumable: every trial's run folder is complete, so a second run trains nothing (no Ray is started)
     from agents.front import choose_limits, run_trials, trial_done, trials_of
 
-    trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True)
-    assert all(trial_done(t, out / "runs") for t in trials)
+    trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True, residual_points=2)
+    assert len(trials) == 7 and all(trial_done(t, out / "runs") for t in trials)
     stamps = {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns for t in trials}
     again = run_trials(trials, out / "runs", 2, None, False)
-    assert len(again) == 5
+    assert len(again) == 7
     assert stamps == {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns
                       for t in trials}  # no trial written again
     assert {r["point"] for r in again} == {"ride_1.00", "ride_1.30", "conditioned"}

@@ -20,11 +20,13 @@ import numpy as np
 from ..stats import ci95, pareto_front
 
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)
-FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "conditioned SAC", "passive")
+FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC", "passive")
 STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:orange", "P"), "PPO": ("tab:blue", "o"),
+         "residual SAC": ("tab:green", "X"), "residual PPO": ("tab:cyan", "v"),
          "conditioned SAC": ("tab:purple", "D"), "passive": ("black", "*")}
 BOOTSTRAP = 2000
-RL_FAMILIES = ("SAC", "PPO", "conditioned SAC")
+# the learned families; a residual policy (agents.residual) is learned on top of the skyhook rule
+RL_FAMILIES = ("SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC")
 
 
 def unit_of(rec: dict) -> str:
@@ -265,7 +267,8 @@ def method(meta, trials) -> list[str]:
 
     by_algo: dict = {}
     for t in trials:
-        by_algo.setdefault(t["trial"]["algo"].upper(), []).append(t)
+        fam = ("residual " if t["trial"].get("residual") else "") + t["trial"]["algo"].upper()
+        by_algo.setdefault(fam, []).append(t)
     steps = "; ".join(f"{a}: {len(ts)} trials of {ts[0]['trial']['timesteps']:,} steps, "
                       f"{np.mean([t['wall_time_s'] or 0 for t in ts]):.0f} s each on one core"
                       for a, ts in by_algo.items())
@@ -308,7 +311,9 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
              f"`RHESSemiActive-v0` (3 bar pre-charge, load + bypass), classes {', '.join(classes)} at 10 m/s. "
              f"RL points: ride limits {', '.join(f'{x:g}' for x in meta['limits'])} times the passive damper's RMS "
              "body acceleration, trained with an episode-level Lagrangian constraint (`agents/lagrangian.py`), "
-             "and one weight-conditioned SAC. How units are picked and compared: `agents/reports/front.py`.", "",
+             "residual policies (the action a learned correction to the skyhook rule's, `agents/residual.py`) at "
+             "some of them, and one weight-conditioned SAC. How units are picked and compared: "
+             "`agents/reports/front.py`.", "",
              f"![power against ride]({fig_name})", "", "## Acceptance, in words", ""]
     lines += checks(rows, test_sum, classes, test_units)
     lines += ["", "## How the points were trained, and what mattered", ""] + method(meta, trials)
@@ -375,7 +380,8 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
     lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
               "|---|---|---|---|---|---|---|---|"]
     for t in trials:
-        lines.append(f"| {t['trial']['algo'].upper()} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
+        fam = ("residual " if t["trial"].get("residual") else "") + t["trial"]["algo"].upper()
+        lines.append(f"| {fam} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
                      f"{t['wall_time_s']} | {t['power_w']:.2f} | {t['ride_vs_passive']:.3f} | {t['score']:.2f} |")
     if meta.get("shipped"):
         lines += ["", f"Shipped ({len(meta['shipped'])} policies, rl-zoo3 layout): " +

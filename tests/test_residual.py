@@ -1,0 +1,113 @@
+"""The residual policy (``agents.residual``): a zero correction is the rule itself, in the single env's wrapper,
+on the batched env's SB3 wrapper and as an evaluation controller; train.py trains inside the wrapper from the
+hyperparameters' ``env_wrapper`` and the harness plays the model as the zoo's wrapper does."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import rhes_gym  # noqa: F401
+
+ENV_ID = "RHESSemiActive-v0"
+KW = {"opening_exponent": 3.0, "road_classes": ["C"]}
+
+
+def test_a_zero_correction_is_the_skyhook_rule_over_a_whole_episode():
+    from agents.baselines import SkyhookRule
+    from agents.harness import play
+    from agents.residual import ResidualRule
+
+    env = gym.make(ENV_ID, **KW)
+    rule, _ = play(env, SkyhookRule(env.unwrapped), "C", 10.0, 7)
+
+    class Zero:
+        def predict(self, obs, **kw):
+            return np.zeros(2, np.float32), None
+
+    wrapped = ResidualRule(gym.make(ENV_ID, **KW))
+    res, _ = play(wrapped, Zero(), "C", 10.0, 7)
+    assert res.steps == rule.steps > 100
+    assert (res.reward, res.mean_power_w, res.rms_body_accel_mps2) == (rule.reward, rule.mean_power_w,
+                                                                       rule.rms_body_accel_mps2)
+    assert res.mean_power_w > 0.5  # the rule harvests: the comparison is not between two idle cars
+
+
+def test_the_composition_adds_clips_and_refuses_bad_input_by_name():
+    from agents.residual import Residual
+
+    env = gym.make(ENV_ID, **KW).unwrapped
+    r = Residual(env, scale=1.0)
+    obs, _ = env.reset(seed=1)
+    base, _ = r.rule.predict(obs)
+    np.testing.assert_array_equal(r.compose(obs, [0.0, 0.0]), base)
+    np.testing.assert_allclose(r.compose(obs, [-0.5, 0.5]), np.clip(base + [-0.5, 0.5], -1, 1))
+    assert np.all(r.compose(obs, [5.0, 5.0]) == 1.0)  # a residual beyond [-1, 1] is clipped, the sum too
+    batch = np.stack([obs, obs])
+    assert r.compose(batch, np.zeros((2, 2))).shape == (2, 2)
+    with pytest.raises(ValueError, match=r"scale = 3.0 is outside its valid range \(0, 2\]"):
+        Residual(env, scale=3.0)
+    with pytest.raises(ValueError, match="rule = 'Bangbang' is not valid"):
+        Residual(env, rule="Bangbang")
+    with pytest.raises(ValueError, match="not finite"):
+        r.compose(obs, [np.nan, 0.0])
+    with pytest.raises(ValueError, match="does not match"):
+        r.compose(obs, [0.0, 0.0, 0.0])
+    with pytest.raises(RuntimeError, match="needs a policy"):
+        r.predict(obs)
+
+
+def test_the_batched_wrapper_steps_each_car_as_the_single_wrapper_through_a_reset():
+    from agents.residual import ResidualRule
+    from rhes_gym.vector import as_sb3
+
+    n, seed = 3, 40
+    venv = ResidualRule.vec_env_wrapper(as_sb3(gym.make_vec(ENV_ID, num_envs=n, **KW)), gym.make(ENV_ID, **KW).unwrapped)
+    venv.seed(seed)
+    obs = venv.reset()
+    singles = [ResidualRule(gym.make(ENV_ID, **KW)) for _ in range(n)]
+    single_obs = [e.reset(seed=seed + i)[0] for i, e in enumerate(singles)]
+    np.testing.assert_array_equal(obs, np.stack(single_obs))
+    rng = np.random.default_rng(0)
+    done_seen = False
+    for _ in range(1100):  # past the end of the first episodes (1,000 intervals): the same-step reset's first obs
+        a = rng.uniform(-1, 1, (n, 2)).astype(np.float32)
+        obs, rew, dones, infos = venv.step(a)
+        for i, e in enumerate(singles):
+            o, r, term, trunc, _ = e.step(a[i])
+            if term or trunc:
+                np.testing.assert_array_equal(infos[i]["terminal_observation"], o)
+                o, _ = e.reset()
+                done_seen = True
+            np.testing.assert_array_equal(obs[i], o)
+            assert rew[i] == np.float32(r)
+    assert done_seen
+
+
+def test_train_trains_inside_the_wrapper_and_the_harness_plays_it_as_the_zoo_does(tmp_path):
+    from agents.controllers import ControllerSpec
+    from agents.harness import Episode, env_kwargs, play, run_episodes
+    from agents.models import SB3Controller, model_files
+    from agents.residual import ResidualRule
+    from agents.training import _Normalised, train
+
+    wrapper = [{"agents.residual.ResidualRule": {"rule": "SkyhookRule", "scale": 1.0}}]
+    run = train(ENV_ID, "sac", 300, 3, 2, tmp_path, {"opening_exponent": 3.0, "road_classes": ["C"]},
+                {"env_wrapper": wrapper, "learning_starts": 100, "batch_size": 32, "eval_freq": 200,
+                 "eval_roads": 1}, progress=False)
+    files = model_files(run / "best_model.zip")
+    assert files.hyperparams["env_wrapper"] == wrapper  # config.yml: what rl_zoo3.enjoy applies
+    with pytest.raises(ValueError, match="acts through ResidualRule: SB3Controller needs env="):
+        SB3Controller(files.zip)
+    # the zoo's way: the raw policy inside the wrapper; the harness's way: the composing controller, batched
+    env = ResidualRule(gym.make(ENV_ID, opening_exponent=3.0))
+    ctrl = SB3Controller(files.zip, env=gym.make(ENV_ID, opening_exponent=3.0))
+    raw = _Normalised(ctrl.model, ctrl._norm)
+    zoo, _ = play(env, raw, "C", 10.0, 11)
+    spec = ControllerSpec.sb3(str(files.zip), "sac")
+    eps = [Episode(ENV_ID, spec, "C", 10.0, s, env_kwargs(opening_exponent=3.0)) for s in (11, 12)]
+    batched = run_episodes(eps, 1, progress=False)
+    assert batched[0].mean_power_w == pytest.approx(zoo.mean_power_w, rel=1e-5)
+    assert batched[0].rms_body_accel_mps2 == pytest.approx(zoo.rms_body_accel_mps2, rel=1e-5)
+    with pytest.raises(ValueError, match="env_wrapper = 'no.such.Wrapper'"):
+        train(ENV_ID, "sac", 300, 3, 2, tmp_path / "bad", {}, {"env_wrapper": "no.such.Wrapper"}, progress=False)
+    assert not (tmp_path / "bad").exists()  # refused before anything was written
