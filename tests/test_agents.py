@@ -262,17 +262,25 @@ def assert_records_reproduced(models):
         assert run_episode(ep).reward == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), files.zip
 
 
-def test_the_shipped_front_reproduces_its_records():
+FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "front").iterdir()
+                      if p.is_dir())
+
+
+def test_the_shipped_front_has_every_ride_limit():
+    from agents.front import LIMITS
+
+    assert {f"ride_{x:.2f}" for x in LIMITS} <= set(FRONT_POINTS), FRONT_POINTS
+
+
+@pytest.mark.parametrize("point", FRONT_POINTS)  # one test a point: the pool of workers shares them
+def test_the_shipped_front_reproduces_its_records(point):
     from agents.front import FRONT_ENV_KWARGS, SHIPPED_FRONT
     from agents.models import shipped_models
 
-    points = sorted(p for p in SHIPPED_FRONT.iterdir() if p.is_dir())
-    assert len(points) >= 5, points
-    for point in points:
-        models = shipped_models("RHESSemiActive-v0", point)
-        assert len(models) >= 3, point  # every training seed of the point
-        assert all(m.env_kwargs["opening_exponent"] == FRONT_ENV_KWARGS["opening_exponent"] for m in models)
-        assert_records_reproduced(models)
+    models = shipped_models("RHESSemiActive-v0", SHIPPED_FRONT / point)
+    assert len(models) >= 3, point  # every training seed of the point
+    assert all(m.env_kwargs["opening_exponent"] == FRONT_ENV_KWARGS["opening_exponent"] for m in models)
+    assert_records_reproduced(models)
 
 
 def test_the_acceptance_checks_read_the_records():
