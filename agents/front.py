@@ -46,12 +46,25 @@ PRIORITY = (1.0, 1.3, 0.95, 1.2, 1.1)  # which limits a study with fewer points 
 # PPO's limits, in the order --ppo-points takes them: the ends of the front, then where the fixed front bends
 # (rides 1.1-1.2 on classes C and D: the first study's PPO at 1.0 and 1.3 left the learned front below it there)
 PPO_PRIORITY = (1.0, 1.3, 1.2, 1.1, 0.95)
-# The residual policies' limits, in the order --residual-points takes them: where the rule leads (rides 0.95-1.1
-# on classes B-D) and a policy from scratch settled below it
-RESIDUAL_PRIORITY = (1.0, 1.1, 0.95)
-# The rule a residual policy corrects (agents.residual): the best on/off skyhook at ride 1.0 on the first study's
-# selection roads (200 ohm with the bypass 25 % open when hard, 500 ohm fully open when soft), reach 1
+# The residual policies' limits, in the order --residual-points takes them: first where the rule leads (rides
+# 1.0-1.1 on classes B-D) and a policy from scratch settled below it, then where the fixed front leads (1.2-1.3)
+RESIDUAL_PRIORITY = (1.0, 1.1, 1.3, 1.2, 0.95)
+# What a residual policy corrects (agents.residual), reach 1. Up to ride 1.1: the best on/off skyhook at ride 1.0 on
+# the first study's selection roads (200 ohm with the bypass 25 % open when hard, 500 ohm fully open when soft)
 RESIDUAL_WRAPPER = {"agents.residual.ResidualRule": {"rule": "SkyhookRule", "scale": 1.0}}
+# ... at 1.2 and 1.3 the fixed setting the fixed front offers there on those roads (class C, D and mixed picks:
+# 1.3: 200 ohm closed on all three; 1.2: 500 ohm 2 %, 200 ohm 5 % and 200 ohm 10 % open: the middle one)
+RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": 200.0,
+                                                         "bypass": 0.05}},
+                  1.3: {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": 200.0,
+                                                         "bypass": 0.0}}}
+
+
+def residual_base(limit: float) -> dict:
+    """The ``env_wrapper`` entry of a residual policy at this ride limit."""
+    return RESIDUAL_BASES.get(limit, RESIDUAL_WRAPPER)
+
+
 # ... trained with less exploration noise for SAC (target entropy -6 instead of -dim(action) = -2: the noisy
 # policy's ride is what the multiplier constrains, the deterministic one is what is scored) and evaluated more
 # often (the periodic evaluations are the checkpoints the best model is chosen from). Probes at limit 1.0, seed 0,
@@ -101,7 +114,7 @@ class Trial:
     seed: int
     timesteps: int | None = None
     opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]  # the env's bypass curve for this policy
-    residual: bool = False  # the policy's action corrects the skyhook rule's (RESIDUAL_WRAPPER)
+    residual: bool = False  # the policy's action corrects a base controller's (residual_base)
 
     @property
     def env_kwargs(self) -> dict:
@@ -118,7 +131,9 @@ class Trial:
     @property
     def hyperparams(self) -> dict:
         """What the trial adds to the algorithm's hyperparameter file (written to its config.yml)."""
-        return {"env_wrapper": [RESIDUAL_WRAPPER], **RESIDUAL_HYPERPARAMS[self.algo]} if self.residual else {}
+        if not self.residual:
+            return {}
+        return {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
 
     def run_dir(self, runs: Path) -> Path:
         return runs / self.algo / f"{'residual_' if self.residual else ''}{self.point}_s{self.seed}"
@@ -460,9 +475,9 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--points", type=int, default=5, help=f"ride limits, of {LIMITS} (default 5)")
     ap.add_argument("--ppo-points", type=int, default=4, help=f"of these, how many PPO trains at, in the order "
                     f"{PPO_PRIORITY} (default 4)")
-    ap.add_argument("--residual-points", type=int, default=2, help=f"ride limits at which each algorithm also "
-                    f"trains a residual policy on the skyhook rule (agents.residual), in the order {RESIDUAL_PRIORITY} "
-                    "(default 2; 0: none)")
+    ap.add_argument("--residual-points", type=int, default=4, help=f"ride limits at which each algorithm also "
+                    "trains a residual policy (agents.residual: on the skyhook rule up to 1.1, on the fixed front's "
+                    f"setting at 1.2 and 1.3), in the order {RESIDUAL_PRIORITY} (default 4; 0: none)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
     ap.add_argument("--timesteps", type=int, default=None,
                     help=f"env steps per trial (default {STUDY_TIMESTEPS}; the conditioned policy 3 times SAC's)")

@@ -1,4 +1,5 @@
-"""A residual policy: the learned action is a correction added to an on/off rule's action.
+"""A residual policy: the learned action is a correction added to a base controller's action (an on/off rule or
+a fixed setting).
 
 A policy trained from scratch starts at a random point of the power/comfort plane and, at ride limits near
 the passive damper's, settles far below the skyhook rule (docs/FRONT.md: SAC 0.75 W against the rule's
@@ -7,7 +8,8 @@ the passive damper's, settles far below the skyhook rule (docs/FRONT.md: SAC 0.7
     env action = clip(rule(observation) + scale * a, -1, 1)     (a in [-1, 1]^n, the policy's action)
 
 a policy whose deterministic action is 0 *is* the rule (SB3's SAC and PPO start near 0), so learning starts at
-the rule's point and can only move from it where the reward pays. The rule sees the observation the policy
+the rule's point and can only move from it where the reward pays. With a fixed setting as the base
+(``rule="FixedSetting"``, its ``load`` and ``bypass``), learning starts on the fixed front. The rule sees the observation the policy
 sees (with the env's noise and delay, as a real controller would), so the composition is a controller, not
 a change of the plant. ``scale`` = 1 reaches from the rule's "hard" bypass (25 % open, action 0.26 at the
 study's opening exponent 3) down to closed and from its "soft" one (fully open) down to 12.5 %.
@@ -29,7 +31,7 @@ import numpy as np
 
 from . import baselines
 
-RULES = ("SkyhookRule", "GroundhookRule")
+RULES = ("SkyhookRule", "GroundhookRule", "FixedSetting")  # the base: an on/off rule or a fixed setting
 SCALE_RANGE = (0.0, 2.0)  # [-] the residual's reach, in units of the action range's half-width
 
 

@@ -54,6 +54,11 @@ def test_the_composition_adds_clips_and_refuses_bad_input_by_name():
         r.compose(obs, [0.0, 0.0, 0.0])
     with pytest.raises(RuntimeError, match="needs a policy"):
         r.predict(obs)
+    from agents.baselines import action_for
+
+    fixed = Residual(env, rule="FixedSetting", load=200.0, bypass=0.0)  # the base of the limits 1.2 and 1.3
+    np.testing.assert_array_equal(fixed.compose(obs, [0.0, 0.0]), action_for(env, 200.0, None, 0.0))
+    assert fixed.compose(obs, [0.0, 1.0])[1] == pytest.approx(0.0)  # closed (-1) plus a full correction
 
 
 def test_the_batched_wrapper_steps_each_car_as_the_single_wrapper_through_a_reset():

@@ -56,3 +56,47 @@ def test_the_zoo_plays_a_shipped_front_point_with_its_env_kwargs(point, algo, tm
               str(folder), "--exp-id", "2", "--no-render", "-n", "1100", cwd=tmp_path)
     assert f"{point}/{algo}/RHESSemiActive-v0_2/RHESSemiActive-v0.zip" in out, out[-2000:]
     assert "Episode Length 1000" in out, out[-2000:]  # a whole episode, played with the opening curve of args.yml
+
+
+def _episode_reward(folder, wrapped: bool) -> float:
+    """The first episode's reward of a shipped model as the zoo plays it (reset(seed=0), deterministic), here."""
+    import pickle
+
+    import gymnasium as gym
+    import numpy as np
+
+    import rhes_gym  # noqa: F401
+    from agents.models import model_files
+    from agents.residual import ResidualRule
+    from agents.training import _Normalised, env_wrappers, wrap_env
+
+    files = model_files(folder / "RHESSemiActive-v0.zip")
+    env = gym.make("RHESSemiActive-v0", **files.env_kwargs)
+    if wrapped:
+        env = wrap_env(env, env_wrappers(files.hyperparams))
+        assert isinstance(env, ResidualRule)
+    from stable_baselines3 import SAC
+
+    with open(files.normaliser, "rb") as f:
+        ctrl = _Normalised(SAC.load(str(files.zip), device="cpu"), pickle.load(f))
+    obs, _ = env.reset(seed=0)
+    total, done = 0.0, False
+    while not done:
+        action, _ = ctrl.predict(np.asarray(obs, np.float32)[None], deterministic=True)
+        obs, r, term, trunc, _ = env.step(action[0])
+        total, done = total + r, term or trunc
+    return total
+
+
+def test_the_zoo_plays_a_residual_policy_through_its_wrapper(tmp_path):
+    """A residual policy's config.yml names agents.residual.ResidualRule as the zoo's env_wrapper: the zoo's
+    episode is the wrapped env's (and far from what the raw policy does on the bare env)."""
+    import re
+
+    folder = ROOT / "agents" / "pretrained" / "front" / "residual_ride_1.00" / "sac" / "RHESSemiActive-v0_1"
+    out = zoo("rl_zoo3.enjoy", "--algo", "sac", "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
+              str(folder.parents[1]), "--exp-id", "1", "--no-render", "-n", "1001", cwd=tmp_path)
+    played = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
+    wrapped, bare = _episode_reward(folder, True), _episode_reward(folder, False)
+    assert played == pytest.approx(wrapped, abs=0.05), (played, wrapped)
+    assert abs(played - bare) > 1.0, (played, bare)  # the wrapper is what made the difference

@@ -261,6 +261,16 @@ def figure(test_sum, classes, path: Path) -> Path:
     return path
 
 
+def _fixed_bases(bases: dict) -> str:
+    """The residual policies' fixed-setting bases in words (``agents.front.RESIDUAL_BASES``)."""
+    if not bases:
+        return ""
+    kw = {lim: next(iter(w.values())) for lim, w in sorted(bases.items())}
+    return (f"At limits {' and '.join(f'{lim:g}' for lim in kw)} the base is the fixed front's setting there ("
+            + "; ".join(f"{k['load']:g} ohm, bypass {100 * k['bypass']:g} % open" for k in kw.values())
+            + "): level with the fixed pick is where such a policy starts, not what it achieved. ")
+
+
 def method(meta, trials) -> list[str]:
     """The study's training choices, from the study's own constants, and the probes that led to them."""
     from .. import front as F
@@ -297,6 +307,24 @@ def method(meta, trials) -> list[str]:
         "follows the training ride, so each trial keeps the periodic evaluation (8 roads of classes A-D and "
         "mixed) with the most power at or below its limit (`ConstraintHooks.score`), never the one with the "
         "best episode reward.",
+        "- **Residual policies start at the rule** (`agents/residual.py`): the env's action is "
+        f"`clip(skyhook(obs) + {next(iter(F.RESIDUAL_WRAPPER.values()))['scale']:g} * a, -1, 1)`, the rule the "
+        "best on/off skyhook at ride 1.0 (200 ohm, bypass 25 % open when hard; 500 ohm, fully open when soft), "
+        "so a policy whose deterministic action is 0 is the rule, and the constraint holds from the start. "
+        + _fixed_bases(getattr(F, "RESIDUAL_BASES", {})) +
+        "From scratch, every SAC seed at limits 0.95 and 1.0 settled in the soft regime (0.48-1.26 W on the "
+        "evaluation roads, where the rule harvests 2.78 W at ride 0.964), PPO at 1.0 near the rule there "
+        "(2.80-3.24 W) and below it on the held-out roads. "
+        f"Residual SAC trains with target entropy {F.RESIDUAL_HYPERPARAMS['sac']['target_entropy']:g} (SB3's "
+        "default -2 for two actions): the multiplier constrains the noisy policy's ride, the deterministic "
+        "policy is what is scored, and less noise narrows that gap; its periodic evaluations (the checkpoints "
+        f"the best model is chosen from) come every {F.RESIDUAL_HYPERPARAMS['sac']['eval_freq']:,} steps "
+        f"(PPO {F.RESIDUAL_HYPERPARAMS['ppo']['eval_freq']:,}). Probes at limit 1.0, seed 0, on those 8 "
+        "roads: default entropy 2.99, 2.16, 1.48 W at "
+        "10, 20, 30 k steps (rides 0.96, 0.93, 0.92); entropy -6 2.61, 3.02, 3.47, 1.88, 7.86, 2.10 W every 5 k "
+        "steps (rides 0.93-0.99): the checkpoints swing, which is why they are scored again on the held-out "
+        "roads. The zoo plays a shipped residual policy unchanged: its `config.yml` names the wrapper as "
+        "`env_wrapper`.",
         f"- **Budgets**: {steps}. SAC trains on classes A-D and mixed roads, PPO on A-D (its recipe: mixed "
         "roads in PPO's training lowered its evaluation reward, docs/PERFORMANCE.md).",
     ]
