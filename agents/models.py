@@ -148,7 +148,7 @@ def check_model(path, env) -> ModelFiles:
     so that a broken file or a model of another env fails at once with a clear error, not in a worker."""
     files = model_files(path)
     try:
-        ctrl = SB3Controller(path)
+        ctrl = SB3Controller(path, env=env)
     except Exception as exc:  # any file at all can be handed in: say what failed, whatever it was
         raise ValueError(f"model {str(path)!r} cannot be loaded by stable-baselines3 ({type(exc).__name__}: {exc})") from None
     for what, mine, theirs in (("observation", ctrl.model.observation_space, env.observation_space),
