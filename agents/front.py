@@ -144,13 +144,15 @@ class Trial:
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
-              opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"], residual_points: int = 0) -> list[Trial]:
+              opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"], residual_points: int = 0,
+              ppo_residual_points: int = 2) -> list[Trial]:
     out = []
     for algo in algos:
         lims = limits if algo == "sac" else [x for x in limits if x in PPO_PRIORITY[:ppo_points]] or limits[:1]
         steps = STUDY_TIMESTEPS[algo] if timesteps is None else timesteps
         out += [Trial(algo, lim, s, steps, opening_exponent) for lim in lims for s in range(seeds)]
-        res = [x for x in limits if x in RESIDUAL_PRIORITY[:residual_points]]
+        n_res = residual_points if algo == "sac" else min(residual_points, ppo_residual_points)
+        res = [x for x in limits if x in RESIDUAL_PRIORITY[:n_res]]
         out += [Trial(algo, lim, s, steps, opening_exponent, residual=True) for lim in res for s in range(seeds)]
     if conditioned:
         steps = 3 * (STUDY_TIMESTEPS["sac"] if timesteps is None else timesteps)
@@ -478,6 +480,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--residual-points", type=int, default=4, help=f"ride limits at which each algorithm also "
                     "trains a residual policy (agents.residual: on the skyhook rule up to 1.1, on the fixed front's "
                     f"setting at 1.2 and 1.3), in the order {RESIDUAL_PRIORITY} (default 4; 0: none)")
+    ap.add_argument("--ppo-residual-points", type=int, default=2, help="of these, how many PPO trains at "
+                    "(default 2: SAC at every residual point, PPO at the first ones, as for the other points)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per point (default 3)")
     ap.add_argument("--timesteps", type=int, default=None,
                     help=f"env steps per trial (default {STUDY_TIMESTEPS}; the conditioned policy 3 times SAC's)")
@@ -512,6 +516,8 @@ def main(argv=None) -> int:
     for a in algos:
         if a not in ("sac", "ppo"):
             ap.error(f"--algo {a!r} is not valid; choose sac, ppo or both")
+    if args.ppo_residual_points < 0:
+        ap.error(f"--ppo-residual-points {args.ppo_residual_points} is outside its valid range [0, inf)")
     for name in ("seeds", "episodes", "cpus", "ppo_points"):
         if getattr(args, name) < 1:
             ap.error(f"--{name.replace('_', '-')} {getattr(args, name)} is outside its valid range [1, inf)")
@@ -537,7 +543,7 @@ def main(argv=None) -> int:
     report = Path(args.report) if args.report else (ROOT / "docs" / "FRONT.md" if default_out else out / "FRONT.md")
     t0 = time.perf_counter()
     trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned,
-                       args.opening_exponent, args.residual_points)
+                       args.opening_exponent, args.residual_points, args.ppo_residual_points)
     cache = runs / "episodes.json"
     if args.report_only:
         if not cache.is_file():

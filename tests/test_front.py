@@ -33,7 +33,7 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     assert points == {("sac", "ride_1.00", False), ("sac", "ride_1.30", False), ("ppo", "ride_1.00", False),
                       ("ppo", "ride_1.30", False), ("sac", "conditioned", False),
                       ("sac", "ride_1.00", True), ("ppo", "ride_1.00", True),  # residual: on the skyhook rule
-                      ("sac", "ride_1.30", True), ("ppo", "ride_1.30", True)}  # ... on the fixed front's setting
+                      ("sac", "ride_1.30", True)}  # ... on the fixed front's setting (PPO: its first residual points)
     for t in trials:  # each trial is a train.py run folder
         run = out / "runs" / t["trial"]["algo"] / f"{'residual_' if t['trial']['residual'] else ''}{t['point']}_s0"
         assert (run / "best_model.zip").is_file() and (run / "RHESSemiActive-v0" / "args.yml").is_file()
@@ -60,10 +60,10 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     from agents.front import choose_limits, run_trials, trial_done, trials_of
 
     trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True, residual_points=4)
-    assert len(trials) == 9 and all(trial_done(t, out / "runs") for t in trials)
+    assert len(trials) == 8 and all(trial_done(t, out / "runs") for t in trials)
     stamps = {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns for t in trials}
     again = run_trials(trials, out / "runs", 2, None, False)
-    assert len(again) == 9
+    assert len(again) == 8
     assert stamps == {t: (t.run_dir(out / "runs") / "RHESSemiActive-v0" / "run.yml").stat().st_mtime_ns
                       for t in trials}  # no trial written again
     assert {r["point"] for r in again} == {"ride_1.00", "ride_1.30", "conditioned"}
