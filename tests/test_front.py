@@ -197,3 +197,19 @@ def test_the_evaluation_reuses_only_what_is_still_valid(tmp_path):
     assert {k[1] for k in reusable(tmp_path)} == {base["controller"]}
     cache.write_text(json.dumps({"records": {"held_out": [base]}, "version": "0.0.1"}))
     assert reusable(tmp_path) == {}
+
+
+def test_the_ride_one_check_compares_only_the_families_that_ride_that_soft():
+    from agents.reports.front import checks
+
+    def rows(vs_fixed, vs_heuristic):
+        return [{"road_class": "B", "level": 1.0, "family": "RL", "unit": "residual PPO ride<=1.00", "power_w": 1.0,
+                 "vs_fixed": vs_fixed, "vs_heuristic": vs_heuristic}]
+
+    up, down = {"mean": 0.5, "lo": 0.1, "hi": 0.9}, {"mean": 0.2, "lo": -0.1, "hi": 0.5}
+    text = checks(rows(None, up), {}, ["B"])[0]
+    assert text.endswith("met (against the heuristic pick; no fixed setting rides this soft).")
+    assert checks(rows(None, down), {}, ["B"])[0].endswith("not met.")
+    assert checks(rows(up, down), {}, ["B"])[0].endswith("not met.")
+    assert checks(rows(None, None), {}, ["B"])[0].endswith("not met.")  # nothing to beat is not a win
+    assert checks(rows(up, up), {}, ["B"])[0].endswith(": met.")

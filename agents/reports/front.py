@@ -171,9 +171,16 @@ def checks(rows, test_sum, classes, test_units=None) -> list[str]:
             d = best.get(f"vs_{base}")
             parts.append("no " + base + " point" if d is None else
                          f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}] vs the {base} pick")
-        ok = all(best.get(f"vs_{b}") is not None and best[f"vs_{b}"]["lo"] > 0 for b in ("fixed", "heuristic"))
+        # a family with no point at the level is marked, not compared (the rule for the table); at least
+        # one baseline must be there to beat
+        there = [b for b in ("fixed", "heuristic") if best.get(f"vs_{b}") is not None]
+        ok = bool(there) and all(best[f"vs_{b}"]["lo"] > 0 for b in there)
+        missing = [b for b in ("fixed", "heuristic") if b not in there]
+        verdict = "met" if ok else "not met"
+        if ok and missing:
+            verdict += f" (against the {' and '.join(there)} pick; no {' or '.join(missing)} setting rides this soft)"
         out.append(f"- class {cls}, ride 1.0: best RL point {best['unit']} harvests {best['power_w']:.2f} W: "
-                   f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
+                   f"{'; '.join(parts)}: {verdict}.")
     for cls in classes:
         # the RL front at a level: the learned point picked there on the selection roads, of any learned family
         both = [r for r in rows if r["road_class"] == cls and r["family"] == "RL" and r.get("vs_fixed")]

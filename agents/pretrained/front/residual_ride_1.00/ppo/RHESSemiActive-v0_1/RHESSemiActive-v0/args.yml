@@ -1,0 +1,10 @@
+algo: ppo
+env: RHESSemiActive-v0
+env_kwargs:
+  opening_exponent: 3.0
+seed: 0
+n_timesteps: 1000000
+gym_packages:
+- rhes_gym
+log_folder: /work/main/runs/front
+trained_by: train.py

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -928.7566641286218
+mean_power_w: 3.913668300345592
+rms_body_accel_mps2: 0.8475030420121139

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -943.2099837964801
+mean_power_w: 3.7000058880211495
+rms_body_accel_mps2: 0.8515545994962587

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -994.7234399360225
+mean_power_w: 6.084705501489893
+rms_body_accel_mps2: 0.8938017691308418

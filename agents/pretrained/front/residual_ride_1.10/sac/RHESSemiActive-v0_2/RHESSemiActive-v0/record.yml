@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -969.7080217567532
+mean_power_w: 4.854966618237986
+rms_body_accel_mps2: 0.8728992867017089
