@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1268.634576042867
+mean_power_w: 6.173654552259504
+rms_body_accel_mps2: 0.9970224740988549

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1439.085008296847
+mean_power_w: 11.37872437408933
+rms_body_accel_mps2: 1.0936357461485162

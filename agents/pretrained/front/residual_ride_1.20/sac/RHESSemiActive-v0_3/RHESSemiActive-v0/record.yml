@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1521.7077420437347
+mean_power_w: 11.727522239187195
+rms_body_accel_mps2: 1.1224731795507488

@@ -1,0 +1,16 @@
+algo: sac
+env: RHESSemiActive-v0
+env_kwargs:
+  road_classes:
+  - A
+  - B
+  - C
+  - D
+  - mixed
+  opening_exponent: 3.0
+seed: 0
+n_timesteps: 60000
+gym_packages:
+- rhes_gym
+log_folder: /work/main/runs/front
+trained_by: train.py

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1499.856646348135
+mean_power_w: 19.581163751647484
+rms_body_accel_mps2: 1.1693181240833028

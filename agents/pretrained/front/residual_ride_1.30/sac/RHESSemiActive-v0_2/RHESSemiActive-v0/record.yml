@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1472.668292780979
+mean_power_w: 19.375899868187055
+rms_body_accel_mps2: 1.159681086118534

@@ -1,0 +1,8 @@
+road_class: C
+speed: 10.0
+seed: 1000000
+env_kwargs:
+  opening_exponent: 3.0
+episode_reward: -1505.9986450160304
+mean_power_w: 18.126558180282725
+rms_body_accel_mps2: 1.1614226335077527
