@@ -565,10 +565,15 @@ def main(argv=None) -> int:
                                      "eval_s": t_eval, "command": command.strip(), "version": __version__}))
     from .reports.front import write_report
 
-    shipped = ship_front(trials, runs, Path(args.ship)) if args.ship else []
+    if args.ship:
+        shipped = [str(p) for p in ship_front(trials, runs, Path(args.ship))]
+        saved = json.loads(cache.read_text())  # the report rewritten from the cache names them too
+        cache.write_text(json.dumps({**saved, "shipped": shipped}))
+    else:
+        shipped = saved.get("shipped", []) if args.report_only else []
     paths = write_report(out, records, results, sets, {"command": command.strip(), "train_s": t_train,
                                                         "eval_s": t_eval, "limits": limits, "classes": classes,
-                                                        "shipped": [str(p) for p in shipped],
+                                                        "shipped": shipped,
                                                         "opening_exponent": args.opening_exponent,
                                                         "cpus": args.cpus}, report)
     print(f"front: {len(trials)} trials, training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote "

@@ -346,8 +346,8 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
              f"`RHESSemiActive-v0` (3 bar pre-charge, load + bypass), classes {', '.join(classes)} at 10 m/s. "
              f"RL points: ride limits {', '.join(f'{x:g}' for x in meta['limits'])} times the passive damper's RMS "
              "body acceleration, trained with an episode-level Lagrangian constraint (`agents/lagrangian.py`), "
-             "residual policies (the action a learned correction to the skyhook rule's, `agents/residual.py`) at "
-             "some of them, and one weight-conditioned SAC. How units are picked and compared: "
+             "residual policies (the action a learned correction added to a base controller's, the skyhook rule's "
+             "or a fixed setting's, `agents/residual.py`) at some of them, and one weight-conditioned SAC. How units are picked and compared: "
              "`agents/reports/front.py`.", "",
              f"![power against ride]({fig_name})", "", "## Acceptance, in words", ""]
     lines += checks(rows, test_sum, classes, test_units)
