@@ -4,7 +4,9 @@ On ``RHESSemiActive-v0``'s physical system (3 bar pre-charge, load + bypass) it 
 several *ride limits* (the episode's RMS body acceleration at most L times the passive damper's) with an
 episode-level Lagrangian constraint (``agents.lagrangian``), SAC at every point and PPO at some, each with
 several training seeds, plus one weight-conditioned SAC (the comfort weight drawn per episode and given in the
-observation); then drives every trained policy, a fine grid of fixed settings, the heuristic families and
+observation), and residual policies whose action is a learned correction added to a base controller's (the
+skyhook rule up to limit 1.1, the fixed front's setting at 1.2 and 1.3: ``agents.residual``); then drives every
+trained policy, a fine grid of fixed settings, the heuristic families and
 the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``agents/reports/front.py``).
 
     pip install -e ".[ray]"
