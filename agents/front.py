@@ -101,6 +101,11 @@ def point_name(limit: float | None) -> str:
     return "conditioned" if limit is None else f"ride_{limit:.2f}"
 
 
+def family_name(algo: str, residual: bool = False) -> str:
+    """A trained policy's family in the report: ``SAC``, ``PPO``, ``residual SAC``, ``residual PPO``."""
+    return ("residual " if residual else "") + algo.upper()
+
+
 def choose_limits(n: int) -> list[float]:
     if not 1 <= n <= len(LIMITS):
         raise ValueError(f"points = {n!r} is outside its valid range [1, {len(LIMITS)}]")
@@ -128,7 +133,7 @@ class Trial:
 
     @property
     def family(self) -> str:
-        return ("residual " if self.residual else "") + self.algo.upper()
+        return family_name(self.algo, self.residual)
 
     @property
     def hyperparams(self) -> dict:
@@ -138,11 +143,16 @@ class Trial:
         return {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
 
     def run_dir(self, runs: Path) -> Path:
-        return runs / self.algo / f"{'residual_' if self.residual else ''}{self.point}_s{self.seed}"
+        return runs / self.algo / f"{self.folder}_s{self.seed}"
 
     def ship_dir(self, dest: Path) -> Path:
         """Its zoo folder's root: ``<dest>/<point>`` (a residual policy: ``<dest>/residual_<point>``)."""
-        return dest / f"{'residual_' if self.residual else ''}{self.point}"
+        return dest / self.folder
+
+    @property
+    def folder(self) -> str:
+        """The point's folder name: ``<point>``, a residual policy's ``residual_<point>``."""
+        return f"{'residual_' if self.residual else ''}{self.point}"
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -563,16 +573,16 @@ def main(argv=None) -> int:
         t_eval = time.perf_counter() - t0 - t_train
         from rhes_gym import __version__
 
-        cache.write_text(json.dumps({"records": records, "sets": sets, "results": results, "train_s": t_train,
-                                     "eval_s": t_eval, "command": command.strip(), "version": __version__}))
+        saved = {"records": records, "sets": sets, "results": results, "train_s": t_train, "eval_s": t_eval,
+                 "command": command.strip(), "version": __version__}
+        cache.write_text(json.dumps(saved))
     from .reports.front import write_report
 
     if args.ship:
         shipped = [str(p) for p in ship_front(trials, runs, Path(args.ship))]
-        saved = json.loads(cache.read_text())  # the report rewritten from the cache names them too
-        cache.write_text(json.dumps({**saved, "shipped": shipped}))
+        cache.write_text(json.dumps({**saved, "shipped": shipped}))  # a report rewritten from it names them too
     else:
-        shipped = saved.get("shipped", []) if args.report_only else []
+        shipped = saved.get("shipped", [])
     paths = write_report(out, records, results, sets, {"command": command.strip(), "train_s": t_train,
                                                         "eval_s": t_eval, "limits": limits, "classes": classes,
                                                         "shipped": shipped,

@@ -284,7 +284,7 @@ def method(meta, trials) -> list[str]:
 
     by_algo: dict = {}
     for t in trials:
-        fam = ("residual " if t["trial"].get("residual") else "") + t["trial"]["algo"].upper()
+        fam = F.family_name(t["trial"]["algo"], t["trial"].get("residual", False))
         by_algo.setdefault(fam, []).append(t)
     steps = "; ".join(f"{a}: {len(ts)} trials of {ts[0]['trial']['timesteps']:,} steps, "
                       f"{np.mean([t['wall_time_s'] or 0 for t in ts]):.0f} s each on one core"
@@ -414,8 +414,10 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
                          f"{pm(t['end_stop_hits'], t['ci95_end_stop_hits'], '.2f')} |")
     lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
               "|---|---|---|---|---|---|---|---|"]
+    from .. import front as F
+
     for t in trials:
-        fam = ("residual " if t["trial"].get("residual") else "") + t["trial"]["algo"].upper()
+        fam = F.family_name(t["trial"]["algo"], t["trial"].get("residual", False))
         lines.append(f"| {fam} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
                      f"{t['wall_time_s']} | {t['power_w']:.2f} | {t['ride_vs_passive']:.3f} | {t['score']:.2f} |")
     if meta.get("shipped"):
