@@ -31,6 +31,29 @@ import numpy as np
 from .controllers import ALGOS, ControllerSpec
 
 PRETRAINED = Path(__file__).resolve().parent / "pretrained"
+# A policy's recorded episode replays bitwise only where torch picks the same CPU kernels: its matrix products are
+# summed in another order on another instruction set (AVX2 against AVX-512), the actions move by float32 ulps and
+# the switching valves amplify that. Measured on 2026-12-17: the 50 shipped records, made on an AVX-512 host,
+# replayed on an AMD EPYC (AVX2) at relative differences 2e-8 to 5.1e-3 (median 2.8e-6); the simulator itself
+# replays bitwise there (a fixed setting's 20 held-out class C roads: the recorded mean power to the last digit).
+CROSS_HOST_REL = 2e-2  # [-] the replay tolerance on a host the record was not made on (4 times that maximum)
+
+
+def policy_host() -> str:
+    """What decides how a policy's forward pass rounds on this machine: the architecture, torch's version and
+    the CPU kernels it dispatches to (``torch.backends.cpu.get_cpu_capability``), e.g. ``x86_64 torch 2.13.0+cpu
+    AVX2``. A record carries the host it was played on (``record.yml``'s ``host`` and ``replays``)."""
+    import platform
+
+    import torch
+
+    return f"{platform.machine()} torch {torch.__version__} {torch.backends.cpu.get_cpu_capability()}"
+
+
+def recorded_rewards(record: dict) -> dict:
+    """A record's episode rewards by the host that played them (``None``: a record from before records named
+    their host)."""
+    return {record.get("host"): record["episode_reward"], **(record.get("replays") or {})}
 
 
 def _read_yaml(path: Path) -> dict:

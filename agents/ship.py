@@ -4,6 +4,10 @@ Copies the best model of a train.py run (``--final``: the final one) into rl-bas
 ``<dest>/<algo>/<env_id>_1/<env_id>.zip`` with ``<env_id>/{args.yml, config.yml, vecnormalize.pkl, run.yml}``
 beside it, and writes ``<env_id>/record.yml``: the deterministic episode reward on one held-out road, which
 ``tests/test_agents.py`` checks the shipped model reproduces. ``rl_zoo3.enjoy -f <dest>`` plays it.
+
+A policy replays its record bitwise only on a host whose torch dispatches to the same CPU kernels
+(``agents.models.policy_host``); ``python -m agents.ship --re-record FOLDER`` plays every record under FOLDER on
+this host and adds its reward to the record's ``replays``, so that the test checks this host to 1e-6 as well.
 """
 
 from __future__ import annotations
@@ -17,7 +21,7 @@ import yaml
 
 from .controllers import ControllerSpec
 from .harness import HELD_OUT_SEED, Episode, env_kwargs, run_episode
-from .models import PRETRAINED, _read_yaml
+from .models import PRETRAINED, _read_yaml, model_files, policy_host, recorded_rewards
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
 ROOT = Path(__file__).resolve().parents[1]
@@ -67,17 +71,60 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int
                  env_kwargs=env_kwargs(**kwargs))
     rec = run_episode(ep)
     record = {**RECORD_ROAD, **({"env_kwargs": kwargs} if kwargs else {}), "episode_reward": rec.reward,
-              "mean_power_w": rec.mean_power_w, "rms_body_accel_mps2": rec.rms_body_accel_mps2}
+              "mean_power_w": rec.mean_power_w, "rms_body_accel_mps2": rec.rms_body_accel_mps2,
+              "host": policy_host()}
     (dest / env_id / "record.yml").write_text(yaml.safe_dump(record, sort_keys=False))
     return dest
 
 
+def replay_record(zip_path: Path) -> tuple[dict, float]:
+    """A shipped model's record and the episode reward it replays to on this host."""
+    files = model_files(zip_path)
+    record = _read_yaml(files.params_dir / "record.yml")
+    ep = Episode(files.env_id, files.spec(), record["road_class"], record["speed"], record["seed"],
+                 env_kwargs(**record.get("env_kwargs", {})))
+    return record, run_episode(ep).reward
+
+
+def re_record(root: Path) -> list[tuple[Path, float]]:
+    """Every shipped model under ``root`` replayed on this host, its reward added to its record's ``replays``
+    (a host the record already names must replay it to 1e-6: a ValueError says which model did not); the
+    models with their relative difference from the reward first recorded."""
+    host, out = policy_host(), []
+    for rec_path in sorted(Path(root).rglob("record.yml")):
+        zip_path = rec_path.parent.parent / f"{rec_path.parent.name}.zip"
+        record, reward = replay_record(zip_path)
+        known = recorded_rewards(record)
+        if host in known and abs(reward - known[host]) > 1e-6 * max(1.0, abs(known[host])):
+            raise ValueError(f"{zip_path} replays to {reward!r} on {host!r}, its record says {known[host]!r}: "
+                             "the model or the simulator changed since it was recorded")
+        if host not in known:
+            record["replays"] = {**(record.get("replays") or {}), host: reward}
+            rec_path.write_text(yaml.safe_dump(record, sort_keys=False))
+        out.append((zip_path, abs(reward - record["episode_reward"]) / max(1.0, abs(record["episode_reward"]))))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run_dir")
+    ap.add_argument("run_dir", nargs="?", help="the train.py run to ship")
     ap.add_argument("--final", action="store_true", help="ship the final model instead of the best")
     ap.add_argument("--dest", default=str(PRETRAINED), help="folder of shipped models (default agents/pretrained)")
+    ap.add_argument("--re-record", metavar="FOLDER", help="replay every shipped record under FOLDER on this host "
+                    "and add its reward to the record (instead of shipping a run)")
     args = ap.parse_args(argv)
+    if args.re_record:
+        if not Path(args.re_record).is_dir():
+            ap.error(f"--re-record {args.re_record!r} is not a folder")
+        rows = re_record(Path(args.re_record))
+        for path, rel in rows:
+            print(f"{rel:9.2e}  {path}")
+        worst = max((r for _, r in rows), default=0.0)
+        print(f"{len(rows)} records replayed on {policy_host()}; largest relative difference from the reward "
+              f"first recorded: {worst:.2e}")
+        return 0
+    if args.run_dir is None:
+        ap.error("give the run folder to ship (or --re-record FOLDER)")
     try:
         dest = ship(args.run_dir, args.final, Path(args.dest))
     except FileNotFoundError as exc:

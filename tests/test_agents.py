@@ -126,8 +126,9 @@ def test_a_trained_model_is_scored_like_a_baseline(trained):
 
 def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
     """run_episodes plays a controller's roads (of every class) together on the batched env: a baseline's
-    records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-7
-    (the same 1 ms step cuts; the times are summed differently); an SB3 policy's batched forward pass moves
+    records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-6
+    (the same 1 ms step cuts; the times are summed differently: 3.8e-7 measured on an AMD EPYC, AVX2, under
+    1e-7 where the test was written, an AVX-512 host); an SB3 policy's batched forward pass moves
     its figures by a few 1e-6 at most; the records come back in the given order."""
     from agents.controllers import ControllerSpec
     from agents.harness import Episode, batches, env_kwargs, run_batch, run_episode, run_episodes
@@ -142,8 +143,8 @@ def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
         batch = [r.to_dict() for r in run_batch(eps)]  # two classes in one batch: a partial reset
         for a, b in zip(one, batch):
             wk_a, wk_b = a.pop("wk_rms_body_accel_mps2"), b.pop("wk_rms_body_accel_mps2")
-            assert wk_b == pytest.approx(wk_a, rel=1e-7)
-            assert b.pop("replay_rms_body_accel_mps2") == pytest.approx(a.pop("replay_rms_body_accel_mps2"), rel=1e-7)
+            assert wk_b == pytest.approx(wk_a, rel=1e-6)
+            assert b.pop("replay_rms_body_accel_mps2") == pytest.approx(a.pop("replay_rms_body_accel_mps2"), rel=1e-6)
             if spec.family == "rl":
                 assert b["mean_power_w"] == pytest.approx(a["mean_power_w"], rel=1e-5)
                 assert b["reward"] == pytest.approx(a["reward"], rel=1e-5)
@@ -253,13 +254,45 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
 
 
 def assert_records_reproduced(models):
-    from agents.harness import Episode, env_kwargs, run_episode
+    """To 1e-6 on a host the record was played on; elsewhere within CROSS_HOST_REL (torch's kernels differ)."""
+    from agents.models import CROSS_HOST_REL, policy_host, recorded_rewards
+    from agents.ship import replay_record
 
+    host = policy_host()
     for files in models:
-        rec = yaml.safe_load((files.params_dir / "record.yml").read_text())
-        ep = Episode(files.env_id, files.spec(), rec["road_class"], rec["speed"], rec["seed"],
-                     env_kwargs(**rec.get("env_kwargs", {})))
-        assert run_episode(ep).reward == pytest.approx(rec["episode_reward"], rel=1e-6, abs=1e-6), files.zip
+        rec, reward = replay_record(files.zip)
+        known = recorded_rewards(rec)
+        if host in known:
+            assert reward == pytest.approx(known[host], rel=1e-6, abs=1e-6), (files.zip, host)
+        else:  # a host no record names: python -m agents.ship --re-record adds it
+            assert reward == pytest.approx(rec["episode_reward"], rel=CROSS_HOST_REL), (files.zip, host)
+
+
+def test_a_record_replays_tightly_on_its_own_host_and_loosely_elsewhere(tmp_path):
+    """re_record adds this host's reward to a record, refuses one that this host no longer reproduces, and the
+    test's reading of a record picks this host's reward when the record names the host."""
+    import shutil
+
+    from agents.models import policy_host, recorded_rewards
+    from agents.ship import re_record
+
+    src = Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "sac" / "RHESSemiActive-v0_1"
+    shutil.copytree(src, tmp_path / "sac" / "RHESSemiActive-v0_1")
+    rec_path = tmp_path / "sac" / "RHESSemiActive-v0_1" / "RHESSemiActive-v0" / "record.yml"
+    rec = yaml.safe_load(rec_path.read_text())
+    rec.pop("replays", None)
+    rec["host"] = "another host"
+    rec_path.write_text(yaml.safe_dump(rec))
+    [(_, rel)] = re_record(tmp_path)
+    again = yaml.safe_load(rec_path.read_text())
+    assert set(recorded_rewards(again)) == {"another host", policy_host()}
+    mine = again["replays"][policy_host()]
+    assert rel == pytest.approx(abs(mine - rec["episode_reward"]) / abs(rec["episode_reward"]))
+    again["replays"][policy_host()] += 1.0  # a record this host no longer reproduces: said, not overwritten
+    rec_path.write_text(yaml.safe_dump(again))
+    with pytest.raises(ValueError, match="the model or the simulator changed"):
+        re_record(tmp_path)
+    assert yaml.safe_load(rec_path.read_text()) == again
 
 
 FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "front").iterdir()

@@ -6,3 +6,5 @@ env_kwargs:
 episode_reward: -1521.7077420437347
 mean_power_w: 11.727522239187195
 rms_body_accel_mps2: 1.1224731795507488
+replays:
+  x86_64 torch 2.13.0+cpu AVX2: -1521.728136258184

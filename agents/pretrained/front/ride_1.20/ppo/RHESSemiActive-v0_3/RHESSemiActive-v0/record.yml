@@ -6,3 +6,5 @@ env_kwargs:
 episode_reward: -1203.5782193467487
 mean_power_w: 11.609491028249455
 rms_body_accel_mps2: 1.0163839273317596
+replays:
+  x86_64 torch 2.13.0+cpu AVX2: -1203.57205189178

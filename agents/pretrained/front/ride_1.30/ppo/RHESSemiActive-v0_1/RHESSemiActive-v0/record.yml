@@ -6,3 +6,5 @@ env_kwargs:
 episode_reward: -1214.6538272575367
 mean_power_w: 13.055236385158603
 rms_body_accel_mps2: 1.0312520741119762
+replays:
+  x86_64 torch 2.13.0+cpu AVX2: -1214.506975108394

@@ -6,3 +6,5 @@ env_kwargs:
 episode_reward: -1160.5078374419008
 mean_power_w: 16.262527696269316
 rms_body_accel_mps2: 1.0369818233691872
+replays:
+  x86_64 torch 2.13.0+cpu AVX2: -1160.4607826686888
