@@ -128,7 +128,7 @@ def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
     """run_episodes plays a controller's roads (of every class) together on the batched env: a baseline's
     records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-6
     (the same 1 ms step cuts; the times are summed differently: 3.8e-7 measured on an AMD EPYC, AVX2, under
-    1e-7 where the test was written, an AVX-512 host); an SB3 policy's batched forward pass moves
+    1e-7 on the host the test was written on); an SB3 policy's batched forward pass moves
     its figures by a few 1e-6 at most; the records come back in the given order."""
     from agents.controllers import ControllerSpec
     from agents.harness import Episode, batches, env_kwargs, run_batch, run_episode, run_episodes
