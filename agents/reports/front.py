@@ -109,12 +109,14 @@ def paired_interval(a_unit: dict, b_unit: dict, rng) -> tuple[float, float, floa
     b = np.array([v["power"] for v in b_unit["seeds"].values()], float)
     diff = a.mean(0) - b.mean(0)
     n = diff.size
-    stats = np.empty(BOOTSTRAP)
-    for k in range(BOOTSTRAP):
-        sa = a[rng.integers(0, a.shape[0], a.shape[0])]
-        sb = b[rng.integers(0, b.shape[0], b.shape[0])]
-        roads = rng.integers(0, n, n)
-        stats[k] = float((sa.mean(0) - sb.mean(0))[roads].mean())
+
+    def resampled_mean(x):  # each bootstrap draw's mean over resampled seeds: (BOOTSTRAP, roads)
+        draws = rng.integers(0, x.shape[0], (BOOTSTRAP, x.shape[0]))
+        weights = np.stack([np.bincount(d, minlength=x.shape[0]) for d in draws]) / x.shape[0]
+        return weights @ x
+
+    d = resampled_mean(a) - resampled_mean(b)
+    stats = np.take_along_axis(d, rng.integers(0, n, (BOOTSTRAP, n)), axis=1).mean(1)  # ... and resampled roads
     lo, hi = np.percentile(stats, [2.5, 97.5])
     return float(diff.mean()), float(lo), float(hi)
 
