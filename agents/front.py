@@ -233,9 +233,10 @@ class _Conditioned:
     def __init__(self, ctrl, weight):
         self.ctrl, self.feature = ctrl, condition_feature(weight)
 
-    def predict(self, obs, **kw):
+    def predict(self, obs, **kw):  # one observation or a batch: the weight's feature after each one's entries
         obs = np.asarray(obs, dtype=np.float32)
-        return self.ctrl.predict(np.append(obs, np.float32(self.feature)), **kw)
+        feature = np.full(obs.shape[:-1] + (1,), self.feature, dtype=np.float32)
+        return self.ctrl.predict(np.concatenate([obs, feature], axis=-1), **kw)
 
 
 def WeightConditioned(venv, w_env: float, seed: int):  # noqa: N802 (a class built lazily: SB3 imported here)

@@ -269,6 +269,19 @@ def run_batch(eps: list[Episode], threads: int | None = 1) -> list[EpisodeRecord
     ctrl = _CONTROLLERS.get(key)
     if ctrl is None:
         ctrl = _CONTROLLERS[key] = build(e0.controller, venv.proto)
+    recs, episodes, actions, steps = play_batch(venv, ctrl, eps, keep_actions=e0.wk)
+    if e0.wk:
+        wk, rms = _replay_batch(venv.proto, episodes, actions, steps, passive)
+        for i, rec in enumerate(recs):
+            rec.wk_rms_body_accel_mps2, rec.replay_rms_body_accel_mps2 = float(wk[i]), float(rms[i])
+    return recs
+
+
+def play_batch(venv, ctrl, eps: list[Episode], keep_actions: bool = False):
+    """Deterministic episodes of ``ctrl`` (anything with SB3's ``predict`` on a batch of observations) on
+    ``venv`` (``rhes_gym.vector``'s env with one car per episode), car i on ``eps[i]``'s road: each car's record
+    over its first episode, the episodes as the cars drew them (speed, road), the actions (steps x cars x
+    action entries, if ``keep_actions``) and each car's number of scored steps."""
     obs = _reset_roads(venv, eps)
     episodes = list(venv._episodes)  # each car's first episode (an ended car starts another, not scored)
     sums = _BatchSums(len(eps))
@@ -277,16 +290,12 @@ def run_batch(eps: list[Episode], threads: int | None = 1) -> list[EpisodeRecord
         action, _ = ctrl.predict(obs, episode_start=start, deterministic=True)
         start[:] = False
         action = np.asarray(action, dtype=np.float64).reshape(len(eps), -1)
-        if e0.wk:
+        if keep_actions:
             actions.append(action)
         obs, reward, term, trunc, info = venv.step(action)
         sums.add(reward, term, trunc, info)
     recs = [sums.record(i, e, episodes[i].speed) for i, e in enumerate(eps)]
-    if e0.wk:
-        wk, rms = _replay_batch(venv.proto, episodes, np.array(actions), sums.steps, passive)
-        for i, rec in enumerate(recs):
-            rec.wk_rms_body_accel_mps2, rec.replay_rms_body_accel_mps2 = float(wk[i]), float(rms[i])
-    return recs
+    return recs, episodes, np.array(actions), sums.steps
 
 
 def _reset_roads(venv, eps: list[Episode]) -> np.ndarray:

@@ -161,14 +161,52 @@ class _Normalised:
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
 
 
-def evaluate_on_roads(model, norm, env, roads, wrap=None) -> dict:
+class _Composed:
+    """A controller whose action passes the action wrappers' compositions (``env_wrapper``'s ``controller``
+    forms, innermost first), each given the raw observation, as the wrapped env would apply them."""
+
+    def __init__(self, ctrl, composes):
+        self.ctrl, self.composes = ctrl, composes
+
+    def predict(self, obs, **kw):
+        action, state = self.ctrl.predict(obs, **kw)
+        raw = np.asarray(obs, dtype=np.float32)
+        for compose in reversed(self.composes):
+            action = compose(raw, action)
+        return action, state
+
+
+def batched_eval_env(env_id: str, env_kwargs: dict, wrappers, n: int):
+    """The periodic evaluation's batched env, one car per road, with the compositions of the action
+    wrappers; None where the roads are played one by one on the single env instead (the reference solver, a
+    render mode, a wrapper with no ``controller`` form). Car i is bitwise the single env of its seed."""
+    if env_kwargs.get("solver", "fast") != "fast" or env_kwargs.get("render_mode") is not None:
+        return None
+    if not all(hasattr(cls, "controller") for cls, _ in wrappers):
+        return None
+    import gymnasium as gym
+
+    venv = gym.make_vec(env_id, num_envs=n, vectorization_mode="vector_entry_point", **env_kwargs).unwrapped
+    return venv, [cls.controller(venv.proto, **kw).compose for cls, kw in wrappers]
+
+
+def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
     """Deterministic episodes of ``model`` on fixed roads: mean reward, power [W], RMS accel [m/s^2], ride
-    over the passive damper's; ``wrap(ctrl)`` may wrap the controller (a study's ``TrainingHooks.controller``)."""
-    from .harness import play
+    over the passive damper's; ``wrap(ctrl)`` may wrap the controller (a study's ``TrainingHooks.controller``).
+    With ``batched`` (``batched_eval_env``'s) the roads are played together, one car each, instead of one by
+    one on ``env``: the same episodes, the policy's forward pass on a batch (its figures may move in the last
+    bits) and faster (8 roads of classes A-D and mixed, a 64 x 64 SAC policy on the residual wrapper: 2.0 s
+    against 7.9 s, measured on 2026-12-17 on the 2-core machine)."""
+    from .harness import Episode, play, play_batch
 
     ctrl = _Normalised(model, norm)
     ctrl = wrap(ctrl) if wrap is not None else ctrl
-    recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
+    if batched is not None:
+        venv, composes = batched
+        eps = [Episode(env.spec.id if env.spec else "", None, road_class, None, seed) for road_class, seed in roads]
+        recs = play_batch(venv, _Composed(ctrl, composes), eps)[0]
+    else:
+        recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
     rewards = [r.reward for r in recs]
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
             "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
@@ -207,7 +245,7 @@ class TrainingHooks:
         return ctrl
 
 
-def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None, hooks=None):
+def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None, hooks=None, batched=None):
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
 
@@ -243,7 +281,7 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 
         def _evaluate(self):
             norm = self.model.get_vec_normalize_env()
-            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None)
+            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched)
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
             res["score"] = float(hooks.score(res)) if hooks is not None else res["mean_reward"]
@@ -328,7 +366,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     _write_yaml(params_dir / "args.yml", args)
     _write_yaml(params_dir / "config.yml", zoo_hyperparams(hp))
     _write_yaml(params_dir / "run.yml", config)
-    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes, hooks)
+    batched = batched_eval_env(env_id, env_kwargs, wrappers, len(roads))
+    cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes, hooks, batched)
     extra_cbs = list(hooks.callbacks(run_dir))
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
@@ -345,6 +384,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     _write_yaml(params_dir / "run.yml", config)
     venv.close()
     eval_env.close()
+    if batched is not None:
+        batched[0].close()
     return run_dir
 
 

@@ -116,3 +116,40 @@ def test_train_trains_inside_the_wrapper_and_the_harness_plays_it_as_the_zoo_doe
     with pytest.raises(ValueError, match="env_wrapper = 'no.such.Wrapper'"):
         train(ENV_ID, "sac", 300, 3, 2, tmp_path / "bad", {}, {"env_wrapper": "no.such.Wrapper"}, progress=False)
     assert not (tmp_path / "bad").exists()  # refused before anything was written
+
+
+@pytest.mark.parametrize("residual", [False, True])
+def test_the_periodic_evaluation_plays_its_roads_together_as_one_by_one(residual):
+    """train()'s periodic evaluation plays its roads as cars of one batched env (the action wrappers composed
+    into the controller): the figures of the one-by-one play on the wrapped single env, to the batched
+    forward pass's last bits, over roads of several classes (a partial reset)."""
+    from stable_baselines3 import SAC
+
+    from agents.residual import ResidualRule
+    from agents.training import batched_eval_env, eval_roads, evaluate_on_roads, wrap_env
+
+    wrappers = [(ResidualRule, {"rule": "SkyhookRule", "scale": 1.0})] if residual else []
+    kw = {"opening_exponent": 3.0, "episode_length": 40.0}
+    env = wrap_env(gym.make(ENV_ID, **kw), wrappers)
+    model = SAC("MlpPolicy", env, seed=4, device="cpu", policy_kwargs={"net_arch": [16]})  # untrained: any policy
+    roads = eval_roads(env, 3, ["C", "mixed"])
+    batched = batched_eval_env(ENV_ID, kw, wrappers, len(roads))
+    one = evaluate_on_roads(model, None, env, roads)
+    together = evaluate_on_roads(model, None, env, roads, batched=batched)
+    assert together == pytest.approx(one, rel=1e-5)
+    assert one["mean_power_w"] > 0.0 and np.isfinite(one["mean_reward"])
+    assert batched_eval_env(ENV_ID, {**kw, "solver": "reference"}, wrappers, 3) is None  # one by one there
+
+
+def test_the_conditioned_controller_appends_its_feature_to_each_row_of_a_batch():
+    from agents.front import _Conditioned, condition_feature
+
+    class Echo:
+        def predict(self, obs, **kw):
+            return obs, None
+
+    ctrl = _Conditioned(Echo(), 0.3)
+    batch = np.arange(6, dtype=np.float32).reshape(2, 3)
+    out, _ = ctrl.predict(batch)
+    assert out.shape == (2, 4) and np.all(out[:, -1] == np.float32(condition_feature(0.3)))
+    assert np.array_equal(ctrl.predict(batch[1])[0], out[1])  # one observation: the same row
