@@ -35,7 +35,8 @@ PRETRAINED = Path(__file__).resolve().parent / "pretrained"
 # summed in another order on another instruction set (AVX2, AVX-512), the actions move by float32 ulps and the
 # switching valves amplify that. Measured on 2026-12-17: the 50 shipped records, made on an earlier host whose CPU
 # they did not name, replayed on an AMD EPYC (AVX2) at relative differences 2e-8 to 5.1e-3 (median 2.8e-6); the
-# simulator itself replays bitwise there (a fixed setting's 20 held-out class C roads: the recorded mean power to the last digit).
+# simulator itself replays bitwise there (a fixed setting's 20 held-out class C roads: the recorded mean power to
+# the last digit).
 CROSS_HOST_REL = 2e-2  # [-] the replay tolerance on a host the record was not made on (4 times that maximum)
 
 
