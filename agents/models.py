@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .controllers import ALGOS, ControllerSpec
+from .training import compose_actions
 
 PRETRAINED = Path(__file__).resolve().parent / "pretrained"
 # A policy's recorded episode replays bitwise only where torch picks the same CPU kernels: its matrix products are
@@ -223,8 +224,6 @@ class SB3Controller:
         if self._norm is not None:
             obs = self._norm.normalize_obs(obs)
         action, state = self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
-        for compose in reversed(self._compose):
-            action = compose(raw, action)
-        return action, state
+        return compose_actions(self._compose, raw, action), state
 
 

@@ -161,19 +161,24 @@ class _Normalised:
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
 
 
+def compose_actions(composes, raw, action):
+    """``action`` through the action wrappers' compositions (``env_wrapper``'s ``controller`` forms, innermost
+    first; the agent's action passes the outermost first), each given the raw observation ``raw``, as the
+    wrapped env would apply them."""
+    for compose in reversed(composes):
+        action = compose(raw, action)
+    return action
+
+
 class _Composed:
-    """A controller whose action passes the action wrappers' compositions (``env_wrapper``'s ``controller``
-    forms, innermost first), each given the raw observation, as the wrapped env would apply them."""
+    """A controller whose action passes the action wrappers' compositions (``compose_actions``)."""
 
     def __init__(self, ctrl, composes):
         self.ctrl, self.composes = ctrl, composes
 
     def predict(self, obs, **kw):
         action, state = self.ctrl.predict(obs, **kw)
-        raw = np.asarray(obs, dtype=np.float32)
-        for compose in reversed(self.composes):
-            action = compose(raw, action)
-        return action, state
+        return compose_actions(self.composes, np.asarray(obs, dtype=np.float32), action), state
 
 
 def batched_eval_env(env_id: str, env_kwargs: dict, wrappers, n: int):
