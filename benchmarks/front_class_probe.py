@@ -17,6 +17,7 @@ Two trainings run side by side, one core each; a trained run folder is reused. A
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import multiprocessing
 import os
@@ -86,24 +87,35 @@ def train_probe(classes: list[str], limit: float, seed: int, timesteps: int, out
     return str(run / "best_model.zip"), float(wall)  # the training's own wall time (a reused run's too)
 
 
-def score(path: str, limit: float) -> dict:
-    """The policy and its base on the front's held-out roads of classes C, D and mixed: power, ride, paired."""
-    from agents.controllers import ControllerSpec
+@functools.lru_cache(maxsize=None)
+def held_out(spec, road_class: str) -> tuple:
+    """``spec``'s records on the front's held-out roads of ``road_class`` (each controller played once: the
+    passive damper without the front's bypass curve, every other controller with it)."""
     from agents.front import ENV_ID, FRONT_ENV_KWARGS, SEED_BASE
     from agents.harness import HELD_OUT_SEED, Episode, env_kwargs, run_episodes
 
-    kw = env_kwargs(**FRONT_ENV_KWARGS)
-    specs = {"policy": (ControllerSpec.sb3(path, "sac"), kw), "base": (_base_spec(limit), kw),
-             "passive": (ControllerSpec.passive(), ())}
-    out = {}
-    for c, n in SCORED.items():
-        seeds = [HELD_OUT_SEED + SEED_BASE + k for k in range(n)]
-        recs = {k: run_episodes([Episode(ENV_ID, s, c, 10.0, sd, e) for sd in seeds], 2, False)
-                for k, (s, e) in specs.items()}
-        pa = np.mean([r.rms_body_accel_mps2 for r in recs["passive"]])
-        row = {k: {"power_w": float(np.mean([r.mean_power_w for r in recs[k]])),
-                   "ride": float(np.mean([r.rms_body_accel_mps2 for r in recs[k]]) / pa)} for k in ("policy", "base")}
-        d = np.array([a.mean_power_w - b.mean_power_w for a, b in zip(recs["policy"], recs["base"])])
+    kw = () if spec.family == "passive" else env_kwargs(**FRONT_ENV_KWARGS)
+    seeds = [HELD_OUT_SEED + SEED_BASE + k for k in range(SCORED[road_class])]
+    return tuple(run_episodes([Episode(ENV_ID, spec, road_class, 10.0, sd, kw) for sd in seeds], 2, False))
+
+
+def _power_ride(spec, road_class: str) -> dict:
+    """Mean power [W] and ride (mean RMS body acceleration over the passive damper's) on the held-out roads."""
+    from agents.controllers import ControllerSpec
+
+    recs, passive = held_out(spec, road_class), held_out(ControllerSpec.passive(), road_class)
+    accel = np.mean([r.rms_body_accel_mps2 for r in recs]) / np.mean([r.rms_body_accel_mps2 for r in passive])
+    return {"power_w": float(np.mean([r.mean_power_w for r in recs])), "ride": float(accel)}
+
+
+def score(path: str, limit: float) -> dict:
+    """The policy and its base on the front's held-out roads of classes C, D and mixed: power, ride, paired."""
+    from agents.controllers import ControllerSpec
+
+    policy, base, out = ControllerSpec.sb3(path, "sac"), _base_spec(limit), {}
+    for c in SCORED:
+        row = {"policy": _power_ride(policy, c), "base": _power_ride(base, c)}
+        d = np.array([a.mean_power_w - b.mean_power_w for a, b in zip(held_out(policy, c), held_out(base, c))])
         row["policy_minus_base_w"] = float(d.mean())
         row["ci95_w"] = float(1.96 * d.std(ddof=1) / np.sqrt(d.size))
         out[c] = row
@@ -113,21 +125,9 @@ def score(path: str, limit: float) -> dict:
 def fixed_line(loads) -> dict:
     """Fixed loads with the bypass closed on the same held-out roads: power [W] and ride per class."""
     from agents.controllers import ControllerSpec
-    from agents.front import ENV_ID, FRONT_ENV_KWARGS, SEED_BASE
-    from agents.harness import HELD_OUT_SEED, Episode, env_kwargs, run_episodes
 
-    kw, out = env_kwargs(**FRONT_ENV_KWARGS), {}
-    for c, n in SCORED.items():
-        seeds = [HELD_OUT_SEED + SEED_BASE + k for k in range(n)]
-        pa = np.mean([r.rms_body_accel_mps2 for r in
-                      run_episodes([Episode(ENV_ID, ControllerSpec.passive(), c, 10.0, sd) for sd in seeds], 2, False)])
-        out[c] = {}
-        for load in loads:
-            recs = run_episodes([Episode(ENV_ID, ControllerSpec.fixed(load=load, bypass=0.0), c, 10.0, sd, kw)
-                                 for sd in seeds], 2, False)
-            out[c][f"{load:g} ohm"] = {"power_w": float(np.mean([r.mean_power_w for r in recs])),
-                                        "ride": float(np.mean([r.rms_body_accel_mps2 for r in recs]) / pa)}
-    return out
+    return {c: {f"{load:g} ohm": _power_ride(ControllerSpec.fixed(load=load, bypass=0.0), c) for load in loads}
+            for c in SCORED}
 
 
 def main(argv=None) -> int:
