@@ -428,6 +428,57 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
     return "\n".join(lines) + "\n"
 
 
+def preview_section(paths) -> list[str]:
+    """The section on ``benchmarks/preview_search.py``'s clairvoyant search: one part per JSON it wrote (the
+    longest horizon first), nothing when there is none (a run into another folder, such as the tiny one)."""
+    runs = sorted((json.loads(Path(p).read_text()) for p in paths), key=lambda d: -d["horizon_steps"])
+    if not runs:
+        return []
+    lines = ["", "## A clairvoyant reference: a search that knows the road", "",
+             "`benchmarks/preview_search.py`: at every 10 ms step the car's whole state is copied into one car of a "
+             "batched env per candidate; each candidate plays its first step at one setting and the rest of its "
+             "horizon under a base rule, on the true road, and the first step of the candidate with the most "
+             "`dt * sum(P_k - lam a_k^2)` is applied (`lam` is the Lagrange multiplier of an episode-level ride "
+             "limit: each value gives one point). It sees the road and the model perfectly, which no causal "
+             "controller can, but tries a few settings over a short horizon: an achievable point of the hardware, "
+             "**not a bound** on what any controller could harvest, and its figures depend on the horizon (both "
+             "measured below). Its episodes are real env episodes (`tests/test_preview.py` replays the applied "
+             "actions through `gym.make` to 1e-12). *Drawn from the stores*: the energy the accumulator gas, the "
+             "shaft and the inductor held at the start less at the end, over the episode's duration; every "
+             "controller of the study empties the accumulator's charge at rest in the first seconds."]
+    for d in runs:
+        settings = sorted({(c[0], c[1]) for c in d["candidates"]})
+        bases = ", ".join(sorted({c[2] for c in d["candidates"]}))
+        some = next(iter(d["classes"].values()))
+        lines += ["", f"**Horizon {d['horizon_steps']} steps ({d['horizon_steps'] * 10} ms)**: `{d['command']}`; "
+                  f"{len(settings)} first-step settings (loads "
+                  f"{', '.join(f'{v:g}' for v in sorted({s[0] for s in settings}))} ohm, bypass openings "
+                  f"{', '.join(f'{v:g}' for v in sorted({s[1] for s in settings}))}), base rule {bases} (on/off skyhook "
+                  f"on the bypass, hard/soft openings) at {d['base_load_ohm']:g} ohm in both states, internal energy credited at {d.get('credit', 0):g} per J; the first "
+                  f"{len(some['road_seeds'])} held-out roads of the study.", "",
+                  "| class | lam | power [W] | ride | share of the road's input [%] | drawn from the stores [W] |",
+                  "|---|---|---|---|---|---|"]
+        for cls, c in d["classes"].items():
+            for pt in c["points"]:
+                lines.append(f"| {cls} | {pt['lam']:g} | {pt['mean_power_w']:.2f} ± {pt['ci95_power_w']:.2f} | "
+                             f"{pt['accel_vs_passive']:.3f} | {100 * pt['harvest_share']:.1f} | "
+                             f"{np.mean(pt['internal_drawdown_w_by_road']):+.2f} |")
+        lines += ["", "At ride 1.0 against each family's best on the same roads (picked on these roads, which flatters "
+                  "the families; paired road by road, mean difference ± 95 % half-width over roads; for an RL unit "
+                  "the road-by-road mean of its seeds, so the interval covers roads, not seeds):", ""]
+        for cls, c in d["classes"].items():
+            for r in c["comparisons"]:
+                if "diff_w" not in r:
+                    lines.append(f"- class {cls}: {r['text']}")
+                    continue
+                lines.append(f"- class {cls}, {r['family']}: the search (lam {r['preview_lam']:g}: "
+                             f"{r['preview_power_w']:.2f} W at ride {r['preview_ride']:.3f}) against {r['unit']} "
+                             f"({r['power_w']:.2f} W at {r['ride']:.3f}"
+                             + (f", mean of {r['seeds']} seeds" if r.get("seeds", 1) > 1 else "")
+                             + f"): {r['diff_w']:+.2f} ± {r['ci95_diff_w']:.2f} W")
+    return lines
+
+
 def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict,
                  report: Path | None = None) -> list[Path]:
     """Write ``records.json``, ``trials.json`` and the figure into ``out``, the markdown to ``report`` (default
@@ -464,6 +515,7 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
     (out / "trials.json").write_text(json.dumps({"trials": trials, "sets": sets, "equal_ride": rows}, indent=1))
     md = Path(report) if report is not None else out / "FRONT.md"
     md.parent.mkdir(parents=True, exist_ok=True)
-    md.write_text(markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes,
-                           test_units))
+    text = markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes,
+                    test_units)
+    md.write_text(text + "".join(line + "\n" for line in preview_section(sorted(out.glob("preview_search*.json")))))
     return [md, fig, out / "records.json", out / "trials.json"]
