@@ -54,7 +54,8 @@ ROW_ARRAYS = ("X", "Q", "LQ", "L0", "CMD", "LAST", "US", "SC", "ST", "ES", "OBS"
 
 
 class PreviewController:
-    """The receding-horizon search over held settings, on the cars of one batched env (one per candidate)."""
+    """The receding-horizon search, on the cars of one batched env: one car per candidate (a first-step
+    setting, then a base rule or the setting held for the rest of the horizon)."""
 
     def __init__(self, settings: list[tuple[float, float]], bases: list[str], horizon: int, threads: int,
                  base_load: float = 200.0):
@@ -118,15 +119,18 @@ class PreviewController:
             e[k] = out[M.S_GAS] + out[M.S_SHAFT] + out[M.S_INDUCTOR]
         return e
 
-    def play(self, road_class: str, seed: int, lam: float, speed: float = 10.0, credit: float = 1.0) -> dict:
+    def play(self, road_class: str, seed: int, lam: float, speed: float = 10.0, credit: float = 0.0) -> dict:
         """One episode on the road of (class, seed) at ``speed`` [m/s]: per-step power [W], RMS body
         acceleration [m/s^2], road input power [W], the index of the candidate applied and its action (the
         episode is a plain env's: these actions replayed from ``reset(seed)`` give it again), and the RHES's
         internal energy [J] at the start and the end. Each rollout's score is its energy
         ``dt * sum(P_k - lam a_k^2)`` plus ``credit`` times the change of the internal energy over the horizon:
-        without it the short horizon rewards draining the accumulator and the shaft (power now, paid for later)."""
+        without it a short horizon can reward draining the accumulator and the shaft (power now, paid for
+        later). A rollout that ends the episode early (an impact, a solver failure) is never chosen."""
         from rhes_gym import engine as E
 
+        if not (math.isfinite(lam) and lam >= 0.0):
+            raise ValueError(f"lam = {lam!r} must be finite and >= 0 [W s^4/m^2] (the ride multiplier)")
         if not (math.isfinite(credit) and 0.0 <= credit <= 1.0):
             raise ValueError(f"credit = {credit!r} must be in [0, 1] (the value of 1 J stored inside the RHES)")
         n = len(self.candidates)
@@ -156,6 +160,10 @@ class PreviewController:
                 score += credit * (self.internal_energy(every) - e0)
             if not np.isfinite(score).all():
                 raise FloatingPointError(f"non-finite score on road {road_class} {seed} at step {len(power)}")
+            score[cars.INFO[:, E.I_CODE] != E.T_NONE] = -np.inf  # a rollout that ended the episode early
+            if not np.isfinite(score).any():
+                raise RuntimeError(f"every candidate's rollout ended the episode on road {road_class} {seed} at "
+                                   f"step {len(power)}")
             j = int(np.argmax(score))
             row = first["INFO"][j]
             if row[E.I_CODE] != E.T_NONE:
@@ -252,6 +260,8 @@ def main(argv=None) -> int:
     ap.add_argument("--check", action="store_true", help="first replay a fixed setting against its record")
     ap.add_argument("--json", type=Path, default=None, help="write the results here")
     args = ap.parse_args(argv)
+    if args.roads < 1:
+        ap.error(f"--roads = {args.roads}: give at least 1 held-out road a class")
     if not RECORDS.exists():
         ap.error(f"{RECORDS} is missing: the roads and the comparisons come from the front study's records")
     records = json.loads(RECORDS.read_text())

@@ -52,11 +52,12 @@ def _replay(seed, actions):
     return np.array(power), np.array(acc)
 
 
-def test_a_searched_episode_is_the_plain_envs_episode_of_the_actions_it_applied():
+@pytest.mark.parametrize("credit", [0.0, 1.0])
+def test_a_searched_episode_is_the_plain_envs_episode_of_the_actions_it_applied(credit):
     seed = 1_050_000
     ctrl = pb.PreviewController([(50.0, 0.0), (200.0, 1.0), (500.0, 0.02)], ["sky:0.25/1", "hold"], 4, 1)
     _short(ctrl)
-    ep = ctrl.play("C", seed, lam=3.0)
+    ep = ctrl.play("C", seed, lam=3.0, credit=credit)
     assert ep["power"].size == STEPS
     used = set(ep["chosen"].tolist())
     assert len(used) > 1, "the search never switched: the test would not see a state copy go wrong"
@@ -81,10 +82,12 @@ def test_a_bad_base_names_itself_and_the_valid_forms(text):
         pb.parse_base(text)
 
 
-def test_the_internal_energy_credit_is_checked_before_the_episode_starts():
+def test_the_multiplier_and_the_credit_are_checked_before_the_episode_starts():
     ctrl = pb.PreviewController([(200.0, 0.1)], ["hold"], 1, 1)
     with pytest.raises(ValueError, match=r"credit = 2.0 must be in \[0, 1\]"):
         ctrl.play("C", 1_050_000, lam=1.0, credit=2.0)
+    with pytest.raises(ValueError, match=r"lam = -1.0 must be finite and >= 0"):
+        ctrl.play("C", 1_050_000, lam=-1.0)
 
 
 def _run_json(horizon, lam, power, ride):
