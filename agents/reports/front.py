@@ -444,8 +444,9 @@ def preview_section(paths) -> list[str]:
              "**not a bound** on what any controller could harvest, and its figures depend on the horizon (both "
              "measured below). Its episodes are real env episodes (`tests/test_preview.py` replays the applied "
              "actions through `gym.make` to 1e-12). *Drawn from the stores*: the energy the accumulator gas, the "
-             "shaft and the inductor held at the start less at the end, over the episode's duration; every "
-             "controller of the study empties the accumulator's charge at rest in the first seconds."]
+             "shaft and the inductor held at the start less at the end, over the episode's duration (the skyhook "
+             "rule, fixed 200 ohm with the bypass closed and residual PPO at limit 1.0, measured on 10 of these "
+             "roads, lose 1.9-2.5 W so: the accumulator's charge at rest empties in the first seconds)."]
     for d in runs:
         settings = sorted({(c[0], c[1]) for c in d["candidates"]})
         bases = ", ".join(sorted({c[2] for c in d["candidates"]}))
@@ -453,8 +454,9 @@ def preview_section(paths) -> list[str]:
         lines += ["", f"**Horizon {d['horizon_steps']} steps ({d['horizon_steps'] * 10} ms)**: `{d['command']}`; "
                   f"{len(settings)} first-step settings (loads "
                   f"{', '.join(f'{v:g}' for v in sorted({s[0] for s in settings}))} ohm, bypass openings "
-                  f"{', '.join(f'{v:g}' for v in sorted({s[1] for s in settings}))}), base rule {bases} (on/off skyhook "
-                  f"on the bypass, hard/soft openings) at {d['base_load_ohm']:g} ohm in both states, internal energy credited at {d.get('credit', 0):g} per J; the first "
+                  f"{', '.join(f'{v:g}' for v in sorted({s[1] for s in settings}))}), base rule {bases} "
+                  f"(on/off skyhook on the bypass, hard/soft openings) at {d['base_load_ohm']:g} ohm in both "
+                  f"states, internal energy credited at {d.get('credit', 0):g} per J; the first "
                   f"{len(some['road_seeds'])} held-out roads of the study.", "",
                   "| class | lam | power [W] | ride | share of the road's input [%] | drawn from the stores [W] |",
                   "|---|---|---|---|---|---|"]
