@@ -48,6 +48,8 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from agents.stats import ci95, paired  # noqa: E402
+
 ENV_ID = "RHESSemiActive-v0"
 RECORDS = ROOT / "docs" / "front" / "records.json"
 ROW_ARRAYS = ("X", "Q", "LQ", "L0", "CMD", "LAST", "US", "SC", "ST", "ES", "OBS", "INFO")
@@ -107,15 +109,16 @@ class PreviewController:
         for name, row in rows.items():
             getattr(cars, name)[:] = row
 
-    def internal_energy(self, cars_idx: np.ndarray) -> np.ndarray:
-        """The energy [J] held inside the RHES (accumulator gas, shaft, inductor: model.stored_energy) of the
-        given cars: what a controller can turn into power later without the road."""
+    def internal_energy(self, x: np.ndarray) -> np.ndarray:
+        """The energy [J] held inside the RHES (accumulator gas, shaft, inductor: model.stored_energy) of each
+        state row of ``x``: what a controller can turn into power later without the road."""
         from rhes_gym import model as M
 
-        cars, out = self.env.cars, self._stored
-        e = np.empty(cars_idx.size)
-        for k, i in enumerate(cars_idx):
-            M.stored_energy(cars.X[i], 0.0, cars.P[i], out)
+        p, out = self.env.cars.P[0], self._stored  # every car has the one env's parameters
+        x = np.atleast_2d(x)
+        e = np.empty(x.shape[0])
+        for k in range(x.shape[0]):
+            M.stored_energy(x[k], 0.0, p, out)
             e[k] = out[M.S_GAS] + out[M.S_SHAFT] + out[M.S_INDUCTOR]
         return e
 
@@ -140,10 +143,10 @@ class PreviewController:
         power, acc, road, chosen = [], [], [], []
         state = self._rows(0)
         dt = self.env.proto.dt
-        e_start = float(self.internal_energy(every[:1])[0])
+        e_start = float(self.internal_energy(state["X"])[0])
         while True:
             self._broadcast(state)
-            e0 = float(self.internal_energy(every[:1])[0]) if credit else 0.0
+            e0 = float(self.internal_energy(state["X"])[0]) if credit else 0.0
             cars.step(every, self.actions)
             first = {name: getattr(cars, name).copy() for name in ROW_ARRAYS}
             score = cars.INFO[:, E.I_POWER] - lam * cars.INFO[:, E.I_ACC_RMS] ** 2
@@ -157,7 +160,7 @@ class PreviewController:
                 alive[live] = cars.SC[live, E.SC_DONE] == 0.0
             score *= dt
             if credit:
-                score += credit * (self.internal_energy(every) - e0)
+                score += credit * (self.internal_energy(cars.X) - e0)
             if not np.isfinite(score).all():
                 raise FloatingPointError(f"non-finite score on road {road_class} {seed} at step {len(power)}")
             score[cars.INFO[:, E.I_CODE] != E.T_NONE] = -np.inf  # a rollout that ended the episode early
@@ -177,8 +180,7 @@ class PreviewController:
             if row[E.I_TRUNC] > 0.0:
                 break
         chosen = np.array(chosen, dtype=np.int64)
-        self._broadcast(state)
-        e_end = float(self.internal_energy(every[:1])[0])
+        e_end = float(self.internal_energy(state["X"])[0])
         return {"power": np.array(power), "acc": np.array(acc), "road": np.array(road), "chosen": chosen,
                 "actions": self.actions[chosen], "internal_energy_j": (e_start, e_end)}
 
@@ -199,11 +201,6 @@ def episode_figures(ep: dict) -> tuple[float, float, float]:
     """Mean power [W], RMS body acceleration [m/s^2] (the harness's: root of the mean of the steps' squared
     RMS values) and mean road input power [W] of one played episode."""
     return float(ep["power"].mean()), math.sqrt(float((ep["acc"] ** 2).mean())), float(ep["road"].mean())
-
-
-def ci95(values) -> float:
-    v = np.asarray(values, dtype=float)
-    return float(1.96 * v.std(ddof=1) / math.sqrt(v.size)) if v.size > 1 else float("nan")
 
 
 def held_out(records: list[dict], road_class: str) -> dict[str, dict]:
@@ -335,12 +332,12 @@ def compare(recs: dict[str, dict], points: list[dict], p_rms: np.ndarray, k: int
             rows.append({"family": fam, "text": f"{fam}: no point at ride <= {level:g}"})
             continue
         unit, power, ride, n_seeds = other
-        d = mine - power
+        d = paired(mine, power)
         rows.append({"family": fam, "unit": unit, "seeds": n_seeds, "power_w": float(power.mean()), "ride": ride,
                      "preview_lam": best["lam"], "preview_power_w": float(mine.mean()),
-                     "preview_ride": best["accel_vs_passive"], "diff_w": float(d.mean()), "ci95_diff_w": ci95(d),
+                     "preview_ride": best["accel_vs_passive"], "diff_w": d.mean, "ci95_diff_w": d.ci95,
                      "text": f"preview (lam {best['lam']:g}: {mine.mean():.2f} W at {best['accel_vs_passive']:.3f}) "
-                             f"- {unit} ({power.mean():.2f} W at {ride:.3f}): {d.mean():+.2f} +- {ci95(d):.2f} W"})
+                             f"- {unit} ({power.mean():.2f} W at {ride:.3f}): {d.mean:+.2f} +- {d.ci95:.2f} W"})
     return rows
 
 

@@ -68,12 +68,9 @@ def test_a_searched_episode_is_the_plain_envs_episode_of_the_actions_it_applied(
 
 def test_one_held_candidate_is_the_fixed_setting_of_the_front_records():
     records = json.loads((ROOT / "docs" / "front" / "records.json").read_text())
-    rec = pb.held_out(records, "C")["fixed load=200 bypass=0.1"]
-    seed = rec["road_seeds"][0]
-    ctrl = pb.PreviewController([(200.0, 0.1)], ["hold"], 1, 1)
-    power, rms, _ = pb.episode_figures(ctrl.play("C", seed, lam=0.0))
-    assert power == pytest.approx(rec["power_w_by_road"][0], rel=1e-12)
-    assert rms == pytest.approx(rec["rms_accel_by_road"][0], rel=1e-12)
+    recs = pb.held_out(records, "C")
+    seed = recs["fixed load=200 bypass=0.1"]["road_seeds"][0]
+    assert pb.check_machinery("C", seed, recs, 1) <= 1e-12  # the larger relative difference, power or ride
 
 
 @pytest.mark.parametrize("text", ["sky:0.25", "sky:2/1", "ground:0/1", "hold:0/1"])
