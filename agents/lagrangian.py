@@ -19,6 +19,9 @@ makes a policy timid).
 
 - ``RideConstraint``: an SB3 ``VecEnvWrapper`` that re-weights the env's reward with the current multiplier
   and updates it; it adds ``ride2`` (the step's ``(a/a_passive)^2``) and ``ride_lambda`` to every info.
+- ``ClassMultipliers``: one multiplier per road class (the step's ``road_class`` info), so the limit holds on
+  each class rather than on their pool; ``RideConstraint`` and ``RelabelledReplayBuffer`` take it in place of
+  a ``Multiplier`` (``benchmarks/front_per_class.py`` measures it).
 - ``RelabelledReplayBuffer``: for SAC, a replay buffer that stores each transition's reward without its
   comfort part and its ``ride2``, and re-weights them with the multiplier *at sampling time*, so old
   transitions do not carry stale weights.
@@ -69,6 +72,66 @@ class Multiplier:
             self._sum, self._n = 0.0, 0
 
 
+class ClassMultipliers:
+    """One ``Multiplier`` per road class: the ride limit holds on each class's steps, not on their pool.
+
+    A pooled limit over classes A-D is a limit on a mean in which class A weighs the most: the fixed front's
+    setting at 1.3 on classes C and D (200 ohm, bypass closed: 1.25-1.28 times passive on the study's held-out
+    roads) rides 1.82 times passive on class A and 1.53 on B, so its pooled ride over A-D is 1.48 and a pooled
+    multiplier softens the policy on every class. The study's ride levels are per class; so are these
+    multipliers. A step's class is its info's ``road_class`` (on a mixed road the segment's class, its ride
+    still over the whole road's passive pair)."""
+
+    def __init__(self, limit: float, classes="ABCD", **kwargs):
+        self.classes = tuple(classes)
+        if not self.classes or len(set(self.classes)) != len(self.classes):
+            raise ValueError(f"classes = {classes!r} must name each road class once")
+        self.by_class = {c: Multiplier(limit, **kwargs) for c in self.classes}
+        self.limit = self.by_class[self.classes[0]].limit
+
+    def code(self, road_classes) -> np.ndarray:
+        """Each step's class index (into ``classes``) from its ``road_class``."""
+        try:
+            return np.array([self.classes.index(c) for c in road_classes], dtype=np.int64)
+        except ValueError:
+            raise ValueError(f"a step's road_class is not one of this constraint's classes {self.classes}: "
+                             f"{sorted(set(road_classes) - set(self.classes))}") from None
+
+    def values(self, codes) -> np.ndarray:
+        """The multiplier of each step's class (``codes`` from ``code``)."""
+        table = np.array([self.by_class[c].value for c in self.classes])
+        return table[np.asarray(codes, dtype=np.int64)]
+
+    def observe(self, ride2: np.ndarray, codes) -> None:
+        codes = np.asarray(codes, dtype=np.int64)
+        for k, c in enumerate(self.classes):
+            sel = codes == k
+            if sel.any():
+                self.by_class[c].observe(np.asarray(ride2)[sel])
+
+    @property
+    def value(self) -> float:  # the largest: what a log of one figure shows
+        return max(m.value for m in self.by_class.values())
+
+    @property
+    def last_ride(self) -> float:  # the roughest class's last window
+        rides = [m.last_ride for m in self.by_class.values() if not math.isnan(m.last_ride)]
+        return max(rides) if rides else math.nan
+
+    @property
+    def history(self) -> list[tuple[int, str, float, float]]:
+        """(steps of that class seen, class, lambda, window ride), each class's updates in order."""
+        return [(s, c, v, r) for c, m in self.by_class.items() for s, v, r in m.history]
+
+
+def _lambdas(multiplier, infos) -> tuple[np.ndarray, np.ndarray | None]:
+    """Each car's multiplier for this step and its class codes (None for a pooled ``Multiplier``)."""
+    if isinstance(multiplier, ClassMultipliers):
+        codes = multiplier.code([i["road_class"] for i in infos])
+        return multiplier.values(codes), codes
+    return np.full(len(infos), multiplier.value), None
+
+
 def ride2_of(infos) -> np.ndarray:
     """Each car's step ride^2, ``(a_rms / a_passive)^2``, from SB3 infos (``rhes_gym.vector.as_sb3``'s keys)."""
     return np.array([(i["body_accel_rms_mps2"] / i["passive_accel_rms_mps2"]) ** 2 for i in infos])
@@ -89,12 +152,17 @@ class RideConstraint(VecEnvWrapper):
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
         ride2 = ride2_of(infos)
-        lam = self.multiplier.value
+        lam, codes = _lambdas(self.multiplier, infos)
         # the env's reward holds -w_env ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
         rewards = ((rewards + (self.w_env - lam) * ride2) / (1.0 + lam)).astype(np.float32)
-        for i, r2 in zip(infos, ride2):
-            i["ride2"], i["ride_lambda"] = float(r2), lam
-        self.multiplier.observe(ride2)
+        for k, (i, r2) in enumerate(zip(infos, ride2)):
+            i["ride2"], i["ride_lambda"] = float(r2), float(lam[k])
+            if codes is not None:
+                i["ride_class"] = int(codes[k])
+        if codes is None:
+            self.multiplier.observe(ride2)
+        else:
+            self.multiplier.observe(ride2, codes)
         return obs, rewards, dones, infos
 
 
@@ -109,11 +177,14 @@ class RelabelledReplayBuffer(ReplayBuffer):
             raise ValueError("RelabelledReplayBuffer needs multiplier= (the RideConstraint's Multiplier)")
         self.multiplier = multiplier
         self.ride2 = np.zeros((self.buffer_size, self.n_envs), dtype=np.float32)
+        self.ride_class = np.zeros((self.buffer_size, self.n_envs), dtype=np.int64)  # ClassMultipliers' codes
 
     def add(self, obs, next_obs, action, reward, done, infos) -> None:
         ride2 = np.array([i["ride2"] for i in infos], dtype=np.float32)
         lam = np.array([i["ride_lambda"] for i in infos], dtype=np.float32)
         self.ride2[self.pos] = ride2
+        if isinstance(self.multiplier, ClassMultipliers):
+            self.ride_class[self.pos] = [i["ride_class"] for i in infos]
         base = np.asarray(reward) * (1.0 + lam) + lam * ride2  # undo RideConstraint's weighting: the base
         super().add(obs, next_obs, action, base, done, infos)
 
@@ -123,7 +194,10 @@ class RelabelledReplayBuffer(ReplayBuffer):
             next_obs = self._normalize_obs(self.observations[(batch_inds + 1) % self.buffer_size, env_indices, :], env)
         else:
             next_obs = self._normalize_obs(self.next_observations[batch_inds, env_indices, :], env)
-        lam = self.multiplier.value
+        if isinstance(self.multiplier, ClassMultipliers):  # each transition's own class's multiplier, today's
+            lam = self.multiplier.values(self.ride_class[batch_inds, env_indices])
+        else:
+            lam = self.multiplier.value
         rewards = ((self.rewards[batch_inds, env_indices] - lam * self.ride2[batch_inds, env_indices])
                    / (1.0 + lam)).reshape(-1, 1)
         data = (
@@ -154,5 +228,6 @@ class MultiplierCallback(BaseCallback):
         if self.path is not None:
             with open(self.path, "w", newline="") as f:
                 w = csv.writer(f)
-                w.writerow(["timesteps", "lambda", "ride_vs_passive"])
+                per_class = isinstance(self.multiplier, ClassMultipliers)
+                w.writerow(["timesteps", *(["road_class"] if per_class else []), "lambda", "ride_vs_passive"])
                 w.writerows(self.multiplier.history)

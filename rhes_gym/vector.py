@@ -319,7 +319,8 @@ def make(num_envs: int = 1, **kwargs) -> RHESVectorEnv:
     return RHESVectorEnv(num_envs=num_envs, **kwargs)
 
 
-SB3_INFO_KEYS = ("power_w", "body_accel_rms_mps2", "road_power_w", "passive_accel_rms_mps2")
+# the step infos SB3 sees: what the training code reads (power, the ride constraint's ride and its class)
+SB3_INFO_KEYS = ("power_w", "body_accel_rms_mps2", "road_power_w", "passive_accel_rms_mps2", "road_class")
 
 
 def as_sb3(venv: RHESVectorEnv, info_keys=SB3_INFO_KEYS):
@@ -362,8 +363,8 @@ def _sb3_class(base):
 
         def step_wait(self):
             obs, rewards, term, trunc, infos = self.env.step(self._actions)
-            values = [infos[k] for k in self.info_keys]
-            out = [{k: float(v[i]) for k, v in zip(self.info_keys, values)} for i in range(self.num_envs)]
+            values = [infos[k] if infos[k].dtype == object else infos[k].tolist() for k in self.info_keys]
+            out = [{k: v[i] for k, v in zip(self.info_keys, values)} for i in range(self.num_envs)]
             done = term | trunc
             for i in np.flatnonzero(done):
                 d = out[i]
