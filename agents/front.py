@@ -8,6 +8,9 @@ observation), and residual policies whose action is a learned correction added t
 skyhook rule up to limit 1.1, the fixed front's setting at 1.2 and 1.3: ``agents.residual``); then drives every
 trained policy, a fine grid of fixed settings, the heuristic families and
 the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``agents/reports/front.py``).
+``Trial`` also describes the trials of ``benchmarks/front_per_class.py``: a residual policy with one multiplier
+per road class (``per_class``, ``ClassConstraintHooks``) or trained on one class from its fixed pick
+(``train_class``, ``CLASS_BASES``).
 
     pip install -e ".[ray]"
     python -m agents.front --ship agents/pretrained/front        # the full study (hours; resumable)
@@ -60,6 +63,21 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
                                                          "bypass": 0.05}},
                   1.3: {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": 200.0,
                                                          "bypass": 0.0}}}
+
+
+# A class-specialised residual policy (Trial.train_class) corrects the fixed front's pick of its class at its
+# limit on the study's selection roads (docs/FRONT.md, *Power at equal ride*): the cells where the study's
+# learned front is below the fixed front
+CLASS_BASES = {(c, lim): {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load,
+                                                           "bypass": bypass}}
+               for (c, lim), (load, bypass) in {("C", 1.3): (200.0, 0.0), ("D", 1.3): (200.0, 0.0),
+                                                ("mixed", 1.3): (200.0, 0.0), ("D", 1.1): (500.0, 0.25)}.items()}
+
+
+# ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
+# and drifts past it within the first 100,000 steps (class C at 1.3, checkpoints every 100 k: every one at rides
+# 1.326-1.361 on its 8 evaluation roads, 3 seeds), so only early checkpoints can be inside the limit
+CLASS_EVAL_FREQ = {"ppo": 20_000, "sac": 5_000}
 
 
 def residual_base(limit: float) -> dict:
@@ -122,10 +140,23 @@ class Trial:
     timesteps: int | None = None
     opening_exponent: float = FRONT_ENV_KWARGS["opening_exponent"]  # the env's bypass curve for this policy
     residual: bool = False  # the policy's action corrects a base controller's (residual_base)
+    per_class: bool = False  # the limit holds on each road class (agents.lagrangian.ClassMultipliers), not pooled
+    train_class: str | None = None  # trained (and its checkpoints chosen) on this road class alone; None: the study's
+
+    def __post_init__(self):
+        if self.train_class is not None and self.train_class not in CLASSES:
+            raise ValueError(f"train_class = {self.train_class!r} is not one of {', '.join(CLASSES)}")
+        if self.train_class is not None and (self.limit is None or not self.residual):
+            raise ValueError("train_class: only a residual policy at a ride limit trains on one class")
 
     @property
     def env_kwargs(self) -> dict:
         return {**FRONT_ENV_KWARGS, "opening_exponent": float(self.opening_exponent)}
+
+    @property
+    def train_env_kwargs(self) -> dict:
+        """The env it trains on: ``env_kwargs``, on one road class for a class-specialised trial."""
+        return self.env_kwargs if self.train_class is None else {**self.env_kwargs, "road_classes": self.train_class}
 
     @property
     def point(self) -> str:
@@ -140,6 +171,9 @@ class Trial:
         """What the trial adds to the algorithm's hyperparameter file (written to its config.yml)."""
         if not self.residual:
             return {}
+        if self.train_class is not None:  # from the fixed pick of its class (CLASS_BASES), checkpoints on its class
+            return {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
+                    "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
         return {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
 
     def run_dir(self, runs: Path) -> Path:
@@ -152,7 +186,8 @@ class Trial:
     @property
     def folder(self) -> str:
         """The point's folder name: ``<point>``, a residual policy's ``residual_<point>``."""
-        return f"{'residual_' if self.residual else ''}{self.point}"
+        return (f"{'residual_' if self.residual else ''}{self.point}{'_per_class' if self.per_class else ''}"
+                + (f"_on_{self.train_class}" if self.train_class else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -208,6 +243,24 @@ class ConstraintHooks(TrainingHooks):
 
     def score(self, evaluation):
         return power_at_limit(evaluation["mean_power_w"], evaluation["ride_vs_passive"], self.limit)
+
+
+class ClassConstraintHooks(ConstraintHooks):
+    """``ConstraintHooks`` with one multiplier per road class (``agents.lagrangian.ClassMultipliers``): the limit
+    holds on each class, as the report's ride levels are per class; the best model is the periodic evaluation
+    with the most power whose roughest class rides within the limit. Each class's window is the pooled one over
+    the number of classes, so the multipliers move as often as one pooled multiplier would."""
+
+    def __init__(self, algo: str, limit: float, comfort_weight: float, initial: float = DUAL["initial"],
+                 rate: float = DUAL["rate"], classes: str = "ABCD"):
+        from .lagrangian import ClassMultipliers
+
+        super().__init__(algo, limit, comfort_weight, initial, rate)
+        self.multiplier = ClassMultipliers(limit, classes, initial=initial, rate=rate,
+                                           window=DUAL["window"][algo] // len(classes))
+
+    def score(self, evaluation):
+        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_worst_class"], self.limit)
 
 
 def power_at_limit(power_w: float, ride: float, limit: float) -> float:
@@ -289,6 +342,7 @@ def train_trial(trial: Trial, runs: Path, progress: bool = False) -> dict:
     if not trial_done(trial, runs):
         w_env = gym.spec(ENV_ID).kwargs.get("comfort_weight", 1.0)
         hooks = (ConditionedHooks(w_env, trial.seed) if trial.limit is None
+                 else ClassConstraintHooks(trial.algo, trial.limit, w_env) if trial.per_class
                  else ConstraintHooks(trial.algo, trial.limit, w_env))
         _train_into(run, trial, hooks, progress)
     return trial_result(trial, runs)
@@ -298,7 +352,7 @@ def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
     from .training import train
 
     # train() writes <log_dir>/<algo>/<run_name>: the trial's folder is <runs>/<algo>/<point>_s<seed>
-    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.env_kwargs,
+    train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.train_env_kwargs,
           trial.hyperparams, progress=progress, run_name=run.name, hooks=hooks)
 
 

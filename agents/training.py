@@ -216,7 +216,11 @@ def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
     return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
             "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
             "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs])),
-            "ride_vs_passive": float(np.mean([r.ride_vs_passive for r in recs]))}
+            "ride_vs_passive": float(np.mean([r.ride_vs_passive for r in recs])),
+            # the roughest class's mean ride: a per-class ride limit (agents.lagrangian.ClassMultipliers) holds
+            # on every class only if it holds here
+            "ride_worst_class": float(max(np.mean([r.ride_vs_passive for r in recs if r.road_class == c])
+                                          for c in {r.road_class for r in recs}))}
 
 
 def save_model(model, norm, path: Path) -> None:

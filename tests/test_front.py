@@ -213,3 +213,68 @@ def test_the_ride_one_check_compares_only_the_families_that_ride_that_soft():
     assert checks(rows(up, down), {}, ["B"])[0].endswith("not met.")
     assert checks(rows(None, None), {}, ["B"])[0].endswith("not met.")  # nothing to beat is not a win
     assert checks(rows(up, up), {}, ["B"])[0].endswith(": met.")
+
+
+def test_class_multipliers_hold_the_limit_on_each_class_not_on_their_pool():
+    from agents.lagrangian import ClassMultipliers
+
+    m = ClassMultipliers(1.3, "ABCD", initial=1.0, rate=0.1, window=100)
+    codes = m.code(["A", "C"] * 50)
+    for _ in range(10):  # A rides 1.8 times passive (too rough), C 1.2 (within): a pool of the two is at 1.53
+        m.observe(np.where(codes == 0, 1.8**2, 1.2**2), codes)
+    assert m.by_class["A"].value > 1.0 > m.by_class["C"].value  # one rises, the other falls
+    assert m.by_class["B"].value == 1.0 and not m.by_class["B"].history  # no steps of B: untouched
+    assert m.by_class["A"].last_ride == pytest.approx(1.8) and m.last_ride == pytest.approx(1.8)
+    assert list(m.values(m.code(["C", "A"]))) == [m.by_class["C"].value, m.by_class["A"].value]
+    with pytest.raises(ValueError, match="not one of this constraint's classes"):
+        m.code(["A", "mixed"])
+    with pytest.raises(ValueError, match="each road class once"):
+        ClassMultipliers(1.3, "AAB")
+
+
+def test_the_per_class_constraint_weighs_each_car_with_its_class_multiplier():
+    import gymnasium as gym
+
+    from agents.lagrangian import ClassMultipliers, Multiplier, RelabelledReplayBuffer, RideConstraint
+    from rhes_gym.vector import as_sb3
+
+    m = ClassMultipliers(1.0, "ABCD", initial=1.0)
+    m.by_class["A"].value, m.by_class["D"].value = 3.0, 0.5
+    venv = RideConstraint(as_sb3(gym.make_vec("RHESSemiActive-v0", num_envs=2, road_classes="AD")), m, 1.0)
+    venv.seed(1)
+    venv.reset()
+    _, reward, _, infos = venv.step(np.zeros((2, 2), dtype=np.float32))
+    assert {i["road_class"] for i in infos} <= set("AD")
+    for k, i in enumerate(infos):
+        lam = m.by_class[i["road_class"]].value
+        assert i["ride_lambda"] == lam and i["ride_class"] == "ABCD".index(i["road_class"])
+        # the same step under one pooled multiplier at this car's class's value gives this car's reward
+        pooled = RideConstraint(as_sb3(gym.make_vec("RHESSemiActive-v0", num_envs=2, road_classes="AD")),
+                                Multiplier(1.0, initial=lam), 1.0)
+        pooled.seed(1)
+        pooled.reset()
+        assert pooled.step(np.zeros((2, 2), dtype=np.float32))[1][k] == reward[k]
+    assert len({i["ride_lambda"] for i in infos}) == 2, "the seed should draw one road of each class"
+    # the replay buffer re-weighs each stored transition with its own class's multiplier at sampling time
+    space = gym.spaces.Box(-1, 1, (3,))
+    buf = RelabelledReplayBuffer(10, space, gym.spaces.Box(-1, 1, (1,)), device="cpu", n_envs=2, multiplier=m)
+    base, ride2 = np.array([1.0, 0.5]), np.array([0.25, 1.0])
+    infos = [{"ride2": ride2[0], "ride_lambda": 3.0, "ride_class": 0}, {"ride2": ride2[1], "ride_lambda": 0.5,
+                                                                       "ride_class": 3}]
+    buf.add(np.zeros((2, 3)), np.zeros((2, 3)), np.zeros((2, 1)),
+            (base - np.array([3.0, 0.5]) * ride2) / np.array([4.0, 1.5]), np.zeros(2), infos)
+    m.by_class["A"].value, m.by_class["D"].value = 1.0, 2.0
+    s = buf._get_samples(np.zeros(64, dtype=int))
+    got = np.unique(np.round(s.rewards.numpy().ravel().astype(float), 5))
+    assert got == pytest.approx(np.sort((base - np.array([1.0, 2.0]) * ride2) / np.array([2.0, 3.0])), abs=1e-5)
+
+
+def test_the_per_class_hooks_rank_by_the_roughest_class():
+    from agents.front import ClassConstraintHooks, Trial
+
+    hooks = ClassConstraintHooks("ppo", 1.3, 1.0)
+    assert hooks.multiplier.by_class["A"].window == 32_768 // 4
+    assert hooks.score({"mean_power_w": 20.0, "ride_vs_passive": 1.2, "ride_worst_class": 1.25}) == 20.0
+    assert hooks.score({"mean_power_w": 20.0, "ride_vs_passive": 1.2, "ride_worst_class": 1.5}) == pytest.approx(-0.2)
+    t = Trial("ppo", 1.3, 1, 1000, residual=True, per_class=True)
+    assert t.folder == "residual_ride_1.30_per_class" and t.run_dir(Path("r")).name == "residual_ride_1.30_per_class_s1"
