@@ -481,6 +481,78 @@ def preview_section(paths) -> list[str]:
     return lines
 
 
+def per_class_section(paths) -> list[str]:
+    """The section on ``benchmarks/front_per_class.py``: one table per JSON it wrote, nothing when there is
+    none (a run into another folder, such as the tiny one)."""
+    lines = []
+    for path in paths:
+        d = json.loads(Path(path).read_text())
+        fams = d["families"]
+        if not lines:
+            lines += ["", "## The front per road class", "",
+                      "The study's points hold their ride limit on the training steps of every class pooled; its "
+                      "report reads the front per class. A fixed setting's ride differs by class (200 ohm with the "
+                      "bypass closed, the fixed front's pick at 1.3 on classes C, D and mixed roads, rides 1.25-1.28 "
+                      "times passive there and 1.82 on class A, 1.53 on B), so a pooled limit softens a policy on "
+                      "every class. `benchmarks/front_per_class.py` trains the study's residual policy two more "
+                      "ways: with one Lagrange multiplier per road class (*per-class limit*, "
+                      "`agents.lagrangian.ClassMultipliers`; its best checkpoint is the one with the most power "
+                      "whose roughest class rides within the limit), and on one class alone from the fixed pick of "
+                      "that class (*class-specialised*: like a fixed setting picked for a class, a controller for "
+                      "roads of that class). Picks are made on the selection roads as above; differences against "
+                      "the fixed pick are paired on the held-out roads (95 % interval over training seeds and "
+                      "roads; the first against the study's grid, the second against a finer grid of fixed settings "
+                      "whose loads lie between the study's, `--fixed-loads` x `--fixed-bypass`: a policy that lowers "
+                      "the load a little rides just rougher and harvests more than the grid's pick without being "
+                      "better than a fixed load between). *RL with these*: the learned front's pick with these "
+                      "families among the study's."]
+        res = d["trials"]
+        grid = d.get("finer_grid", {})
+        lines += ["", f"**{', '.join(fams)}** (`--points {' '.join(d['points'])}`, bypass curve exponent "
+                  f"{d.get('opening_exponent', 3):g}): `{d['command']}`; {d['algo'].upper()}, {d['seeds']} seeds of "
+                  f"{d['timesteps']:,} steps (training {d['train_s']:.0f} s, evaluation {d['eval_s']:.0f} s on "
+                  f"{d['cpus']} CPUs; a trial trained by an earlier run is read from its run folder). Each trial's "
+                  "best periodic evaluation (on its training roads' checkpoint roads): "
+                  + "; ".join(f"{r['trial'].get('train_class') or 'all'}:{r['trial']['limit']:g} seed "
+                              f"{r['trial']['seed']}: {r['power_w']:.2f} W, ride {r['ride_vs_passive']:.2f}"
+                              for r in res) + ". Finer fixed grid: loads "
+                  + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
+                  + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid.", "",
+                  "| class | ride | fixed | fixed, finer grid | study's best RL | " + " | ".join(fams)
+                  + " | RL with these |", "|---|---|---|---|---|" + "---|" * len(fams) + "---|"]
+        for cls, rows in d["comparison"].items():
+            for row in rows:
+                cells = []
+                for key in ("fixed", "fixed finer", "study RL", *fams, "RL with these"):
+                    c = row[key]
+                    if c is None:
+                        cells.append("-")
+                        continue
+                    txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
+                    for tag in ("vs_fixed", "vs_finer"):
+                        if tag in c:
+                            v = c[tag]
+                            txt += f"; {v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                    cells.append(txt)
+                lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
+        own = d.get("at_own_ride", {})
+        if any(own.values()):
+            lines += ["", "Each of these units at its own ride, against the fixed setting (finer grid with the "
+                      "study's) with the most power among those riding at or below that ride on the selection "
+                      "roads; paired on the held-out roads, 95 % interval over training seeds and roads:", "",
+                      "| class | unit | power [W] (ride) | per seed [W] | fixed at that ride | difference [W] |",
+                      "|---|---|---|---|---|---|"]
+            for cls, rows in own.items():
+                for r in rows:
+                    f, v = r["fixed"], r.get("vs_fixed")
+                    seeds = ", ".join(f"{x['power_w']:.2f}" for x in r["per_seed"].values())
+                    ref = "-" if f is None else f"{f['unit']}: {f['power_w']:.2f} ({f['ride']:.2f})"
+                    diff = "-" if v is None else f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                    lines.append(f"| {cls} | {r['unit']} | {r['power_w']:.2f} ({r['ride']:.2f}) | {seeds} | {ref} | "
+                                 f"{diff} |")
+    return lines
+
+
 def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict,
                  report: Path | None = None) -> list[Path]:
     """Write ``records.json``, ``trials.json`` and the figure into ``out``, the markdown to ``report`` (default
@@ -519,5 +591,7 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
     md.parent.mkdir(parents=True, exist_ok=True)
     text = markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes,
                     test_units)
-    md.write_text(text + "".join(line + "\n" for line in preview_section(sorted(out.glob("preview_search*.json")))))
+    extra = preview_section(sorted(out.glob("preview_search*.json"))) + per_class_section(
+        sorted(out.glob("per_class*.json")))
+    md.write_text(text + "".join(line + "\n" for line in extra))
     return [md, fig, out / "records.json", out / "trials.json"]

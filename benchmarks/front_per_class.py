@@ -1,0 +1,360 @@
+"""The learned front per road class: where the study's learned front is below the fixed front (rides 1.1 and 1.3
+on classes C, D and mixed roads in docs/FRONT.md), is it the pooled ride limit, and what does learning add
+over the fixed pick of a class?
+
+    python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.1 D:1.3] [--algo ppo] [--seeds 3]
+                                         [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
+                                         [--cpus 2] [--runs runs/front_per_class]
+                                         [--json docs/front/per_class.json]
+
+The front study (``python -m agents.front``) trains each point with one Lagrange multiplier on the ride of every
+training step pooled over classes A-D; its report reads the front per class. The two disagree where a fixed
+setting's ride differs by class: the fixed front's pick at ride 1.3 on classes C, D and mixed roads (200 ohm,
+bypass closed: 1.25-1.28 times passive there) rides 1.82 times passive on class A and 1.53 on B, so its
+pooled ride over A-D is 1.48, and a pooled multiplier softens the policy on every class.
+
+Two kinds of unit, each trained as the study's residual PPO (``agents.residual``) through the study's trial code
+on Ray Tune (the ``[ray]`` extra):
+- ``all:L`` (*per-class limit*): one policy on the study's training classes with one multiplier per class
+  (``agents.lagrangian.ClassMultipliers``, ``agents.front.ClassConstraintHooks``), from the study's base at
+  ``L``; its best model is the periodic evaluation with the most power whose roughest class rides within ``L``.
+- ``C:L`` (*class-specialised*): one policy trained on class C alone, from the fixed front's pick of class C at
+  ``L`` (``agents.front.CLASS_BASES``), its checkpoints chosen on class C roads. Like a fixed setting picked for
+  a class, it is a controller for roads of that class: a car would have to know or estimate the class.
+
+Every trial is played on the study's selection and held-out roads and compared with the study's picks from
+``docs/front/records.json``, made as the study makes them: per class and ride level, each family's unit with the
+most power among those riding at or below the level on the selection roads. The comparisons are paired road
+by road on the held-out roads, as the report's are: the mean difference of the seed means, with a two-level
+bootstrap interval over training seeds and roads (``agents.reports.front.paired_interval``). The JSON keeps
+every road's values; the front report appends a section from each such JSON
+(``agents.reports.front.per_class_section``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from agents.controllers import ControllerSpec  # noqa: E402
+from agents.front import (  # noqa: E402
+    CLASS_BASES,
+    CLASSES,
+    ENV_ID,
+    FRONT_ENV_KWARGS,
+    LEVELS,
+    SEED_BASE,
+    STUDY_TIMESTEPS,
+    Trial,
+    run_trials,
+)
+from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
+from agents.reports.front import RL_FAMILIES, paired_interval  # noqa: E402
+
+# this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
+# one policy per class, trained on that class alone from the fixed pick of its class (agents.front.CLASS_BASES)
+PER_CLASS, SPECIALISED = "per-class limit", "class-specialised"
+NEW_FAMILIES = (PER_CLASS, SPECIALISED)
+# The study's fixed grid is 50, 200, 500 ohm: a policy that lowers the load a little rides just rougher and
+# harvests more than the grid's pick without being better than a fixed load between. So every comparison is
+# made against a finer grid too (this family's settings and the study's)
+FINER = "fixed finer"
+FINER_LOADS = (100.0, 150.0, 175.0, 250.0, 300.0, 400.0)  # [ohm]
+FINER_OPENINGS = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25)  # bypass openings [-]
+
+
+def family_of(trial: Trial) -> str:
+    return f"residual {trial.algo.upper()} {SPECIALISED if trial.train_class else PER_CLASS}"
+
+
+def unit_of(trial: Trial) -> str:
+    on = f" on {trial.train_class}" if trial.train_class else ""
+    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}"
+
+
+def parse_point(text: str) -> tuple[str | None, float]:
+    """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone)."""
+    cls, sep, lim = text.partition(":")
+    try:
+        limit = float(lim)
+    except ValueError:
+        raise ValueError(f"--points {text!r}: not CLASS:LIMIT (for example all:1.3 or C:1.3)") from None
+    if not sep or (cls != "all" and cls not in CLASSES):
+        raise ValueError(f"--points {text!r}: the class must be all or one of {', '.join(CLASSES)}")
+    if cls != "all" and (cls, limit) not in CLASS_BASES:
+        raise ValueError(f"--points {text!r}: no base for class {cls} at {limit:g} in agents.front.CLASS_BASES "
+                         f"(it has {', '.join(f'{c}:{x:g}' for c, x in CLASS_BASES)})")
+    if not 0.5 <= limit <= 3.0:
+        raise ValueError(f"--points {text!r}: the limit {limit:g} is outside its valid range [0.5, 3]")
+    return (None if cls == "all" else cls), limit
+
+
+def study_units(records: list[dict]) -> dict:
+    """{set: {class: {unit: {"family", "seeds": {seed: {"power": [..], "accel": [..]}}, "roads": [..]}}}} from
+    the study's records (docs/front/records.json): per-road values in the order of the records' road seeds."""
+    out: dict = {}
+    for r in records:
+        units = out.setdefault(r["set"], {}).setdefault(r["road_class"], {})
+        u = units.setdefault(r["unit"], {"family": r["family"], "seeds": {}, "roads": list(r["road_seeds"])})
+        if u["roads"] != list(r["road_seeds"]):
+            raise ValueError(f"{r['unit']}: class {r['road_class']} records of one unit on different roads")
+        u["seeds"][r.get("training_seed") or 0] = {"power": list(r["power_w_by_road"]),
+                                                   "accel": list(r["rms_accel_by_road"])}
+    return out
+
+
+def ride_and_power(units: dict) -> dict:
+    """{unit: (mean power [W], ride: mean RMS acceleration over the passive damper's)} of seed means."""
+    pa = np.mean(units["passive damper"]["seeds"][0]["accel"])
+    out = {}
+    for name, u in units.items():
+        p = np.mean([v["power"] for v in u["seeds"].values()], axis=0)
+        a = np.mean([v["accel"] for v in u["seeds"].values()], axis=0)
+        out[name] = (float(p.mean()), float(a.mean() / pa))
+    return out
+
+
+def pick(sel: dict, units: dict, families, level: float) -> str | None:
+    """The unit of ``families`` with the most power on the selection roads among those riding at or below
+    ``level`` there (the study's ``agents.reports.front.pick``)."""
+    ok = [n for n, (p, ride) in sel.items() if units[n]["family"] in families and ride <= level]
+    return max(ok, key=lambda n: sel[n][0]) if ok else None
+
+
+def compare(study: dict, classes, families, seed: int = 0) -> dict:
+    """Per class and ride level: the fixed pick (the study's grid), the fixed pick of the finer grid, the study's
+    best RL pick, each of ``families``' picks, and the learned front with these families in it (the best pick
+    among the study's RL families and these), each with its held-out power, ride and paired differences
+    against both fixed picks."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for cls in classes:
+        sel_units, test_units = study["selection"][cls], study["held_out"][cls]
+        sel, test = ride_and_power(sel_units), ride_and_power(test_units)
+        rows = []
+        for level in LEVELS:
+            picks = {"fixed": pick(sel, sel_units, ("fixed",), level),
+                     FINER: pick(sel, sel_units, ("fixed", FINER), level),
+                     "study RL": pick(sel, sel_units, RL_FAMILIES, level),
+                     **{f: pick(sel, sel_units, (f,), level) for f in families},
+                     "RL with these": pick(sel, sel_units, (*RL_FAMILIES, *families), level)}
+            row = {"level": level}
+            for key, name in picks.items():
+                if name is None:
+                    row[key] = None
+                    continue
+                cell = {"unit": name, "power_w": test[name][0], "ride": test[name][1],
+                        "seeds": len(test_units[name]["seeds"])}
+                for ref, tag in (("fixed", "vs_fixed"), (FINER, "vs_finer")):
+                    if key not in ("fixed", FINER) and picks[ref] is not None:
+                        m, lo, hi = paired_interval(test_units[name], test_units[picks[ref]], rng)
+                        cell[tag] = {"mean": m, "lo": lo, "hi": hi}
+                row[key] = cell
+            rows.append(row)
+        out[cls] = rows
+    return out
+
+
+def at_own_ride(study: dict, classes, families, seed: int = 1) -> dict:
+    """Per class, each unit of ``families`` against the fixed setting (the finer grid with the study's) with the
+    most power among those riding at or below the unit's own ride on the selection roads: does a fixed setting
+    harvest as much at the ride the policy chose? Paired on the held-out roads."""
+    rng = np.random.default_rng(seed)
+    out = {}
+    for cls in classes:
+        sel_units, test_units = study["selection"][cls], study["held_out"][cls]
+        sel, test = ride_and_power(sel_units), ride_and_power(test_units)
+        rows = []
+        for name in sorted(n for n, u in sel_units.items() if u["family"] in families):
+            ref = pick(sel, sel_units, ("fixed", FINER), sel[name][1])
+            row = {"unit": name, "power_w": test[name][0], "ride": test[name][1], "selection_ride": sel[name][1],
+                   "per_seed": {str(k): {"power_w": float(np.mean(v["power"]))}
+                                for k, v in test_units[name]["seeds"].items()},
+                   "fixed": None if ref is None else {"unit": ref, "power_w": test[ref][0], "ride": test[ref][1]}}
+            if ref is not None:
+                m, lo, hi = paired_interval(test_units[name], test_units[ref], rng)
+                row["vs_fixed"] = {"mean": m, "lo": lo, "hi": hi}
+            rows.append(row)
+        out[cls] = rows
+    return out
+
+
+def episodes_of(trials, runs: Path, roads) -> list[Episode]:
+    eps = []
+    for t in trials:
+        spec = ControllerSpec.sb3(str((t.run_dir(runs) / "best_model.zip").resolve()), t.algo,
+                                  label=f"{unit_of(t)} s{t.seed}")
+        eps += [Episode(ENV_ID, spec, c, 10.0, s, env_kwargs(**t.env_kwargs)) for c, s in roads]
+    return eps
+
+
+def fixed_episodes(loads, openings, roads) -> tuple[list[ControllerSpec], list[Episode]]:
+    """The finer grid's settings (played as the study plays its fixed settings: the env's own bypass curve
+    does not matter for a fixed opening)."""
+    specs = [ControllerSpec.fixed(load=float(x), bypass=float(b)) for x in loads for b in openings]
+    return specs, [Episode(ENV_ID, sp, c, 10.0, s) for sp in specs for c, s in roads]
+
+
+def fixed_records(specs, recs, roads, set_name: str) -> list[dict]:
+    out, it = [], iter(recs)
+    for sp in specs:
+        by_class: dict = {}
+        for (c, s), r in zip(roads, it):
+            by_class.setdefault(c, []).append((s, r))
+        for c, rs in by_class.items():
+            out.append({"set": set_name, "env_id": ENV_ID, "controller": sp.name, "unit": sp.name, "family": FINER,
+                        "road_class": c, "speed": 10.0, "episodes": len(rs), "road_seeds": [s for s, _ in rs],
+                        "mean_power_w": float(np.mean([r.mean_power_w for _, r in rs])),
+                        "power_w_by_road": [r.mean_power_w for _, r in rs],
+                        "rms_accel_by_road": [r.rms_body_accel_mps2 for _, r in rs]})
+    return out
+
+
+def records_of(trials, recs, roads, set_name: str) -> list[dict]:
+    """This study's episodes as records of docs/front/records.json's form (one per trial and class)."""
+    out, it = [], iter(recs)
+    for t in trials:
+        by_class: dict = {}
+        for (c, s), r in zip(roads, it):
+            by_class.setdefault(c, []).append((s, r))
+        for c, rs in by_class.items():
+            power = [r.mean_power_w for _, r in rs]
+            out.append({"set": set_name, "env_id": ENV_ID, "env_kwargs": t.env_kwargs,
+                        "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t), "family": family_of(t),
+                        "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
+                        "train_class": t.train_class, "base": t.hyperparams["env_wrapper"][0],
+                        "road_class": c, "speed": 10.0, "episodes": len(rs), "mean_power_w": float(np.mean(power)),
+                        "road_seeds": [s for s, _ in rs], "power_w_by_road": power,
+                        "rms_accel_by_road": [r.rms_body_accel_mps2 for _, r in rs]})
+    return out
+
+
+def road_list(classes, per_class: int, base: int) -> list[tuple[str, int]]:
+    from agents.front import road_list as study_roads
+
+    return study_roads(classes, per_class, base)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--points", nargs="+", default=["all:1.3", "C:1.3", "D:1.1", "D:1.3"],
+                    help="CLASS:LIMIT: all (one policy, one multiplier per class of the study's training classes) "
+                         "or a class (one policy trained on it alone, from its fixed pick); default %(default)s")
+    ap.add_argument("--algo", default="ppo", choices=("ppo", "sac"))
+    ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
+    ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
+    ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
+                    help="the policy's bypass curve, opening = ((a + 1) / 2)^x (default: the study's, %(default)g)")
+    ap.add_argument("--fixed-loads", type=float, nargs="*", default=list(FINER_LOADS),
+                    help="loads [ohm] of the finer fixed grid (default %(default)s)")
+    ap.add_argument("--fixed-bypass", type=float, nargs="*", default=list(FINER_OPENINGS),
+                    help="bypass openings of the finer fixed grid (default %(default)s)")
+    ap.add_argument("--episodes", type=int, default=20, help="held-out roads per class (mixed: twice; default 20)")
+    ap.add_argument("--classes", default=",".join(CLASSES), help="road classes (default A,B,C,D,mixed)")
+    ap.add_argument("--records", default=str(ROOT / "docs" / "front" / "records.json"),
+                    help="the front study's records (default docs/front/records.json)")
+    ap.add_argument("--runs", default=str(ROOT / "runs" / "front_per_class"), help="trial run folders")
+    ap.add_argument("--cpus", type=int, default=2, help="CPUs for training and evaluation (default 2)")
+    ap.add_argument("--json", default=str(ROOT / "docs" / "front" / "per_class.json"), help="the results")
+    ap.add_argument("--no-progress", action="store_true")
+    args = ap.parse_args(argv)
+    for name in ("seeds", "episodes", "cpus"):
+        if getattr(args, name) < 1:
+            ap.error(f"--{name} {getattr(args, name)} is outside its valid range [1, inf)")
+    for x in args.fixed_loads:
+        if not 1.0 <= x <= 1e4:
+            ap.error(f"--fixed-loads {x:g} is outside its valid range [1, 1e4] ohm")
+    for x in args.fixed_bypass:
+        if not 0.0 <= x <= 1.0:
+            ap.error(f"--fixed-bypass {x:g} is outside its valid range [0, 1]")
+    if args.timesteps is not None and args.timesteps < 1:
+        ap.error(f"--timesteps {args.timesteps} is outside its valid range [1, inf)")
+    try:
+        points = [parse_point(x) for x in args.points]
+    except ValueError as exc:
+        ap.error(str(exc))
+    classes = [c.strip() for c in args.classes.split(",") if c.strip()]
+    for c in classes:
+        if c not in CLASSES:
+            ap.error(f"--classes: {c!r} is not one of {', '.join(CLASSES)}")
+    records = json.loads(Path(args.records).read_text())
+    study = study_units([r for r in records if r["road_class"] in classes])
+    for set_name in ("selection", "held_out"):
+        for c in classes:
+            if c not in study.get(set_name, {}):
+                ap.error(f"--records {args.records} has no {set_name} records of class {c}")
+    steps = args.timesteps or STUDY_TIMESTEPS[args.algo]
+    if not 1.0 <= args.opening_exponent <= 5.0:
+        ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
+    trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
+                    train_class=cls) for cls, lim in points for s in range(args.seeds)]
+    families = sorted({family_of(t) for t in trials})
+    runs = Path(args.runs)
+    t0 = time.perf_counter()
+    results = run_trials(trials, runs, args.cpus, None, not args.no_progress)
+    t_train = time.perf_counter() - t0
+    # the study's roads: its selection roads (at most 4 per class) and held-out roads, read from its records
+    n_sel = len(study["selection"][classes[0]]["passive damper"]["roads"]) if classes[0] != "mixed" else None
+    sets = {"selection": road_list(classes, n_sel or 4, TRAIN_SEED + SEED_BASE),
+            "held_out": road_list(classes, args.episodes, HELD_OUT_SEED + SEED_BASE)}
+    new = []
+    for set_name, roads in sets.items():
+        for c in classes:
+            want = [s for cc, s in roads if cc == c]
+            have = study[set_name][c]["passive damper"]["roads"]
+            if want != have:
+                ap.error(f"class {c}: the {set_name} roads {want[:3]}... are not the records' {have[:3]}... "
+                         f"(--episodes must be the study's)")
+        recs = run_episodes(episodes_of(trials, runs, roads), args.cpus, not args.no_progress,
+                            desc=f"per class: {set_name} roads")
+        new += records_of(trials, recs, roads, set_name)
+        specs, eps = fixed_episodes(args.fixed_loads, args.fixed_bypass, roads)
+        study_names = {u for c in classes for u in study[set_name][c]}
+        keep = [k for k, sp in enumerate(specs) if sp.name not in study_names]  # the study's own: from its records
+        specs = [specs[k] for k in keep]
+        eps = [e for e in eps if e.controller.name not in study_names]
+        recs = run_episodes(eps, args.cpus, not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
+        new += fixed_records(specs, recs, roads, set_name)
+    t_eval = time.perf_counter() - t0 - t_train
+    full = study_units([r for r in records + new if r["road_class"] in classes])
+    command = "python benchmarks/front_per_class.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    out = {"command": command.strip(), "families": families, "points": args.points, "algo": args.algo,
+           "opening_exponent": args.opening_exponent,
+           "timesteps": steps, "seeds": args.seeds, "train_s": round(t_train, 1), "eval_s": round(t_eval, 1),
+           "cpus": args.cpus, "finer_grid": {"loads_ohm": args.fixed_loads, "bypass": args.fixed_bypass},
+           "trials": results, "records": new, "comparison": compare(full, classes, families),
+           "at_own_ride": at_own_ride(full, classes, families)}
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.json).write_text(json.dumps(out, indent=1))
+    for cls, rows in out["comparison"].items():
+        for row in rows:
+            cells = []
+            for key in ("fixed", FINER, "study RL", *families, "RL with these"):
+                c = row[key]
+                txt = "-" if c is None else f"{c['power_w']:.2f} ({c['ride']:.2f})"
+                for tag in ("vs_fixed", "vs_finer"):
+                    if c is not None and tag in c:
+                        v = c[tag]
+                        txt += f" {tag} {v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                cells.append(f"{key}: {txt}")
+            print(f"{cls} {row['level']:g}: " + "; ".join(cells))
+    for cls, rows in out["at_own_ride"].items():
+        for r in rows:
+            f, v = r["fixed"], r.get("vs_fixed")
+            print(f"{cls} {r['unit']}: {r['power_w']:.2f} W at {r['ride']:.3f}"
+                  + ("" if f is None else f"; {f['unit']} {f['power_w']:.2f} W at {f['ride']:.3f}: "
+                     f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}] W"))
+    print(f"per class: training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote {args.json}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,113 @@
+"""The per-class ride-limit study (benchmarks/front_per_class.py): its picks and paired comparisons against
+the front study's records, and the report section built from its JSON. Training itself is the front study's
+trial code (tests/test_front.py covers the per-class multipliers and hooks)."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+import front_per_class as fpc  # noqa: E402
+
+FAM = "residual PPO class-specialised"
+
+
+def _rec(set_name, unit, family, power, accel, seed=None, roads=(1, 2, 3)):
+    return {"set": set_name, "road_class": "C", "unit": unit, "family": family, "training_seed": seed,
+            "road_seeds": list(roads), "power_w_by_road": list(power), "rms_accel_by_road": list(accel)}
+
+
+def _records():
+    out = []
+    for s in ("selection", "held_out"):
+        out += [_rec(s, "passive damper", "passive", [0, 0, 0], [1.0, 1.0, 1.0]),
+                _rec(s, "fixed load=200 bypass=0", "fixed", [20, 22, 24], [1.25, 1.28, 1.27]),
+                _rec(s, "fixed load=200 bypass=0.1", "fixed", [12, 13, 14], [1.2, 1.2, 1.2]),
+                _rec(s, "fixed load=50 bypass=0", "fixed", [28, 28, 28], [1.6, 1.7, 1.7]),
+                _rec(s, "fixed load=175 bypass=0", fpc.FINER, [23, 23, 23], [1.29, 1.29, 1.29])]
+        for seed, extra in ((0, 0.0), (1, 2.0)):  # two training seeds of each RL unit
+            out.append(_rec(s, "PPO ride<=1.30", "PPO", [15 + extra] * 3, [1.2] * 3, seed))
+            out.append(_rec(s, f"{FAM} ride<=1.30", FAM, [21 + extra, 23 + extra, 25 + extra], [1.26] * 3, seed))
+    return out
+
+
+def test_picks_are_the_studys_and_differences_are_paired_against_the_fixed_pick():
+    cmp = fpc.compare(fpc.study_units(_records()), ["C"], [FAM])
+    row = next(r for r in cmp["C"] if r["level"] == 1.3)
+    assert row["fixed"]["unit"] == "fixed load=200 bypass=0"  # 50 ohm rides 1.67: not at 1.3
+    assert row["study RL"]["unit"] == "PPO ride<=1.30" and row["study RL"]["seeds"] == 2
+    assert row[FAM]["power_w"] == pytest.approx(24.0)  # seed means 23 and 25 W
+    assert row[FAM]["vs_fixed"]["mean"] == pytest.approx(2.0)  # 24 - 22 W, road by road
+    lo, hi = row[FAM]["vs_fixed"]["lo"], row[FAM]["vs_fixed"]["hi"]
+    assert 1.0 <= lo < 2.0 < hi <= 3.0  # the seed spread (+-1 W) is in the interval, not only the roads (0 W)
+    assert row["RL with these"]["unit"] == f"{FAM} ride<=1.30"
+    # the finer grid's pick at 1.3 is 175 ohm (23 W at 1.29), so against it the policy gains only 1 W
+    assert row[fpc.FINER]["unit"] == "fixed load=175 bypass=0" and "vs_fixed" not in row[fpc.FINER]
+    assert row[FAM]["vs_finer"]["mean"] == pytest.approx(1.0)
+    low = next(r for r in cmp["C"] if r["level"] == 1.2)
+    assert low[FAM] is None and low["fixed"]["unit"] == "fixed load=200 bypass=0.1"
+    assert low["study RL"]["vs_fixed"]["mean"] == pytest.approx(16.0 - 13.0)
+
+
+def test_records_on_other_roads_are_refused():
+    recs = _records()
+    recs.append(_rec("held_out", "PPO ride<=1.30", "PPO", [1, 1], [1, 1], 2, roads=(1, 2)))
+    with pytest.raises(ValueError, match="on different roads"):
+        fpc.study_units(recs)
+
+
+def test_the_report_section_shows_every_level_and_the_command(tmp_path):
+    from agents.reports.front import per_class_section
+
+    cmp = fpc.compare(fpc.study_units(_records()), ["C"], [FAM])
+    d = {"command": "python benchmarks/front_per_class.py --seeds 2", "families": [FAM], "points": ["C:1.3"],
+         "algo": "ppo", "timesteps": 1000, "seeds": 2, "train_s": 1.0, "eval_s": 2.0, "cpus": 2,
+         "trials": [{"trial": {"seed": 0, "limit": 1.3, "train_class": "C"}, "power_w": 21.0,
+                     "ride_vs_passive": 1.25}],
+         "comparison": cmp, "at_own_ride": fpc.at_own_ride(fpc.study_units(_records()), ["C"], [FAM])}
+    path = tmp_path / "per_class.json"
+    path.write_text(json.dumps(d))
+    text = "\n".join(per_class_section([path]))
+    assert "## The front per road class" in text and d["command"] in text and "C:1.3 seed 0: 21.00 W" in text
+    assert "| C | 1.3 | 22.00 (1.27) | 23.00 (1.29) | 16.00 (1.20); -6.00" in text and "; -7.00 [" in text
+    assert text.count("| C |") == 5 + 1 and "| C | 0.95 | - | - | - | - | - |" in text
+    assert (f"| C | {FAM} ride<=1.30 | 24.00 (1.26) | 23.00, 25.00 | fixed load=200 bypass=0.1: 13.00 (1.20) | "
+            "+11.00 [") in text
+    assert per_class_section([]) == []
+    np.testing.assert_equal(len(cmp["C"]), 5)
+
+
+def test_points_name_a_class_with_a_base_or_all():
+    assert fpc.parse_point("all:1.3") == (None, 1.3) and fpc.parse_point("D:1.1") == ("D", 1.1)
+    for bad, msg in (("C1.3", "not CLASS:LIMIT"), ("E:1.3", "must be all or one of"), ("B:1.3", "no base for class B"),
+                     ("all:9", "outside its valid range")):
+        with pytest.raises(ValueError, match=msg):
+            fpc.parse_point(bad)
+
+
+def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
+    from agents.front import Trial
+
+    t = Trial("ppo", 1.1, 2, 1000, residual=True, train_class="D")
+    assert t.train_env_kwargs["road_classes"] == "D" and "road_classes" not in t.env_kwargs  # evaluated on every class
+    assert t.hyperparams["eval_classes"] == ["D"] and t.hyperparams["eval_freq"] == 20_000  # early checkpoints
+    base = t.hyperparams["env_wrapper"][0]["agents.residual.ResidualRule"]
+    assert (base["rule"], base["load"], base["bypass"]) == ("FixedSetting", 500.0, 0.25)
+    assert fpc.unit_of(t) == "residual PPO class-specialised on D ride<=1.10" and t.folder == "residual_ride_1.10_on_D"
+    with pytest.raises(ValueError, match="only a residual policy"):
+        Trial("ppo", 1.1, 0, 1000, train_class="D")
+
+
+def test_each_unit_is_compared_with_the_fixed_setting_at_its_own_ride():
+    own = fpc.at_own_ride(fpc.study_units(_records()), ["C"], [FAM])["C"]
+    (r,) = own
+    # at its selection ride 1.26 the best fixed setting riding no rougher is 200 ohm at 1.2 (13 W): 175 and
+    # 200 ohm closed ride 1.29 and 1.27
+    assert r["selection_ride"] == pytest.approx(1.26) and r["fixed"]["unit"] == "fixed load=200 bypass=0.1"
+    assert r["vs_fixed"]["mean"] == pytest.approx(24.0 - 13.0) and r["per_seed"] == {"0": {"power_w": 23.0},
+                                                                                   "1": {"power_w": 25.0}}
