@@ -67,7 +67,9 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
 
 # A class-specialised residual policy (Trial.train_class) corrects the fixed front's pick of its class at its
 # limit on the study's selection roads (docs/FRONT.md, *Power at equal ride*): the cells where the study's
-# learned front is below the fixed front
+# learned front is below the fixed front. Mixed roads at 1.3 are not trained by default: the env's ride on a mixed
+# road is over one passive pair from its segments' mean roughness, which puts 200 ohm closed at 1.35 on 4
+# training roads where its ride over the passive damper's own run is 1.24 (docs/front/class_probe.json)
 CLASS_BASES = {(c, lim): {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load,
                                                            "bypass": bypass}}
                for (c, lim), (load, bypass) in {("C", 1.3): (200.0, 0.0), ("D", 1.3): (200.0, 0.0),

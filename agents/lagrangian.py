@@ -77,7 +77,7 @@ class ClassMultipliers:
 
     A pooled limit over classes A-D is a limit on a mean in which class A weighs the most: the fixed front's
     setting at 1.3 on classes C and D (200 ohm, bypass closed: 1.25-1.28 times passive on the study's held-out
-    roads) rides 1.82 times passive on class A and 1.53 on B, so its pooled ride over A-D is 1.48 and a pooled
+    roads) rides 1.82 times passive on class A and 1.53 on B, so its pooled ride over A-D is 1.49 and a pooled
     multiplier softens the policy on every class. The study's ride levels are per class; so are these
     multipliers. A step's class is its info's ``road_class`` (on a mixed road the segment's class, its ride
     still over the whole road's passive pair)."""

@@ -11,7 +11,8 @@ The front study (``python -m agents.front``) trains each point with one Lagrange
 training step pooled over classes A-D; its report reads the front per class. The two disagree where a fixed
 setting's ride differs by class: the fixed front's pick at ride 1.3 on classes C, D and mixed roads (200 ohm,
 bypass closed: 1.25-1.28 times passive there) rides 1.82 times passive on class A and 1.53 on B, so its
-pooled ride over A-D is 1.48, and a pooled multiplier softens the policy on every class.
+pooled ride over A-D (root mean square of the four) is 1.49, and a pooled multiplier softens the policy on
+every class.
 
 Two kinds of unit, each trained as the study's residual PPO (``agents.residual``) through the study's trial code
 on Ray Tune (the ``[ray]`` extra):
