@@ -512,9 +512,9 @@ def per_class_section(paths) -> list[str]:
                   f"{d.get('opening_exponent', 3):g}): `{d['command']}`; {d['algo'].upper()}, {d['seeds']} seeds of "
                   f"{d['timesteps']:,} steps (training {d['train_s']:.0f} s, evaluation {d['eval_s']:.0f} s on "
                   f"{d['cpus']} CPUs; a trial trained by an earlier run is read from its run folder). Each trial's "
-                  "best periodic evaluation (on its training roads' checkpoint roads): "
+                  "best periodic evaluation (on its checkpoint roads; the mean ride over them): "
                   + "; ".join(f"{r['trial'].get('train_class') or 'all'}:{r['trial']['limit']:g} seed "
-                              f"{r['trial']['seed']}: {r['power_w']:.2f} W, ride {r['ride_vs_passive']:.2f}"
+                              f"{r['trial']['seed']}: {r['power_w']:.2f} W, mean ride {r['ride_vs_passive']:.2f}"
                               for r in res) + ". Finer fixed grid: loads "
                   + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
                   + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid.", "",
