@@ -286,6 +286,8 @@ def main(argv=None) -> int:
     for c in classes:
         if c not in CLASSES:
             ap.error(f"--classes: {c!r} is not one of {', '.join(CLASSES)}")
+    if not Path(args.records).is_file():
+        ap.error(f"--records {args.records} does not exist (the front study's records: python -m agents.front)")
     records = json.loads(Path(args.records).read_text())
     study = study_units([r for r in records if r["road_class"] in classes])
     for set_name in ("selection", "held_out"):
@@ -298,15 +300,11 @@ def main(argv=None) -> int:
     trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
                     train_class=cls) for cls, lim in points for s in range(args.seeds)]
     families = sorted({family_of(t) for t in trials})
-    runs = Path(args.runs)
-    t0 = time.perf_counter()
-    results = run_trials(trials, runs, args.cpus, None, not args.no_progress)
-    t_train = time.perf_counter() - t0
-    # the study's roads: its selection roads (at most 4 per class) and held-out roads, read from its records
+    # the study's roads: its selection roads (at most 4 per class) and held-out roads, checked against its
+    # records before anything is trained
     n_sel = len(study["selection"][classes[0]]["passive damper"]["roads"]) if classes[0] != "mixed" else None
     sets = {"selection": road_list(classes, n_sel or 4, TRAIN_SEED + SEED_BASE),
             "held_out": road_list(classes, args.episodes, HELD_OUT_SEED + SEED_BASE)}
-    new = []
     for set_name, roads in sets.items():
         for c in classes:
             want = [s for cc, s in roads if cc == c]
@@ -314,6 +312,12 @@ def main(argv=None) -> int:
             if want != have:
                 ap.error(f"class {c}: the {set_name} roads {want[:3]}... are not the records' {have[:3]}... "
                          f"(--episodes must be the study's)")
+    runs = Path(args.runs)
+    t0 = time.perf_counter()
+    results = run_trials(trials, runs, args.cpus, None, not args.no_progress)
+    t_train = time.perf_counter() - t0
+    new = []
+    for set_name, roads in sets.items():
         recs = run_episodes(episodes_of(trials, runs, roads), args.cpus, not args.no_progress,
                             desc=f"per class: {set_name} roads")
         new += records_of(trials, recs, roads, set_name)

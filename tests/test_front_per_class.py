@@ -111,3 +111,16 @@ def test_each_unit_is_compared_with_the_fixed_setting_at_its_own_ride():
     assert r["selection_ride"] == pytest.approx(1.26) and r["fixed"]["unit"] == "fixed load=200 bypass=0.1"
     assert r["vs_fixed"]["mean"] == pytest.approx(24.0 - 13.0) and r["per_seed"] == {"0": {"power_w": 23.0},
                                                                                    "1": {"power_w": 25.0}}
+
+
+def test_the_script_refuses_bad_input_before_training(tmp_path):
+    import subprocess
+
+    script = str(ROOT / "benchmarks" / "front_per_class.py")
+    for args, msg in ((["--episodes", "5"], "are not the records'"), (["--points", "B:1.3"], "no base for class B"),
+                      (["--records", str(tmp_path / "none.json")], "does not exist"),
+                      (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range")):
+        proc = subprocess.run([sys.executable, script, "--runs", str(tmp_path / "runs"), *args],
+                              capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 2 and msg in proc.stderr, (args, proc.stderr[-400:])
+    assert not (tmp_path / "runs").exists()  # nothing trained, nothing written
