@@ -55,6 +55,7 @@ from agents.front import (  # noqa: E402
     SEED_BASE,
     STUDY_TIMESTEPS,
     Trial,
+    road_list,
     run_trials,
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
@@ -63,7 +64,6 @@ from agents.reports.front import RL_FAMILIES, paired_interval  # noqa: E402
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
 # one policy per class, trained on that class alone from the fixed pick of its class (agents.front.CLASS_BASES)
 PER_CLASS, SPECIALISED = "per-class limit", "class-specialised"
-NEW_FAMILIES = (PER_CLASS, SPECIALISED)
 # The study's fixed grid is 50, 200, 500 ohm: a policy that lowers the load a little rides just rougher and
 # harvests more than the grid's pick without being better than a fixed load between. So every comparison is
 # made against a finer grid too (this family's settings and the study's)
@@ -197,51 +197,34 @@ def episodes_of(trials, runs: Path, roads) -> list[Episode]:
     return eps
 
 
-def fixed_episodes(loads, openings, roads) -> tuple[list[ControllerSpec], list[Episode]]:
-    """The finer grid's settings (played as the study plays its fixed settings: the env's own bypass curve
-    does not matter for a fixed opening)."""
+def finer_specs(loads, openings, skip=()) -> list[ControllerSpec]:
+    """The finer grid's settings whose names are not in ``skip`` (the study's own come from its records). They
+    are played as the study plays its fixed settings: the env's own bypass curve does not matter for a fixed
+    opening."""
     specs = [ControllerSpec.fixed(load=float(x), bypass=float(b)) for x in loads for b in openings]
-    return specs, [Episode(ENV_ID, sp, c, 10.0, s) for sp in specs for c, s in roads]
+    return [sp for sp in specs if sp.name not in skip]
 
 
-def fixed_records(specs, recs, roads, set_name: str) -> list[dict]:
+def class_records(fields: list[dict], recs, roads, set_name: str) -> list[dict]:
+    """Episodes as records of docs/front/records.json's form, one per controller and class: ``recs`` holds each
+    controller's episodes on ``roads`` in turn, ``fields`` each controller's own entries (name, family, ...)."""
     out, it = [], iter(recs)
-    for sp in specs:
-        by_class: dict = {}
-        for (c, s), r in zip(roads, it):
-            by_class.setdefault(c, []).append((s, r))
-        for c, rs in by_class.items():
-            out.append({"set": set_name, "env_id": ENV_ID, "controller": sp.name, "unit": sp.name, "family": FINER,
-                        "road_class": c, "speed": 10.0, "episodes": len(rs), "road_seeds": [s for s, _ in rs],
-                        "mean_power_w": float(np.mean([r.mean_power_w for _, r in rs])),
-                        "power_w_by_road": [r.mean_power_w for _, r in rs],
-                        "rms_accel_by_road": [r.rms_body_accel_mps2 for _, r in rs]})
-    return out
-
-
-def records_of(trials, recs, roads, set_name: str) -> list[dict]:
-    """This study's episodes as records of docs/front/records.json's form (one per trial and class)."""
-    out, it = [], iter(recs)
-    for t in trials:
+    for f in fields:
         by_class: dict = {}
         for (c, s), r in zip(roads, it):
             by_class.setdefault(c, []).append((s, r))
         for c, rs in by_class.items():
             power = [r.mean_power_w for _, r in rs]
-            out.append({"set": set_name, "env_id": ENV_ID, "env_kwargs": t.env_kwargs,
-                        "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t), "family": family_of(t),
-                        "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
-                        "train_class": t.train_class, "base": t.hyperparams["env_wrapper"][0],
-                        "road_class": c, "speed": 10.0, "episodes": len(rs), "mean_power_w": float(np.mean(power)),
-                        "road_seeds": [s for s, _ in rs], "power_w_by_road": power,
-                        "rms_accel_by_road": [r.rms_body_accel_mps2 for _, r in rs]})
+            out.append({"set": set_name, "env_id": ENV_ID, **f, "road_class": c, "speed": 10.0, "episodes": len(rs),
+                        "mean_power_w": float(np.mean(power)), "road_seeds": [s for s, _ in rs],
+                        "power_w_by_road": power, "rms_accel_by_road": [r.rms_body_accel_mps2 for _, r in rs]})
     return out
 
 
-def road_list(classes, per_class: int, base: int) -> list[tuple[str, int]]:
-    from agents.front import road_list as study_roads
-
-    return study_roads(classes, per_class, base)
+def trial_fields(t: Trial) -> dict:
+    return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
+            "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
+            "train_class": t.train_class, "base": t.hyperparams["env_wrapper"][0]}
 
 
 def main(argv=None) -> int:
@@ -320,14 +303,12 @@ def main(argv=None) -> int:
     for set_name, roads in sets.items():
         recs = run_episodes(episodes_of(trials, runs, roads), args.cpus, not args.no_progress,
                             desc=f"per class: {set_name} roads")
-        new += records_of(trials, recs, roads, set_name)
-        specs, eps = fixed_episodes(args.fixed_loads, args.fixed_bypass, roads)
-        study_names = {u for c in classes for u in study[set_name][c]}
-        keep = [k for k, sp in enumerate(specs) if sp.name not in study_names]  # the study's own: from its records
-        specs = [specs[k] for k in keep]
-        eps = [e for e in eps if e.controller.name not in study_names]
-        recs = run_episodes(eps, args.cpus, not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
-        new += fixed_records(specs, recs, roads, set_name)
+        new += class_records([trial_fields(t) for t in trials], recs, roads, set_name)
+        specs = finer_specs(args.fixed_loads, args.fixed_bypass, {u for c in classes for u in study[set_name][c]})
+        recs = run_episodes([Episode(ENV_ID, sp, c, 10.0, s) for sp in specs for c, s in roads], args.cpus,
+                            not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
+        new += class_records([{"controller": sp.name, "unit": sp.name, "family": FINER} for sp in specs], recs,
+                             roads, set_name)
     t_eval = time.perf_counter() - t0 - t_train
     full = study_units([r for r in records + new if r["road_class"] in classes])
     command = "python benchmarks/front_per_class.py " + " ".join(argv if argv is not None else sys.argv[1:])
