@@ -65,15 +65,28 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
                                                          "bypass": 0.0}}}
 
 
-# A class-specialised residual policy (Trial.train_class) corrects the fixed front's pick of its class at its
-# limit on the study's selection roads (docs/FRONT.md, *Power at equal ride*): the cells where the study's
-# learned front is below the fixed front. Mixed roads at 1.3 are not trained by default: the env's ride on a mixed
-# road is over one passive pair from its segments' mean roughness, which puts 200 ohm closed at 1.35 on 4
-# training roads where its ride over the passive damper's own run is 1.24 (docs/front/class_probe.json)
-CLASS_BASES = {(c, lim): {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load,
-                                                           "bypass": bypass}}
-               for (c, lim), (load, bypass) in {("C", 1.3): (200.0, 0.0), ("D", 1.3): (200.0, 0.0),
-                                                ("mixed", 1.3): (200.0, 0.0), ("D", 1.1): (500.0, 0.25)}.items()}
+# A class-specialised residual policy (Trial.train_class) corrects a base on one class at its limit: the fixed
+# front's pick of its class at the limit on the study's selection roads (docs/FRONT.md, *Power at equal ride*),
+# where the study's learned front is below the fixed front, or the study's rule at ride 1.0 (RESIDUAL_WRAPPER).
+# Limits inside a level (D at 1.08, 1.09 and 1.28, on the bases of 1.1 and 1.3): the D units trained at 1.1 and
+# 1.3 rode 1.105 and 1.305 on the selection roads (their checkpoints are chosen on 8 other roads), so the pick at
+# the level skipped them. Mixed roads: the env's ride on a mixed road is over one passive pair from its segments'
+# mean roughness, a factor per road (0.92-1.19, the same for every controller) whose mean over the 8 mixed
+# checkpoint roads is 1.085 (200 and 175 ohm closed alike: 1.37 in the env where the passive damper's own runs
+# give 1.26), and both the multiplier and the checkpoints see the env's ride: a mixed-road limit is given in the
+# env's ride. On the study's 8 mixed selection roads the factor came out nearer 1.07 (the unit trained at 1.39
+# rode 1.3005 there, at 1.06 rode 1.026), hence 1.38 for 1.29 and 1.03 for a point at or below passive
+def _fixed_base(load: float, bypass: float) -> dict:
+    return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
+
+
+CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
+                  for (c, lim), (load, bypass) in {("C", 1.3): (200.0, 0.0), ("D", 1.3): (200.0, 0.0),
+                                                   ("mixed", 1.3): (200.0, 0.0), ("D", 1.1): (500.0, 0.25),
+                                                   ("D", 1.08): (500.0, 0.25), ("D", 1.28): (200.0, 0.0),
+                                                   ("mixed", 1.39): (200.0, 0.0), ("D", 1.09): (500.0, 0.25),
+                                                   ("mixed", 1.38): (200.0, 0.0)}.items()},
+               ("B", 0.98): RESIDUAL_WRAPPER, ("mixed", 1.06): RESIDUAL_WRAPPER, ("mixed", 1.03): RESIDUAL_WRAPPER}
 
 
 # ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
@@ -144,12 +157,22 @@ class Trial:
     residual: bool = False  # the policy's action corrects a base controller's (residual_base)
     per_class: bool = False  # the limit holds on each road class (agents.lagrangian.ClassMultipliers), not pooled
     train_class: str | None = None  # trained (and its checkpoints chosen) on this road class alone; None: the study's
+    multiplier_start: float | None = None  # the ride multiplier's initial value; None: DUAL["initial"]
 
     def __post_init__(self):
         if self.train_class is not None and self.train_class not in CLASSES:
             raise ValueError(f"train_class = {self.train_class!r} is not one of {', '.join(CLASSES)}")
         if self.train_class is not None and (self.limit is None or not self.residual):
             raise ValueError("train_class: only a residual policy at a ride limit trains on one class")
+        if self.multiplier_start is not None:
+            if self.limit is None:
+                raise ValueError("multiplier_start: only a policy at a ride limit has a multiplier")
+            from .lagrangian import LAMBDA_RANGE
+
+            lo, hi = LAMBDA_RANGE
+            if not lo <= self.multiplier_start <= hi:
+                raise ValueError(f"multiplier_start = {self.multiplier_start!r} is outside its valid range "
+                                 f"[{lo:g}, {hi:g}]")
 
     @property
     def env_kwargs(self) -> dict:
@@ -173,7 +196,7 @@ class Trial:
         """What the trial adds to the algorithm's hyperparameter file (written to its config.yml)."""
         if not self.residual:
             return {}
-        if self.train_class is not None:  # from the fixed pick of its class (CLASS_BASES), checkpoints on its class
+        if self.train_class is not None:  # from its class's base (CLASS_BASES), checkpoints on its class
             return {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
                     "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
         return {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
@@ -189,7 +212,8 @@ class Trial:
     def folder(self) -> str:
         """The point's folder name: ``<point>``, a residual policy's ``residual_<point>``."""
         return (f"{'residual_' if self.residual else ''}{self.point}{'_per_class' if self.per_class else ''}"
-                + (f"_on_{self.train_class}" if self.train_class else ""))
+                + (f"_on_{self.train_class}" if self.train_class else "")
+                + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -342,12 +366,18 @@ def train_trial(trial: Trial, runs: Path, progress: bool = False) -> dict:
 
     run = trial.run_dir(runs)
     if not trial_done(trial, runs):
-        w_env = gym.spec(ENV_ID).kwargs.get("comfort_weight", 1.0)
-        hooks = (ConditionedHooks(w_env, trial.seed) if trial.limit is None
-                 else ClassConstraintHooks(trial.algo, trial.limit, w_env) if trial.per_class
-                 else ConstraintHooks(trial.algo, trial.limit, w_env))
-        _train_into(run, trial, hooks, progress)
+        _train_into(run, trial, trial_hooks(trial, gym.spec(ENV_ID).kwargs.get("comfort_weight", 1.0)), progress)
     return trial_result(trial, runs)
+
+
+def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
+    """train()'s hooks for a trial: the conditioned policy's, or one ride multiplier (one per class with
+    ``per_class``) started at ``multiplier_start`` (default ``DUAL["initial"]``); ``w_env`` the env's weight."""
+    if trial.limit is None:
+        return ConditionedHooks(w_env, trial.seed)
+    lam0 = DUAL["initial"] if trial.multiplier_start is None else trial.multiplier_start
+    hooks = ClassConstraintHooks if trial.per_class else ConstraintHooks
+    return hooks(trial.algo, trial.limit, w_env, lam0)
 
 
 def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:

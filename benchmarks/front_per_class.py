@@ -2,7 +2,7 @@
 on classes C, D and mixed roads in docs/FRONT.md), is it the pooled ride limit, and what does learning add
 over the fixed pick of a class?
 
-    python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.1 D:1.3] [--algo ppo] [--seeds 3]
+    python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
                                          [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
                                          [--cpus 2] [--runs runs/front_per_class]
                                          [--json docs/front/per_class.json]
@@ -19,13 +19,17 @@ on Ray Tune (the ``[ray]`` extra):
 - ``all:L`` (*per-class limit*): one policy on the study's training classes with one multiplier per class
   (``agents.lagrangian.ClassMultipliers``, ``agents.front.ClassConstraintHooks``), from the study's base at
   ``L``; its best model is the periodic evaluation with the most power whose roughest class rides within ``L``.
-- ``C:L`` (*class-specialised*): one policy trained on class C alone, from the fixed front's pick of class C at
-  ``L`` (``agents.front.CLASS_BASES``), its checkpoints chosen on class C roads. Like a fixed setting picked for
-  a class, it is a controller for roads of that class: a car would have to know or estimate the class.
+- ``C:L`` (*class-specialised*): one policy trained on class C alone, from its base at ``L``
+  (``agents.front.CLASS_BASES``: the fixed front's pick of class C there, or the study's rule at ride 1.0),
+  its checkpoints chosen on class C roads. Like a fixed setting picked for a class, it is a controller for
+  roads of that class: a car would have to know or estimate the class. On mixed roads ``L`` is in the env's
+  ride, which is about 1.085 times the ride over the passive damper's own runs there (``CLASS_BASES``).
+- ``...@LAMBDA``: either, with the ride multiplier started at ``LAMBDA`` instead of the study's 0.05.
 
 Every trial is played on the study's selection and held-out roads and compared with the study's picks from
 ``docs/front/records.json``, made as the study makes them: per class and ride level, each family's unit with the
-most power among those riding at or below the level on the selection roads. The comparisons are paired road
+most power among those riding at or below the level on the selection roads (the fixed settings, the finer
+grid of fixed settings this script plays, the heuristic rules, the RL families). The comparisons are paired road
 by road on the held-out roads, as the report's are: the mean difference of the seed means, with a two-level
 bootstrap interval over training seeds and roads (``agents.reports.front.paired_interval``). The JSON keeps
 every road's values; the front report appends a section from each such JSON
@@ -59,6 +63,7 @@ from agents.front import (  # noqa: E402
     run_trials,
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
+from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
 from agents.reports.front import RL_FAMILIES, paired_interval  # noqa: E402
 
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
@@ -68,6 +73,15 @@ PER_CLASS, SPECIALISED = "per-class limit", "class-specialised"
 # harvests more than the grid's pick without being better than a fixed load between. So every comparison is
 # made against a finer grid too (this family's settings and the study's)
 FINER = "fixed finer"
+# The default run (docs/front/per_class.json): the per-class limit at 1.3; class-specialised units at the cells
+# where the study's learned front is below the fixed front (C, D at 1.3, D at 1.1), the same inside the level
+# (D at 1.28 and 1.08: the D units at 1.3 and 1.1 rode 1.305 and 1.105 on the selection roads, just out of their
+# level), D at 1.08 and 1.09 with the multiplier started at 1 (the fixed front's trade-off there, 0.9-1.7 in
+# reward per ride^2), mixed roads at 1.39 and 1.38 in the env's ride (about 1.29 over the passive damper's runs,
+# agents.front.CLASS_BASES), and at ride 1.0 on class B and mixed roads (0.98; 1.06 and 1.03 in the env's ride)
+# from the study's rule
+DEFAULT_POINTS = ("all:1.3", "C:1.3", "D:1.1", "D:1.3", "D:1.28", "D:1.08", "D:1.08@1", "D:1.09@1", "mixed:1.39",
+                  "mixed:1.38", "B:0.98", "mixed:1.06", "mixed:1.03")
 FINER_LOADS = (100.0, 150.0, 175.0, 250.0, 300.0, 400.0)  # [ohm]
 FINER_OPENINGS = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25)  # bypass openings [-]
 
@@ -78,16 +92,24 @@ def family_of(trial: Trial) -> str:
 
 def unit_of(trial: Trial) -> str:
     on = f" on {trial.train_class}" if trial.train_class else ""
-    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}"
+    lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
+    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}"
 
 
-def parse_point(text: str) -> tuple[str | None, float]:
-    """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone)."""
-    cls, sep, lim = text.partition(":")
+def parse_point(text: str) -> tuple[str | None, float, float | None]:
+    """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone), either with
+    ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``agents.front.DUAL``)."""
+    point, at, lam = text.partition("@")
+    cls, sep, lim = point.partition(":")
     try:
         limit = float(lim)
+        lam0 = float(lam) if at else None
     except ValueError:
-        raise ValueError(f"--points {text!r}: not CLASS:LIMIT (for example all:1.3 or C:1.3)") from None
+        raise ValueError(f"--points {text!r}: not CLASS:LIMIT[@LAMBDA] (for example all:1.3, C:1.3 or "
+                         "D:1.08@1)") from None
+    if lam0 is not None and not LAMBDA_RANGE[0] <= lam0 <= LAMBDA_RANGE[1]:
+        raise ValueError(f"--points {text!r}: the multiplier's start {lam0:g} is outside its valid range "
+                         f"[{LAMBDA_RANGE[0]:g}, {LAMBDA_RANGE[1]:g}]")
     if not sep or (cls != "all" and cls not in CLASSES):
         raise ValueError(f"--points {text!r}: the class must be all or one of {', '.join(CLASSES)}")
     if cls != "all" and (cls, limit) not in CLASS_BASES:
@@ -95,7 +117,7 @@ def parse_point(text: str) -> tuple[str | None, float]:
                          f"(it has {', '.join(f'{c}:{x:g}' for c, x in CLASS_BASES)})")
     if not 0.5 <= limit <= 3.0:
         raise ValueError(f"--points {text!r}: the limit {limit:g} is outside its valid range [0.5, 3]")
-    return (None if cls == "all" else cls), limit
+    return (None if cls == "all" else cls), limit, lam0
 
 
 def study_units(records: list[dict]) -> dict:
@@ -131,10 +153,10 @@ def pick(sel: dict, units: dict, families, level: float) -> str | None:
 
 
 def compare(study: dict, classes, families, seed: int = 0) -> dict:
-    """Per class and ride level: the fixed pick (the study's grid), the fixed pick of the finer grid, the study's
-    best RL pick, each of ``families``' picks, and the learned front with these families in it (the best pick
-    among the study's RL families and these), each with its held-out power, ride and paired differences
-    against both fixed picks."""
+    """Per class and ride level: the fixed pick (the study's grid), the fixed pick of the finer grid, the
+    heuristic pick (the study's rules), the study's best RL pick, each of ``families``' picks, and the learned
+    front with these families in it (the best pick among the study's RL families and these), each with its
+    held-out power, ride and paired differences against both fixed picks and the heuristic pick."""
     rng = np.random.default_rng(seed)
     out = {}
     for cls in classes:
@@ -144,6 +166,7 @@ def compare(study: dict, classes, families, seed: int = 0) -> dict:
         for level in LEVELS:
             picks = {"fixed": pick(sel, sel_units, ("fixed",), level),
                      FINER: pick(sel, sel_units, ("fixed", FINER), level),
+                     "heuristic": pick(sel, sel_units, ("heuristic",), level),
                      "study RL": pick(sel, sel_units, RL_FAMILIES, level),
                      **{f: pick(sel, sel_units, (f,), level) for f in families},
                      "RL with these": pick(sel, sel_units, (*RL_FAMILIES, *families), level)}
@@ -154,8 +177,8 @@ def compare(study: dict, classes, families, seed: int = 0) -> dict:
                     continue
                 cell = {"unit": name, "power_w": test[name][0], "ride": test[name][1],
                         "seeds": len(test_units[name]["seeds"])}
-                for ref, tag in (("fixed", "vs_fixed"), (FINER, "vs_finer")):
-                    if key not in ("fixed", FINER) and picks[ref] is not None:
+                for ref, tag in (("fixed", "vs_fixed"), (FINER, "vs_finer"), ("heuristic", "vs_heuristic")):
+                    if key not in ("fixed", FINER, "heuristic") and picks[ref] is not None:
                         m, lo, hi = paired_interval(test_units[name], test_units[picks[ref]], rng)
                         cell[tag] = {"mean": m, "lo": lo, "hi": hi}
                 row[key] = cell
@@ -224,14 +247,17 @@ def class_records(fields: list[dict], recs, roads, set_name: str) -> list[dict]:
 def trial_fields(t: Trial) -> dict:
     return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
             "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
-            "train_class": t.train_class, "base": t.hyperparams["env_wrapper"][0]}
+            "train_class": t.train_class, "multiplier_start": t.multiplier_start,
+            "base": t.hyperparams["env_wrapper"][0]}
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--points", nargs="+", default=["all:1.3", "C:1.3", "D:1.1", "D:1.3"],
-                    help="CLASS:LIMIT: all (one policy, one multiplier per class of the study's training classes) "
-                         "or a class (one policy trained on it alone, from its fixed pick); default %(default)s")
+    ap.add_argument("--points", nargs="+", default=list(DEFAULT_POINTS),
+                    help="CLASS:LIMIT[@LAMBDA]: all (one policy, one multiplier per class of the study's training "
+                         "classes) or a class (one policy trained on it alone, from its base in "
+                         "agents.front.CLASS_BASES), the multiplier started at LAMBDA (default: the study's "
+                         "0.05); default %(default)s")
     ap.add_argument("--algo", default="ppo", choices=("ppo", "sac"))
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
@@ -281,7 +307,7 @@ def main(argv=None) -> int:
     if not 1.0 <= args.opening_exponent <= 5.0:
         ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
     trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
-                    train_class=cls) for cls, lim in points for s in range(args.seeds)]
+                    train_class=cls, multiplier_start=lam0) for cls, lim, lam0 in points for s in range(args.seeds)]
     families = sorted({family_of(t) for t in trials})
     # the study's roads: its selection roads (at most 4 per class) and held-out roads, checked against its
     # records before anything is trained
@@ -323,10 +349,10 @@ def main(argv=None) -> int:
     for cls, rows in out["comparison"].items():
         for row in rows:
             cells = []
-            for key in ("fixed", FINER, "study RL", *families, "RL with these"):
+            for key in ("fixed", FINER, "heuristic", "study RL", *families, "RL with these"):
                 c = row[key]
                 txt = "-" if c is None else f"{c['power_w']:.2f} ({c['ride']:.2f})"
-                for tag in ("vs_fixed", "vs_finer"):
+                for tag in ("vs_fixed", "vs_finer", "vs_heuristic"):
                     if c is not None and tag in c:
                         v = c[tag]
                         txt += f" {tag} {v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"

@@ -29,7 +29,8 @@ def _records():
                 _rec(s, "fixed load=200 bypass=0", "fixed", [20, 22, 24], [1.25, 1.28, 1.27]),
                 _rec(s, "fixed load=200 bypass=0.1", "fixed", [12, 13, 14], [1.2, 1.2, 1.2]),
                 _rec(s, "fixed load=50 bypass=0", "fixed", [28, 28, 28], [1.6, 1.7, 1.7]),
-                _rec(s, "fixed load=175 bypass=0", fpc.FINER, [23, 23, 23], [1.29, 1.29, 1.29])]
+                _rec(s, "fixed load=175 bypass=0", fpc.FINER, [23, 23, 23], [1.29, 1.29, 1.29]),
+                _rec(s, "skyhook bypass 0.1/0.5 load 200", "heuristic", [18, 18, 18], [1.22, 1.22, 1.22])]
         for seed, extra in ((0, 0.0), (1, 2.0)):  # two training seeds of each RL unit
             out.append(_rec(s, "PPO ride<=1.30", "PPO", [15 + extra] * 3, [1.2] * 3, seed))
             out.append(_rec(s, f"{FAM} ride<=1.30", FAM, [21 + extra, 23 + extra, 25 + extra], [1.26] * 3, seed))
@@ -49,9 +50,12 @@ def test_picks_are_the_studys_and_differences_are_paired_against_the_fixed_pick(
     # the finer grid's pick at 1.3 is 175 ohm (23 W at 1.29), so against it the policy gains only 1 W
     assert row[fpc.FINER]["unit"] == "fixed load=175 bypass=0" and "vs_fixed" not in row[fpc.FINER]
     assert row[FAM]["vs_finer"]["mean"] == pytest.approx(1.0)
+    # and against the heuristic pick (the rule riding 1.22, 18 W): +6 W, and none at 1.2
+    assert row["heuristic"]["unit"] == "skyhook bypass 0.1/0.5 load 200" and "vs_heuristic" not in row["fixed"]
+    assert row[FAM]["vs_heuristic"]["mean"] == pytest.approx(6.0)
     low = next(r for r in cmp["C"] if r["level"] == 1.2)
-    assert low[FAM] is None and low["fixed"]["unit"] == "fixed load=200 bypass=0.1"
-    assert low["study RL"]["vs_fixed"]["mean"] == pytest.approx(16.0 - 13.0)
+    assert low[FAM] is None and low["fixed"]["unit"] == "fixed load=200 bypass=0.1" and low["heuristic"] is None
+    assert low["study RL"]["vs_fixed"]["mean"] == pytest.approx(16.0 - 13.0) and "vs_heuristic" not in low["study RL"]
 
 
 def test_records_on_other_roads_are_refused():
@@ -74,18 +78,36 @@ def test_the_report_section_shows_every_level_and_the_command(tmp_path):
     path.write_text(json.dumps(d))
     text = "\n".join(per_class_section([path]))
     assert "## The front per road class" in text and d["command"] in text and "C:1.3 seed 0: 21.00 W" in text
-    assert "| C | 1.3 | 22.00 (1.27) | 23.00 (1.29) | 16.00 (1.20); -6.00" in text and "; -7.00 [" in text
-    assert text.count("| C |") == 5 + 1 and "| C | 0.95 | - | - | - | - | - |" in text
+    assert "| C | 1.3 | 22.00 (1.27) | 23.00 (1.29) | 18.00 (1.22) | 16.00 (1.20); -6.00" in text
+    assert "; -7.00 [" in text and "; H -2.00 [" in text and "(H) the heuristic pick" in text
+    # the acceptance items with these units: nothing rides within 1.0; above the fixed pick at 1.2 and 1.3
+    assert ("- class C, ride 1.0: no RL point rides within 1.0 on the selection roads, nor any fixed setting or "
+            "rule: only the passive damper rides this soft: not met.") in text
+    assert ("- class C: at 2 ride levels with both fronts, the RL front is nowhere measurably below the fixed "
+            "front: met.") in text
+    assert text.count("| C |") == 5 + 1 and "| C | 0.95 | - | - | - | - | - | - |" in text
     assert (f"| C | {FAM} ride<=1.30 | 24.00 (1.26) | 23.00, 25.00 | fixed load=200 bypass=0.1: 13.00 (1.20) | "
             "+11.00 [") in text
     assert per_class_section([]) == []
+    for rows in d["comparison"].values():  # a JSON from before the heuristic pick: no heuristic column
+        for row in rows:
+            row.pop("heuristic")
+            for cell in row.values():
+                if isinstance(cell, dict):
+                    cell.pop("vs_heuristic", None)
+    path.write_text(json.dumps(d))
+    old = "\n".join(per_class_section([path]))
+    assert "| C | 1.3 | 22.00 (1.27) | 23.00 (1.29) | 16.00 (1.20); -6.00" in old and "; H " not in old
+    assert "- class C:" not in old  # the acceptance items need the heuristic pick
     np.testing.assert_equal(len(cmp["C"]), 5)
 
 
 def test_points_name_a_class_with_a_base_or_all():
-    assert fpc.parse_point("all:1.3") == (None, 1.3) and fpc.parse_point("D:1.1") == ("D", 1.1)
+    assert fpc.parse_point("all:1.3") == (None, 1.3, None) and fpc.parse_point("D:1.1") == ("D", 1.1, None)
+    assert fpc.parse_point("D:1.08@1") == ("D", 1.08, 1.0)  # the multiplier's start
     for bad, msg in (("C1.3", "not CLASS:LIMIT"), ("E:1.3", "must be all or one of"), ("B:1.3", "no base for class B"),
-                     ("all:9", "outside its valid range")):
+                     ("all:9", "outside its valid range"), ("D:1.1@x", "not CLASS:LIMIT"),
+                     ("D:1.1@1e4", "start 10000 is outside its valid range")):
         with pytest.raises(ValueError, match=msg):
             fpc.parse_point(bad)
 
@@ -101,6 +123,15 @@ def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
     assert fpc.unit_of(t) == "residual PPO class-specialised on D ride<=1.10" and t.folder == "residual_ride_1.10_on_D"
     with pytest.raises(ValueError, match="only a residual policy"):
         Trial("ppo", 1.1, 0, 1000, train_class="D")
+    # started at another multiplier: its own folder and unit, and the multiplier starts there
+    from agents.front import DUAL, trial_hooks
+
+    t1 = Trial("ppo", 1.08, 2, 1000, residual=True, train_class="D", multiplier_start=1.0)
+    assert t1.folder == "residual_ride_1.08_on_D_lam1" and fpc.unit_of(t1).endswith("ride<=1.08 from lambda 1")
+    m = trial_hooks(t1, 1.0).multiplier
+    assert (m.value, m.limit) == (1.0, 1.08) and trial_hooks(t, 1.0).multiplier.value == DUAL["initial"]
+    with pytest.raises(ValueError, match=r"multiplier_start = 0.0 is outside its valid range \[0.001, 1000\]"):
+        Trial("ppo", 1.08, 0, 1000, residual=True, train_class="D", multiplier_start=0.0)
 
 
 def test_each_unit_is_compared_with_the_fixed_setting_at_its_own_ride():

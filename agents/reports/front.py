@@ -481,6 +481,46 @@ def preview_section(paths) -> list[str]:
     return lines
 
 
+def per_class_checks(comparison: dict) -> list[str]:
+    """The acceptance items in words (``checks``) for the learned front with a per-class JSON's units among the
+    study's (its ``RL with these`` picks), from a JSON that has the heuristic pick; the finer grid is named
+    beside the study's."""
+    out = []
+
+    def diff(c, tag):
+        v = c.get(tag)
+        return None if v is None else f"{v['mean']:+.2f} W [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+
+    for cls in [c for c in ("B", "C", "mixed") if c in comparison]:
+        row = next(r for r in comparison[cls] if r["level"] == 1.0)
+        c = row["RL with these"]
+        if c is None:
+            none = row["fixed"] is None and row["heuristic"] is None
+            out.append(f"- class {cls}, ride 1.0: no RL point rides within 1.0 on the selection roads"
+                       + (", nor any fixed setting or rule: only the passive damper rides this soft" if none else "")
+                       + ": not met.")
+            continue
+        there = [b for b in ("fixed", "heuristic") if c.get(f"vs_{b}") is not None]
+        ok = bool(there) and all(c[f"vs_{b}"]["lo"] > 0 for b in there)
+        parts = [f"{diff(c, 'vs_' + b)} vs the {b} pick" if b in there else f"no {b} point"
+                 for b in ("fixed", "heuristic")]
+        out.append(f"- class {cls}, ride 1.0: {c['unit']} harvests {c['power_w']:.2f} W (ride {c['ride']:.2f}): "
+                   f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
+    for cls, rows in comparison.items():
+        both = [r for r in rows if r["RL with these"] is not None and r["RL with these"].get("vs_fixed")]
+        worse = [r for r in both if r["RL with these"]["vs_fixed"]["hi"] < 0]
+        finer = [r for r in both if r["RL with these"].get("vs_finer", {}).get("hi", 0.0) < 0]
+        text = ("nowhere measurably below the fixed front" if not worse else "below the fixed front at ride "
+                + ", ".join(f"{r['level']:g} ({r['RL with these']['unit']}: {diff(r['RL with these'], 'vs_fixed')})"
+                            for r in worse))
+        if finer:
+            text += ("; below the finer grid's pick at ride "
+                     + ", ".join(f"{r['level']:g} ({diff(r['RL with these'], 'vs_finer')})" for r in finer))
+        out.append(f"- class {cls}: at {len(both)} ride levels with both fronts, the RL front is {text}: "
+                   f"{'met' if not worse else 'not met'}.")
+    return out
+
+
 def per_class_section(paths) -> list[str]:
     """The section on ``benchmarks/front_per_class.py``: one table per JSON it wrote, nothing when there is
     none (a run into another folder, such as the tiny one)."""
@@ -499,7 +539,12 @@ def per_class_section(paths) -> list[str]:
                       "`agents.lagrangian.ClassMultipliers`; its best checkpoint is the one with the most power "
                       "whose roughest class rides within the limit), and on one class alone from the fixed pick of "
                       "that class (*class-specialised*: like a fixed setting picked for a class, a controller for "
-                      "roads of that class). Picks are made on the selection roads as above; differences against "
+                      "roads of that class; its base is that class's fixed pick at the limit, or the study's rule at "
+                      "ride 1.0). `D:1.08` is a limit inside a level (1.1: the D units at 1.1 rode 1.105 on the "
+                      "selection roads and were not picked there), `@1` a multiplier started at 1 instead of 0.05, "
+                      "and a limit on mixed roads is in the env's ride, about 1.07-1.085 times the ride over the "
+                      "passive damper's own runs there (`agents.front.CLASS_BASES`). Picks are made on the selection "
+                      "roads as above; differences against "
                       "the fixed pick are paired on the held-out roads (95 % interval over training seeds and "
                       "roads; the first against the study's grid, the second against a finer grid of fixed settings "
                       "whose loads lie between the study's, `--fixed-loads` x `--fixed-bypass`: a policy that lowers "
@@ -508,33 +553,44 @@ def per_class_section(paths) -> list[str]:
                       "families among the study's."]
         res = d["trials"]
         grid = d.get("finer_grid", {})
+        heur = any("heuristic" in row for rows in d["comparison"].values() for row in rows)  # JSONs since 2026-12-17
         lines += ["", f"**{', '.join(fams)}** (`--points {' '.join(d['points'])}`, bypass curve exponent "
                   f"{d.get('opening_exponent', 3):g}): `{d['command']}`; {d['algo'].upper()}, {d['seeds']} seeds of "
                   f"{d['timesteps']:,} steps (training {d['train_s']:.0f} s, evaluation {d['eval_s']:.0f} s on "
                   f"{d['cpus']} CPUs; a trial trained by an earlier run is read from its run folder). Each trial's "
                   "best periodic evaluation (on its checkpoint roads; the mean ride over them): "
-                  + "; ".join(f"{r['trial'].get('train_class') or 'all'}:{r['trial']['limit']:g} seed "
+                  + "; ".join(f"{r['trial'].get('train_class') or 'all'}:{r['trial']['limit']:g}"
+                              + (f"@{r['trial']['multiplier_start']:g}" if r['trial'].get('multiplier_start') else "")
+                              + " seed "
                               f"{r['trial']['seed']}: {r['power_w']:.2f} W, mean ride {r['ride_vs_passive']:.2f}"
                               for r in res) + ". Finer fixed grid: loads "
                   + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
-                  + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid.", "",
-                  "| class | ride | fixed | fixed, finer grid | study's best RL | " + " | ".join(fams)
-                  + " | RL with these |", "|---|---|---|---|---|" + "---|" * len(fams) + "---|"]
+                  + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid."
+                  + (" Each cell: held-out power [W] (ride), then its paired differences against the fixed pick, "
+                     "the finer grid's pick and (H) the heuristic pick." if heur else ""), "",
+                  "| class | ride | fixed | fixed, finer grid | " + ("heuristic | " if heur else "")
+                  + "study's best RL | " + " | ".join(fams) + " | RL with these |",
+                  "|---|---|---|---|" + "---|" * (len(fams) + 2 + heur)]
         for cls, rows in d["comparison"].items():
             for row in rows:
                 cells = []
-                for key in ("fixed", "fixed finer", "study RL", *fams, "RL with these"):
+                for key in ("fixed", "fixed finer", *(("heuristic",) if heur else ()), "study RL", *fams,
+                            "RL with these"):
                     c = row[key]
                     if c is None:
                         cells.append("-")
                         continue
                     txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
-                    for tag in ("vs_fixed", "vs_finer"):
+                    for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
                         if tag in c:
                             v = c[tag]
-                            txt += f"; {v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                            txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
                     cells.append(txt)
                 lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
+        if heur:
+            lines += ["", "The acceptance items with these units in the learned front (picked among the study's as "
+                      "above; against the study's fixed grid, as in *Acceptance, in words*):", "",
+                      *per_class_checks(d["comparison"])]
         own = d.get("at_own_ride", {})
         if any(own.values()):
             lines += ["", "Each of these units at its own ride, against the fixed setting (finer grid with the "
