@@ -97,13 +97,14 @@ def where_time_goes(env_id: str, n: int, threads: int, seconds: float) -> dict:
     mapped = np.clip(actions.astype(float), -1.0, 1.0)
     before = cars.ST[:, F.ST_STEPS] + cars.ST[:, F.ST_REJECTED]
     moving = cars.all_cars
-    calls, t0 = 0, time.perf_counter()
+    calls, k, t0 = 0, 0, time.perf_counter()
     while time.perf_counter() - t0 < seconds:
         live = moving[cars.SC[:, E.SC_DONE] == 0.0]  # the kernel alone: cars at their episode's end drop out
         if live.size < n // 2:
             break
-        cars.step(live, mapped[calls % 64])
+        cars.step(live, mapped[k % 64])  # a new random action batch every call
         calls += live.size
+        k += 1
     kernel_s = time.perf_counter() - t0
     attempts = float(np.sum(cars.ST[:, F.ST_STEPS] + cars.ST[:, F.ST_REJECTED] - before))
     env_rate = vector(env_id, n, seconds, num_threads=threads)
