@@ -1,6 +1,6 @@
 """The fast solver's errors against the stored reference, per case, at several tolerances, with its speed.
 
-    python benchmarks/accuracy.py [--rtol 1e-3 1e-4]
+    python benchmarks/accuracy.py [--rtol 1e-3 1e-4] [--load-jump resolve settle]
 
 Each case runs through ``simulate`` and through the envs' compiled step: every case alone in the single env's
 serial call, and all of them as the cars of one batch in the batched env's parallel call (the two must agree
@@ -15,6 +15,7 @@ import json
 from pathlib import Path
 
 from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case, run_cases_engine
+from rhes_gym.solvers import LOAD_JUMPS
 
 DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.json"
 
@@ -22,19 +23,21 @@ DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--rtol", type=float, nargs="*", default=[1e-3, 1e-4])
+    ap.add_argument("--load-jump", nargs="+", default=["resolve", "settle"], choices=LOAD_JUMPS,
+                    help="how the fast solver integrates a change of the load (default: both, one table each)")
     args = ap.parse_args()
     ref = json.loads(DATA.read_text())["cases"]
     budget = ", ".join(f"{k} {100 * v:g} %" for k, v in BUDGET.items())
     print(f"budget: {budget}, ledger residual {LEDGER_BUDGET:g} of the road work")
     names, specs = zip(*cases())
-    for rtol in args.rtol:
-        paths = {"simulate": [run_case(spec, "fast", rtol=rtol) for spec in specs],
-                 "batched env": run_cases_engine(list(specs), rtol, batched=True)}
-        single = run_cases_engine(list(specs), rtol, batched=False)
+    for jump, rtol in ((j, r) for j in args.load_jump for r in args.rtol):
+        paths = {"simulate": [run_case(spec, "fast", rtol=rtol, load_jump=jump) for spec in specs],
+                 "batched env": run_cases_engine(list(specs), rtol, batched=True, load_jump=jump)}
+        single = run_cases_engine(list(specs), rtol, batched=False, load_jump=jump)
         same = all({k: v for k, v in a.items() if k != "wall_time_s"} == {k: v for k, v in b.items() if k != "wall_time_s"}
                    for a, b in zip(single, paths["batched env"]))
         for path, results in paths.items():
-            _table(f"fast solver at rtol {rtol:g} through {path}", names, results, ref)
+            _table(f"fast solver at rtol {rtol:g}, load_jump={jump!r}, through {path}", names, results, ref)
         print(f"  single env's serial call and the batched env's parallel call: "
               f"{'bitwise identical' if same else 'DIFFERENT'} on every case")
 

@@ -6,7 +6,9 @@ Every rate is random actions every 10 ms (``--fixed`` rows: a constant mid-range
 steps (car-steps for the vector envs) per second of wall time, the best of ``--repeats`` runs of about
 ``--seconds`` each, all measured in this one run and given as a ratio to the single ``RHES-v0`` env. The
 single envs go through ``gym.make`` with its default wrappers (OrderEnforcing, PassiveEnvChecker, TimeLimit);
-the vector envs through ``gym.make_vec`` (``vectorization_mode="sync"`` for SyncVectorEnv). Then where the
+the vector envs through ``gym.make_vec`` (``vectorization_mode="sync"`` for SyncVectorEnv). The
+``load_jump='settle'`` rows run the fast solver with a load change's electrical transient taken as a
+closed-form layer (``rhes_gym.solvers.fast.settle_current``) instead of integrated. Then where the
 batched env's time goes (solver attempts per interval, the cost of one, the Python around the compiled call),
 and the time a fresh process takes to make the env and take its first step, with an empty numba cache (cold)
 and with the compiled code cached. ``--markdown PATH`` writes the tables for docs/PERFORMANCE.md.
@@ -82,10 +84,10 @@ def vector(env_id: str, n: int, seconds: float, **kwargs) -> float:
     return rate
 
 
-def where_time_goes(env_id: str, n: int, threads: int, seconds: float) -> dict:
+def where_time_goes(env_id: str, n: int, threads: int, seconds: float, **kwargs) -> dict:
     """The batched env's car-interval: solver attempts (accepted + rejected RODAS4 steps), the compiled call's
     time per car-interval and per attempt, and the env's time around it (Python: actions, infos, resets)."""
-    envs = gym.make_vec(env_id, num_envs=n, num_threads=threads).unwrapped
+    envs = gym.make_vec(env_id, num_envs=n, num_threads=threads, **kwargs).unwrapped
     envs.reset(seed=0)
     rng = np.random.default_rng(0)
     space = envs.action_space
@@ -107,7 +109,7 @@ def where_time_goes(env_id: str, n: int, threads: int, seconds: float) -> dict:
         k += 1
     kernel_s = time.perf_counter() - t0
     attempts = float(np.sum(cars.ST[:, F.ST_STEPS] + cars.ST[:, F.ST_REJECTED] - before))
-    env_rate = vector(env_id, n, seconds, num_threads=threads)
+    env_rate = vector(env_id, n, seconds, num_threads=threads, **kwargs)
     kernel_us = kernel_s / calls * 1e6
     return {"attempts": attempts / calls, "kernel_us": kernel_us, "attempt_us": kernel_s * 1e6 / attempts,
             "env_us": 1e6 / env_rate, "python_us": 1e6 / env_rate - kernel_us, "threads": threads}
@@ -152,19 +154,25 @@ def main(argv=None) -> None:
     rows.append((f"{args.env}, gym.make, random actions", base))
     rows.append((f"{args.env}, gym.make, fixed action", best(single, args.env, sec, fixed=True)))
     rows.append(("RHESSemiActive-v0, gym.make, random actions", best(single, "RHESSemiActive-v0", sec)))
+    settle = {"load_jump": "settle"}  # a load change's electrical transient as a closed-form layer
+    rows.append((f"{args.env}, gym.make, random actions, load_jump='settle'", best(single, args.env, sec, **settle)))
+    rows.append(("RHESSemiActive-v0, gym.make, random actions, load_jump='settle'",
+                 best(single, "RHESSemiActive-v0", sec, **settle)))
     rows.append((f"{args.env}, SyncVectorEnv, 8 envs", best(vector, args.env, 8, sec, vectorization_mode="sync")))
     for n in CARS:
         for threads in (1, 2):
             if threads <= numba.config.NUMBA_NUM_THREADS:
                 rows.append((f"{args.env}, batched, {n} car{'s' * (n > 1)}, {threads} thread{'s' * (threads > 1)}",
                              best(vector, args.env, n, sec, num_threads=threads)))
+    threads = min(2, numba.config.NUMBA_NUM_THREADS)
+    rows.append((f"{args.env}, batched, 64 cars, {threads} thread{'s' * (threads > 1)}, load_jump='settle'",
+                 best(vector, args.env, 64, sec, num_threads=threads, **settle)))
     rows.append((f"{args.env}, gym.make, reference solver", best(single, args.env, sec / 3, solver="reference")))
     width = max(len(r[0]) for r in rows)
     print(f"\n{'':{width}s} {'steps/s':>10s} {'x single':>9s}")
     for what, rate in rows:
         print(f"{what:{width}s} {rate:10.0f} {rate / base:9.3g}")
 
-    threads = min(2, numba.config.NUMBA_NUM_THREADS)
     parts = where_time_goes(args.env, 64, threads, sec)
     print(f"\nwhere a car-interval's time goes ({args.env}, batched, 64 cars, {threads} threads, random actions):")
     print(f"  solver attempts per 10 ms interval   {parts['attempts']:7.2f}  (accepted + rejected RODAS4 steps)")
@@ -172,6 +180,8 @@ def main(argv=None) -> None:
     print(f"    per attempt                        {parts['attempt_us']:7.2f} us  (wall time over {threads} threads)")
     print(f"  env step per car-interval            {parts['env_us']:7.2f} us")
     print(f"    Python around the call             {parts['python_us']:7.2f} us")
+    parts["settle_attempts"] = where_time_goes(args.env, 64, threads, sec, **settle)["attempts"]
+    print(f"  with load_jump='settle': {parts['settle_attempts']:.2f} solver attempts per interval")
     startup = None
     if not args.no_startup:
         with tempfile.TemporaryDirectory() as cache:
@@ -190,7 +200,8 @@ def write_markdown(path, machine, rows, base, parts, startup, argv) -> None:
     lines += [f"| {what} | {rate:,.0f} | {rate / base:.3g} |" for what, rate in rows]
     lines += ["", f"Where a car-interval's time goes (batched, 64 cars, {parts['threads']} threads): "
               f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the compiled "
-              f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it."]
+              f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it; "
+              f"{parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
     if startup:
         lines += ["", f"Fresh process to the first step: {startup[0]:.1f} s with an empty numba cache, "
                   f"{startup[1]:.1f} s with the compiled code cached."]

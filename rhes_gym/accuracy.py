@@ -92,15 +92,17 @@ def _schedules(spec: dict, duration: float):
     return load, bypass
 
 
-def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float | None = None, changes=None):
+def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float | None = None, changes=None,
+             load_jump: str = "resolve"):
     """Simulate one case with ``solver``; returns its ``summary()``. ``changes`` (``subsystem__field``
-    keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect."""
+    keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect;
+    ``load_jump``: ``simulate``'s."""
     duration = spec.get("duration", DURATION) if duration is None else duration
     params = _params(spec, changes)
     road = _road(spec)
     load, bypass = _schedules(spec, duration)
     tr = simulate(params, road, spec.get("speed", SPEED), load, duration=duration, solver=solver, rtol=rtol, bypass=bypass,
-                  sample_interval=CONTROL_INTERVAL, control_interval=CONTROL_INTERVAL)
+                  sample_interval=CONTROL_INTERVAL, control_interval=CONTROL_INTERVAL, load_jump=load_jump)
     out = tr.summary()
     out["wall_time_s"] = tr.wall_time_s
     return out
@@ -113,7 +115,8 @@ def relative_errors(fast: dict, ref: dict) -> dict:
     return err
 
 
-def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool = True) -> list[dict]:
+def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool = True,
+                     load_jump: str = "resolve") -> list[dict]:
     """Every case of ``specs`` through the envs' compiled step (``engine.Cars``), driven by actions that set its
     load and bypass schedules, from the rest start (no warm-up) to the end of its duration; returns the
     quantities of the budget as ``run_case`` does. ``batched``: all cases are the cars of one batch, advanced
@@ -125,7 +128,7 @@ def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool
     from .env import Episode, RHESEnv
     from .rewards import Normalisers
 
-    proto = RHESEnv(action_mode="load+bypass", warmup_distance=0.0, rtol=rtol)
+    proto = RHESEnv(action_mode="load+bypass", warmup_distance=0.0, rtol=rtol, load_jump=load_jump)
     cfg, icfg = proto.engine_config()
     n_obs = len(proto.observation_names)
     durations = [spec.get("duration", DURATION) for spec in specs]

@@ -55,7 +55,8 @@ N_SENSORS = 11  # rhes_gym.env.FULL_SENSORS
 CF_PREV_DIST = CF_SCALE + N_SENSORS  # [m] how far the road preview reaches ahead of the wheel
 CF_PREV_SCALE = CF_PREV_DIST + 1  # [m] the preview heights' scale
 CF_OPEN_EXP = CF_PREV_SCALE + 1  # [-] the openings' curve: opening = ((a + 1) / 2) ** CF_OPEN_EXP
-N_CFG = CF_OPEN_EXP + 1
+CF_SETTLE = CF_OPEN_EXP + 1  # 1: a load jump's electrical transient as a closed-form layer (fast.settle_current)
+N_CFG = CF_SETTLE + 1
 # Shared int settings (ICFG): the action's inputs (0 load, 1 valve, 2 bypass) and the observed sensors
 IC_NACT, IC_NSENS, IC_VALVE_ACT, IC_BYPASS_ACT = range(4)
 IC_ACT = 4  # + j, 3 slots
@@ -198,7 +199,8 @@ def car_step(i, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, 
         Q[i, r] = 0.0
     a, b = off[i], off[i + 1]
     h = F.interval(X[i], Q[i], US[i], P[i], knots[a:b], z[a:b], dz[a:b], SC[i, SC_XSTART], SC[i, SC_SPEED], t0, t1,
-                   SC[i, SC_H], CMD[i, 0], CMD[i, 1], CMD[i, 2], CFG[CF_RTOL], ST[i], CFG[CF_HMAX], WS[i], PIV[i])
+                   SC[i, SC_H], CMD[i, 0], CMD[i, 1], CMD[i, 2], CFG[CF_RTOL], ST[i], CFG[CF_HMAX], WS[i], PIV[i],
+                   CFG[CF_SETTLE] > 0.5)
     if h >= 0.0:
         SC[i, SC_H] = h
     SC[i, SC_T] = t1
@@ -214,7 +216,7 @@ def car_start(i, n_w, t_w, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz,
         t1 = (k + 1) * t_w / n_w
         h = F.interval(X[i], Q[i], US[i], P[i], knots[a:b], z[a:b], dz[a:b], SC[i, SC_XSTART], SC[i, SC_SPEED],
                        SC[i, SC_T], t1, SC[i, SC_H], CMD[i, 0], CMD[i, 1], CMD[i, 2], CFG[CF_RTOL], ST[i],
-                       CFG[CF_HMAX], WS[i], PIV[i])
+                       CFG[CF_HMAX], WS[i], PIV[i], CFG[CF_SETTLE] > 0.5)
         if h < 0.0:
             return False
         SC[i, SC_H] = h

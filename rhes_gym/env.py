@@ -19,7 +19,7 @@ from .params import BAR, Accumulator, RHESParams, check_field
 from .rewards import N_SPEC, Normalisers, NoNormaliser, RewardSpec
 from .road import DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
 from .solvers import fast as F
-from .solvers import make_solver, solver_name, solver_rtol
+from .solvers import load_jump_of, make_solver, solver_name, solver_rtol
 
 ACTION_INPUTS = ("load", "valve", "bypass")
 
@@ -149,12 +149,16 @@ class RHESEnv(gym.Env):
     (m), ``mixed_segment`` (m), ``control_interval`` (s), ``power_weight``, ``comfort_weight``,
     ``travel_weight``, ``end_stop_penalty``, ``reward_mode``, ``comfort_limit``, ``constraint_penalty``,
     ``sensors``, ``obs_noise``, ``actuation_power`` (W per valve at full opening), ``damper`` ("rhes" or
-    "passive", the comfort reference), ``solver`` and ``rtol``, ``render_mode``, ``randomize``, ``preview``
-    (m, points), ``obs_delay`` (control steps).
+    "passive", the comfort reference), ``solver`` and ``rtol``, ``load_jump`` (``"resolve"``: the fast solver
+    integrates the armature current's transient after each change of the load; ``"settle"``: it takes that
+    transient, 2-300 us long, as a closed-form layer with its energy booked, ``solvers.fast.settle_current``,
+    about 30 % fewer solver steps with random loads, within the accuracy budget; docs/PERFORMANCE.md),
+    ``render_mode``, ``randomize``, ``preview`` (m, points), ``obs_delay`` (control steps).
 
     ## Version History
     - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0, opening_exponent in
-      0.3.0 (off by default: the episodes of v0 are unchanged).
+      0.3.0 (off by default: the episodes of v0 are unchanged), load_jump in 0.4.0 (default "resolve", the
+      episodes of v0 unchanged).
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
@@ -192,6 +196,7 @@ class RHESEnv(gym.Env):
         preview=None,
         obs_delay: int = 0,
         opening_exponent: float = 1.0,
+        load_jump: str = "resolve",
     ):
         # Validate every argument before anything is built: a refused value leaves no half-made env.
         if params is not None and not isinstance(params, RHESParams):
@@ -229,6 +234,7 @@ class RHESEnv(gym.Env):
         self.damper = V.choice("damper", damper, M.DAMPERS)
         self.solver_name = solver_name(solver)
         self.rtol = None if rtol is None else solver_rtol(solver, rtol)
+        self.load_jump = load_jump_of(solver, load_jump)
         if render_mode is not None:
             V.choice("render_mode", render_mode, self.metadata["render_modes"])
         self.render_mode = render_mode
@@ -286,6 +292,7 @@ class RHESEnv(gym.Env):
             cfg[E.CF_SCALE + k] = SENSOR_SCALE[name]
         cfg[E.CF_PREV_DIST], cfg[E.CF_PREV_SCALE], icfg[E.IC_NPREV] = self.preview[0], PREVIEW_SCALE, self.preview[1]
         cfg[E.CF_OPEN_EXP] = self.opening_exponent
+        cfg[E.CF_SETTLE] = 1.0 if self.load_jump == "settle" else 0.0
         return cfg, icfg
 
     def _cars(self) -> E.Cars:

@@ -234,6 +234,7 @@ def simulate(
     sample_interval: float = 0.001,
     rtol: float | None = None,
     progress: bool = False,
+    load_jump: str = "resolve",
 ) -> Trajectory:
     """Simulate the quarter car with the RHES (or the passive damper) over a road at a constant speed.
 
@@ -252,6 +253,8 @@ def simulate(
         sample_interval: output spacing [s].
         rtol: solver tolerance (defaults: 1e-9 reference, 1e-3 fast, the env's; see rhes_gym.accuracy).
         progress: show a progress bar.
+        load_jump: ``"resolve"`` or ``"settle"`` (the fast solver only): how a change of the load is integrated
+            (``solvers.fast.settle_current``; the env's kwarg of the same name).
     """
     if params is not None and not isinstance(params, RHESParams):
         raise ValueError(f"params = {params!r} must be an RHESParams")
@@ -264,7 +267,7 @@ def simulate(
         raise ValueError(f"road = {road!r} must be a Road")
     inputs = _Inputs(load, valve, bypass)
     speed, duration, per_control = _check_timing(road, speed, duration, control_interval, sample_interval)
-    sol = make_solver(solver, M.pack(params, damper), road, speed, rtol)
+    sol = make_solver(solver, M.pack(params, damper), road, speed, rtol, load_jump)
     p = sol.p
     n = int(math.floor(duration / sample_interval + 1e-9))
     times = np.arange(n + 1) * sample_interval

@@ -3,7 +3,8 @@
 one, which must agree bitwise).
 
 The reference results come from ``benchmarks/make_reference_data.py`` (scipy Radau at rtol 1e-9); the fast
-solver runs here at its default tolerance, the one the env uses.
+solver runs here at its default tolerance, the one the env uses, with a load change's electrical transient
+integrated (``load_jump="resolve"``, the default) and taken as a closed-form layer (``"settle"``).
 """
 
 import json
@@ -26,19 +27,21 @@ def test_stored_reference_covers_every_case():
         assert abs(DATA[name]["summary"]["ledger_residual_rel"]) < 1e-6  # the yardstick itself closes
 
 
+@pytest.mark.parametrize("load_jump", ["resolve", "settle"])
 @pytest.mark.parametrize("name, spec", CASES, ids=[n for n, _ in CASES])
-def test_fast_solver_within_budget(name, spec):
-    fast = run_case(spec, "fast")
+def test_fast_solver_within_budget(name, spec, load_jump):
+    fast = run_case(spec, "fast", load_jump=load_jump)
     err = relative_errors(fast, DATA[name]["summary"])
     for key, bound in BUDGET.items():
         assert abs(err[key]) <= bound, (key, err)
     assert abs(err["ledger_residual_rel"]) <= LEDGER_BUDGET, err
 
 
-def test_the_envs_step_within_budget_on_every_case_single_and_batched():
+@pytest.mark.parametrize("load_jump", ["resolve", "settle"])
+def test_the_envs_step_within_budget_on_every_case_single_and_batched(load_jump):
     names, specs = zip(*CASES)
-    batched = run_cases_engine(list(specs), batched=True)
-    single = run_cases_engine(list(specs), batched=False)
+    batched = run_cases_engine(list(specs), batched=True, load_jump=load_jump)
+    single = run_cases_engine(list(specs), batched=False, load_jump=load_jump)
     for name, spec, b, s in zip(names, specs, batched, single):
         assert {k: v for k, v in b.items() if k != "wall_time_s"} == {k: v for k, v in s.items() if k != "wall_time_s"}
         assert b["duration_s"] == pytest.approx(spec.get("duration", 10.0))  # the reference's window

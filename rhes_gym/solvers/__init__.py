@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from .. import validation
 from .base import STATS_KEYS, Solver
-from .fast import FastSolver
+from .fast import LOAD_JUMPS, FastSolver
 from .reference import ReferenceSolver
 
 SOLVERS = {"fast": FastSolver, "reference": ReferenceSolver}
@@ -28,9 +28,23 @@ def solver_rtol(name: str, rtol=None) -> float:
     return validation.number("rtol", rtol, *RTOL_RANGE)
 
 
-def make_solver(name: str, params_vec, road, speed: float, rtol: float | None = None) -> Solver:
-    """Build a solver by name (``"fast"`` or ``"reference"``) for one parameter vector, road and speed."""
-    return SOLVERS[solver_name(name)](params_vec, road, speed, rtol=solver_rtol(name, rtol))
+def load_jump_of(name: str, load_jump) -> str:
+    """``load_jump`` if valid for solver ``name``: ``"settle"`` is the fast solver's only (the reference always
+    integrates the electrical transient, as the yardstick must)."""
+    value = validation.choice("load_jump", load_jump, LOAD_JUMPS)
+    if value == "settle" and solver_name(name) != "fast":
+        raise ValueError(f"load_jump = 'settle' is the fast solver's; solver = {name!r} always resolves "
+                         "the transient (use load_jump='resolve')")
+    return value
 
 
-__all__ = ["FastSolver", "ReferenceSolver", "Solver", "STATS_KEYS", "SOLVERS", "make_solver", "solver_name"]
+def make_solver(name: str, params_vec, road, speed: float, rtol: float | None = None,
+                load_jump: str = "resolve") -> Solver:
+    """Build a solver by name (``"fast"`` or ``"reference"``) for one parameter vector, road and speed;
+    ``load_jump`` (``"resolve"`` or the fast solver's ``"settle"``): how a change of the load is integrated."""
+    kwargs = {"load_jump": load_jump} if load_jump_of(name, load_jump) == "settle" else {}
+    return SOLVERS[solver_name(name)](params_vec, road, speed, rtol=solver_rtol(name, rtol), **kwargs)
+
+
+__all__ = ["FastSolver", "LOAD_JUMPS", "ReferenceSolver", "Solver", "STATS_KEYS", "SOLVERS", "load_jump_of",
+           "make_solver", "solver_name"]

@@ -22,6 +22,7 @@ import numpy as np
 from numba import njit
 
 from .. import model as M
+from .. import validation
 from ..road import road_inputs
 
 # RODAS4 coefficients (Hairer & Wanner, rodas.f, METH = 1)
@@ -440,17 +441,54 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             h = hnew if hnew < h else 0.5 * h
 
 
+# How an interval treats a change of the load: "resolve" integrates the armature current's transient, "settle"
+# takes it as an initial layer solved in closed form (``settle_current``)
+LOAD_JUMPS = ("resolve", "settle")
+
+
+@njit(cache=True, error_model="numpy", inline="always")
+def settle_current(x, q, p, load):
+    """A load jump's electrical transient as an initial layer, in closed form (``load_jump="settle"``).
+
+    After the load steps to R_L, the armature current of eqs. (30)-(31), L di/dt = K_g omega - (R_in + R_L) i,
+    relaxes to its quasi-static value i_s = K_g omega / (R_in + R_L) with the time constant
+    tau = L / (R_in + R_L) (2-300 us over the envs' load range), hundreds of times faster than the shaft and
+    the suspension move. Over the layer i = i_s + d exp(-t / tau) with d = i - i_s, so the shaft of eq. (29)
+    takes the extra torque impulse -K_g d tau, and the loop (R_in + R_L in series) dissipates, beyond what the
+    quasi-static current does, L (2 i_s d + d^2 / 2): exactly the drop of the inductor's and the shaft's
+    stored energy across the jump. So: the current jumps to i_s (of the shaft speed after the impulse), the
+    shaft speed drops by K_g d tau / J, and that energy drop is booked to the regenerated energy (R_L's part)
+    and the copper loss (R_in's part); the ledger closes across the jump to rounding. What is left out is of
+    order tau^2: the other torques on the shaft during the layer, and its speed's own drift."""
+    r = p[M.P_RIN] + load
+    tau = p[M.P_LIN] / r
+    i0, om0 = x[M.CURRENT], x[M.OMEGA]
+    d = i0 - p[M.P_KG] * om0 / r
+    om1 = om0 - p[M.P_KG] * d * tau / p[M.P_J]
+    i1 = p[M.P_KG] * om1 / r
+    released = 0.5 * p[M.P_LIN] * (i0 * i0 - i1 * i1) + 0.5 * p[M.P_J] * (om0 * om0 - om1 * om1)  # [J]
+    x[M.CURRENT] = i1
+    x[M.OMEGA] = om1
+    q[M.E_REGEN] += released * load / r
+    q[M.E_COPPER] += released * p[M.P_RIN] / r
+
+
 @njit(cache=True, error_model="numpy")
-def interval(x, q, u, p, knots, z, dz, x_start, speed, t0, t1, h, load, valve, bypass, rtol, stats, hmax, ws, piv):
+def interval(x, q, u, p, knots, z, dz, x_start, speed, t0, t1, h, load, valve, bypass, rtol, stats, hmax, ws, piv,
+             settle):
     """One control interval: hold the load [ohm] and the valve and bypass openings from t0 to t1 [s] and
     integrate (``advance``); ``u`` keeps the inputs between calls. The one place the fast solver's interval
-    logic lives, for ``FastSolver`` and the env kernels alike. Returns the next step size, negative if the
-    step size collapsed."""
+    logic lives, for ``FastSolver`` and the env kernels alike. ``settle``: a load jump's electrical transient
+    is taken as a closed-form layer (``settle_current``) between two finite loads of the RHES. Returns the
+    next step size, negative if the step size collapsed."""
     if load != u[M.U_RL]:
-        # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
-        # high loads): start on its scale instead of being rejected down to it from the last step size.
-        tau_e = p[M.P_LIN] / (p[M.P_RIN] + load)
-        h = min(h, H_JUMP_FACTOR * tau_e)
+        if settle and load < 1e300 and u[M.U_RL] < 1e300 and p[M.P_PASSIVE] < 0.5:
+            settle_current(x, q, p, load)
+        else:
+            # A load jump starts an electrical transient of time constant L / (R_in + R_L) (microseconds at
+            # high loads): start on its scale instead of being rejected down to it from the last step size.
+            tau_e = p[M.P_LIN] / (p[M.P_RIN] + load)
+            h = min(h, H_JUMP_FACTOR * tau_e)
     u[M.U_RL] = load
     u[M.U_VALVE] = valve
     u[M.U_BYPASS] = bypass
@@ -465,17 +503,20 @@ class FastSolver:
         road: the ``Road`` to drive; ``speed`` in m/s.
         rtol: relative tolerance; absolute tolerances are ``rtol * model.STATE_SCALE``.
         hmax: largest step [s].
+        load_jump: ``"resolve"`` (integrate a load change's electrical transient) or ``"settle"`` (take it as a
+            closed-form layer, ``settle_current``).
     """
 
     name = "fast"
 
-    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3):
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3, load_jump: str = "resolve"):
         self.p = np.ascontiguousarray(params_vec, dtype=float)
         self.knots, self.z, self.dz = road.knots, road.z, road.dz
         self.x_start = road.x_start
         self.speed = float(speed)
         self.rtol = float(rtol)
         self.hmax = float(hmax)
+        self.settle = validation.choice("load_jump", load_jump, LOAD_JUMPS) == "settle"
         self._stats = np.zeros(N_STATS)
         self._stats[ST_HMIN] = np.inf
         self._stats[ST_MAXPEN] = 0.0
@@ -517,7 +558,7 @@ class FastSolver:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve and bypass openings held."""
         h = interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
                      float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats, self.hmax,
-                     self._ws, self._piv)
+                     self._ws, self._piv, self.settle)
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h
