@@ -23,7 +23,7 @@ on Ray Tune (the ``[ray]`` extra):
   (``agents.front.CLASS_BASES``: the fixed front's pick of class C there, or the study's rule at ride 1.0),
   its checkpoints chosen on class C roads. Like a fixed setting picked for a class, it is a controller for
   roads of that class: a car would have to know or estimate the class. On mixed roads ``L`` is in the env's
-  ride, which is about 1.085 times the ride over the passive damper's own runs there (``CLASS_BASES``).
+  ride, about 1.07-1.085 times the ride over the passive damper's own runs there (``CLASS_BASES``).
 - ``...@LAMBDA``: either, with the ride multiplier started at ``LAMBDA`` instead of the study's 0.05.
 
 Every trial is played on the study's selection and held-out roads and compared with the study's picks from
