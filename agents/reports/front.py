@@ -159,6 +159,28 @@ def hindsight(units: dict, level: float = 1.0) -> dict:
     return {"power_w": float(best.mean()), "share": float(share.mean()), "units": sorted(set(who) - {""})}
 
 
+def _diff(d: dict) -> str:
+    """A paired difference as the acceptance lines write it: mean W [lo, hi]."""
+    return f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}]"
+
+
+def _beats_baselines(cell: dict) -> tuple[list[str], list[str], bool]:
+    """Ride 1.0's item for an RL pick with its ``vs_fixed`` / ``vs_heuristic`` differences: the text of each,
+    the baselines that have a point, and whether it is above every one of them. A family with no point at the
+    level is marked, not compared (the issue's rule for the table); at least one baseline must be there to beat."""
+    parts = [f"{_diff(cell[f'vs_{b}'])} vs the {b} pick" if cell.get(f"vs_{b}") is not None else f"no {b} point"
+             for b in ("fixed", "heuristic")]
+    there = [b for b in ("fixed", "heuristic") if cell.get(f"vs_{b}") is not None]
+    return parts, there, bool(there) and all(cell[f"vs_{b}"]["lo"] > 0 for b in there)
+
+
+def _front_text(worse: list[tuple[float, str, dict]]) -> str:
+    """Where the RL front is measurably below the fixed front: (level, unit, difference) of each such level."""
+    if not worse:
+        return "nowhere measurably below the fixed front"
+    return "below the fixed front at ride " + ", ".join(f"{lv:g} ({unit}: {_diff(d)})" for lv, unit, d in worse)
+
+
 def checks(rows, test_sum, classes, test_units=None) -> list[str]:
     """The issue's acceptance items in words, from the table."""
     out = []
@@ -168,15 +190,7 @@ def checks(rows, test_sum, classes, test_units=None) -> list[str]:
         if best is None:
             out.append(f"- class {cls}, ride 1.0: no RL point rides within 1.0 on the selection roads: not met.")
             continue
-        parts = []
-        for base in ("fixed", "heuristic"):
-            d = best.get(f"vs_{base}")
-            parts.append("no " + base + " point" if d is None else
-                         f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}] vs the {base} pick")
-        # a family with no point at the level is marked, not compared (the issue's rule for the table); at least
-        # one baseline must be there to beat
-        there = [b for b in ("fixed", "heuristic") if best.get(f"vs_{b}") is not None]
-        ok = bool(there) and all(best[f"vs_{b}"]["lo"] > 0 for b in there)
+        parts, there, ok = _beats_baselines(best)
         missing = [b for b in ("fixed", "heuristic") if b not in there]
         verdict = "met" if ok else "not met"
         if ok and missing:
@@ -186,11 +200,8 @@ def checks(rows, test_sum, classes, test_units=None) -> list[str]:
     for cls in classes:
         # the RL front at a level: the learned point picked there on the selection roads, of any learned family
         both = [r for r in rows if r["road_class"] == cls and r["family"] == "RL" and r.get("vs_fixed")]
-        worse = [r for r in both if r["vs_fixed"]["hi"] < 0]
-        out.append(f"- class {cls}: at {len(both)} ride levels with both fronts, the RL front is " +
-                   ("nowhere measurably below the fixed front" if not worse else "below the fixed front at ride " +
-                    ", ".join(f"{r['level']:g} ({r['unit']}: {r['vs_fixed']['mean']:+.2f} W "
-                              f"[{r['vs_fixed']['lo']:+.2f}, {r['vs_fixed']['hi']:+.2f}])" for r in worse))
+        worse = [(r["level"], r["unit"], r["vs_fixed"]) for r in both if r["vs_fixed"]["hi"] < 0]
+        out.append(f"- class {cls}: at {len(both)} ride levels with both fronts, the RL front is {_front_text(worse)}"
                    + (": met." if not worse else ": not met."))
     if "C" in classes:
         # the target: at ride no worse than the passive damper's on class C, harvest at least 10 % of the road's
@@ -486,11 +497,6 @@ def per_class_checks(comparison: dict) -> list[str]:
     study's (its ``RL with these`` picks), from a JSON that has the heuristic pick; the finer grid is named
     beside the study's."""
     out = []
-
-    def diff(c, tag):
-        v = c.get(tag)
-        return None if v is None else f"{v['mean']:+.2f} W [{v['lo']:+.2f}, {v['hi']:+.2f}]"
-
     for cls in [c for c in ("B", "C", "mixed") if c in comparison]:
         row = next(r for r in comparison[cls] if r["level"] == 1.0)
         c = row["RL with these"]
@@ -500,22 +506,17 @@ def per_class_checks(comparison: dict) -> list[str]:
                        + (", nor any fixed setting or rule: only the passive damper rides this soft" if none else "")
                        + ": not met.")
             continue
-        there = [b for b in ("fixed", "heuristic") if c.get(f"vs_{b}") is not None]
-        ok = bool(there) and all(c[f"vs_{b}"]["lo"] > 0 for b in there)
-        parts = [f"{diff(c, 'vs_' + b)} vs the {b} pick" if b in there else f"no {b} point"
-                 for b in ("fixed", "heuristic")]
+        parts, _, ok = _beats_baselines(c)
         out.append(f"- class {cls}, ride 1.0: {c['unit']} harvests {c['power_w']:.2f} W (ride {c['ride']:.2f}): "
                    f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
     for cls, rows in comparison.items():
-        both = [r for r in rows if r["RL with these"] is not None and r["RL with these"].get("vs_fixed")]
-        worse = [r for r in both if r["RL with these"]["vs_fixed"]["hi"] < 0]
-        finer = [r for r in both if r["RL with these"].get("vs_finer", {}).get("hi", 0.0) < 0]
-        text = ("nowhere measurably below the fixed front" if not worse else "below the fixed front at ride "
-                + ", ".join(f"{r['level']:g} ({r['RL with these']['unit']}: {diff(r['RL with these'], 'vs_fixed')})"
-                            for r in worse))
+        both = [(r["level"], r["RL with these"]) for r in rows
+                if r["RL with these"] is not None and r["RL with these"].get("vs_fixed")]
+        worse = [(lv, c["unit"], c["vs_fixed"]) for lv, c in both if c["vs_fixed"]["hi"] < 0]
+        finer = [(lv, c["vs_finer"]) for lv, c in both if c.get("vs_finer", {}).get("hi", 0.0) < 0]
+        text = _front_text(worse)
         if finer:
-            text += ("; below the finer grid's pick at ride "
-                     + ", ".join(f"{r['level']:g} ({diff(r['RL with these'], 'vs_finer')})" for r in finer))
+            text += "; below the finer grid's pick at ride " + ", ".join(f"{lv:g} ({_diff(d)})" for lv, d in finer)
         out.append(f"- class {cls}: at {len(both)} ride levels with both fronts, the RL front is {text}: "
                    f"{'met' if not worse else 'not met'}.")
     return out
@@ -571,41 +572,52 @@ def per_class_section(paths) -> list[str]:
                   "| class | ride | fixed | fixed, finer grid | " + ("heuristic | " if heur else "")
                   + "study's best RL | " + " | ".join(fams) + " | RL with these |",
                   "|---|---|---|---|" + "---|" * (len(fams) + 2 + heur)]
-        for cls, rows in d["comparison"].items():
-            for row in rows:
-                cells = []
-                for key in ("fixed", "fixed finer", *(("heuristic",) if heur else ()), "study RL", *fams,
-                            "RL with these"):
-                    c = row[key]
-                    if c is None:
-                        cells.append("-")
-                        continue
-                    txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
-                    for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
-                        if tag in c:
-                            v = c[tag]
-                            txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
-                    cells.append(txt)
-                lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
+        lines += _per_class_rows(d["comparison"], fams, heur)
         if heur:
             lines += ["", "The acceptance items with these units in the learned front (picked among the study's as "
                       "above; against the study's fixed grid, as in *Acceptance, in words*):", "",
                       *per_class_checks(d["comparison"])]
-        own = d.get("at_own_ride", {})
-        if any(own.values()):
-            lines += ["", "Each of these units at its own ride, against the fixed setting (finer grid with the "
-                      "study's) with the most power among those riding at or below that ride on the selection "
-                      "roads; paired on the held-out roads, 95 % interval over training seeds and roads:", "",
-                      "| class | unit | power [W] (ride) | per seed [W] | fixed at that ride | difference [W] |",
-                      "|---|---|---|---|---|---|"]
-            for cls, rows in own.items():
-                for r in rows:
-                    f, v = r["fixed"], r.get("vs_fixed")
-                    seeds = ", ".join(f"{x['power_w']:.2f}" for x in r["per_seed"].values())
-                    ref = "-" if f is None else f"{f['unit']}: {f['power_w']:.2f} ({f['ride']:.2f})"
-                    diff = "-" if v is None else f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
-                    lines.append(f"| {cls} | {r['unit']} | {r['power_w']:.2f} ({r['ride']:.2f}) | {seeds} | {ref} | "
-                                 f"{diff} |")
+        lines += _own_ride_table(d.get("at_own_ride", {}))
+    return lines
+
+
+def _per_class_rows(comparison: dict, fams, heur: bool) -> list[str]:
+    """The per-class table's rows: each pick's held-out power (ride) and its paired differences."""
+    lines = []
+    for cls, rows in comparison.items():
+        for row in rows:
+            cells = []
+            for key in ("fixed", "fixed finer", *(("heuristic",) if heur else ()), "study RL", *fams, "RL with these"):
+                c = row[key]
+                if c is None:
+                    cells.append("-")
+                    continue
+                txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
+                for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
+                    if tag in c:
+                        v = c[tag]
+                        txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                cells.append(txt)
+            lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
+    return lines
+
+
+def _own_ride_table(own: dict) -> list[str]:
+    """Each unit at its own ride against the fixed setting riding no rougher (nothing without such rows)."""
+    if not any(own.values()):
+        return []
+    lines = ["", "Each of these units at its own ride, against the fixed setting (finer grid with the "
+             "study's) with the most power among those riding at or below that ride on the selection "
+             "roads; paired on the held-out roads, 95 % interval over training seeds and roads:", "",
+             "| class | unit | power [W] (ride) | per seed [W] | fixed at that ride | difference [W] |",
+             "|---|---|---|---|---|---|"]
+    for cls, rows in own.items():
+        for r in rows:
+            f, v = r["fixed"], r.get("vs_fixed")
+            seeds = ", ".join(f"{x['power_w']:.2f}" for x in r["per_seed"].values())
+            ref = "-" if f is None else f"{f['unit']}: {f['power_w']:.2f} ({f['ride']:.2f})"
+            diff = "-" if v is None else f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+            lines.append(f"| {cls} | {r['unit']} | {r['power_w']:.2f} ({r['ride']:.2f}) | {seeds} | {ref} | {diff} |")
     return lines
 
 
