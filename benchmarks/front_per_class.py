@@ -152,6 +152,12 @@ def pick(sel: dict, units: dict, families, level: float) -> str | None:
     return max(ok, key=lambda n: sel[n][0]) if ok else None
 
 
+def class_sets(study: dict, cls: str) -> tuple[dict, dict, dict, dict]:
+    """A class's selection and held-out units (``study_units``) and their ``ride_and_power``."""
+    sel_units, test_units = study["selection"][cls], study["held_out"][cls]
+    return sel_units, test_units, ride_and_power(sel_units), ride_and_power(test_units)
+
+
 def compare(study: dict, classes, families, seed: int = 0) -> dict:
     """Per class and ride level: the fixed pick (the study's grid), the fixed pick of the finer grid, the
     heuristic pick (the study's rules), the study's best RL pick, each of ``families``' picks, and the learned
@@ -160,8 +166,7 @@ def compare(study: dict, classes, families, seed: int = 0) -> dict:
     rng = np.random.default_rng(seed)
     out = {}
     for cls in classes:
-        sel_units, test_units = study["selection"][cls], study["held_out"][cls]
-        sel, test = ride_and_power(sel_units), ride_and_power(test_units)
+        sel_units, test_units, sel, test = class_sets(study, cls)
         rows = []
         for level in LEVELS:
             picks = {"fixed": pick(sel, sel_units, ("fixed",), level),
@@ -194,8 +199,7 @@ def at_own_ride(study: dict, classes, families, seed: int = 1) -> dict:
     rng = np.random.default_rng(seed)
     out = {}
     for cls in classes:
-        sel_units, test_units = study["selection"][cls], study["held_out"][cls]
-        sel, test = ride_and_power(sel_units), ride_and_power(test_units)
+        sel_units, test_units, sel, test = class_sets(study, cls)
         rows = []
         for name in sorted(n for n, u in sel_units.items() if u["family"] in families):
             ref = pick(sel, sel_units, ("fixed", FINER), sel[name][1])
