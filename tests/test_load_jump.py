@@ -15,7 +15,10 @@ from rhes_gym.solvers import fast as F
 
 
 def _stored(x, p):
-    return 0.5 * p[M.P_LIN] * x[M.CURRENT] ** 2 + 0.5 * p[M.P_J] * x[M.OMEGA] ** 2
+    """The inductor's and the shaft's stored energy [J] (``model.stored_energy``): what the layer can change."""
+    out = np.zeros(M.N_STORED)
+    M.stored_energy(x, 0.0, p, out)
+    return out[M.S_INDUCTOR] + out[M.S_SHAFT]
 
 
 @pytest.mark.parametrize("load", [2.0, 20.0, 500.0])
