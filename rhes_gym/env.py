@@ -471,8 +471,9 @@ class RHESEnv(gym.Env):
             raise ValueError(f"action has {a.size} entries; action_mode {self.action_mode!r} takes {na} in [-1, 1]"
                              + (f" per car, {n * na} for {n} cars" if n > 1 else ""))
         a = a.reshape(n, na)
-        bad = ~np.isfinite(a)
-        if bad.any():
+        # a few entries are checked faster by math than by two ufuncs and a reduction (0.3 against 2.2 us)
+        if not (all(map(math.isfinite, a.ravel().tolist())) if a.size <= 16 else np.isfinite(a).all()):
+            bad = ~np.isfinite(a)
             k = int(np.argmax(bad.any(axis=1)))
             where = f"car {k}'s action" if n > 1 else "action"
             shown = "[" + ", ".join(f"{v:.6g}" for v in a[k]) + "]"

@@ -88,6 +88,69 @@ def test_jacobians_match_finite_differences(damper, literal, pipe, rng):
         np.testing.assert_allclose(qt, (pwp - pwm) / (2 * eps), rtol=1e-5, atol=1e-6)
 
 
+def test_the_jacobians_have_the_structure_the_fast_solver_skips_by(rng):
+    """The fast solver adds only the structural non-zeros of J_q (``_JQ_COLUMNS``) and of the eliminated
+    columns in the core rows (``CORE_COUPLING``): every other entry must be exactly zero in every regime (both
+    dampers, both pipe laws, the literal eq. 24, end stops, an empty accumulator, an open circuit, the tyre
+    off the road), and every listed one must occur."""
+    from rhes_gym.solvers import fast as F
+
+    allowed_q = np.zeros((M.N_QUAD, M.N_STATE), dtype=bool)
+    for r, cols in F._JQ_COLUMNS.items():
+        allowed_q[r, list(cols)] = True
+    seen_q = np.zeros_like(allowed_q)
+    seen = {(c, r): False for c, rows in F.CORE_COUPLING.items() for r in rows}
+    regimes = (("rhes", "churchill", False), ("rhes", "laminar", True), ("passive", "churchill", False))
+    for damper, pipe, literal in regimes:
+        params = RHESParams().replace(accumulator__p_precharge=3e5, valves__pipe_law=pipe, motor__literal_eq24=literal)
+        p = M.pack(params, damper)
+        for k in range(400):
+            x = random_state(rng, p)
+            x[M.X_S] += (0.0, 0.2, -0.2)[k % 3]  # in both end stops
+            if k % 5 == 0:
+                x[M.V_ACF] = -1e-6  # empty
+            u = np.array([rng.normal(0, 0.01), rng.normal(0, 0.2), rng.normal(0, 5), 10 ** rng.uniform(0.3, 2.7),
+                          0.5, 0.3])
+            u[M.U_RL] = np.inf if k % 7 == 0 else u[M.U_RL]  # open circuit
+            u[M.U_W] = 1.0 if k % 11 == 0 else u[M.U_W]  # the tyre off the road
+            jac, jq = eval_all(x, u, p)[2:4]
+            assert np.all(jq[~allowed_q] == 0.0), np.argwhere((jq != 0.0) & ~allowed_q)
+            seen_q |= jq != 0.0
+            for col in F.CORE_COUPLING:
+                for row in F._CORE:
+                    if row in F.CORE_COUPLING[col]:
+                        seen[(col, row)] |= jac[row, col] != 0.0
+                    else:
+                        assert jac[row, col] == 0.0, (M.STATE_NAMES[row], M.STATE_NAMES[col])
+    assert np.array_equal(seen_q, allowed_q) and all(seen.values()), seen
+
+
+def test_the_written_out_stage_is_the_loop_over_the_structure_to_the_bit(rng):
+    """``_quad_stage`` (J_q's non-zeros written out) against the loop over JQ_NONZERO it replaced, in its
+    order, bitwise; ``_solve`` (the eliminated rows added where CORE_COUPLING says) against a dense solve."""
+    from rhes_gym.solvers import fast as F
+
+    p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5))
+    for _ in range(20):
+        jq = rng.normal(size=(M.N_QUAD, M.N_STATE))  # dense: both read the structure's entries only
+        kp, rq, hg = rng.normal(size=M.N_STATE), rng.normal(size=M.N_QUAD), rng.uniform(1e-6, 1e-3)
+        loop = rq.copy()
+        for q, j in F.JQ_NONZERO:
+            loop[q] += jq[q, j] * kp[j]
+        got = np.empty(M.N_QUAD)
+        F._quad_stage(jq, kp, rq, hg, got)
+        assert np.array_equal(got, hg * loop)
+        x = random_state(rng, p)
+        u = np.array([0.0, 0.1, 1.0, 20.0, 0.5, 0.3])
+        jac = eval_all(x, u, p)[2]
+        fac = 1.0 / (rng.uniform(1e-6, 2e-3) * F._GAMMA)
+        r, piv, aux, w = np.empty((F.NC, F.NC)), np.empty(F.NC, dtype=np.int64), np.empty(3), np.empty(F.NC)
+        assert F._factor(jac, fac, r, piv, aux)
+        rhs, k = rng.normal(size=M.N_STATE), np.empty(M.N_STATE)
+        F._solve(jac, fac, r, piv, aux, rhs, k, w)
+        np.testing.assert_allclose(k, np.linalg.solve(fac * np.eye(M.N_STATE) - jac, rhs), rtol=1e-9, atol=1e-12)
+
+
 def test_every_loss_is_non_negative(rng):
     """No dissipation term may create energy: valves, port, bypass, motor (back-driven too), shaft, copper."""
     p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5))

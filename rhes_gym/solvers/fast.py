@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import literal_unroll, njit
 
 from .. import model as M
 from .. import validation
@@ -61,6 +61,7 @@ _TC[4, :4] = (_C51, _C52, _C53, _C54)
 _TC[5, :5] = (_C61, _C62, _C63, _C64, _C65)
 _TALPHA = np.array([0.0, _C2, _C3, _C4, 1.0, 1.0])
 _TD = np.array([_D1, _D2, _D3, _D4, 0.0, 0.0])
+_STAGE_INDICES = (0, 1, 2, 3, 4, 5)  # a tuple of literals: ``_stages`` unrolls its loop over them
 # statistics slots
 ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN, ST_MAXPEN = range(6)
 N_STATS = 6
@@ -134,6 +135,15 @@ def _lu_solve(a, piv, b):
 # Their pivots fac, fac + 1/tau and fac + (R_in + R_L)/L_in are positive for every step size.
 _CORE = np.array([M.V_S, M.V_US, M.Z_A, M.Z_B, M.Z_M, M.V_ACF, M.OMEGA])
 NC = 7
+# Where the eliminated rows enter the core ones: the positions (through the springs, the end stops and the
+# chamber volumes) the mechanics and the chambers; the valve the motor line and the accumulator; the bypass
+# the motor line; the current the shaft. ``_factor`` and ``_solve`` add these entries only (a zero entry
+# added nothing but its cost, and the sums are the dense ones to the bit); tests/test_model.py holds the
+# model's Jacobian to this pattern.
+CORE_COUPLING = {
+    M.X_S: (M.V_S, M.V_US, M.Z_A, M.Z_B), M.X_US: (M.V_S, M.V_US, M.Z_A, M.Z_B),
+    M.VALVE: (M.Z_M, M.V_ACF), M.BYPASS: (M.Z_M,), M.CURRENT: (M.OMEGA,),
+}
 
 
 # The state columns each quadrature's row of the Jacobian can depend on (model.evaluate's partials mapped by
@@ -162,10 +172,13 @@ def _factor(jac, fac, r, piv, aux):
             ib = _CORE[b]
             r[a, b] = -jac[ia, ib]
         r[a, a] += fac
-        # k_xs = (b_xs + k_vs) / fac, k_xus = (b_xus + k_vus) / fac, k_I = (b_I + J_Iw k_w) / di
+    # k_xs = (b_xs + k_vs) / fac, k_xus = (b_xus + k_vus) / fac, k_I = (b_I + J_Iw k_w) / di, entered where
+    # the model couples them (CORE_COUPLING)
+    for a in range(4):
+        ia = _CORE[a]
         r[a, 0] += -jac[ia, M.X_S] / fac
         r[a, 1] += -jac[ia, M.X_US] / fac
-        r[a, 6] += -jac[ia, M.CURRENT] * jac[M.CURRENT, M.OMEGA] / di
+    r[6, 6] += -jac[M.OMEGA, M.CURRENT] * jac[M.CURRENT, M.OMEGA] / di
     return _lu(r, piv)
 
 
@@ -178,12 +191,12 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
     bxs = rhs[M.X_S] / fac
     bxus = rhs[M.X_US] / fac
     bi = rhs[M.CURRENT] / di
-    for a in range(NC):
+    for a in range(4):  # the eliminated rows, where the model couples them (CORE_COUPLING)
         ia = _CORE[a]
-        w[a] = (
-            rhs[ia] + jac[ia, M.X_S] * bxs + jac[ia, M.X_US] * bxus + jac[ia, M.VALVE] * kv
-            + jac[ia, M.BYPASS] * kb + jac[ia, M.CURRENT] * bi
-        )
+        w[a] = rhs[ia] + jac[ia, M.X_S] * bxs + jac[ia, M.X_US] * bxus
+    w[4] = rhs[M.Z_M] + jac[M.Z_M, M.VALVE] * kv + jac[M.Z_M, M.BYPASS] * kb
+    w[5] = rhs[M.V_ACF] + jac[M.V_ACF, M.VALVE] * kv
+    w[6] = rhs[M.OMEGA] + jac[M.OMEGA, M.CURRENT] * bi
     _lu_solve(r, piv, w)
     for a in range(NC):
         k[_CORE[a]] = w[a]
@@ -195,18 +208,48 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
+def _quad_stage(jq, kp, rq, hg, kq):
+    """The quadrature part of a stage, k_q = h g (rhs_q + J_q k_p), over J_q's structural non-zeros
+    (``_JQ_COLUMNS``: 40 of its 180 entries) written out, each row summed in column order; tests/test_model.py
+    holds it to the loop over ``JQ_NONZERO`` to the bit and the model to that structure. Written out, it costs
+    a third of the loop (about 40 of 90 ns a stage)."""
+    kq[M.E_ROAD] = hg * (rq[M.E_ROAD] + jq[M.E_ROAD, M.X_US] * kp[M.X_US])
+    kq[M.E_REGEN] = hg * (rq[M.E_REGEN] + jq[M.E_REGEN, M.CURRENT] * kp[M.CURRENT])
+    kq[M.E_COPPER] = hg * (rq[M.E_COPPER] + jq[M.E_COPPER, M.CURRENT] * kp[M.CURRENT])
+    kq[M.E_FRICTION] = hg * (rq[M.E_FRICTION] + jq[M.E_FRICTION, M.OMEGA] * kp[M.OMEGA])
+    kq[M.E_MOTOR_MECH] = hg * (rq[M.E_MOTOR_MECH] + jq[M.E_MOTOR_MECH, M.Z_M] * kp[M.Z_M]
+                        + jq[M.E_MOTOR_MECH, M.OMEGA] * kp[M.OMEGA])
+    kq[M.E_LEAKAGE] = hg * (rq[M.E_LEAKAGE] + jq[M.E_LEAKAGE, M.Z_M] * kp[M.Z_M]
+                        + jq[M.E_LEAKAGE, M.OMEGA] * kp[M.OMEGA])
+    kq[M.E_PIPE] = hg * (rq[M.E_PIPE] + jq[M.E_PIPE, M.Z_M] * kp[M.Z_M] + jq[M.E_PIPE, M.OMEGA] * kp[M.OMEGA])
+    kq[M.E_CHECK_VALVES] = hg * (rq[M.E_CHECK_VALVES] + jq[M.E_CHECK_VALVES, M.Z_A] * kp[M.Z_A]
+                        + jq[M.E_CHECK_VALVES, M.Z_B] * kp[M.Z_B] + jq[M.E_CHECK_VALVES, M.Z_M] * kp[M.Z_M])
+    kq[M.E_ACC_PORT] = hg * (rq[M.E_ACC_PORT] + jq[M.E_ACC_PORT, M.Z_M] * kp[M.Z_M]
+                        + jq[M.E_ACC_PORT, M.V_ACF] * kp[M.V_ACF] + jq[M.E_ACC_PORT, M.VALVE] * kp[M.VALVE])
+    kq[M.E_BYPASS] = hg * (rq[M.E_BYPASS] + jq[M.E_BYPASS, M.Z_M] * kp[M.Z_M]
+                        + jq[M.E_BYPASS, M.BYPASS] * kp[M.BYPASS])
+    kq[M.E_COMPRESSIBILITY] = hg * (rq[M.E_COMPRESSIBILITY] + jq[M.E_COMPRESSIBILITY, M.V_S] * kp[M.V_S]
+                        + jq[M.E_COMPRESSIBILITY, M.V_US] * kp[M.V_US] + jq[M.E_COMPRESSIBILITY, M.Z_A] * kp[M.Z_A]
+                        + jq[M.E_COMPRESSIBILITY, M.Z_B] * kp[M.Z_B] + jq[M.E_COMPRESSIBILITY, M.Z_M] * kp[M.Z_M]
+                        + jq[M.E_COMPRESSIBILITY, M.V_ACF] * kp[M.V_ACF]
+                        + jq[M.E_COMPRESSIBILITY, M.OMEGA] * kp[M.OMEGA]
+                        + jq[M.E_COMPRESSIBILITY, M.VALVE] * kp[M.VALVE]
+                        + jq[M.E_COMPRESSIBILITY, M.BYPASS] * kp[M.BYPASS])
+    kq[M.E_PASSIVE] = hg * (rq[M.E_PASSIVE] + jq[M.E_PASSIVE, M.V_S] * kp[M.V_S]
+                        + jq[M.E_PASSIVE, M.V_US] * kp[M.V_US])
+    kq[M.E_BUMP] = hg * (rq[M.E_BUMP] + jq[M.E_BUMP, M.X_S] * kp[M.X_S] + jq[M.E_BUMP, M.V_S] * kp[M.V_S]
+                        + jq[M.E_BUMP, M.X_US] * kp[M.X_US] + jq[M.E_BUMP, M.V_US] * kp[M.V_US])
+    kq[M.Q_ACC2] = hg * (rq[M.Q_ACC2] + jq[M.Q_ACC2, M.X_S] * kp[M.X_S] + jq[M.Q_ACC2, M.V_S] * kp[M.V_S]
+                        + jq[M.Q_ACC2, M.X_US] * kp[M.X_US] + jq[M.Q_ACC2, M.V_US] * kp[M.V_US]
+                        + jq[M.Q_ACC2, M.Z_A] * kp[M.Z_A] + jq[M.Q_ACC2, M.Z_B] * kp[M.Z_B])
+    kq[M.Q_TYRE2] = hg * (rq[M.Q_TYRE2] + jq[M.Q_TYRE2, M.X_US] * kp[M.X_US])
+
+
+@njit(cache=True, error_model="numpy", inline="always")
 def _stage(jac, fac, r, piv, aux, w, jq, hg, rhs_p, rhs_q, kp, kq):
-    """One Rosenbrock stage: solve for the state part, then the quadrature part k_q = h g (rhs_q + J_q k_p),
-    with J_q's structural non-zeros only (JQ_NONZERO: 40 of its 180 entries, in column order per row, so the
-    sums are the dense product's to the bit)."""
+    """One Rosenbrock stage: solve for the state part, then the quadrature part (``_quad_stage``)."""
     _solve(jac, fac, r, piv, aux, rhs_p, kp, w)
-    for q in range(NQ):
-        kq[q] = rhs_q[q]
-    for k in range(JQ_NONZERO.shape[0]):
-        q, j = JQ_NONZERO[k, 0], JQ_NONZERO[k, 1]
-        kq[q] += jq[q, j] * kp[j]
-    for q in range(NQ):
-        kq[q] = hg * kq[q]
+    _quad_stage(jq, kp, rhs_q, hg, kq)
 
 
 @njit(cache=True, error_model="numpy", inline="always")
@@ -239,7 +282,9 @@ def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, ch, p,
     y, dy, dq, rp, rq, kp, kq = tmp
     knots, z, dz, x_start, speed = road
     hg = h * _GAMMA
-    for i in range(6):
+    # Unrolled: each stage compiled with its own tableau row as constants (a sixth less time a step than the
+    # loop, the same arithmetic in the same order)
+    for i in literal_unroll(_STAGE_INDICES):
         if i == 0:
             for n in range(NS):
                 dy[n] = f[n]
@@ -302,18 +347,16 @@ def _error_norm(x, y, k6, qk, qacc, rtol):
 
 
 @njit(cache=True, error_model="numpy", inline="always")
-def _ledger_error(x, y, k6, qk, t, h, p, road, s0, s1, xn, rtol):
+def _ledger_error(x, y, k6, qk, w0, w1, p, s0, s1, xn, rtol):
     """Through the model's non-smooth events (an end stop engaged, the tyre off the road, at either end of the
     step), the step's energy imbalance over its tolerance: road work - regenerated - losses - change of
     stored energy, against LEDGER_STEP_TOL * rtol of the energy the step moves (0 elsewhere). The exact
     solution balances to zero; there the state's own error estimate can miss what the ledger sees (a short
     episode that ends in an impact closed its ledger only to 2.5e-2 without this), and controlling the
-    imbalance holds every episode's ledger to the documented bound."""
-    knots, z, dz, x_start, speed = road
+    imbalance holds every episode's ledger to the documented bound. ``w0``, ``w1``: the road height [m] at
+    either end of the step (the step's own evaluations of the road)."""
     for i in range(NS):
         xn[i] = y[i] + k6[i]
-    w0 = road_inputs(t, knots, z, dz, x_start, speed)[0]
-    w1 = road_inputs(t + h, knots, z, dz, x_start, speed)[0]
     pen = M.end_stop_penetration(x[M.X_S] - x[M.X_US], p) + M.end_stop_penetration(xn[M.X_S] - xn[M.X_US], p)
     off = p[M.P_DT0] + w0 - x[M.X_US] <= 0.0 or p[M.P_DT0] + w1 - xn[M.X_US] <= 0.0
     if pen <= 0.0 and not off:
@@ -393,6 +436,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         h = H_START
     last = False
     need_jac = True
+    w_t = 0.0  # [m] the road height at t (set with the Jacobian)
     hmin = 1e-14 * max(1.0, abs(t1))
     while True:
         if t + h * 1.0001 >= t1:
@@ -402,6 +446,7 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
             return -1.0
         if need_jac:
             _set_road(u, t, knots, z, dz, x_start, speed)
+            w_t = u[M.U_W]
             M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, wk)
             stats[ST_JEVALS] += 1.0
             stats[ST_FEVALS] += 1.0
@@ -415,7 +460,8 @@ def advance(x, q, t0, t1, h, p, u, knots, z, dz, x_start, speed, rtol, stats, hm
         _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, ch, p, u, road, stats)
         y = tmp[0]
         err = _error_norm(x, y, kk[5], qk, qacc, rtol)
-        e_led = _ledger_error(x, y, kk[5], qk, t, h, p, road, s0, s1, xn, rtol)
+        # the last stages ran at t + h: u holds the road there
+        e_led = _ledger_error(x, y, kk[5], qk, w_t, u[M.U_W], p, s0, s1, xn, rtol)
         if e_led > err:
             err = e_led
         hnew = _next_step(h, err, hmax)
