@@ -12,6 +12,13 @@ closed-form layer (``rhes_gym.solvers.fast.settle_current``) instead of integrat
 batched env's time goes (solver attempts per interval, the cost of one, the Python around the compiled call),
 and the time a fresh process takes to make the env and take its first step, with an empty numba cache (cold)
 and with the compiled code cached. ``--markdown PATH`` writes the tables for docs/PERFORMANCE.md.
+
+Against an earlier revision (``--baseline REV``, default ``af7382a``: the tree issue 11's "today" was
+measured on, before the batched engine): that revision is exported from git into a temporary folder and its
+single env, this tree's and this tree's with ``load_jump='settle'`` run in three worker processes that take
+turns, ``--rounds`` rounds of one second each (the baseline compiles its own numba cache first, about a
+minute). The ratio is the median of the rounds' paired ratios, so a machine that slows down for a while
+slows every worker's round alike. ``--baseline none`` skips it.
 """
 
 from __future__ import annotations
@@ -115,6 +122,83 @@ def where_time_goes(env_id: str, n: int, threads: int, seconds: float, **kwargs)
             "env_us": 1e6 / env_rate, "python_us": 1e6 / env_rate - kernel_us, "threads": threads}
 
 
+BASELINE = "af7382a"  # the tree issue 11 measured its "today" on (13,900 steps/s then), before the batched engine
+WORKER = r"""
+import sys, time
+import numpy as np, gymnasium as gym, rhes_gym
+tree, env_id, kwargs = sys.argv[1], sys.argv[2], eval(sys.argv[3])
+if not rhes_gym.__file__.startswith(tree):
+    raise SystemExit(f"rhes_gym imported from {rhes_gym.__file__}, not from {tree}")
+env = gym.make(env_id, **kwargs)
+env.reset(seed=0)
+low, high = env.action_space.low, env.action_space.high
+actions = np.random.default_rng(0).uniform(low, high, size=(4096,) + low.shape).astype(env.action_space.dtype)
+for a in actions[:300]:
+    env.step(a)
+k = 0
+print("ready", flush=True)
+for line in sys.stdin:
+    t0, n = time.perf_counter(), 0
+    while time.perf_counter() - t0 < float(line):
+        _, _, term, trunc, _ = env.step(actions[k % 4096])
+        k += 1
+        n += 1
+        if term or trunc:
+            env.reset()
+    print(n / (time.perf_counter() - t0), flush=True)
+"""
+
+
+def export_revision(rev: str, folder: str) -> str:
+    """``rev`` of this repository's history as a plain tree in ``folder`` (git archive): its path."""
+    root = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True, text=True, check=True,
+                          cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
+    archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True, cwd=root).stdout
+    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
+    return folder
+
+
+def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
+    """Env steps per second of each worker ``(tree, env_id, kwargs)`` (the single env through ``gym.make``,
+    random actions), the workers taking turns for ``rounds`` rounds of ``seconds``: one list of rates each."""
+    procs = []
+    try:
+        for tree, env_id, kwargs in workers:
+            env = dict(os.environ, PYTHONPATH=tree)
+            p = subprocess.Popen([sys.executable, "-c", WORKER, tree, env_id, repr(kwargs)], stdin=subprocess.PIPE,
+                                 stdout=subprocess.PIPE, text=True, env=env, cwd=tempfile.gettempdir())
+            if p.stdout.readline().strip() != "ready":
+                raise RuntimeError(f"the worker for {tree} did not start (exit code {p.wait()})")
+            procs.append(p)
+        rates = [[] for _ in procs]
+        for _ in range(rounds):
+            for p, out in zip(procs, rates):
+                p.stdin.write(f"{seconds}\n")
+                p.stdin.flush()
+                out.append(float(p.stdout.readline()))
+        return rates
+    finally:
+        for p in procs:
+            p.stdin.close()
+            p.wait()
+
+
+def against_baseline(rev: str, env_id: str, rounds: int) -> list[tuple[str, float, float]]:
+    """The single env of ``rev``, of this tree, and of this tree with ``load_jump='settle'``, in turns: (what,
+    median rate, median paired ratio to ``rev``'s) each."""
+    import statistics
+
+    here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    with tempfile.TemporaryDirectory() as folder:
+        old = export_revision(rev, folder)
+        workers = [(old, env_id, {}), (here, env_id, {}), (here, env_id, {"load_jump": "settle"})]
+        rates = paired_rates(workers, rounds, 1.0)
+    names = [f"{env_id} at {rev}, gym.make, random actions", f"{env_id} (this tree), gym.make, random actions",
+             f"{env_id} (this tree), gym.make, random actions, load_jump='settle'"]
+    return [(name, statistics.median(r), statistics.median([a / b for a, b in zip(r, rates[0])]))
+            for name, r in zip(names, rates)]
+
+
 FIRST_STEP = (
     "import time; t0 = time.perf_counter(); import gymnasium as gym; import rhes_gym; "
     "env = gym.make('{env}'); env.reset(seed=0); env.step(env.action_space.sample()); "
@@ -136,7 +220,13 @@ def main(argv=None) -> None:
     ap.add_argument("--repeats", type=int, default=3, help="measurements per row; the best is kept")
     ap.add_argument("--no-startup", action="store_true", help="skip the fresh-process start-up timings")
     ap.add_argument("--markdown", default=None, metavar="PATH", help="write the tables as markdown here")
+    ap.add_argument("--baseline", default=BASELINE, metavar="REV",
+                    help=f"git revision whose single env is timed in turns with this tree's (default {BASELINE}, "
+                    "the tree of issue 11's 'today'); 'none' skips it")
+    ap.add_argument("--rounds", type=int, default=15, help="rounds of one second per worker against --baseline")
     args = ap.parse_args(argv)
+    if args.rounds < 1:
+        ap.error(f"--rounds = {args.rounds} must be at least 1")
     import numba
 
     cores = os.cpu_count()
@@ -182,6 +272,13 @@ def main(argv=None) -> None:
     print(f"    Python around the call             {parts['python_us']:7.2f} us")
     parts["settle_attempts"] = where_time_goes(args.env, 64, threads, sec, **settle)["attempts"]
     print(f"  with load_jump='settle': {parts['settle_attempts']:.2f} solver attempts per interval")
+    paired = None
+    if args.baseline != "none":
+        print(f"\nthe single env against {args.baseline}, in turns, {args.rounds} rounds of 1 s each "
+              "(the baseline compiles its numba cache first):")
+        paired = against_baseline(args.baseline, args.env, args.rounds)
+        for what, rate, ratio in paired:
+            print(f"  {what:{width}s} {rate:10.0f}  x {args.baseline}: {ratio:.3f}")
     startup = None
     if not args.no_startup:
         with tempfile.TemporaryDirectory() as cache:
@@ -190,10 +287,10 @@ def main(argv=None) -> None:
         print(f"  cold (empty numba cache)  {startup[0]:6.1f} s")
         print(f"  compiled code cached      {startup[1]:6.1f} s")
     if args.markdown:
-        write_markdown(args.markdown, machine, rows, base, parts, startup, argv)
+        write_markdown(args.markdown, machine, rows, base, parts, startup, argv, paired, args)
 
 
-def write_markdown(path, machine, rows, base, parts, startup, argv) -> None:
+def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None, args=None) -> None:
     command = "python benchmarks/env_speed.py " + " ".join(argv if argv is not None else sys.argv[1:])
     lines = [f"Measured {time.strftime('%Y-%m-%d')} by `{command.strip()}` on {machine}.", "",
              "| env | steps/s | x single env |", "|---|---:|---:|"]
@@ -202,6 +299,11 @@ def write_markdown(path, machine, rows, base, parts, startup, argv) -> None:
               f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the compiled "
               f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it; "
               f"{parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
+    if paired:
+        lines += ["", f"Against {args.baseline} (issue 11's baseline tree), the single envs taking turns, {args.rounds} "
+                  "rounds of 1 s each (median rate; median of the rounds' paired ratios):", "",
+                  f"| env | steps/s | x {args.baseline} |", "|---|---:|---:|"]
+        lines += [f"| {what} | {rate:,.0f} | {ratio:.3f} |" for what, rate, ratio in paired]
     if startup:
         lines += ["", f"Fresh process to the first step: {startup[0]:.1f} s with an empty numba cache, "
                   f"{startup[1]:.1f} s with the compiled code cached."]

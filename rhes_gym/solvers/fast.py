@@ -19,7 +19,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import literal_unroll, njit
+from numba import njit
 
 from .. import model as M
 from .. import validation
@@ -61,7 +61,6 @@ _TC[4, :4] = (_C51, _C52, _C53, _C54)
 _TC[5, :5] = (_C61, _C62, _C63, _C64, _C65)
 _TALPHA = np.array([0.0, _C2, _C3, _C4, 1.0, 1.0])
 _TD = np.array([_D1, _D2, _D3, _D4, 0.0, 0.0])
-_STAGE_INDICES = (0, 1, 2, 3, 4, 5)  # a tuple of literals: ``_stages`` unrolls its loop over them
 # statistics slots
 ST_STEPS, ST_REJECTED, ST_FEVALS, ST_JEVALS, ST_HMIN, ST_MAXPEN = range(6)
 N_STATS = 6
@@ -282,9 +281,9 @@ def _stages(x, t, h, f, pw, ft, qt, jac, jq, fac, lu, kk, qk, tmp, dummy, ch, p,
     y, dy, dq, rp, rq, kp, kq = tmp
     knots, z, dz, x_start, speed = road
     hg = h * _GAMMA
-    # Unrolled: each stage compiled with its own tableau row as constants (a sixth less time a step than the
-    # loop, the same arithmetic in the same order)
-    for i in literal_unroll(_STAGE_INDICES):
+    # A loop: unrolled over the tableau's rows (numba's literal_unroll) a step took 5-10 % less time, but a
+    # fresh process took 110-168 s instead of 64-84 s to compile the envs' kernels
+    for i in range(6):
         if i == 0:
             for n in range(NS):
                 dy[n] = f[n]
