@@ -300,8 +300,8 @@ def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None,
               f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it; "
               f"{parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
     if paired:
-        lines += ["", f"Against {args.baseline} (issue 11's baseline tree), the single envs taking turns, {args.rounds} "
-                  "rounds of 1 s each (median rate; median of the rounds' paired ratios):", "",
+        lines += ["", f"Against {args.baseline} (issue 11's baseline tree), the single envs taking turns, "
+                  f"{args.rounds} rounds of 1 s each (median rate; median of the rounds' paired ratios):", "",
                   f"| env | steps/s | x {args.baseline} |", "|---|---:|---:|"]
         lines += [f"| {what} | {rate:,.0f} | {ratio:.3f} |" for what, rate, ratio in paired]
     if startup:
