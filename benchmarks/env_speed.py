@@ -1,6 +1,7 @@
 """Env steps per second in one run: Pendulum-v1, the single env, SyncVectorEnv, the batched env, the reference.
 
     python benchmarks/env_speed.py [--seconds 3] [--repeats 3] [--no-startup] [--markdown PATH]
+                                   [--baseline REV | none] [--rounds 15] [--paired-only]
 
 Every rate is random actions every 10 ms (``--fixed`` rows: a constant mid-range action), counted in env
 steps (car-steps for the vector envs) per second of wall time, the best of ``--repeats`` runs of about
@@ -15,10 +16,11 @@ and with the compiled code cached. ``--markdown PATH`` writes the tables for doc
 
 Against an earlier revision (``--baseline REV``, default ``af7382a``: the tree issue 11's "today" was
 measured on, before the batched engine): that revision is exported from git into a temporary folder and its
-single env, this tree's and this tree's with ``load_jump='settle'`` run in three worker processes that take
-turns, ``--rounds`` rounds of one second each (the baseline compiles its own numba cache first, about a
-minute). The ratio is the median of the rounds' paired ratios, so a machine that slows down for a while
-slows every worker's round alike. ``--baseline none`` skips it.
+single env, and this tree's single env and batched env at 64 cars, each as it is and with
+``load_jump='settle'``, run in worker processes that take turns, ``--rounds`` rounds of one second each (the
+baseline compiles its own numba cache first, about a minute). A ratio is the median of the rounds' paired
+ratios, so a machine that slows down for a while slows every worker's round alike (the table above times its
+rows one after another). ``--baseline none`` skips it; ``--paired-only`` runs nothing else.
 """
 
 from __future__ import annotations
@@ -129,10 +131,11 @@ import numpy as np, gymnasium as gym, rhes_gym
 tree, env_id, kwargs = sys.argv[1], sys.argv[2], eval(sys.argv[3])
 if not rhes_gym.__file__.startswith(tree):
     raise SystemExit(f"rhes_gym imported from {rhes_gym.__file__}, not from {tree}")
-env = gym.make(env_id, **kwargs)
+cars = kwargs.pop("num_envs", 0)  # > 0: the batched env of that many cars (it resets its cars itself)
+env = gym.make_vec(env_id, num_envs=cars, **kwargs) if cars else gym.make(env_id, **kwargs)
 env.reset(seed=0)
 low, high = env.action_space.low, env.action_space.high
-actions = np.random.default_rng(0).uniform(low, high, size=(4096,) + low.shape).astype(env.action_space.dtype)
+actions = np.random.default_rng(0).uniform(low, high, size=(256 if cars else 4096,) + low.shape).astype(low.dtype)
 for a in actions[:300]:
     env.step(a)
 k = 0
@@ -140,10 +143,10 @@ print("ready", flush=True)
 for line in sys.stdin:
     t0, n = time.perf_counter(), 0
     while time.perf_counter() - t0 < float(line):
-        _, _, term, trunc, _ = env.step(actions[k % 4096])
+        _, _, term, trunc, _ = env.step(actions[k % len(actions)])
         k += 1
-        n += 1
-        if term or trunc:
+        n += max(cars, 1)
+        if not cars and (term or trunc):
             env.reset()
     print(n / (time.perf_counter() - t0), flush=True)
 """
@@ -183,20 +186,27 @@ def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
             p.wait()
 
 
-def against_baseline(rev: str, env_id: str, rounds: int) -> list[tuple[str, float, float]]:
-    """The single env of ``rev``, of this tree, and of this tree with ``load_jump='settle'``, in turns: (what,
-    median rate, median paired ratio to ``rev``'s) each."""
+def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[tuple[str, float, float, float]]:
+    """Taking turns: the single env of ``rev``, and this tree's single env and batched env (64 cars on
+    ``threads`` threads), each as it is and with ``load_jump='settle'``. (what, median rate, median paired
+    ratio to ``rev``'s single env, median paired ratio to this tree's single env) for each."""
     import statistics
 
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    settle = {"load_jump": "settle"}
+    batched = {"num_envs": 64, "num_threads": threads}
+    runs = [(f"{env_id} at {rev}, gym.make", {}), (f"{env_id}, gym.make", {}),
+            (f"{env_id}, gym.make, load_jump='settle'", settle),
+            (f"{env_id}, batched, 64 cars, {threads} threads", batched),
+            (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='settle'", {**batched, **settle})]
     with tempfile.TemporaryDirectory() as folder:
         old = export_revision(rev, folder)
-        workers = [(old, env_id, {}), (here, env_id, {}), (here, env_id, {"load_jump": "settle"})]
-        rates = paired_rates(workers, rounds, 1.0)
-    names = [f"{env_id} at {rev}, gym.make, random actions", f"{env_id} (this tree), gym.make, random actions",
-             f"{env_id} (this tree), gym.make, random actions, load_jump='settle'"]
-    return [(name, statistics.median(r), statistics.median([a / b for a, b in zip(r, rates[0])]))
-            for name, r in zip(names, rates)]
+        rates = paired_rates([(old if k == 0 else here, env_id, kw) for k, (_, kw) in enumerate(runs)], rounds, 1.0)
+
+    def ratio(r, to):
+        return statistics.median([a / b for a, b in zip(r, to)])
+
+    return [(what, statistics.median(r), ratio(r, rates[0]), ratio(r, rates[1])) for (what, _), r in zip(runs, rates)]
 
 
 FIRST_STEP = (
@@ -224,7 +234,11 @@ def main(argv=None) -> None:
                     help=f"git revision whose single env is timed in turns with this tree's (default {BASELINE}, "
                     "the tree of issue 11's 'today'); 'none' skips it")
     ap.add_argument("--rounds", type=int, default=15, help="rounds of one second per worker against --baseline")
+    ap.add_argument("--paired-only", action="store_true",
+                    help="only the envs taking turns against --baseline (no table, no start-up timings)")
     args = ap.parse_args(argv)
+    if args.paired_only and args.baseline == "none":
+        ap.error("--paired-only needs a --baseline revision")
     if args.rounds < 1:
         ap.error(f"--rounds = {args.rounds} must be at least 1")
     import numba
@@ -236,6 +250,13 @@ def main(argv=None) -> None:
 
     def best(fn, *a, **kw):
         return max(fn(*a, **kw) for _ in range(args.repeats))
+
+    threads = min(2, numba.config.NUMBA_NUM_THREADS)
+    if args.paired_only:
+        paired = paired_section(args, threads)
+        if args.markdown:
+            write_markdown(args.markdown, machine, None, None, None, None, argv, paired, args)
+        return
 
     rows = []  # (what, env steps/s)
     sec = args.seconds
@@ -254,7 +275,6 @@ def main(argv=None) -> None:
             if threads <= numba.config.NUMBA_NUM_THREADS:
                 rows.append((f"{args.env}, batched, {n} car{'s' * (n > 1)}, {threads} thread{'s' * (threads > 1)}",
                              best(vector, args.env, n, sec, num_threads=threads)))
-    threads = min(2, numba.config.NUMBA_NUM_THREADS)
     rows.append((f"{args.env}, batched, 64 cars, {threads} thread{'s' * (threads > 1)}, load_jump='settle'",
                  best(vector, args.env, 64, sec, num_threads=threads, **settle)))
     rows.append((f"{args.env}, gym.make, reference solver", best(single, args.env, sec / 3, solver="reference")))
@@ -272,13 +292,7 @@ def main(argv=None) -> None:
     print(f"    Python around the call             {parts['python_us']:7.2f} us")
     parts["settle_attempts"] = where_time_goes(args.env, 64, threads, sec, **settle)["attempts"]
     print(f"  with load_jump='settle': {parts['settle_attempts']:.2f} solver attempts per interval")
-    paired = None
-    if args.baseline != "none":
-        print(f"\nthe single env against {args.baseline}, in turns, {args.rounds} rounds of 1 s each "
-              "(the baseline compiles its numba cache first):")
-        paired = against_baseline(args.baseline, args.env, args.rounds)
-        for what, rate, ratio in paired:
-            print(f"  {what:{width}s} {rate:10.0f}  x {args.baseline}: {ratio:.3f}")
+    paired = paired_section(args, threads) if args.baseline != "none" else None
     startup = None
     if not args.no_startup:
         with tempfile.TemporaryDirectory() as cache:
@@ -290,20 +304,34 @@ def main(argv=None) -> None:
         write_markdown(args.markdown, machine, rows, base, parts, startup, argv, paired, args)
 
 
+def paired_section(args, threads: int):
+    print(f"\nin turns against {args.baseline}, {args.rounds} rounds of 1 s each (the baseline compiles its numba "
+          "cache first):")
+    paired = against_baseline(args.baseline, args.env, args.rounds, threads)
+    width = max(len(p[0]) for p in paired)
+    print(f"  {'':{width}s} {'steps/s':>10s} {'x ' + args.baseline:>14s} {'x single':>9s}")
+    for what, rate, to_rev, to_single in paired:
+        print(f"  {what:{width}s} {rate:10.0f} {to_rev:14.3f} {to_single:9.3f}")
+    return paired
+
+
 def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None, args=None) -> None:
     command = "python benchmarks/env_speed.py " + " ".join(argv if argv is not None else sys.argv[1:])
-    lines = [f"Measured {time.strftime('%Y-%m-%d')} by `{command.strip()}` on {machine}.", "",
-             "| env | steps/s | x single env |", "|---|---:|---:|"]
-    lines += [f"| {what} | {rate:,.0f} | {rate / base:.3g} |" for what, rate in rows]
-    lines += ["", f"Where a car-interval's time goes (batched, 64 cars, {parts['threads']} threads): "
-              f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the compiled "
-              f"call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python around it; "
-              f"{parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
+    lines = [f"Measured {time.strftime('%Y-%m-%d')} by `{command.strip()}` on {machine}."]
+    if rows:
+        lines += ["", "| env | steps/s | x single env |", "|---|---:|---:|"]
+        lines += [f"| {what} | {rate:,.0f} | {rate / base:.3g} |" for what, rate in rows]
+    if parts:
+        lines += ["", f"Where a car-interval's time goes (batched, 64 cars, {parts['threads']} threads): "
+                  f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the "
+                  f"compiled call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python "
+                  f"around it; {parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
     if paired:
-        lines += ["", f"Against {args.baseline} (issue 11's baseline tree), the single envs taking turns, "
-                  f"{args.rounds} rounds of 1 s each (median rate; median of the rounds' paired ratios):", "",
-                  f"| env | steps/s | x {args.baseline} |", "|---|---:|---:|"]
-        lines += [f"| {what} | {rate:,.0f} | {ratio:.3f} |" for what, rate, ratio in paired]
+        lines += ["", f"Taking turns with {args.baseline} (issue 11's baseline tree), {args.rounds} rounds of 1 s "
+                  "each (median rate; median of the rounds' paired ratios), random actions:", "",
+                  f"| env | steps/s | x single env at {args.baseline} | x single env |", "|---|---:|---:|---:|"]
+        lines += [f"| {what} | {rate:,.0f} | {to_rev:.3f} | {to_single:.3f} |"
+                  for what, rate, to_rev, to_single in paired]
     if startup:
         lines += ["", f"Fresh process to the first step: {startup[0]:.1f} s with an empty numba cache, "
                   f"{startup[1]:.1f} s with the compiled code cached."]

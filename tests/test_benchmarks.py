@@ -24,9 +24,10 @@ def test_a_revision_is_exported_as_committed(tmp_path):
 
 
 def test_workers_take_turns_and_time_their_own_tree(tmp_path):
-    rates = env_speed.paired_rates([(str(ROOT), "RHES-v0", {}), (str(ROOT), "RHES-v0", {"load_jump": "settle"})],
-                                   rounds=2, seconds=0.2)
-    assert [len(r) for r in rates] == [2, 2] and all(v > 0 for r in rates for v in r)
+    workers = [(str(ROOT), "RHES-v0", {}), (str(ROOT), "RHES-v0", {"load_jump": "settle"}),
+               (str(ROOT), "RHES-v0", {"num_envs": 4, "num_threads": 1})]  # the batched env counts car-steps
+    rates = env_speed.paired_rates(workers, rounds=2, seconds=0.2)
+    assert [len(r) for r in rates] == [2, 2, 2] and all(v > 0 for r in rates for v in r)
     # a tree without the package: the worker would time the installed one, so it refuses to start
     with pytest.raises(RuntimeError, match="did not start"):
         env_speed.paired_rates([(str(tmp_path), "RHES-v0", {})], rounds=1, seconds=0.1)
