@@ -134,11 +134,11 @@ def _lu_solve(a, piv, b):
 # Their pivots fac, fac + 1/tau and fac + (R_in + R_L)/L_in are positive for every step size.
 _CORE = np.array([M.V_S, M.V_US, M.Z_A, M.Z_B, M.Z_M, M.V_ACF, M.OMEGA])
 NC = 7
-# Where the eliminated rows enter the core ones: the positions (through the springs, the end stops and the
-# chamber volumes) the mechanics and the chambers; the valve the motor line and the accumulator; the bypass
-# the motor line; the current the shaft. ``_factor`` and ``_solve`` add these entries only (a zero entry
-# added nothing but its cost, and the sums are the dense ones to the bit); tests/test_model.py holds the
-# model's Jacobian to this pattern.
+# Where the eliminated rows enter the core ones (eliminated column: core rows). The positions enter the
+# mechanics and the chambers (through the springs, the end stops and the chamber volumes), the valve the motor
+# line and the accumulator, the bypass the motor line, the current the shaft. ``_factor`` and ``_solve`` add
+# these entries only: a zero entry added nothing but its cost, and the sums are the dense ones to the bit.
+# tests/test_model.py holds the model's Jacobian to this pattern and ``_solve`` to a dense solve.
 CORE_COUPLING = {
     M.X_S: (M.V_S, M.V_US, M.Z_A, M.Z_B), M.X_US: (M.V_S, M.V_US, M.Z_A, M.Z_B),
     M.VALVE: (M.Z_M, M.V_ACF), M.BYPASS: (M.Z_M,), M.CURRENT: (M.OMEGA,),
@@ -210,8 +210,8 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
 def _quad_stage(jq, kp, rq, hg, kq):
     """The quadrature part of a stage, k_q = h g (rhs_q + J_q k_p), over J_q's structural non-zeros
     (``_JQ_COLUMNS``: 40 of its 180 entries) written out, each row summed in column order; tests/test_model.py
-    holds it to the loop over ``JQ_NONZERO`` to the bit and the model to that structure. Written out, it costs
-    a third of the loop (about 40 of 90 ns a stage)."""
+    holds it to the loop over ``JQ_NONZERO`` to the bit and the model to that structure. Written out, it takes
+    less than half the loop's time (39 against 87 ns a stage)."""
     kq[M.E_ROAD] = hg * (rq[M.E_ROAD] + jq[M.E_ROAD, M.X_US] * kp[M.X_US])
     kq[M.E_REGEN] = hg * (rq[M.E_REGEN] + jq[M.E_REGEN, M.CURRENT] * kp[M.CURRENT])
     kq[M.E_COPPER] = hg * (rq[M.E_COPPER] + jq[M.E_COPPER, M.CURRENT] * kp[M.CURRENT])
