@@ -126,9 +126,9 @@ def where_time_goes(env_id: str, n: int, threads: int, seconds: float, **kwargs)
 
 BASELINE = "af7382a"  # the tree issue 11 measured its "today" on (13,900 steps/s then), before the batched engine
 WORKER = r"""
-import sys, time
+import ast, sys, time
 import numpy as np, gymnasium as gym, rhes_gym
-tree, env_id, kwargs = sys.argv[1], sys.argv[2], eval(sys.argv[3])
+tree, env_id, kwargs = sys.argv[1], sys.argv[2], ast.literal_eval(sys.argv[3])
 if not rhes_gym.__file__.startswith(tree):
     raise SystemExit(f"rhes_gym imported from {rhes_gym.__file__}, not from {tree}")
 cars = kwargs.pop("num_envs", 0)  # > 0: the batched env of that many cars (it resets its cars itself)
@@ -152,18 +152,32 @@ for line in sys.stdin:
 """
 
 
+def repository_root(rev: str) -> str:
+    """The top of this git checkout, after checking that ``rev`` names a commit in it (a ValueError that says
+    what is wrong otherwise)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    top = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True, text=True, cwd=here)
+    if top.returncode:
+        raise ValueError(f"--baseline = {rev!r} needs a git checkout of rhes-gym ({top.stderr.strip()}); "
+                         "--baseline none skips the comparison")
+    known = subprocess.run(["git", "rev-parse", "--verify", "--quiet", f"{rev}^{{commit}}"], capture_output=True,
+                           cwd=top.stdout.strip())
+    if known.returncode:
+        raise ValueError(f"--baseline = {rev!r} is not a revision of this repository")
+    return top.stdout.strip()
+
+
 def export_revision(rev: str, folder: str) -> str:
     """``rev`` of this repository's history as a plain tree in ``folder`` (git archive): its path."""
-    root = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True, text=True, check=True,
-                          cwd=os.path.dirname(os.path.abspath(__file__))).stdout.strip()
-    archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True, cwd=root).stdout
-    subprocess.run(["tar", "-x", "-C", folder], input=archive, check=True)
+    archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True, cwd=repository_root(rev))
+    subprocess.run(["tar", "-x", "-C", folder], input=archive.stdout, check=True)
     return folder
 
 
 def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
-    """Env steps per second of each worker ``(tree, env_id, kwargs)`` (the single env through ``gym.make``,
-    random actions), the workers taking turns for ``rounds`` rounds of ``seconds``: one list of rates each."""
+    """Env steps per second of each worker ``(tree, env_id, kwargs)``, random actions: the single env through
+    ``gym.make``, or with ``num_envs`` in ``kwargs`` the batched env (car-steps per second). The workers take
+    turns for ``rounds`` rounds of ``seconds``; one list of rates each."""
     procs = []
     try:
         for tree, env_id, kwargs in workers:
@@ -241,6 +255,11 @@ def main(argv=None) -> None:
         ap.error("--paired-only needs a --baseline revision")
     if args.rounds < 1:
         ap.error(f"--rounds = {args.rounds} must be at least 1")
+    if args.baseline != "none":
+        try:  # before the long table, not after it
+            repository_root(args.baseline)
+        except ValueError as e:
+            ap.error(str(e))
     import numba
 
     cores = os.cpu_count()

@@ -21,6 +21,8 @@ def test_a_revision_is_exported_as_committed(tmp_path):
         pytest.skip("not a git checkout")
     tree = Path(env_speed.export_revision("HEAD", str(tmp_path)))
     assert (tree / "rhes_gym" / "env.py").read_bytes() == committed
+    with pytest.raises(ValueError, match="--baseline = 'no-such-rev' is not a revision of this repository"):
+        env_speed.export_revision("no-such-rev", str(tmp_path))
 
 
 def test_workers_take_turns_and_time_their_own_tree(tmp_path):
