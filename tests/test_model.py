@@ -126,8 +126,9 @@ def test_the_jacobians_have_the_structure_the_fast_solver_skips_by(rng):
 
 
 def test_the_written_out_stage_is_the_loop_over_the_structure_to_the_bit(rng):
-    """``_quad_stage`` (J_q's non-zeros written out) against the loop over JQ_NONZERO it replaced, in its
-    order, bitwise; ``_solve`` (the eliminated rows added where CORE_COUPLING says) against a dense solve."""
+    """``_quad_stage`` (J_q's non-zeros written out) against the loop it replaced (over ``_JQ_COLUMNS``,
+    each row in column order), bitwise; ``_solve`` (the eliminated rows added where CORE_COUPLING says)
+    against a dense solve."""
     from rhes_gym.solvers import fast as F
 
     p = M.pack(RHESParams().replace(accumulator__p_precharge=3e5))
@@ -135,8 +136,9 @@ def test_the_written_out_stage_is_the_loop_over_the_structure_to_the_bit(rng):
         jq = rng.normal(size=(M.N_QUAD, M.N_STATE))  # dense: both read the structure's entries only
         kp, rq, hg = rng.normal(size=M.N_STATE), rng.normal(size=M.N_QUAD), rng.uniform(1e-6, 1e-3)
         loop = rq.copy()
-        for q, j in F.JQ_NONZERO:
-            loop[q] += jq[q, j] * kp[j]
+        for q in sorted(F._JQ_COLUMNS):
+            for j in sorted(F._JQ_COLUMNS[q]):
+                loop[q] += jq[q, j] * kp[j]
         got = np.empty(M.N_QUAD)
         F._quad_stage(jq, kp, rq, hg, got)
         assert np.array_equal(got, hg * loop)

@@ -155,7 +155,6 @@ _JQ_COLUMNS = {
     M.E_PASSIVE: (M.V_S, M.V_US), M.E_BUMP: (M.X_S, M.V_S, M.X_US, M.V_US),
     M.Q_ACC2: (M.X_S, M.V_S, M.X_US, M.V_US, M.Z_A, M.Z_B), M.Q_TYRE2: (M.X_US,),
 }
-JQ_NONZERO = np.array([(r, c) for r in sorted(_JQ_COLUMNS) for c in sorted(_JQ_COLUMNS[r])], dtype=np.int64)
 
 
 @njit(cache=True, error_model="numpy")
@@ -210,8 +209,8 @@ def _solve(jac, fac, r, piv, aux, rhs, k, w):
 def _quad_stage(jq, kp, rq, hg, kq):
     """The quadrature part of a stage, k_q = h g (rhs_q + J_q k_p), over J_q's structural non-zeros
     (``_JQ_COLUMNS``: 40 of its 180 entries) written out, each row summed in column order; tests/test_model.py
-    holds it to the loop over ``JQ_NONZERO`` to the bit and the model to that structure. Written out, it takes
-    less than half the loop's time (39 against 87 ns a stage)."""
+    holds it to a loop over ``_JQ_COLUMNS`` in that order to the bit, and the model to that structure. Written
+    out, it takes less than half the loop's time (39 against 87 ns a stage)."""
     kq[M.E_ROAD] = hg * (rq[M.E_ROAD] + jq[M.E_ROAD, M.X_US] * kp[M.X_US])
     kq[M.E_REGEN] = hg * (rq[M.E_REGEN] + jq[M.E_REGEN, M.CURRENT] * kp[M.CURRENT])
     kq[M.E_COPPER] = hg * (rq[M.E_COPPER] + jq[M.E_COPPER, M.CURRENT] * kp[M.CURRENT])
