@@ -10,6 +10,8 @@ env's own reward; the W_k-weighted acceleration comes from a 1 kHz replay (``age
 
 from __future__ import annotations
 
+from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 
@@ -107,6 +109,27 @@ def road_set(seeds: int, fast_seeds: int, mixed_seeds: int, classes=CLASSES, bas
     return out
 
 
+def distinct_labels(rl: list) -> list:
+    """``rl`` ((spec, kwargs) pairs) with every display name distinct: the episodes are grouped by name, so two
+    models shown alike (``SAC (RHESSemiActive-v0_1/best_model.zip)`` from two log folders) would be pooled into
+    one row. A name shared by several models gets as many of their paths' last parts as tell them apart."""
+    names = [spec.name for spec, _ in rl]
+    out = []
+    for spec, kw in rl:
+        if names.count(spec.name) == 1:
+            out.append((spec, kw))
+            continue
+        mine = Path(spec.kwargs()["path"]).parts
+        others = [Path(s.kwargs()["path"]).parts for s, _ in rl if s.name == spec.name and s is not spec]
+        if any(o == mine for o in others):
+            raise ValueError(f"model {str(Path(*mine))!r} is given twice; name each model once")
+        k = 2
+        while any(o[-k:] == mine[-k:] for o in others):
+            k += 1
+        out.append((replace(spec, label=f"{spec.algo.upper()} ({'/'.join(mine[-k:])})"), kw))
+    return out
+
+
 def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
              mixed_seeds: int = 40, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
              trace_road=("C", 10.0, HELD_OUT_SEED), overrides: dict | None = None) -> dict:
@@ -128,6 +151,7 @@ def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_
             probe = _make(env_id, **kept)
             rl.append((rl_controller(p, probe), env_kwargs(**kept)))
             probe.close()
+        rl = distinct_labels(rl)
         common = env_kwargs(**scoring)
         others = evaluation_heuristics(mode) + [ControllerSpec.passive()]
         # 1. the sweep on training roads: picks the best fixed setting and the per-class oracle

@@ -182,6 +182,24 @@ def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     assert "reward (±95%)" in proc.stdout and "skyhook" in proc.stdout
 
 
+def test_models_shown_alike_keep_their_own_rows():
+    """Two runs of one folder name (``runs/a/sac/X_1``, ``runs/b/sac/X_1``) are told apart by their paths, not
+    pooled into one row; the same model twice is refused."""
+    from agents.controllers import ControllerSpec
+    from agents.evaluation import distinct_labels
+
+    def spec(path):
+        return ControllerSpec.sb3(path, "sac", f"SAC ({'/'.join(path.split('/')[-2:])})")
+
+    a, b, c = (spec(f"/r/{d}/sac/X_1/best_model.zip") for d in ("a", "b", "c"))
+    other = spec("/r/a/sac/X_2/best_model.zip")
+    names = [s.name for s, _ in distinct_labels([(a, {}), (b, {}), (other, {}), (c, {})])]
+    assert names == ["SAC (a/sac/X_1/best_model.zip)", "SAC (b/sac/X_1/best_model.zip)",
+                     "SAC (X_2/best_model.zip)", "SAC (c/sac/X_1/best_model.zip)"]
+    with pytest.raises(ValueError, match="given twice"):
+        distinct_labels([(a, {}), (spec(a.kwargs()["path"]), {})])
+
+
 def test_evaluate_scores_with_the_models_training_reward_unless_overridden(trained, tmp_path):
     import shutil
 
