@@ -106,6 +106,9 @@ def residual_base(limit: float) -> dict:
 # the 8 evaluation roads (the rule there: 2.78 W at ride 0.964): SAC with -2, every 10 k steps: 2.99, 2.16,
 # 1.48 W (rides 0.96, 0.93, 0.92); with -6 every 5 k: 2.61, 3.02, 3.47, 1.88, 7.86 W (0.96-0.99) to 25 k steps
 RESIDUAL_HYPERPARAMS = {"sac": {"target_entropy": -6.0, "eval_freq": 5_000}, "ppo": {"eval_freq": 100_000}}
+# sac.yml's RHESSemiActive-v0 entry (the shipped recipe) makes SAC's action a correction to the skyhook rule's;
+# the study's plain policies learn the env's own action, as they did when their records were made
+SCRATCH_HYPERPARAMS = {"sac": {"env_wrapper": None, "target_entropy": "auto"}, "ppo": {}}
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
 WEIGHT_RANGE = (0.01, 10.0)  # the conditioned policy's comfort weights, drawn log-uniform per episode
 CONDITIONED_EVAL_WEIGHTS = (0.01, 0.1, 0.3, 1.0, 10.0)
@@ -195,7 +198,7 @@ class Trial:
     def hyperparams(self) -> dict:
         """What the trial adds to the algorithm's hyperparameter file (written to its config.yml)."""
         if not self.residual:
-            return {}
+            return dict(SCRATCH_HYPERPARAMS[self.algo])
         if self.train_class is not None:  # from its class's base (CLASS_BASES), checkpoints on its class
             return {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
                     "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}

@@ -41,8 +41,9 @@ def main(argv=None) -> int:
     for x in args.exponents:
         hooks = F.ConstraintHooks("sac", args.limit, 1.0, initial=args.initial or F.DUAL["initial"])
         t0 = time.perf_counter()
-        run = train(F.ENV_ID, "sac", args.timesteps, args.seed, None, args.out, {"opening_exponent": x}, {},
-                    progress=False, run_name=f"limit{args.limit:g}_x{x:g}_s{args.seed}", hooks=hooks)
+        run = train(F.ENV_ID, "sac", args.timesteps, args.seed, None, args.out, {"opening_exponent": x},
+                    F.SCRATCH_HYPERPARAMS["sac"], progress=False, run_name=f"limit{args.limit:g}_x{x:g}_s{args.seed}",
+                    hooks=hooks)
         print(f"\nopening exponent {x:g}, ride limit {args.limit:g}: {time.perf_counter() - t0:.0f} s")
         print(f"{'steps':>8} {'power [W]':>10} {'ride':>7} {'score':>7}")
         with open(run / "evaluations.csv") as f:

@@ -278,3 +278,19 @@ def test_the_per_class_hooks_rank_by_the_roughest_class():
     assert hooks.score({"mean_power_w": 20.0, "ride_vs_passive": 1.2, "ride_worst_class": 1.5}) == pytest.approx(-0.2)
     t = Trial("ppo", 1.3, 1, 1000, residual=True, per_class=True)
     assert t.folder == "residual_ride_1.30_per_class" and t.run_dir(Path("r")).name == "residual_ride_1.30_per_class_s1"
+
+
+def test_the_studys_plain_sac_learns_from_scratch_whatever_the_shipped_recipe():
+    """sac.yml's RHESSemiActive-v0 entry makes SAC a residual on the skyhook rule; the study's plain SAC trials
+    take the env's own action with SB3's entropy target, its residual trials their own base."""
+    from agents.front import Trial
+    from agents.training import check_hyperparams, env_wrappers, load_hyperparams
+
+    base = load_hyperparams("sac", "RHESSemiActive-v0")
+    assert [c.__name__ for c, _ in env_wrappers(base)] == ["ResidualRule"]
+    plain = {**base, **Trial("sac", 1.0, 0, 1000).hyperparams}
+    check_hyperparams(plain)
+    assert env_wrappers(plain) == [] and plain["target_entropy"] == "auto"
+    residual = {**base, **Trial("sac", 1.0, 0, 1000, residual=True).hyperparams}
+    assert [c.__name__ for c, _ in env_wrappers(residual)] == ["ResidualRule"]
+    assert residual["target_entropy"] == -6.0
