@@ -390,13 +390,13 @@ def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passi
         row = 1
         cars.CFG[E.CF_DT] = t_w / (sub * n_w) if n_w else 0.0
         for _ in range(sub * n_w):
-            cars.step(group, held[group])
+            cars.step(group, held)
             a_s[row] = cars.OBS[group, 0]
             row += 1
         cars.CFG[E.CF_DT] = proto.dt / sub
         for k in range(k_end):
             for _ in range(sub):
-                cars.step(group, actions[k, group])
+                cars.step(group, actions[k])
                 a_s[row] = cars.OBS[group, 0]
                 row += 1
         first = sub * n_w  # the first observation's sample

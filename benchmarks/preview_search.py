@@ -92,13 +92,14 @@ class PreviewController:
 
         self._stored = np.zeros(M.N_STORED)
 
-    def _rollout_actions(self, live: np.ndarray) -> np.ndarray:
-        """The actions after a candidate's first step: its base rule's on the car's observation, or held."""
+    def _rollout_actions(self) -> np.ndarray:
+        """The actions after a candidate's first step, one row per car (``Cars.step`` reads car i's row i): its
+        base rule's on the car's observation, or held."""
         acts = self.actions.copy()
         obs = self.env.cars.OBS
         for cars, rule in self.groups:
             acts[cars] = rule.predict(obs[cars])[0]
-        return acts[live]
+        return acts
 
     def _rows(self, i: int) -> dict:
         cars = self.env.cars
@@ -155,7 +156,7 @@ class PreviewController:
                 if not alive.any():
                     break
                 live = np.flatnonzero(alive)
-                cars.step(live, self._rollout_actions(live))
+                cars.step(live, self._rollout_actions())
                 score[live] += cars.INFO[live, E.I_POWER] - lam * cars.INFO[live, E.I_ACC_RMS] ** 2
                 alive[live] = cars.SC[live, E.SC_DONE] == 0.0
             score *= dt

@@ -332,7 +332,12 @@ class Cars:
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
-        """One control step of the given cars (in one compiled call); results in OBS and INFO."""
+        """One control step of the given cars (in one compiled call); results in OBS and INFO. ``actions`` has a
+        row for every car of the batch, car i's in row i, whichever cars step (the kernel reads row i
+        unchecked: a shorter array would be read past its end)."""
+        if actions.shape[0] != self.n:
+            raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
+                             "(car i's in row i, whichever cars step)")
         self._step(cars, self.X, self.Q, self.LQ, self.L0, self.CMD, self.LAST, self.US, self.SC, self.ST, self.P,
                    self.knots, self.z, self.dz, self.off, self.CFG, self.ICFG, actions, self.OBS, self.INFO, self.WS,
                    self.PIV, self.ES)

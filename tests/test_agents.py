@@ -124,6 +124,22 @@ def test_a_trained_model_is_scored_like_a_baseline(trained):
     assert ctrl._norm is not None  # the VecNormalize statistics were found next to the model
 
 
+def test_the_w_k_replay_of_a_batch_of_two_speeds_is_each_roads_own():
+    """A batch's W_k replay runs its cars in groups of one warm-up schedule (one speed); each car reads its own
+    action row. Handing the kernel a group's rows compacted gave every car but a group's first another car's
+    actions, or memory past the array's end (evaluate.py's 10 and 20 m/s roads: W_k off by up to 65 %)."""
+    from agents.controllers import ControllerSpec
+    from agents.harness import Episode, env_kwargs, run_batch, run_episode
+
+    spec, kw = ControllerSpec.fixed(load=5.0, bypass=0.0), env_kwargs(episode_length=30.0)
+    eps = [Episode("RHESSemiActive-v0", spec, c, v, s, kw, wk=True)
+           for c, v, s in (("B", 10.0, 3), ("B", 20.0, 3), ("C", 10.0, 4), ("B", 20.0, 4))]
+    one = [run_episode(e) for e in eps]
+    for a, b in zip(one, run_batch(eps)):
+        assert b.wk_rms_body_accel_mps2 == pytest.approx(a.wk_rms_body_accel_mps2, rel=1e-6)
+        assert b.replay_rms_body_accel_mps2 == pytest.approx(a.replay_rms_body_accel_mps2, rel=1e-6)
+
+
 def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
     """run_episodes plays a controller's roads (of every class) together on the batched env: a baseline's
     records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-6

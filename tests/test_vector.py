@@ -151,6 +151,9 @@ def test_bad_input_is_refused_before_any_car_moves():
         envs.step(actions)
     with pytest.raises(ValueError, match=r"action has 4 entries; .* takes 2 in \[-1, 1\] per car, 6 for 3 cars"):
         envs.step(np.zeros((2, 2), dtype=np.float32))
+    # the engine itself: a row per car of the batch, whichever cars step (the kernel reads row i unchecked)
+    with pytest.raises(ValueError, match="actions has 2 rows; the batch has 3 cars, one row each"):
+        envs.cars.step(np.array([0, 2]), np.zeros((2, 2)))
     np.testing.assert_array_equal(envs.cars.X, x0)  # no car moved
 
 
