@@ -141,12 +141,12 @@ def markdown(rows, classes, seeds, wall, command) -> str:
     return "\n".join(out) + "\n"
 
 
-def train_robust(timesteps: int | None, seed: int, log_dir: str) -> Path:
+def train_robust(timesteps: int | None, seed: int, log_dir: str, progress: bool = True) -> Path:
     from .ship import ship
     from .training import train
 
     run = train(ENV_ID, "sac", timesteps, seed, None, log_dir, {"randomize": {k: list(v) for k, v in RANGES.items()}},
-                progress=True, run_name=f"robust_sac_s{seed}")
+                progress=progress, run_name=f"robust_sac_s{seed}")
     return ship(run, dest_root=ROBUST_DIR)
 
 
@@ -165,7 +165,7 @@ def main(argv=None) -> int:
     t0 = time.perf_counter()
     robust = Path(args.robust_model)
     if args.train:
-        robust = train_robust(args.timesteps, 0, args.log_dir)
+        robust = train_robust(args.timesteps, 0, args.log_dir, progress=not args.no_progress)
     if not robust.exists():
         print(f"robustness: error: robust_model = {str(robust)!r} does not exist; run with --train first",
               file=sys.stderr)

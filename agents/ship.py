@@ -24,6 +24,7 @@ from .harness import HELD_OUT_SEED, Episode, env_kwargs, run_episode
 from .models import PRETRAINED, _read_yaml, model_files, policy_host, recorded_rewards
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
+TRAINING_ONLY = ("road_classes", "randomize")  # env kwargs of the training distribution, not of the record road
 ROOT = Path(__file__).resolve().parents[1]
 
 
@@ -37,8 +38,9 @@ def run_params(run_dir: Path) -> tuple[dict, Path]:
 
 def record_kwargs(args: dict) -> dict:
     """The env kwargs a model must be played with (its args.yml's, but the road classes of training: the record
-    road fixes its class), such as the front's ``opening_exponent``."""
-    return {k: v for k, v in (args.get("env_kwargs") or {}).items() if k != "road_classes"}
+    road fixes its class, and the nominal car: a record plays no ``randomize``), such as the front's
+    ``opening_exponent``."""
+    return {k: v for k, v in (args.get("env_kwargs") or {}).items() if k not in TRAINING_ONLY}
 
 
 def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int = 1) -> Path:

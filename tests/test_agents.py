@@ -302,6 +302,16 @@ def assert_records_reproduced(models):
             assert reward == pytest.approx(rec["episode_reward"], rel=CROSS_HOST_REL), (files.zip, host)
 
 
+def test_a_record_plays_its_road_on_the_nominal_car():
+    """A record's env kwargs are the model's but the training distribution's (road classes, randomised cars):
+    the robust SAC's ``randomize`` dict would also make its episode unhashable for the harness's caches."""
+    from agents.ship import record_kwargs
+
+    args = {"env_kwargs": {"road_classes": ["A", "C"], "randomize": {"car__m_s": [300.0, 450.0]},
+                           "opening_exponent": 3.0}}
+    assert record_kwargs(args) == {"opening_exponent": 3.0}
+
+
 def test_a_record_replays_tightly_on_its_own_host_and_loosely_elsewhere(tmp_path):
     """re_record adds this host's reward to a record, refuses one that this host no longer reproduces, and the
     test's reading of a record picks this host's reward when the record names the host."""
