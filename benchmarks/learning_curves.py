@@ -5,10 +5,13 @@
 
 Each run is ``python train.py`` (alone on the machine: run nothing else beside it, the x axis is wall time) on
 ``RHESSemiActive-v0``: "new" with ``agents/hyperparams/<algo>.yml`` (the batched engine), "old" with
-``benchmarks/learning_curves/before_<algo>.yml`` (rhes-gym 0.1's recipe on SB3's DummyVecEnv). Both evaluate
-on the same 8 fixed roads (classes A, B, C, D and mixed; ``eval_classes``), so their rewards compare. A run
-whose folder already holds ``run.yml`` with a wall time is not trained again. Writes the figure and a JSON of
-every curve; ``--markdown`` prints the table for docs/PERFORMANCE.md.
+``benchmarks/learning_curves/before_<algo>.yml`` (rhes-gym 0.1's recipe on SB3's DummyVecEnv), and for SAC
+"scratch" with ``benchmarks/learning_curves/scratch_sac.yml`` (the batched recipe before SAC's policy became a
+residual on the skyhook rule). All evaluate on the same 8 fixed roads (classes A, B, C, D and mixed;
+``eval_classes``), so their rewards compare. A run whose folder already holds ``run.yml`` with a wall time is
+not trained again; a curve in ``--json`` whose run folder is not there (another machine's, or an earlier
+sitting's) is kept as it is. Writes the figure and a JSON of every curve; ``--markdown`` prints the table for
+docs/PERFORMANCE.md.
 """
 
 from __future__ import annotations
@@ -27,6 +30,18 @@ ROOT = Path(__file__).resolve().parents[1]
 EVAL_CLASSES = "eval_classes=[A,B,C,D,mixed]"
 
 
+CONF_FILES = {"old": "before_{algo}.yml", "scratch": "scratch_{algo}.yml"}  # "new": agents/hyperparams
+SETUPS = ("old", "scratch", "new")
+COLORS = {"old": "0.55", "scratch": "C1", "new": "C0"}
+LABELS = {"old": "old set-up (0.1)", "scratch": "batched, from scratch (SAC)", "new": "new set-up"}
+
+
+def setups_of(algo: str, setups) -> list[str]:
+    """The set-ups among ``setups`` that ``algo`` has a recipe for (PPO has no "scratch" one)."""
+    here = ROOT / "benchmarks" / "learning_curves"
+    return [s for s in setups if s not in CONF_FILES or (here / CONF_FILES[s].format(algo=algo)).is_file()]
+
+
 def run_one(log_dir: Path, algo: str, setup: str, seed: int, max_minutes: float | None) -> Path:
     run = log_dir / algo / f"{setup}_s{seed}"
     done = run / "RHESSemiActive-v0" / "run.yml"
@@ -35,8 +50,8 @@ def run_one(log_dir: Path, algo: str, setup: str, seed: int, max_minutes: float 
         return run
     cmd = [sys.executable, str(ROOT / "train.py"), "--algo", algo, "--seed", str(seed), "--log-dir", str(log_dir),
            "--run-name", run.name, "--no-progress", "--hyperparams", EVAL_CLASSES]
-    if setup == "old":
-        cmd += ["--conf-file", str(ROOT / "benchmarks" / "learning_curves" / f"before_{algo}.yml")]
+    if setup in CONF_FILES:
+        cmd += ["--conf-file", str(ROOT / "benchmarks" / "learning_curves" / CONF_FILES[setup].format(algo=algo))]
     if max_minutes:
         cmd += ["--max-minutes", str(max_minutes)]
     print(f"{algo} {setup} seed {seed}: {' '.join(cmd[1:])}", flush=True)
@@ -53,7 +68,7 @@ def read_curve(run: Path) -> dict:
     return {"wall_s": [float(r["wall_s"]) for r in rows], "timesteps": [int(r["timesteps"]) for r in rows],
             "mean_reward": [float(r["mean_reward"]) for r in rows], "total_wall_s": cfg.get("wall_time_s"),
             "trained_timesteps": cfg.get("trained_timesteps", cfg.get("timesteps")), "n_envs": cfg.get("n_envs"),
-            "vec_env": cfg["hyperparams"].get("vec_env")}
+            "vec_env": cfg["hyperparams"].get("vec_env"), "residual": bool(cfg["hyperparams"].get("env_wrapper"))}
 
 
 def references() -> dict:
@@ -84,12 +99,11 @@ def plot(curves: dict, path: Path, refs: dict | None = None) -> None:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
-    colors = {"old": "0.55", "new": "C0"}
     for ax, algo in zip(axes, ("ppo", "sac")):
-        for setup in ("old", "new"):
+        for setup in SETUPS:
             for k, (seed, c) in enumerate(sorted(curves.get(algo, {}).get(setup, {}).items())):
-                ax.plot([w / 60 for w in c["wall_s"]], c["mean_reward"], color=colors[setup], lw=1.2,
-                        marker="o", ms=2.5, label=f"{setup} set-up" if k == 0 else None)
+                ax.plot([w / 60 for w in c["wall_s"]], c["mean_reward"], color=COLORS[setup], lw=1.2,
+                        marker="o", ms=2.5, label=LABELS[setup] if k == 0 else None)
         ax.axvline(10, color="k", lw=0.6, ls=":")
         for (name, value), ls in zip((refs or {}).items(), ("--", "-.", ":")):
             ax.axhline(value, color="tab:green" if name.startswith("fixed") else "tab:red" if "sky" in name else "k",
@@ -113,10 +127,12 @@ def markdown(curves: dict) -> str:
     lines = ["| algorithm | set-up | seed | envs | steps trained | wall time [s] | best eval reward | at [s] |",
              "|---|---|---|---|---|---|---|---|"]
     for algo in ("ppo", "sac"):
-        for setup in ("old", "new"):
+        for setup in SETUPS:
             for seed, c in sorted(curves.get(algo, {}).get(setup, {}).items()):
                 k = max(range(len(c["mean_reward"])), key=c["mean_reward"].__getitem__)
-                lines.append(f"| {algo.upper()} | {setup} ({c['vec_env']}) | {seed} | {c['n_envs']} | "
+                what = "batched, from scratch" if setup == "scratch" else \
+                    f"{setup} ({c['vec_env']}{', residual' if c.get('residual') else ''})"
+                lines.append(f"| {algo.upper()} | {what} | {seed} | {c['n_envs']} | "
                              f"{c['trained_timesteps']:,} | {c['total_wall_s']:.0f} | {c['mean_reward'][k]:.1f} | "
                              f"{c['wall_s'][k]:.0f} |")
     return "\n".join(lines)
@@ -125,7 +141,7 @@ def markdown(curves: dict) -> str:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--algos", default="ppo,sac")
-    ap.add_argument("--setups", default="new,old")
+    ap.add_argument("--setups", default="new,old,scratch")
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--old-max-minutes", type=float, default=None,
                     help="stop each old-set-up run after this wall time [min] (default: its full budget)")
@@ -140,19 +156,22 @@ def main(argv=None) -> int:
     if not args.plot_only:
         for seed in range(args.seeds):
             for algo in algos:
-                for setup in setups:
+                for setup in setups_of(algo, setups):
                     run_one(log_dir, algo, setup, seed, args.old_max_minutes if setup == "old" else None)
-    curves: dict = {}
+    json_path = Path(args.json)
+    curves: dict = json.loads(json_path.read_text())["curves"] if json_path.is_file() else {}
     for algo in algos:
-        for setup in setups:
+        for setup in setups_of(algo, setups):
             for seed in range(args.seeds):
                 run = log_dir / algo / f"{setup}_s{seed}"
                 cfg = run / "RHESSemiActive-v0" / "run.yml"
                 if cfg.is_file() and "wall_time_s" in (yaml.safe_load(cfg.read_text()) or {}):  # complete runs
-                    curves.setdefault(algo, {}).setdefault(setup, {})[seed] = read_curve(run)
+                    curves.setdefault(algo, {}).setdefault(setup, {})[str(seed)] = read_curve(run)
+                elif str(seed) in curves.get(algo, {}).get(setup, {}):
+                    print(f"{algo} {setup} seed {seed}: no run in {log_dir}, the curve in {json_path} kept")
     refs = references()
     plot(curves, Path(args.out), refs)
-    Path(args.json).write_text(json.dumps({"curves": curves, "references": refs}, indent=1))
+    json_path.write_text(json.dumps({"curves": curves, "references": refs}, indent=1))
     print(f"wrote {args.out} and {args.json}")
     if args.markdown:
         print(markdown(curves))

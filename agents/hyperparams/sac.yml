@@ -22,6 +22,12 @@ RHES-v0:
 
 RHESSemiActive-v0:
   <<: *default
+  # the learned action a correction to the skyhook rule's on the bypass (agents/residual.py): learning starts
+  # at the rule's point. From scratch, SAC beat the best fixed setting on classes B and C but not clear of the
+  # half-widths on mixed roads (+125.0 against 151.5); 300 k steps did not help (best evaluation at 20 k)
+  env_wrapper:
+    - agents.residual.ResidualRule: {rule: SkyhookRule, scale: 1.0}
+  target_entropy: -6.0     # less exploration noise around the rule than SAC's default (-2 for two actions)
 
 # train.py only (see ppo.yml)
 train_py:

@@ -11,5 +11,5 @@ seed: 0
 n_timesteps: 100000
 gym_packages:
 - rhes_gym
-log_folder: /work/main/runs/learning_curves
+log_folder: /work/scratch/ship_sac
 trained_by: train.py

@@ -32,6 +32,11 @@ hyperparams:
     - 64
   env_kwargs:
     road_classes: *id001
+  env_wrapper:
+  - agents.residual.ResidualRule:
+      rule: SkyhookRule
+      scale: 1.0
+  target_entropy: -6.0
   vec_env: batched
   eval_freq: 10000
   eval_roads: 8
@@ -60,14 +65,14 @@ eval_roads:
   - 2000507
 eval_freq: 10000
 versions:
-  rhes_gym: 0.2.0
+  rhes_gym: 0.4.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 170.2
+wall_time_s: 178.8
 trained_timesteps: 100000
-best_eval_reward: -876.635591653333
-best_eval_score: -876.635591653333
+best_eval_reward: -801.7138673536458
+best_eval_score: -801.7138673536458
 shipped_from:
-  run: runs/learning_curves/sac/new_s0
+  run: /work/scratch/ship_sac/sac/RHESSemiActive-v0_1
   model: best_model.zip

@@ -7,6 +7,10 @@ env_kwargs:
   - C
   - D
   - mixed
+env_wrapper:
+- agents.residual.ResidualRule:
+    rule: SkyhookRule
+    scale: 1.0
 gamma: 0.95
 gradient_steps: 2
 learning_rate: 0.001
@@ -21,5 +25,6 @@ policy_kwargs:
   net_arch:
   - 64
   - 64
+target_entropy: -6.0
 tau: 0.01
 train_freq: 1

@@ -45,6 +45,11 @@ hyperparams:
     - 64
   env_kwargs:
     road_classes: *id001
+  env_wrapper:
+  - agents.residual.ResidualRule:
+      rule: SkyhookRule
+      scale: 1.0
+  target_entropy: -6.0
   vec_env: batched
   eval_freq: 10000
   eval_roads: 8
@@ -73,14 +78,14 @@ eval_roads:
   - 2000507
 eval_freq: 10000
 versions:
-  rhes_gym: 0.2.0
+  rhes_gym: 0.4.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 169.1
+wall_time_s: 174.0
 trained_timesteps: 100000
-best_eval_reward: -919.3214554740159
-best_eval_score: -919.3214554740159
+best_eval_reward: -805.1136602962101
+best_eval_score: -805.1136602962101
 shipped_from:
   run: runs/sac/robust_sac_s0
   model: best_model.zip
