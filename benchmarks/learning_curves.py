@@ -71,6 +71,22 @@ def read_curve(run: Path) -> dict:
             "vec_env": cfg["hyperparams"].get("vec_env"), "residual": bool(cfg["hyperparams"].get("env_wrapper"))}
 
 
+def gather(json_path: Path, log_dir: Path, algos, setups, seeds: int) -> dict:
+    """The curves of the complete runs in ``log_dir``, over those already in ``json_path`` (a curve whose run
+    folder is not there, another machine's or an earlier sitting's, is kept as it is)."""
+    curves: dict = json.loads(json_path.read_text())["curves"] if json_path.is_file() else {}
+    for algo in algos:
+        for setup in setups_of(algo, setups):
+            for seed in range(seeds):
+                run = log_dir / algo / f"{setup}_s{seed}"
+                cfg = run / "RHESSemiActive-v0" / "run.yml"
+                if cfg.is_file() and "wall_time_s" in (yaml.safe_load(cfg.read_text()) or {}):  # complete runs
+                    curves.setdefault(algo, {}).setdefault(setup, {})[str(seed)] = read_curve(run)
+                elif str(seed) in curves.get(algo, {}).get(setup, {}):
+                    print(f"{algo} {setup} seed {seed}: no run in {log_dir}, the curve in {json_path} kept")
+    return curves
+
+
 def references() -> dict:
     """Episode rewards of the baselines on the same 8 evaluation roads: {name: mean reward}."""
     import gymnasium as gym
@@ -159,16 +175,7 @@ def main(argv=None) -> int:
                 for setup in setups_of(algo, setups):
                     run_one(log_dir, algo, setup, seed, args.old_max_minutes if setup == "old" else None)
     json_path = Path(args.json)
-    curves: dict = json.loads(json_path.read_text())["curves"] if json_path.is_file() else {}
-    for algo in algos:
-        for setup in setups_of(algo, setups):
-            for seed in range(args.seeds):
-                run = log_dir / algo / f"{setup}_s{seed}"
-                cfg = run / "RHESSemiActive-v0" / "run.yml"
-                if cfg.is_file() and "wall_time_s" in (yaml.safe_load(cfg.read_text()) or {}):  # complete runs
-                    curves.setdefault(algo, {}).setdefault(setup, {})[str(seed)] = read_curve(run)
-                elif str(seed) in curves.get(algo, {}).get(setup, {}):
-                    print(f"{algo} {setup} seed {seed}: no run in {log_dir}, the curve in {json_path} kept")
+    curves = gather(json_path, log_dir, algos, setups, args.seeds)
     refs = references()
     plot(curves, Path(args.out), refs)
     json_path.write_text(json.dumps({"curves": curves, "references": refs}, indent=1))

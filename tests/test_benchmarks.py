@@ -1,5 +1,6 @@
 """The speed benchmark's comparison against an earlier revision (benchmarks/env_speed.py): the revision is the
-committed tree, and each worker times the tree it was given, not the installed package."""
+committed tree, and each worker times the tree it was given, not the installed package. The learning curves
+(benchmarks/learning_curves.py) keep the committed curves they have no run for."""
 
 import subprocess
 import sys
@@ -11,6 +12,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import env_speed  # noqa: E402
+import learning_curves  # noqa: E402
 
 
 def test_a_revision_is_exported_as_committed(tmp_path):
@@ -33,3 +35,22 @@ def test_workers_take_turns_and_time_their_own_tree(tmp_path):
     # a tree without the package: the worker would time the installed one, so it refuses to start
     with pytest.raises(RuntimeError, match="did not start"):
         env_speed.paired_rates([(str(tmp_path), "RHES-v0", {})], rounds=1, seconds=0.1)
+
+
+def test_learning_curves_keep_the_committed_curves_they_have_no_run_for(tmp_path):
+    import json
+
+    import yaml
+
+    kept = {"wall_s": [1.0], "timesteps": [10], "mean_reward": [-900.0]}
+    (tmp_path / "curves.json").write_text(json.dumps({"curves": {"sac": {"scratch": {"0": kept, "1": kept}}}}))
+    run = tmp_path / "runs" / "sac" / "scratch_s1"
+    (run / "RHESSemiActive-v0").mkdir(parents=True)
+    (run / "RHESSemiActive-v0" / "run.yml").write_text(yaml.safe_dump(
+        {"wall_time_s": 5.0, "trained_timesteps": 20, "n_envs": 8, "hyperparams": {"vec_env": "batched"}}))
+    (run / "evaluations.csv").write_text("mean_reward,timesteps,wall_s\n-800.0,20,5.0\n")
+    curves = learning_curves.gather(tmp_path / "curves.json", tmp_path / "runs", ["ppo", "sac"],
+                                    ["new", "old", "scratch"], 2)
+    assert curves["sac"]["scratch"]["0"] == kept  # no run folder: the committed curve
+    assert curves["sac"]["scratch"]["1"]["mean_reward"] == [-800.0] and not curves["sac"]["scratch"]["1"]["residual"]
+    assert learning_curves.setups_of("ppo", ["new", "old", "scratch"]) == ["new", "old"]  # no PPO recipe from scratch
