@@ -126,7 +126,12 @@ DUAL = {"initial": 0.05, "rate": 1.0, "window": {"sac": 5_000, "ppo": 32_768}}
 # openings 0-12.5 %, where the fixed front bends (class C: 22.3 W closed, 12.9 W at 0.1 with 200 ohm): the
 # resolution sits where the trade-off is decided. One probe seed (benchmarks/front_ablation.py, limit 1.3):
 # 11.8 W at 10 k steps with it, 1.3 W without; neither seed's periodic evaluations settle within 40 k steps
-FRONT_ENV_KWARGS = {"opening_exponent": 3.0}
+# Every episode of the study, learned or not, integrates a load jump's electrical transient (load_jump="resolve"),
+# as rhes-gym did by default before 0.5.0: the committed trials (docs/FRONT.md) were trained and scored so, and a
+# resumed study stays comparable with them (under the fast solver's "settle" a front episode moves by up to a
+# few 1e-4 in mean power; docs/PERFORMANCE.md)
+STUDY_ENV_KWARGS = {"load_jump": "resolve"}
+FRONT_ENV_KWARGS = {"opening_exponent": 3.0, **STUDY_ENV_KWARGS}
 # Env steps per trial unless --timesteps: SAC's periodic evaluations (every 10 k steps) found the points
 # of the probes within 20-40 k steps; PPO's batched recipe takes more samples (64 cars)
 STUDY_TIMESTEPS = {"sac": 60_000, "ppo": 1_000_000}
@@ -542,8 +547,8 @@ def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, w
     for name, roads in sets.items():
         wk = name == "held_out" and episodes >= WK_MIN_ROADS
         # each RL policy acts through the opening curve it was trained with; the baselines through the env's own
-        eps += [Episode(ENV_ID, s, c, 10.0, seed, env_kwargs(**meta[s.name]["env_kwargs"]) if s.name in meta else (),
-                        wk=wk) for s in specs for c, seed in roads]
+        kw = {s.name: env_kwargs(**{**STUDY_ENV_KWARGS, **meta.get(s.name, {}).get("env_kwargs", {})}) for s in specs}
+        eps += [Episode(ENV_ID, s, c, 10.0, seed, kw[s.name], wk=wk) for s in specs for c, seed in roads]
         names += [name] * (len(eps) - len(names))
     reuse = reuse or {}
     keys = [_episode_key(n, e.controller.name, e.road_class, e.seed, e.wk, dict(e.env_kwargs))

@@ -8,6 +8,8 @@ beside it, and writes ``<env_id>/record.yml``: the deterministic episode reward 
 A policy replays its record bitwise only on a host whose torch dispatches to the same CPU kernels
 (``agents.models.policy_host``); ``python -m agents.ship --re-record FOLDER`` plays every record under FOLDER on
 this host and adds its reward to the record's ``replays``, so that the test checks this host to 1e-6 as well.
+After a change of the simulator that moves episodes (said in the CHANGELOG), ``--remake FOLDER`` plays every
+record under FOLDER again and writes it anew on this host, printing how far each moved.
 """
 
 from __future__ import annotations
@@ -107,6 +109,26 @@ def re_record(root: Path) -> list[tuple[Path, float]]:
     return out
 
 
+def remake(root: Path) -> list[tuple[Path, float]]:
+    """Every shipped record under ``root`` played again with its env kwargs on this simulator and host, and
+    written anew (its earlier hosts' ``replays`` dropped: they replayed the simulator before); the models with
+    the relative change of their reward."""
+    out = []
+    for rec_path in sorted(Path(root).rglob("record.yml")):
+        zip_path = rec_path.parent.parent / f"{rec_path.parent.name}.zip"
+        files = model_files(zip_path)
+        old = _read_yaml(rec_path)
+        ep = Episode(files.env_id, files.spec(), old["road_class"], old["speed"], old["seed"],
+                     env_kwargs(**old.get("env_kwargs", {})))
+        rec = run_episode(ep)
+        record = {k: old[k] for k in ("road_class", "speed", "seed", "env_kwargs") if k in old}
+        record.update({"episode_reward": rec.reward, "mean_power_w": rec.mean_power_w,
+                       "rms_body_accel_mps2": rec.rms_body_accel_mps2, "host": policy_host()})
+        rec_path.write_text(yaml.safe_dump(record, sort_keys=False))
+        out.append((zip_path, abs(rec.reward - old["episode_reward"]) / max(1.0, abs(old["episode_reward"]))))
+    return out
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run_dir", nargs="?", help="the train.py run to ship")
@@ -114,16 +136,21 @@ def main(argv=None) -> int:
     ap.add_argument("--dest", default=str(PRETRAINED), help="folder of shipped models (default agents/pretrained)")
     ap.add_argument("--re-record", metavar="FOLDER", help="replay every shipped record under FOLDER on this host "
                     "and add its reward to the record (instead of shipping a run)")
+    ap.add_argument("--remake", metavar="FOLDER", help="play every shipped record under FOLDER again and write "
+                    "it anew on this host, after a change of the simulator (instead of shipping a run)")
     args = ap.parse_args(argv)
-    if args.re_record:
-        if not Path(args.re_record).is_dir():
-            ap.error(f"--re-record {args.re_record!r} is not a folder")
-        rows = re_record(Path(args.re_record))
+    for flag, folder, action, what in (("--re-record", args.re_record, re_record, "first recorded"),
+                                       ("--remake", args.remake, remake, "recorded before")):
+        if folder is None:
+            continue
+        if not Path(folder).is_dir():
+            ap.error(f"{flag} {folder!r} is not a folder")
+        rows = action(Path(folder))
         for path, rel in rows:
             print(f"{rel:9.2e}  {path}")
         worst = max((r for _, r in rows), default=0.0)
         print(f"{len(rows)} records replayed on {policy_host()}; largest relative difference from the reward "
-              f"first recorded: {worst:.2e}")
+              f"{what}: {worst:.2e}")
         return 0
     if args.run_dir is None:
         ap.error("give the run folder to ship (or --re-record FOLDER)")

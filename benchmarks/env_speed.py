@@ -7,9 +7,10 @@ Every rate is random actions every 10 ms (``--fixed`` rows: a constant mid-range
 steps (car-steps for the vector envs) per second of wall time, the best of ``--repeats`` runs of about
 ``--seconds`` each, all measured in this one run and given as a ratio to the single ``RHES-v0`` env. The
 single envs go through ``gym.make`` with its default wrappers (OrderEnforcing, PassiveEnvChecker, TimeLimit);
-the vector envs through ``gym.make_vec`` (``vectorization_mode="sync"`` for SyncVectorEnv). The
-``load_jump='settle'`` rows run the fast solver with a load change's electrical transient taken as a
-closed-form layer (``rhes_gym.solvers.fast.settle_current``) instead of integrated. Then where the
+the vector envs through ``gym.make_vec`` (``vectorization_mode="sync"`` for SyncVectorEnv). The envs run as
+made, so the fast solver takes a load change's electrical transient as a closed-form layer
+(``rhes_gym.solvers.fast.settle_current``, its default from rhes-gym 0.5.0); the ``load_jump='resolve'`` rows
+integrate it, as every solver did before 0.5.0. Then where the
 batched env's time goes (solver attempts per interval, the cost of one, the Python around the compiled call),
 and the time a fresh process takes to make the env and take its first step, with an empty numba cache (cold)
 and with the compiled code cached. ``--markdown PATH`` writes the tables for docs/PERFORMANCE.md.
@@ -17,7 +18,7 @@ and with the compiled code cached. ``--markdown PATH`` writes the tables for doc
 Against an earlier revision (``--baseline REV``, default ``af7382a``: the tree issue 11's "today" was
 measured on, before the batched engine): that revision is exported from git into a temporary folder and its
 single env, and this tree's single env and batched env at 64 cars, each as it is and with
-``load_jump='settle'``, run in worker processes that take turns, ``--rounds`` rounds of one second each (the
+``load_jump='resolve'``, run in worker processes that take turns, ``--rounds`` rounds of one second each (the
 baseline compiles its own numba cache first, about a minute). A ratio is the median of the rounds' paired
 ratios, so a machine that slows down for a while slows every worker's round alike (the table above times its
 rows one after another). ``--baseline none`` skips it; ``--paired-only`` runs nothing else.
@@ -41,6 +42,8 @@ from rhes_gym import engine as E
 from rhes_gym.solvers import fast as F
 
 CARS = (1, 8, 64, 256)
+# the fast solver integrating a load change's electrical transient, its default before rhes-gym 0.5.0
+RESOLVE = {"load_jump": "resolve"}
 
 
 def _timed(step, n_per_call: int, seconds: float) -> float:
@@ -202,17 +205,16 @@ def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
 
 def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[tuple[str, float, float, float]]:
     """Taking turns: the single env of ``rev``, and this tree's single env and batched env (64 cars on
-    ``threads`` threads), each as it is and with ``load_jump='settle'``. (what, median rate, median paired
+    ``threads`` threads), each as it is and with ``load_jump='resolve'``. (what, median rate, median paired
     ratio to ``rev``'s single env, median paired ratio to this tree's single env) for each."""
     import statistics
 
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    settle = {"load_jump": "settle"}
     batched = {"num_envs": 64, "num_threads": threads}
     runs = [(f"{env_id} at {rev}, gym.make", {}), (f"{env_id}, gym.make", {}),
-            (f"{env_id}, gym.make, load_jump='settle'", settle),
+            (f"{env_id}, gym.make, load_jump='resolve'", RESOLVE),
             (f"{env_id}, batched, 64 cars, {threads} threads", batched),
-            (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='settle'", {**batched, **settle})]
+            (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='resolve'", {**batched, **RESOLVE})]
     with tempfile.TemporaryDirectory() as folder:
         old = export_revision(rev, folder)
         rates = paired_rates([(old if k == 0 else here, env_id, kw) for k, (_, kw) in enumerate(runs)], rounds, 1.0)
@@ -284,18 +286,17 @@ def main(argv=None) -> None:
     rows.append((f"{args.env}, gym.make, random actions", base))
     rows.append((f"{args.env}, gym.make, fixed action", best(single, args.env, sec, fixed=True)))
     rows.append(("RHESSemiActive-v0, gym.make, random actions", best(single, "RHESSemiActive-v0", sec)))
-    settle = {"load_jump": "settle"}  # a load change's electrical transient as a closed-form layer
-    rows.append((f"{args.env}, gym.make, random actions, load_jump='settle'", best(single, args.env, sec, **settle)))
-    rows.append(("RHESSemiActive-v0, gym.make, random actions, load_jump='settle'",
-                 best(single, "RHESSemiActive-v0", sec, **settle)))
+    rows.append((f"{args.env}, gym.make, random actions, load_jump='resolve'", best(single, args.env, sec, **RESOLVE)))
+    rows.append(("RHESSemiActive-v0, gym.make, random actions, load_jump='resolve'",
+                 best(single, "RHESSemiActive-v0", sec, **RESOLVE)))
     rows.append((f"{args.env}, SyncVectorEnv, 8 envs", best(vector, args.env, 8, sec, vectorization_mode="sync")))
     for n in CARS:
         for threads in (1, 2):
             if threads <= numba.config.NUMBA_NUM_THREADS:
                 rows.append((f"{args.env}, batched, {n} car{'s' * (n > 1)}, {threads} thread{'s' * (threads > 1)}",
                              best(vector, args.env, n, sec, num_threads=threads)))
-    rows.append((f"{args.env}, batched, 64 cars, {threads} thread{'s' * (threads > 1)}, load_jump='settle'",
-                 best(vector, args.env, 64, sec, num_threads=threads, **settle)))
+    rows.append((f"{args.env}, batched, 64 cars, {threads} thread{'s' * (threads > 1)}, load_jump='resolve'",
+                 best(vector, args.env, 64, sec, num_threads=threads, **RESOLVE)))
     rows.append((f"{args.env}, gym.make, reference solver", best(single, args.env, sec / 3, solver="reference")))
     width = max(len(r[0]) for r in rows)
     print(f"\n{'':{width}s} {'steps/s':>10s} {'x single':>9s}")
@@ -309,8 +310,8 @@ def main(argv=None) -> None:
     print(f"    per attempt                        {parts['attempt_us']:7.2f} us  (wall time over {threads} threads)")
     print(f"  env step per car-interval            {parts['env_us']:7.2f} us")
     print(f"    Python around the call             {parts['python_us']:7.2f} us")
-    parts["settle_attempts"] = where_time_goes(args.env, 64, threads, sec, **settle)["attempts"]
-    print(f"  with load_jump='settle': {parts['settle_attempts']:.2f} solver attempts per interval")
+    parts["resolve_attempts"] = where_time_goes(args.env, 64, threads, sec, **RESOLVE)["attempts"]
+    print(f"  with load_jump='resolve': {parts['resolve_attempts']:.2f} solver attempts per interval")
     paired = paired_section(args, threads) if args.baseline != "none" else None
     startup = None
     if not args.no_startup:
@@ -344,7 +345,7 @@ def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None,
         lines += ["", f"Where a car-interval's time goes (batched, 64 cars, {parts['threads']} threads): "
                   f"{parts['attempts']:.2f} solver attempts per 10 ms interval, {parts['kernel_us']:.2f} us in the "
                   f"compiled call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python "
-                  f"around it; {parts['settle_attempts']:.2f} attempts with `load_jump='settle'`."]
+                  f"around it; {parts['resolve_attempts']:.2f} attempts with `load_jump='resolve'`."]
     if paired:
         lines += ["", f"Taking turns with {args.baseline} (issue 11's baseline tree), {args.rounds} rounds of 1 s "
                   "each (median rate; median of the rounds' paired ratios), random actions:", "",

@@ -57,6 +57,7 @@ from agents.front import (  # noqa: E402
     FRONT_ENV_KWARGS,
     LEVELS,
     SEED_BASE,
+    STUDY_ENV_KWARGS,
     STUDY_TIMESTEPS,
     Trial,
     road_list,
@@ -335,8 +336,8 @@ def main(argv=None) -> int:
                             desc=f"per class: {set_name} roads")
         new += class_records([trial_fields(t) for t in trials], recs, roads, set_name)
         specs = finer_specs(args.fixed_loads, args.fixed_bypass, {u for c in classes for u in study[set_name][c]})
-        recs = run_episodes([Episode(ENV_ID, sp, c, 10.0, s) for sp in specs for c, s in roads], args.cpus,
-                            not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
+        grid = [Episode(ENV_ID, sp, c, 10.0, s, env_kwargs(**STUDY_ENV_KWARGS)) for sp in specs for c, s in roads]
+        recs = run_episodes(grid, args.cpus, not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
         new += class_records([{"controller": sp.name, "unit": sp.name, "family": FINER} for sp in specs], recs,
                              roads, set_name)
     t_eval = time.perf_counter() - t0 - t_train

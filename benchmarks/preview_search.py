@@ -48,9 +48,11 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from agents.front import STUDY_ENV_KWARGS  # noqa: E402
 from agents.stats import ci95, paired  # noqa: E402
 
 ENV_ID = "RHESSemiActive-v0"
+ENV_KWARGS = dict(STUDY_ENV_KWARGS)  # the front study's env, whose records this search is held against
 RECORDS = ROOT / "docs" / "front" / "records.json"
 ROW_ARRAYS = ("X", "Q", "LQ", "L0", "CMD", "LAST", "US", "SC", "ST", "ES", "OBS", "INFO")
 
@@ -78,7 +80,8 @@ class PreviewController:
         self.candidates = [(lo, bp, b) for b in bases for lo, bp in settings]
         self.horizon = int(horizon)
         n = len(self.candidates)
-        self.venv = gym.make_vec(ENV_ID, num_envs=n, vectorization_mode="vector_entry_point", num_threads=threads)
+        self.venv = gym.make_vec(ENV_ID, num_envs=n, vectorization_mode="vector_entry_point", num_threads=threads,
+                                 **ENV_KWARGS)
         self.env = self.venv.unwrapped
         proto = self.env.proto
         self.actions = np.array([action_for(proto, load=lo, bypass=bp) for lo, bp, _ in self.candidates],
@@ -272,7 +275,7 @@ def main(argv=None) -> int:
     ctrl = PreviewController(settings, args.bases, args.horizon, args.threads, args.base_load)
     dt = ctrl.env.proto.dt
     out = {"command": "python benchmarks/preview_search.py " + " ".join(sys.argv[1:] if argv is None else argv),
-           "env_id": ENV_ID, "horizon_steps": args.horizon, "base_load_ohm": args.base_load, "credit": args.credit,
+           "env_id": ENV_ID, "env_kwargs": ENV_KWARGS, "horizon_steps": args.horizon, "base_load_ohm": args.base_load, "credit": args.credit,
            "candidates": [list(c) for c in ctrl.candidates], "classes": {}}
     for c in args.classes:
         recs = held_out(records, c)

@@ -4,7 +4,7 @@ Gymnasium environment.
 Public names: ``RHESParams`` (and its subsystems), ``Road``, ``simulate``, ``Trajectory``.
 """
 
-__version__ = "0.4.0"  # the one place the version is written (pyproject.toml reads it; CHANGELOG.md, CITATION.cff)
+__version__ = "0.5.0"  # the one place the version is written (pyproject.toml reads it; CHANGELOG.md, CITATION.cff)
 
 from ._jitcache import ensure_consistent_cache
 

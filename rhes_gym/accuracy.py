@@ -93,7 +93,7 @@ def _schedules(spec: dict, duration: float):
 
 
 def run_case(spec: dict, solver: str, rtol: float | None = None, duration: float | None = None, changes=None,
-             load_jump: str = "resolve"):
+             load_jump: str | None = None):
     """Simulate one case with ``solver``; returns its ``summary()``. ``changes`` (``subsystem__field``
     keywords of ``RHESParams.replace``) alter the model, for checking what the budget can detect;
     ``load_jump``: ``simulate``'s."""
@@ -116,7 +116,7 @@ def relative_errors(fast: dict, ref: dict) -> dict:
 
 
 def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool = True,
-                     load_jump: str = "resolve") -> list[dict]:
+                     load_jump: str | None = None) -> list[dict]:
     """Every case of ``specs`` through the envs' compiled step (``engine.Cars``), driven by actions that set its
     load and bypass schedules, from the rest start (no warm-up) to the end of its duration; returns the
     quantities of the budget as ``run_case`` does. ``batched``: all cases are the cars of one batch, advanced

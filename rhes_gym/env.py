@@ -149,16 +149,20 @@ class RHESEnv(gym.Env):
     (m), ``mixed_segment`` (m), ``control_interval`` (s), ``power_weight``, ``comfort_weight``,
     ``travel_weight``, ``end_stop_penalty``, ``reward_mode``, ``comfort_limit``, ``constraint_penalty``,
     ``sensors``, ``obs_noise``, ``actuation_power`` (W per valve at full opening), ``damper`` ("rhes" or
-    "passive", the comfort reference), ``solver`` and ``rtol``, ``load_jump`` (``"resolve"``: the fast solver
-    integrates the armature current's transient after each change of the load; ``"settle"``: it takes that
-    transient, 2-300 us long, as a closed-form layer with its energy booked, ``solvers.fast.settle_current``,
-    about 30 % fewer solver steps with random loads, within the accuracy budget; docs/PERFORMANCE.md),
+    "passive", the comfort reference), ``solver`` and ``rtol``, ``load_jump`` (``"settle"``, the fast solver's
+    default: it takes the armature current's transient after each change of the load, 2-300 us long, as a
+    closed-form layer with its energy booked, ``solvers.fast.settle_current``, about 30 % fewer solver steps
+    with random loads, within the accuracy budget, docs/PERFORMANCE.md; ``"resolve"``: it integrates that
+    transient, as the reference solver always does and every solver did before rhes-gym 0.5.0),
     ``render_mode``, ``randomize``, ``preview`` (m, points), ``obs_delay`` (control steps).
 
     ## Version History
     - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0, opening_exponent in
       0.3.0 (off by default: the episodes of v0 are unchanged), load_jump in 0.4.0 (default "resolve", the
-      episodes of v0 unchanged).
+      episodes of v0 unchanged); in 0.5.0 the fast solver's default became "settle": an episode whose load
+      changes moves by up to 0.1 % in mean power, inside the accuracy budget (fixed loads, the passive damper
+      and the reference solver are unchanged bitwise); ``load_jump="resolve"`` plays every earlier episode
+      bitwise.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
@@ -196,7 +200,7 @@ class RHESEnv(gym.Env):
         preview=None,
         obs_delay: int = 0,
         opening_exponent: float = 1.0,
-        load_jump: str = "resolve",
+        load_jump: str | None = None,
     ):
         # Validate every argument before anything is built: a refused value leaves no half-made env.
         if params is not None and not isinstance(params, RHESParams):

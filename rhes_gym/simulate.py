@@ -234,7 +234,7 @@ def simulate(
     sample_interval: float = 0.001,
     rtol: float | None = None,
     progress: bool = False,
-    load_jump: str = "resolve",
+    load_jump: str | None = None,
 ) -> Trajectory:
     """Simulate the quarter car with the RHES (or the passive damper) over a road at a constant speed.
 
@@ -254,7 +254,8 @@ def simulate(
         rtol: solver tolerance (defaults: 1e-9 reference, 1e-3 fast, the env's; see rhes_gym.accuracy).
         progress: show a progress bar.
         load_jump: ``"resolve"`` or ``"settle"`` (the fast solver only): how a change of the load is integrated
-            (``solvers.fast.settle_current``; the env's kwarg of the same name).
+            (``solvers.fast.settle_current``; the env's kwarg of the same name); None: the solver's default
+            (``solvers.DEFAULT_LOAD_JUMP``: the fast solver settles, the reference resolves).
     """
     if params is not None and not isinstance(params, RHESParams):
         raise ValueError(f"params = {params!r} must be an RHESParams")

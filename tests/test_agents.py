@@ -339,6 +339,30 @@ def test_a_record_replays_tightly_on_its_own_host_and_loosely_elsewhere(tmp_path
     assert yaml.safe_load(rec_path.read_text()) == again
 
 
+def test_remake_writes_a_record_anew_from_this_simulator(tmp_path):
+    """After a change of the simulator, --remake replays a record with its env kwargs and writes it anew (the
+    earlier hosts' replays dropped), saying how far it moved; the record then replays to the bit."""
+    import shutil
+
+    from agents.models import policy_host
+    from agents.ship import main, remake, replay_record
+
+    src = Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "sac" / "RHESSemiActive-v0_1"
+    shutil.copytree(src, tmp_path / "sac" / "RHESSemiActive-v0_1")
+    rec_path = tmp_path / "sac" / "RHESSemiActive-v0_1" / "RHESSemiActive-v0" / "record.yml"
+    old = yaml.safe_load(rec_path.read_text())
+    moved = {**old, "episode_reward": old["episode_reward"] * 1.01, "replays": {"another host": -1.0}}
+    rec_path.write_text(yaml.safe_dump(moved))
+    [(_, rel)] = remake(tmp_path)
+    new = yaml.safe_load(rec_path.read_text())
+    assert rel == pytest.approx(0.01 / 1.01, rel=1e-3)
+    assert "replays" not in new and new["host"] == policy_host()
+    assert {k: new[k] for k in ("road_class", "speed", "seed")} == {k: old[k] for k in ("road_class", "speed", "seed")}
+    assert replay_record(tmp_path / "sac" / "RHESSemiActive-v0_1" / "RHESSemiActive-v0.zip")[1] == new["episode_reward"]
+    with pytest.raises(SystemExit):
+        main(["--remake", str(tmp_path / "no-such-folder")])
+
+
 FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "front").iterdir()
                       if p.is_dir())
 
@@ -357,6 +381,8 @@ def test_the_shipped_front_reproduces_its_records(point):
     models = shipped_models("RHESSemiActive-v0", SHIPPED_FRONT / point)
     assert len(models) >= 3, point  # every training seed of the point
     assert all(m.env_kwargs["opening_exponent"] == FRONT_ENV_KWARGS["opening_exponent"] for m in models)
+    # trained and scored integrating each load jump's transient, as the study pins: played so, they replay it
+    assert all(m.env_kwargs["load_jump"] == FRONT_ENV_KWARGS["load_jump"] == "resolve" for m in models)
     assert_records_reproduced(models)
 
 

@@ -28,7 +28,7 @@ def test_a_revision_is_exported_as_committed(tmp_path):
 
 
 def test_workers_take_turns_and_time_their_own_tree(tmp_path):
-    workers = [(str(ROOT), "RHES-v0", {}), (str(ROOT), "RHES-v0", {"load_jump": "settle"}),
+    workers = [(str(ROOT), "RHES-v0", {}), (str(ROOT), "RHES-v0", env_speed.RESOLVE),
                (str(ROOT), "RHES-v0", {"num_envs": 4, "num_threads": 1})]  # the batched env counts car-steps
     rates = env_speed.paired_rates(workers, rounds=2, seconds=0.2)
     assert [len(r) for r in rates] == [2, 2, 2] and all(v > 0 for r in rates for v in r)

@@ -136,7 +136,9 @@ def test_work_beyond_the_documented_limit_is_refused_before_allocating(call, mat
 
 def test_a_parameter_set_that_cannot_be_integrated_names_the_likely_parameters():
     params = RHESParams().replace(generator__unusual=True, generator__l_in=1e-15)
-    env = gym.make("RHES-v0", params=params)
+    # integrating the armature's transient (L / R ~ 1e-16 s) collapses the step size; the default settles it
+    # in closed form and drives this car (tests/test_load_jump.py)
+    env = gym.make("RHES-v0", params=params, load_jump="resolve")
     with pytest.raises(ValueError, match=r"cannot be integrated .*generator.l_in = 1e-15 H \(default 0.001\)"):
         env.reset(seed=0)
     with pytest.raises(RuntimeError, match="reset"):  # no half-started episode

@@ -66,8 +66,16 @@ def test_settling_saves_solver_steps_under_random_loads_and_changes_nothing_with
     np.testing.assert_array_equal(run_a, run_b)
 
 
-def test_the_default_resolves_and_settle_is_the_fast_solvers_only():
-    assert rhes_gym.RHESEnv().load_jump == "resolve"
+def test_the_fast_solver_settles_by_default_the_reference_resolves_and_settle_is_the_fast_solvers_only():
+    from rhes_gym.solvers import FastSolver, load_jump_of, make_solver
+
+    assert rhes_gym.RHESEnv().load_jump == "settle"
+    assert rhes_gym.RHESEnv(solver="reference").load_jump == "resolve"
+    assert gym.make_vec("RHES-v0", num_envs=2).unwrapped.proto.load_jump == "settle"
+    assert load_jump_of("fast") == "settle" and load_jump_of("reference") == "resolve"
+    road, p = rhes_gym.Road.iso8608("C", 20.0, seed=0), M.pack(RHESParams())
+    assert make_solver("fast", p, road, 10.0).settle and FastSolver(p, road, 10.0).settle
+    assert not make_solver("fast", p, road, 10.0, load_jump="resolve").settle
     with pytest.raises(ValueError, match="load_jump = 'instant' is not valid; choose one of 'resolve', 'settle'"):
         gym.make("RHES-v0", load_jump="instant")
     with pytest.raises(ValueError, match="load_jump = 'settle' is the fast solver's; solver = 'reference'"):
@@ -91,3 +99,19 @@ def test_the_batched_env_settles_car_for_car_as_the_single_env():
             np.testing.assert_array_equal(obs_v[i], o)
             assert r_v[i] == r
     assert E.CF_SETTLE < E.N_CFG
+
+
+def test_settling_drives_a_car_whose_armature_transient_is_too_fast_to_integrate():
+    """generator.l_in = 1e-15 H: resolved, the warm-up's step size collapses (tests/test_edges.py); settled, the
+    current is its quasi-static value and the ledger still closes."""
+    params = RHESParams().replace(generator__unusual=True, generator__l_in=1e-15)
+    env = gym.make("RHES-v0", params=params, warmup_distance=1.0, episode_length=10.0)
+    env.reset(seed=0)
+    rng = np.random.default_rng(0)
+    while True:
+        _, reward, term, trunc, info = env.step(rng.uniform(-1, 1, 1).astype(np.float32))
+        assert np.isfinite(reward)
+        if term or trunc:
+            break
+    assert trunc and not term, info.get("termination")
+    assert abs(info["ledger_residual_rel"]) < 1e-4

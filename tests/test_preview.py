@@ -41,7 +41,7 @@ def _short(ctrl, steps=STEPS):
 
 
 def _replay(seed, actions):
-    env = gym.make(pb.ENV_ID)
+    env = gym.make(pb.ENV_ID, **pb.ENV_KWARGS)
     env.reset(seed=seed, options={"road_class": "C", "speed": 10.0})
     power, acc = [], []
     for a in actions:

@@ -129,7 +129,10 @@ def test_the_periodic_evaluation_plays_its_roads_together_as_one_by_one(residual
     from agents.training import batched_eval_env, eval_roads, evaluate_on_roads, wrap_env
 
     wrappers = [(ResidualRule, {"rule": "SkyhookRule", "scale": 1.0})] if residual else []
-    kw = {"opening_exponent": 3.0, "episode_length": 40.0}
+    # load_jump="resolve" starts the step size afresh at every load change, so the forward pass's last bits move
+    # the figures by no more than 1e-5; settled (the default), the step size carries over and such a difference
+    # can change which steps are accepted: the two plays then differ within the solver's error (1.3e-3 here)
+    kw = {"opening_exponent": 3.0, "episode_length": 40.0, "load_jump": "resolve"}
     env = wrap_env(gym.make(ENV_ID, **kw), wrappers)
     model = SAC("MlpPolicy", env, seed=4, device="cpu", policy_kwargs={"net_arch": [16]})  # untrained: any policy
     roads = eval_roads(env, 3, ["C", "mixed"])

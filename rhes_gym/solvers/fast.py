@@ -547,13 +547,13 @@ class FastSolver:
         road: the ``Road`` to drive; ``speed`` in m/s.
         rtol: relative tolerance; absolute tolerances are ``rtol * model.STATE_SCALE``.
         hmax: largest step [s].
-        load_jump: ``"resolve"`` (integrate a load change's electrical transient) or ``"settle"`` (take it as a
-            closed-form layer, ``settle_current``).
+        load_jump: ``"settle"`` (take a load change's electrical transient as a closed-form layer,
+            ``settle_current``; the default) or ``"resolve"`` (integrate it).
     """
 
     name = "fast"
 
-    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3, load_jump: str = "resolve"):
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3, load_jump: str = "settle"):
         self.p = np.ascontiguousarray(params_vec, dtype=float)
         self.knots, self.z, self.dz = road.knots, road.z, road.dz
         self.x_start = road.x_start

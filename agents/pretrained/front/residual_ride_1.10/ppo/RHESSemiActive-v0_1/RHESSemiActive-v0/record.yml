@@ -2,6 +2,7 @@ road_class: C
 speed: 10.0
 seed: 1000000
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 episode_reward: -994.7234399360225
 mean_power_w: 6.084705501489893

@@ -11,6 +11,7 @@ env_kwargs:
   - C
   - D
   - mixed
+  load_jump: resolve
   opening_exponent: 3.0
 hyperparams:
   policy: MlpPolicy

@@ -7,6 +7,7 @@ env_kwargs:
   - C
   - D
   - mixed
+  load_jump: resolve
   opening_exponent: 3.0
 seed: 2
 n_timesteps: 60000

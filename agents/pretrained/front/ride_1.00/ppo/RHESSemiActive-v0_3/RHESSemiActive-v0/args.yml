@@ -1,6 +1,7 @@
 algo: ppo
 env: RHESSemiActive-v0
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 seed: 2
 n_timesteps: 1000000

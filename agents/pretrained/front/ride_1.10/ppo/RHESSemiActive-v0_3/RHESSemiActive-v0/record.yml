@@ -2,6 +2,7 @@ road_class: C
 speed: 10.0
 seed: 1000000
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 episode_reward: -1093.1990882844755
 mean_power_w: 3.57054728311833

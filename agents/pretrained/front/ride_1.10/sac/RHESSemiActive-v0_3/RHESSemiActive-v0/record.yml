@@ -2,6 +2,7 @@ road_class: C
 speed: 10.0
 seed: 1000000
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 episode_reward: -1179.8604215048283
 mean_power_w: 2.5969478157875785

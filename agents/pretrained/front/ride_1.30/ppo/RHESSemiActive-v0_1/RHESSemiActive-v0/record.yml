@@ -2,6 +2,7 @@ road_class: C
 speed: 10.0
 seed: 1000000
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 episode_reward: -1214.6538272575367
 mean_power_w: 13.055236385158603

@@ -5,6 +5,7 @@ conf_file: null
 timesteps: 1000000
 n_envs: 64
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 hyperparams:
   policy: MlpPolicy

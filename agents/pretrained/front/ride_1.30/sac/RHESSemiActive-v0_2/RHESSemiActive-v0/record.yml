@@ -2,6 +2,7 @@ road_class: C
 speed: 10.0
 seed: 1000000
 env_kwargs:
+  load_jump: resolve
   opening_exponent: 3.0
 episode_reward: -1286.8557664779346
 mean_power_w: 6.830697685089327
