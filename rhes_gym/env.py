@@ -159,10 +159,10 @@ class RHESEnv(gym.Env):
     ## Version History
     - v0: initial release; randomize, preview and obs_delay added in rhes-gym 0.2.0, opening_exponent in
       0.3.0 (off by default: the episodes of v0 are unchanged), load_jump in 0.4.0 (default "resolve", the
-      episodes of v0 unchanged); in 0.5.0 the fast solver's default became "settle": an episode whose load
-      changes moves by up to 0.1 % in mean power, inside the accuracy budget (fixed loads, the passive damper
-      and the reference solver are unchanged bitwise); ``load_jump="resolve"`` plays every earlier episode
-      bitwise.
+      episodes of v0 unchanged); in 0.5.0 the fast solver's default became "settle": the episodes of
+      docs/evaluation moved by up to 0.10 % in mean power at 10 m/s and 0.62 % at 20 m/s (a learned policy on
+      class A, 1.4 W), by at most 0.08 of their reward's 95 % half-width (the passive damper and the reference
+      solver are unchanged bitwise); ``load_jump="resolve"`` plays every earlier episode bitwise.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval
