@@ -134,10 +134,11 @@ def main(argv=None) -> int:
     ap.add_argument("run_dir", nargs="?", help="the train.py run to ship")
     ap.add_argument("--final", action="store_true", help="ship the final model instead of the best")
     ap.add_argument("--dest", default=str(PRETRAINED), help="folder of shipped models (default agents/pretrained)")
-    ap.add_argument("--re-record", metavar="FOLDER", help="replay every shipped record under FOLDER on this host "
-                    "and add its reward to the record (instead of shipping a run)")
-    ap.add_argument("--remake", metavar="FOLDER", help="play every shipped record under FOLDER again and write "
-                    "it anew on this host, after a change of the simulator (instead of shipping a run)")
+    again = ap.add_mutually_exclusive_group()
+    again.add_argument("--re-record", metavar="FOLDER", help="replay every shipped record under FOLDER on this host "
+                       "and add its reward to the record (instead of shipping a run)")
+    again.add_argument("--remake", metavar="FOLDER", help="play every shipped record under FOLDER again and write "
+                       "it anew on this host, after a change of the simulator (instead of shipping a run)")
     args = ap.parse_args(argv)
     for flag, folder, action, what in (("--re-record", args.re_record, re_record, "first recorded"),
                                        ("--remake", args.remake, remake, "recorded before")):
@@ -153,7 +154,7 @@ def main(argv=None) -> int:
               f"{what}: {worst:.2e}")
         return 0
     if args.run_dir is None:
-        ap.error("give the run folder to ship (or --re-record FOLDER)")
+        ap.error("give the run folder to ship (or --re-record FOLDER, or --remake FOLDER)")
     try:
         dest = ship(args.run_dir, args.final, Path(args.dest))
     except FileNotFoundError as exc:

@@ -275,7 +275,8 @@ def main(argv=None) -> int:
     ctrl = PreviewController(settings, args.bases, args.horizon, args.threads, args.base_load)
     dt = ctrl.env.proto.dt
     out = {"command": "python benchmarks/preview_search.py " + " ".join(sys.argv[1:] if argv is None else argv),
-           "env_id": ENV_ID, "env_kwargs": ENV_KWARGS, "horizon_steps": args.horizon, "base_load_ohm": args.base_load, "credit": args.credit,
+           "env_id": ENV_ID, "env_kwargs": ENV_KWARGS, "horizon_steps": args.horizon, "base_load_ohm": args.base_load,
+           "credit": args.credit,
            "candidates": [list(c) for c in ctrl.candidates], "classes": {}}
     for c in args.classes:
         recs = held_out(records, c)

@@ -361,6 +361,8 @@ def test_remake_writes_a_record_anew_from_this_simulator(tmp_path):
     assert replay_record(tmp_path / "sac" / "RHESSemiActive-v0_1" / "RHESSemiActive-v0.zip")[1] == new["episode_reward"]
     with pytest.raises(SystemExit):
         main(["--remake", str(tmp_path / "no-such-folder")])
+    with pytest.raises(SystemExit):  # one or the other
+        main(["--remake", str(tmp_path), "--re-record", str(tmp_path)])
 
 
 FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "front").iterdir()
