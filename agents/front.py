@@ -75,7 +75,9 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
 # checkpoint roads is 1.085 (200 and 175 ohm closed alike: 1.37 in the env where the passive damper's own runs
 # give 1.26), and both the multiplier and the checkpoints see the env's ride: a mixed-road limit is given in the
 # env's ride. On the study's 8 mixed selection roads the factor came out nearer 1.07 (the unit trained at 1.39
-# rode 1.3005 there, at 1.06 rode 1.026), hence 1.38 for 1.29 and 1.03 for a point at or below passive
+# rode 1.3005 there, at 1.06 rode 1.026), hence 1.38 for 1.29 and 1.03 for a point at or below passive. The unit
+# at 1.03 still rode above passive on those roads, so mixed 0.98 aims below it; class C at 1.0 and 1.02 (from the
+# rule, as B at 0.98) aim at the issue's 10 % of the road's input at a ride no worse than passive
 def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
@@ -86,13 +88,19 @@ CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
                                                    ("D", 1.08): (500.0, 0.25), ("D", 1.28): (200.0, 0.0),
                                                    ("mixed", 1.39): (200.0, 0.0), ("D", 1.09): (500.0, 0.25),
                                                    ("mixed", 1.38): (200.0, 0.0)}.items()},
-               ("B", 0.98): RESIDUAL_WRAPPER, ("mixed", 1.06): RESIDUAL_WRAPPER, ("mixed", 1.03): RESIDUAL_WRAPPER}
+               **{key: RESIDUAL_WRAPPER for key in (("B", 0.98), ("mixed", 1.06), ("mixed", 1.03), ("mixed", 0.98),
+                                                    ("C", 1.0), ("C", 1.02))}}
 
 
 # ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
 # and drifts past it within the first 100,000 steps (class C at 1.3, checkpoints every 100 k: every one at rides
 # 1.326-1.361 on its 8 evaluation roads, 3 seeds), so only early checkpoints can be inside the limit
 CLASS_EVAL_FREQ = {"ppo": 20_000, "sac": 5_000}
+# A residual PPO's initial log std of its action noise (Trial.log_std_init). ppo.yml's -1 (std 0.37 of the action
+# range around the rule's action) made the class-specialised units at limits 1.0-1.02 on class C ride 1.03-1.21
+# in training while their deterministic policy rode 1.00-1.04: the multiplier follows the noisy ride and grew to
+# 221 (class C 1.0, seed 0) without bringing it back, and the only checkpoint within the limit was the first
+LOG_STD_RANGE = (-5.0, 1.0)
 
 
 def residual_base(limit: float) -> dict:
@@ -128,8 +136,8 @@ DUAL = {"initial": 0.05, "rate": 1.0, "window": {"sac": 5_000, "ppo": 32_768}}
 # 11.8 W at 10 k steps with it, 1.3 W without; neither seed's periodic evaluations settle within 40 k steps
 # Every episode of the study, learned or not, integrates a load jump's electrical transient (load_jump="resolve"),
 # as rhes-gym did by default before 0.5.0: the committed trials (docs/FRONT.md) were trained and scored so, and a
-# resumed study stays comparable with them (under the fast solver's "settle" a front episode moves by up to a
-# few 1e-4 in mean power; docs/PERFORMANCE.md)
+# resumed study stays comparable with them (under the fast solver's "settle", docs/evaluation's episodes at 10 m/s
+# moved by up to 0.10 % in mean power: CHANGELOG 0.5.0)
 STUDY_ENV_KWARGS = {"load_jump": "resolve"}
 FRONT_ENV_KWARGS = {"opening_exponent": 3.0, **STUDY_ENV_KWARGS}
 # Env steps per trial unless --timesteps: SAC's periodic evaluations (every 10 k steps) found the points
@@ -166,8 +174,15 @@ class Trial:
     per_class: bool = False  # the limit holds on each road class (agents.lagrangian.ClassMultipliers), not pooled
     train_class: str | None = None  # trained (and its checkpoints chosen) on this road class alone; None: the study's
     multiplier_start: float | None = None  # the ride multiplier's initial value; None: DUAL["initial"]
+    log_std_init: float | None = None  # PPO's initial log std of its action noise; None: ppo.yml's (-1)
 
     def __post_init__(self):
+        if self.log_std_init is not None:
+            if self.algo != "ppo" or not self.residual:
+                raise ValueError("log_std_init: only a residual PPO policy takes it")
+            lo, hi = LOG_STD_RANGE
+            if not lo <= self.log_std_init <= hi:
+                raise ValueError(f"log_std_init = {self.log_std_init!r} is outside its valid range [{lo:g}, {hi:g}]")
         if self.train_class is not None and self.train_class not in CLASSES:
             raise ValueError(f"train_class = {self.train_class!r} is not one of {', '.join(CLASSES)}")
         if self.train_class is not None and (self.limit is None or not self.residual):
@@ -205,9 +220,16 @@ class Trial:
         if not self.residual:
             return dict(SCRATCH_HYPERPARAMS[self.algo])
         if self.train_class is not None:  # from its class's base (CLASS_BASES), checkpoints on its class
-            return {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
-                    "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
-        return {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
+            hp = {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
+                  "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
+        else:
+            hp = {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
+        if self.log_std_init is not None:  # the file's policy, with less (or more) action noise at the start
+            from .training import load_hyperparams
+
+            policy = load_hyperparams(self.algo, ENV_ID).get("policy_kwargs", {})
+            hp["policy_kwargs"] = {**policy, "log_std_init": float(self.log_std_init)}
+        return hp
 
     def run_dir(self, runs: Path) -> Path:
         return runs / self.algo / f"{self.folder}_s{self.seed}"
@@ -221,7 +243,8 @@ class Trial:
         """The point's folder name: ``<point>``, a residual policy's ``residual_<point>``."""
         return (f"{'residual_' if self.residual else ''}{self.point}{'_per_class' if self.per_class else ''}"
                 + (f"_on_{self.train_class}" if self.train_class else "")
-                + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else ""))
+                + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else "")
+                + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -609,6 +632,10 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--cpus", type=int, default=os.cpu_count() or 1, help="CPUs for local trials and evaluation")
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report from the last evaluation's episodes (<runs>/episodes.json)")
+    ap.add_argument("--sections-only", action="store_true",
+                    help="render the report's sections from benchmarks/preview_search.py's and "
+                         "benchmarks/front_per_class.py's JSONs in --out again, the study's own part kept as it is "
+                         "(no episodes needed)")
     ap.add_argument("--re-evaluate", action="store_true", help="play every episode again (default: reuse the last "
                     "evaluation's episodes of unchanged controllers, <runs>/episodes.json)")
     ap.add_argument("--no-progress", action="store_true")
@@ -652,6 +679,14 @@ def main(argv=None) -> int:
     trials = trials_of(algos, limits, args.seeds, args.timesteps, args.ppo_points, not args.no_conditioned,
                        args.opening_exponent, args.residual_points, args.ppo_residual_points)
     cache = runs / "episodes.json"
+    if args.sections_only:
+        from .reports.front import rewrite_extra_sections
+
+        try:
+            print(f"front: rewrote the benchmark sections of {rewrite_extra_sections(out, report)}")
+        except FileNotFoundError as exc:
+            ap.error(f"--sections-only: {exc}")
+        return 0
     if args.report_only:
         if not cache.is_file():
             ap.error(f"--report-only: {cache} does not exist; run the study first")

@@ -25,6 +25,8 @@ on Ray Tune (the ``[ray]`` extra):
   roads of that class: a car would have to know or estimate the class. On mixed roads ``L`` is in the env's
   ride, about 1.07-1.085 times the ride over the passive damper's own runs there (``CLASS_BASES``).
 - ``...@LAMBDA``: either, with the ride multiplier started at ``LAMBDA`` instead of the study's 0.05.
+- ``...~LOGSTD``: either (after any ``@LAMBDA``), with PPO's action noise started at log std ``LOGSTD`` instead of
+  ppo.yml's -1 (``agents.front.Trial.log_std_init``).
 
 Every trial is played on the study's selection and held-out roads and compared with the study's picks from
 ``docs/front/records.json``, made as the study makes them: per class and ride level, each family's unit with the
@@ -56,6 +58,7 @@ from agents.front import (  # noqa: E402
     ENV_ID,
     FRONT_ENV_KWARGS,
     LEVELS,
+    LOG_STD_RANGE,
     SEED_BASE,
     STUDY_ENV_KWARGS,
     STUDY_TIMESTEPS,
@@ -94,20 +97,27 @@ def family_of(trial: Trial) -> str:
 def unit_of(trial: Trial) -> str:
     on = f" on {trial.train_class}" if trial.train_class else ""
     lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
-    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}"
+    std = "" if trial.log_std_init is None else f" log std {trial.log_std_init:g}"
+    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}{std}"
 
 
-def parse_point(text: str) -> tuple[str | None, float, float | None]:
+def parse_point(text: str) -> tuple[str | None, float, float | None, float | None]:
     """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone), either with
-    ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``agents.front.DUAL``)."""
-    point, at, lam = text.partition("@")
+    ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``agents.front.DUAL``), and then
+    ``~LOGSTD``: PPO's initial log std of its action noise (default: ppo.yml's)."""
+    rest, tilde, std = text.partition("~")
+    point, at, lam = rest.partition("@")
     cls, sep, lim = point.partition(":")
     try:
         limit = float(lim)
         lam0 = float(lam) if at else None
+        log_std = float(std) if tilde else None
     except ValueError:
-        raise ValueError(f"--points {text!r}: not CLASS:LIMIT[@LAMBDA] (for example all:1.3, C:1.3 or "
-                         "D:1.08@1)") from None
+        raise ValueError(f"--points {text!r}: not CLASS:LIMIT[@LAMBDA][~LOGSTD] (for example all:1.3, C:1.3, "
+                         "D:1.08@1 or C:1@0.05~-3)") from None
+    if log_std is not None and not LOG_STD_RANGE[0] <= log_std <= LOG_STD_RANGE[1]:
+        raise ValueError(f"--points {text!r}: the log std {log_std:g} is outside its valid range "
+                         f"[{LOG_STD_RANGE[0]:g}, {LOG_STD_RANGE[1]:g}]")
     if lam0 is not None and not LAMBDA_RANGE[0] <= lam0 <= LAMBDA_RANGE[1]:
         raise ValueError(f"--points {text!r}: the multiplier's start {lam0:g} is outside its valid range "
                          f"[{LAMBDA_RANGE[0]:g}, {LAMBDA_RANGE[1]:g}]")
@@ -118,7 +128,7 @@ def parse_point(text: str) -> tuple[str | None, float, float | None]:
                          f"(it has {', '.join(f'{c}:{x:g}' for c, x in CLASS_BASES)})")
     if not 0.5 <= limit <= 3.0:
         raise ValueError(f"--points {text!r}: the limit {limit:g} is outside its valid range [0.5, 3]")
-    return (None if cls == "all" else cls), limit, lam0
+    return (None if cls == "all" else cls), limit, lam0, log_std
 
 
 def study_units(records: list[dict]) -> dict:
@@ -252,7 +262,7 @@ def class_records(fields: list[dict], recs, roads, set_name: str) -> list[dict]:
 def trial_fields(t: Trial) -> dict:
     return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
             "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
-            "train_class": t.train_class, "multiplier_start": t.multiplier_start,
+            "train_class": t.train_class, "multiplier_start": t.multiplier_start, "log_std_init": t.log_std_init,
             "base": t.hyperparams["env_wrapper"][0]}
 
 
@@ -311,8 +321,12 @@ def main(argv=None) -> int:
     steps = args.timesteps or STUDY_TIMESTEPS[args.algo]
     if not 1.0 <= args.opening_exponent <= 5.0:
         ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
-    trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
-                    train_class=cls, multiplier_start=lam0) for cls, lim, lam0 in points for s in range(args.seeds)]
+    try:
+        trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
+                        train_class=cls, multiplier_start=lam0, log_std_init=std)
+                  for cls, lim, lam0, std in points for s in range(args.seeds)]
+    except ValueError as exc:  # such as ~LOGSTD with --algo sac
+        ap.error(f"--points: {exc}")
     families = sorted({family_of(t) for t in trials})
     # the study's roads: its selection roads (at most 4 per class) and held-out roads, checked against its
     # records before anything is trained

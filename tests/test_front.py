@@ -294,3 +294,29 @@ def test_the_studys_plain_sac_learns_from_scratch_whatever_the_shipped_recipe():
     residual = {**base, **Trial("sac", 1.0, 0, 1000, residual=True).hyperparams}
     assert [c.__name__ for c, _ in env_wrappers(residual)] == ["ResidualRule"]
     assert residual["target_entropy"] == -6.0
+
+
+def test_the_benchmark_sections_are_rendered_again_from_their_jsons_alone(tmp_path):
+    """--sections-only rewrites what docs/FRONT.md appends from the benchmarks' JSONs, the study's own part kept:
+    on the committed files it changes nothing; without the per-class JSONs their section goes, the rest stays."""
+    import shutil
+
+    from agents.front import main
+
+    out = tmp_path / "front"
+    out.mkdir()
+    for p in (ROOT / "docs" / "front").glob("*.json"):
+        shutil.copy(p, out / p.name)
+    report = tmp_path / "FRONT.md"
+    committed = (ROOT / "docs" / "FRONT.md").read_text()
+    report.write_text(committed)
+    assert main(["--sections-only", "--out", str(out), "--report", str(report)]) == 0
+    assert report.read_text() == committed
+    for p in out.glob("per_class*.json"):
+        p.unlink()
+    main(["--sections-only", "--out", str(out), "--report", str(report)])
+    text = report.read_text()
+    assert "## The front per road class" not in text and "## A clairvoyant reference" in text
+    assert text.split("## A clairvoyant reference")[0] == committed.split("## A clairvoyant reference")[0]
+    with pytest.raises(SystemExit):
+        main(["--sections-only", "--out", str(out), "--report", str(tmp_path / "missing.md")])

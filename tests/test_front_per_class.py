@@ -103,13 +103,32 @@ def test_the_report_section_shows_every_level_and_the_command(tmp_path):
 
 
 def test_points_name_a_class_with_a_base_or_all():
-    assert fpc.parse_point("all:1.3") == (None, 1.3, None) and fpc.parse_point("D:1.1") == ("D", 1.1, None)
-    assert fpc.parse_point("D:1.08@1") == ("D", 1.08, 1.0)  # the multiplier's start
+    assert fpc.parse_point("all:1.3") == (None, 1.3, None, None) and fpc.parse_point("D:1.1") == ("D", 1.1, None, None)
+    assert fpc.parse_point("D:1.08@1") == ("D", 1.08, 1.0, None)  # the multiplier's start
+    assert fpc.parse_point("C:1@0.05~-3") == ("C", 1.0, 0.05, -3.0) == fpc.parse_point("C:1.0@0.05~-3.0")
+    assert fpc.parse_point("C:1.02~-2.5") == ("C", 1.02, None, -2.5)  # PPO's initial log std
     for bad, msg in (("C1.3", "not CLASS:LIMIT"), ("E:1.3", "must be all or one of"), ("B:1.3", "no base for class B"),
                      ("all:9", "outside its valid range"), ("D:1.1@x", "not CLASS:LIMIT"),
-                     ("D:1.1@1e4", "start 10000 is outside its valid range")):
+                     ("D:1.1@1e4", "start 10000 is outside its valid range"), ("C:1~x", "not CLASS:LIMIT"),
+                     ("C:1~-9", "log std -9 is outside its valid range")):
         with pytest.raises(ValueError, match=msg):
             fpc.parse_point(bad)
+
+
+def test_a_residual_ppo_trial_can_start_with_less_action_noise():
+    from agents.front import Trial
+    from agents.training import load_hyperparams
+
+    t = Trial("ppo", 1.0, 1, 1000, residual=True, train_class="C", log_std_init=-3.0)
+    policy = load_hyperparams("ppo", "RHESSemiActive-v0")["policy_kwargs"]
+    assert t.hyperparams["policy_kwargs"] == {**policy, "log_std_init": -3.0} and policy["log_std_init"] == -1.0
+    assert t.run_dir(Path("r")) == Path("r/ppo/residual_ride_1.00_on_C_logstd-3_s1")  # its own run folder
+    assert "policy_kwargs" not in Trial("ppo", 1.0, 1, 1000, residual=True, train_class="C").hyperparams
+    assert fpc.unit_of(t).endswith("on C ride<=1.00 log std -3")
+    for bad in (dict(algo="sac"), dict(residual=False, train_class=None), dict(log_std_init=2.0)):
+        kw = {"algo": "ppo", "residual": True, "train_class": "C", "log_std_init": -3.0, **bad}
+        with pytest.raises(ValueError, match="log_std_init"):
+            Trial(kw.pop("algo"), 1.0, 0, 1000, **kw)
 
 
 def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():

@@ -659,7 +659,30 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
     md.parent.mkdir(parents=True, exist_ok=True)
     text = markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes,
                     test_units)
-    extra = preview_section(sorted(out.glob("preview_search*.json"))) + per_class_section(
-        sorted(out.glob("per_class*.json")))
-    md.write_text(text + "".join(line + "\n" for line in extra))
+    md.write_text(text + "".join(line + "\n" for line in extra_sections(out)))
     return [md, fig, out / "records.json", out / "trials.json"]
+
+
+# The headings of the sections appended from the benchmarks' JSONs, in the order they come
+EXTRA_HEADINGS = ("## A clairvoyant reference: a search that knows the road", "## The front per road class")
+
+
+def extra_sections(out: Path) -> list[str]:
+    """The report's sections from ``benchmarks/preview_search.py``'s and ``benchmarks/front_per_class.py``'s
+    JSONs in ``out``."""
+    return preview_section(sorted(out.glob("preview_search*.json"))) + per_class_section(
+        sorted(out.glob("per_class*.json")))
+
+
+def rewrite_extra_sections(out: Path, report: Path) -> Path:
+    """Render the appended sections of an existing report again from the JSONs in ``out``, the study's own part
+    kept as it is: for a benchmark JSON added or re-made where the study's episodes (``<runs>/episodes.json``)
+    are not at hand."""
+    report = Path(report)
+    if not report.is_file():
+        raise FileNotFoundError(f"{report} does not exist; run the study first")
+    text = report.read_text()
+    cut = min((k for k in (text.find("\n" + h + "\n") for h in EXTRA_HEADINGS) if k >= 0), default=len(text))
+    body = text[:cut].rstrip("\n") + "\n"
+    report.write_text(body + "".join(line + "\n" for line in extra_sections(Path(out))))
+    return report
