@@ -575,7 +575,8 @@ def per_class_section(paths) -> list[str]:
         lines += _per_class_rows(d["comparison"], fams, heur)
         if heur:
             lines += ["", "The acceptance items with these units in the learned front (picked among the study's as "
-                      "above; against the study's fixed grid, as in *Acceptance, in words*):", "",
+                      "above, this run's units pooled with the study's alone, not with the other runs' of this "
+                      "section; against the study's fixed grid, as in *Acceptance, in words*):", "",
                       *per_class_checks(d["comparison"])]
         lines += _own_ride_table(d.get("at_own_ride", {}))
     return lines
