@@ -101,6 +101,9 @@ CLASS_EVAL_FREQ = {"ppo": 20_000, "sac": 5_000}
 # in training while their deterministic policy rode 1.00-1.04: the multiplier follows the noisy ride and grew to
 # 221 (class C 1.0, seed 0) without bringing it back, and the only checkpoint within the limit was the first
 LOG_STD_RANGE = (-5.0, 1.0)
+# The ride the multiplier follows (Trial.dual): "training", the training steps' (a dual step every DUAL window),
+# or "evaluation", the deterministic policy's on each periodic evaluation (the ride that is scored)
+DUALS = ("training", "evaluation")
 
 
 def residual_base(limit: float) -> dict:
@@ -175,8 +178,13 @@ class Trial:
     train_class: str | None = None  # trained (and its checkpoints chosen) on this road class alone; None: the study's
     multiplier_start: float | None = None  # the ride multiplier's initial value; None: DUAL["initial"]
     log_std_init: float | None = None  # PPO's initial log std of its action noise; None: ppo.yml's (-1)
+    dual: str = "training"  # the ride the multiplier follows (DUALS)
 
     def __post_init__(self):
+        if self.dual not in DUALS:
+            raise ValueError(f"dual = {self.dual!r} is not valid; choose one of {', '.join(map(repr, DUALS))}")
+        if self.dual != "training" and (self.limit is None or self.per_class):
+            raise ValueError("dual = 'evaluation': only a policy at one pooled ride limit (not per_class)")
         if self.log_std_init is not None:
             if self.algo != "ppo" or not self.residual:
                 raise ValueError("log_std_init: only a residual PPO policy takes it")
@@ -244,7 +252,8 @@ class Trial:
         return (f"{'residual_' if self.residual else ''}{self.point}{'_per_class' if self.per_class else ''}"
                 + (f"_on_{self.train_class}" if self.train_class else "")
                 + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else "")
-                + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else ""))
+                + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else "")
+                + ("_evaldual" if self.dual == "evaluation" else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -275,11 +284,17 @@ class ConstraintHooks(TrainingHooks):
     multiplier's log, and the best model chosen by power at the limit."""
 
     def __init__(self, algo: str, limit: float, comfort_weight: float, initial: float = DUAL["initial"],
-                 rate: float = DUAL["rate"]):
+                 rate: float = DUAL["rate"], dual: str = "training"):
         from .lagrangian import Multiplier
 
         self.algo, self.limit, self.w_env = algo, limit, comfort_weight
-        self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=DUAL["window"][algo])
+        self.dual = dual  # the ride the multiplier follows: the training steps' or the periodic evaluations'
+        window = DUAL["window"][algo] if dual == "training" else None
+        self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=window)
+
+    def on_evaluation(self, evaluation):
+        if self.dual == "evaluation":
+            self.multiplier.correct(evaluation["ride_vs_passive"])
 
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint
@@ -407,8 +422,9 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
     if trial.limit is None:
         return ConditionedHooks(w_env, trial.seed)
     lam0 = DUAL["initial"] if trial.multiplier_start is None else trial.multiplier_start
-    hooks = ClassConstraintHooks if trial.per_class else ConstraintHooks
-    return hooks(trial.algo, trial.limit, w_env, lam0)
+    if trial.per_class:
+        return ClassConstraintHooks(trial.algo, trial.limit, w_env, lam0)
+    return ConstraintHooks(trial.algo, trial.limit, w_env, lam0, dual=trial.dual)
 
 
 def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:

@@ -46,12 +46,15 @@ LAMBDA_RANGE = (1e-3, 1e3)  # the multiplier's bounds [-]
 class Multiplier:
     """The Lagrange multiplier of the ride limit, in log space (dual ascent on the window's mean ride^2)."""
 
-    def __init__(self, limit: float, initial: float = 1.0, rate: float = 0.05, window: int = 20_000):
+    def __init__(self, limit: float, initial: float = 1.0, rate: float = 0.05, window: int | None = 20_000):
+        """``window``: training steps per dual step; None: none from the training steps, the multiplier moves only
+        by ``correct`` (a ride measured elsewhere, such as the deterministic policy's)."""
         if not 0.1 <= limit <= 10.0:
             raise ValueError(f"ride limit = {limit!r} is outside its valid range [0.1, 10] (times the passive RMS)")
         if not LAMBDA_RANGE[0] <= initial <= LAMBDA_RANGE[1]:
             raise ValueError(f"initial multiplier = {initial!r} is outside its valid range {LAMBDA_RANGE}")
-        self.limit, self.rate, self.window = float(limit), float(rate), int(window)
+        self.limit, self.rate = float(limit), float(rate)
+        self.window = None if window is None else int(window)
         self.value = float(initial)
         self._sum, self._n = 0.0, 0
         self.last_ride = math.nan  # RMS ride over passive of the last full window
@@ -63,13 +66,23 @@ class Multiplier:
         self._sum += float(np.sum(ride2))
         self._n += int(np.size(ride2))
         self.steps += int(np.size(ride2))
-        if self._n >= self.window:
-            mean = self._sum / self._n
-            self.last_ride = math.sqrt(mean)
-            step = self.rate * (mean / self.limit**2 - 1.0)
-            self.value = float(np.clip(self.value * math.exp(np.clip(step, -1.0, 1.0)), *LAMBDA_RANGE))
-            self.history.append((self.steps, self.value, self.last_ride))
+        if self.window is not None and self._n >= self.window:
+            self._dual_step(self._sum / self._n)
             self._sum, self._n = 0.0, 0
+
+    def correct(self, ride: float) -> None:
+        """One dual step from a ride measured elsewhere (RMS over passive), such as the deterministic policy's on
+        the periodic evaluation roads: the multiplier then follows the ride that is scored, not the training
+        steps' (their action noise rides rougher)."""
+        if not (math.isfinite(ride) and ride >= 0.0):
+            raise ValueError(f"ride = {ride!r} must be finite and >= 0 (times the passive RMS)")
+        self._dual_step(float(ride) ** 2)
+
+    def _dual_step(self, mean_ride2: float) -> None:
+        self.last_ride = math.sqrt(mean_ride2)
+        step = self.rate * (mean_ride2 / self.limit**2 - 1.0)
+        self.value = float(np.clip(self.value * math.exp(np.clip(step, -1.0, 1.0)), *LAMBDA_RANGE))
+        self.history.append((self.steps, self.value, self.last_ride))
 
 
 class ClassMultipliers:

@@ -245,6 +245,9 @@ class TrainingHooks:
     def callbacks(self, run_dir: Path) -> list:
         return []
 
+    def on_evaluation(self, evaluation: dict) -> None:
+        """Called with each periodic evaluation (``evaluate_on_roads``'s result) before it is scored."""
+
     def score(self, evaluation: dict) -> float:
         """The figure the best model maximises; ``evaluation`` is ``evaluate_on_roads``'s result."""
         return evaluation["mean_reward"]
@@ -293,6 +296,8 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
             res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched)
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
+            if hooks is not None:
+                hooks.on_evaluation(res)
             res["score"] = float(hooks.score(res)) if hooks is not None else res["mean_reward"]
             self.rows.append(res)
             for k in ("mean_reward", "mean_power_w", "rms_body_accel_mps2"):

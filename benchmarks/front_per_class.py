@@ -55,6 +55,7 @@ from agents.controllers import ControllerSpec  # noqa: E402
 from agents.front import (  # noqa: E402
     CLASS_BASES,
     CLASSES,
+    DUALS,
     ENV_ID,
     FRONT_ENV_KWARGS,
     LEVELS,
@@ -98,7 +99,8 @@ def unit_of(trial: Trial) -> str:
     on = f" on {trial.train_class}" if trial.train_class else ""
     lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
     std = "" if trial.log_std_init is None else f" log std {trial.log_std_init:g}"
-    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}{std}"
+    dual = " dual on evaluations" if trial.dual == "evaluation" else ""
+    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}{std}{dual}"
 
 
 def parse_point(text: str) -> tuple[str | None, float, float | None, float | None]:
@@ -263,6 +265,7 @@ def trial_fields(t: Trial) -> dict:
     return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
             "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
             "train_class": t.train_class, "multiplier_start": t.multiplier_start, "log_std_init": t.log_std_init,
+            "dual": t.dual,
             "base": t.hyperparams["env_wrapper"][0]}
 
 
@@ -274,6 +277,9 @@ def main(argv=None) -> int:
                          "agents.front.CLASS_BASES), the multiplier started at LAMBDA (default: the study's "
                          "0.05); default %(default)s")
     ap.add_argument("--algo", default="ppo", choices=("ppo", "sac"))
+    ap.add_argument("--dual", default="training", choices=DUALS,
+                    help="the ride the multiplier follows: the training steps' (default) or the deterministic "
+                         "policy's on each periodic evaluation (class-specialised points only)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
     ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
@@ -323,7 +329,7 @@ def main(argv=None) -> int:
         ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
     try:
         trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
-                        train_class=cls, multiplier_start=lam0, log_std_init=std)
+                        train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual)
                   for cls, lim, lam0, std in points for s in range(args.seeds)]
     except ValueError as exc:  # such as ~LOGSTD with --algo sac
         ap.error(f"--points: {exc}")

@@ -320,3 +320,49 @@ def test_the_benchmark_sections_are_rendered_again_from_their_jsons_alone(tmp_pa
     assert text.split("## A clairvoyant reference")[0] == committed.split("## A clairvoyant reference")[0]
     with pytest.raises(SystemExit):
         main(["--sections-only", "--out", str(out), "--report", str(tmp_path / "missing.md")])
+
+
+def test_the_multiplier_can_follow_the_evaluated_ride_instead_of_the_training_steps(tmp_path):
+    """dual = "evaluation": no dual step from the training steps; one from each periodic evaluation's ride (the
+    deterministic policy's, which is what is scored), up above the limit and down below it; train() calls
+    the hooks with every evaluation before scoring it."""
+    from agents.front import ENV_ID, ConstraintHooks, Trial, trial_hooks
+    from agents.lagrangian import Multiplier
+    from agents.training import train
+
+    m = Multiplier(1.0, initial=1.0, rate=1.0, window=None)
+    m.observe(np.full(100_000, 4.0))  # rough training steps: no step
+    assert m.value == 1.0 and m.history == []
+    m.correct(1.1)
+    assert m.value == pytest.approx(np.exp(0.21)) and m.last_ride == pytest.approx(1.1)
+    m.correct(0.9)
+    assert m.value == pytest.approx(np.exp(0.21 - 0.19)) and len(m.history) == 2
+    with pytest.raises(ValueError, match="ride = nan must be finite"):
+        m.correct(float("nan"))
+    hooks = ConstraintHooks("sac", 1.0, 1.0, initial=1.0, dual="evaluation")
+    assert hooks.multiplier.window is None
+    hooks.on_evaluation({"ride_vs_passive": 1.2})
+    assert hooks.multiplier.value > 1.0
+    plain = ConstraintHooks("sac", 1.0, 1.0, initial=1.0)
+    plain.on_evaluation({"ride_vs_passive": 1.2})
+    assert plain.multiplier.value == 1.0 and plain.multiplier.window == 5_000
+    t = Trial("ppo", 1.0, 0, 1000, residual=True, train_class="C", dual="evaluation")
+    assert t.run_dir(tmp_path).name == "residual_ride_1.00_on_C_evaldual_s0"
+    assert trial_hooks(t, 1.0).dual == "evaluation"
+    for bad, msg in ((dict(dual="eval"), "dual = 'eval' is not valid"),
+                     (dict(dual="evaluation", per_class=True, train_class=None), "not per_class")):
+        with pytest.raises(ValueError, match=msg):
+            Trial("ppo", 1.0, 0, 1000, residual=True, **{"train_class": "C", **bad})
+
+    class Recording(ConstraintHooks):
+        seen = []
+
+        def on_evaluation(self, evaluation):
+            self.seen.append(evaluation["ride_vs_passive"])
+            super().on_evaluation(evaluation)
+
+    rec = Recording("sac", 1.0, 1.0, initial=1.0, dual="evaluation")
+    train(ENV_ID, "sac", 300, 3, 2, tmp_path, {"road_classes": ["C"]},
+          {"learning_starts": 100, "batch_size": 32, "eval_freq": 100, "eval_roads": 1}, progress=False, hooks=rec)
+    assert len(rec.seen) >= 2 and len(rec.multiplier.history) == len(rec.seen)
+    assert rec.multiplier.last_ride == pytest.approx(rec.seen[-1])

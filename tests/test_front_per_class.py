@@ -169,7 +169,9 @@ def test_the_script_refuses_bad_input_before_training(tmp_path):
     script = str(ROOT / "benchmarks" / "front_per_class.py")
     for args, msg in ((["--episodes", "5"], "are not the records'"), (["--points", "B:1.3"], "no base for class B"),
                       (["--records", str(tmp_path / "none.json")], "does not exist"),
-                      (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range")):
+                      (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range"),
+                      (["--points", "all:1.3", "--dual", "evaluation"], "not per_class"),
+                      (["--points", "C:1.0~-3", "--algo", "sac"], "only a residual PPO policy takes it")):
         proc = subprocess.run([sys.executable, script, "--runs", str(tmp_path / "runs"), *args],
                               capture_output=True, text=True, timeout=120)
         assert proc.returncode == 2 and msg in proc.stderr, (args, proc.stderr[-400:])
