@@ -77,7 +77,8 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
 # env's ride. On the study's 8 mixed selection roads the factor came out nearer 1.07 (the unit trained at 1.39
 # rode 1.3005 there, at 1.06 rode 1.026), hence 1.38 for 1.29 and 1.03 for a point at or below passive. The unit
 # at 1.03 still rode above passive on those roads, so mixed 0.98 aims below it; class C at 1.0 and 1.02 (from the
-# rule, as B at 0.98) aim at the 10 % of the road's input at a ride no worse than passive
+# rule, as B at 0.98) aim at the 10 % of the road's input at a ride no worse than passive; at 0.99 and 0.98
+# with the multiplier on the evaluated ride (Trial.dual), whose units at 1.0 rode 1.003 on the held-out roads
 def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
@@ -89,7 +90,7 @@ CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
                                                    ("mixed", 1.39): (200.0, 0.0), ("D", 1.09): (500.0, 0.25),
                                                    ("mixed", 1.38): (200.0, 0.0)}.items()},
                **{key: RESIDUAL_WRAPPER for key in (("B", 0.98), ("mixed", 1.06), ("mixed", 1.03), ("mixed", 0.98),
-                                                    ("C", 1.0), ("C", 1.02))}}
+                                                    ("C", 1.0), ("C", 1.02), ("C", 0.99), ("C", 0.98))}}
 
 
 # ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
