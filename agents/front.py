@@ -583,11 +583,11 @@ def evaluate(trials, runs: Path, classes, episodes: int, select_episodes: int, w
     meta = {s.name: m for s, m in rl}
     sets = {"selection": road_list(classes, select_episodes, TRAIN_SEED + SEED_BASE),
             "held_out": road_list(classes, episodes, HELD_OUT_SEED + SEED_BASE)}
+    # each RL policy acts through the opening curve it was trained with; the baselines through the env's own
+    kw = {s.name: env_kwargs(**{**STUDY_ENV_KWARGS, **meta.get(s.name, {}).get("env_kwargs", {})}) for s in specs}
     eps, names = [], []
     for name, roads in sets.items():
         wk = name == "held_out" and episodes >= WK_MIN_ROADS
-        # each RL policy acts through the opening curve it was trained with; the baselines through the env's own
-        kw = {s.name: env_kwargs(**{**STUDY_ENV_KWARGS, **meta.get(s.name, {}).get("env_kwargs", {})}) for s in specs}
         eps += [Episode(ENV_ID, s, c, 10.0, seed, kw[s.name], wk=wk) for s in specs for c, seed in roads]
         names += [name] * (len(eps) - len(names))
     reuse = reuse or {}
