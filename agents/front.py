@@ -78,7 +78,10 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
 # rode 1.3005 there, at 1.06 rode 1.026), hence 1.38 for 1.29 and 1.03 for a point at or below passive. The unit
 # at 1.03 still rode above passive on those roads, so mixed 0.98 aims below it; class C at 1.0 and 1.02 (from the
 # rule, as B at 0.98) aim at the issue's 10 % of the road's input at a ride no worse than passive; at 0.99 and 0.98
-# with the multiplier on the evaluated ride (Trial.dual), whose units at 1.0 rode 1.003 on the held-out roads
+# with the multiplier on the evaluated ride (Trial.dual), whose units at 1.0 rode 1.003 on the held-out roads.
+# Mixed 0.96 and class D 0.98 are limits over the passive damper's own runs (Trial.ride = "passive"): a mixed
+# road's RMS is mostly its class D segments', and on class D no fixed setting, rule or learned unit rode below
+# 1.035 times passive on the selection roads
 def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
@@ -90,7 +93,8 @@ CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
                                                    ("mixed", 1.39): (200.0, 0.0), ("D", 1.09): (500.0, 0.25),
                                                    ("mixed", 1.38): (200.0, 0.0)}.items()},
                **{key: RESIDUAL_WRAPPER for key in (("B", 0.98), ("mixed", 1.06), ("mixed", 1.03), ("mixed", 0.98),
-                                                    ("C", 1.0), ("C", 1.02), ("C", 0.99), ("C", 0.98))}}
+                                                    ("C", 1.0), ("C", 1.02), ("C", 0.99), ("C", 0.98),
+                                                    ("mixed", 0.96), ("D", 0.98))}}
 
 
 # ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
@@ -105,6 +109,12 @@ LOG_STD_RANGE = (-5.0, 1.0)
 # The ride the multiplier follows (Trial.dual): "training", the training steps' (a dual step every DUAL window),
 # or "evaluation", the deterministic policy's on each periodic evaluation (the ride that is scored)
 DUALS = ("training", "evaluation")
+# The ride a periodic evaluation is held to (Trial.ride): "env", the mean over its roads of each episode's ride
+# in the env's normaliser (on a mixed road an analytic pair from its segments' mean roughness), or "passive",
+# the mean RMS body acceleration over its roads over the passive damper's own runs on them: the ride the study
+# scores. On mixed roads the two weigh roads differently: the class-specialised units at 0.98 in the env's ride
+# rode 1.027-1.042 there on their checkpoint roads and 1.010-1.021 over the passive runs on the selection roads
+RIDES = ("env", "passive")
 
 
 def residual_base(limit: float) -> dict:
@@ -180,8 +190,13 @@ class Trial:
     multiplier_start: float | None = None  # the ride multiplier's initial value; None: DUAL["initial"]
     log_std_init: float | None = None  # PPO's initial log std of its action noise; None: ppo.yml's (-1)
     dual: str = "training"  # the ride the multiplier follows (DUALS)
+    ride: str = "env"  # the ride its periodic evaluations are held to and scored by (RIDES)
 
     def __post_init__(self):
+        if self.ride not in RIDES:
+            raise ValueError(f"ride = {self.ride!r} is not valid; choose one of {', '.join(map(repr, RIDES))}")
+        if self.ride != "env" and self.train_class is None:
+            raise ValueError("ride = 'passive': only a class-specialised trial (train_class) is held to it")
         if self.dual not in DUALS:
             raise ValueError(f"dual = {self.dual!r} is not valid; choose one of {', '.join(map(repr, DUALS))}")
         if self.dual != "training" and (self.limit is None or self.per_class):
@@ -254,7 +269,8 @@ class Trial:
                 + (f"_on_{self.train_class}" if self.train_class else "")
                 + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else "")
                 + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else "")
-                + ("_evaldual" if self.dual == "evaluation" else ""))
+                + ("_evaldual" if self.dual == "evaluation" else "")
+                + ("_passiveride" if self.ride == "passive" else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -292,10 +308,19 @@ class ConstraintHooks(TrainingHooks):
         self.dual = dual  # the ride the multiplier follows: the training steps' or the periodic evaluations'
         window = DUAL["window"][algo] if dual == "training" else None
         self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=window)
+        # [m/s^2] the passive damper's mean RMS on the checkpoint roads (Trial.ride "passive"; trial_hooks sets it)
+        self.passive_accel: float | None = None
+
+    def ride_of(self, evaluation) -> float:
+        """The ride an evaluation is held to: the env's, or over the passive damper's runs (``passive_accel``),
+        which ``on_evaluation`` writes into it as ``ride_vs_passive_runs``."""
+        return evaluation.get("ride_vs_passive_runs", evaluation["ride_vs_passive"])
 
     def on_evaluation(self, evaluation):
+        if self.passive_accel is not None:
+            evaluation["ride_vs_passive_runs"] = float(evaluation["rms_body_accel_mps2"] / self.passive_accel)
         if self.dual == "evaluation":
-            self.multiplier.correct(evaluation["ride_vs_passive"])
+            self.multiplier.correct(self.ride_of(evaluation))
 
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint
@@ -315,7 +340,7 @@ class ConstraintHooks(TrainingHooks):
         return [MultiplierCallback(self.multiplier, run_dir / "lagrange.csv")]
 
     def score(self, evaluation):
-        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_vs_passive"], self.limit)
+        return power_at_limit(evaluation["mean_power_w"], self.ride_of(evaluation), self.limit)
 
 
 class ClassConstraintHooks(ConstraintHooks):
@@ -425,7 +450,25 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
     lam0 = DUAL["initial"] if trial.multiplier_start is None else trial.multiplier_start
     if trial.per_class:
         return ClassConstraintHooks(trial.algo, trial.limit, w_env, lam0)
-    return ConstraintHooks(trial.algo, trial.limit, w_env, lam0, dual=trial.dual)
+    hooks = ConstraintHooks(trial.algo, trial.limit, w_env, lam0, dual=trial.dual)
+    if trial.ride == "passive":
+        hooks.passive_accel = passive_accel_on(checkpoint_roads(trial), trial.train_env_kwargs)
+    return hooks
+
+
+def checkpoint_roads(trial: Trial) -> list[tuple[str, int]]:
+    """The roads of a class-specialised trial's periodic evaluations, as train() draws them (``eval_roads``)."""
+    from .training import eval_roads
+
+    hp = trial.hyperparams
+    return eval_roads(None, int(hp.get("eval_roads", 8)), hp["eval_classes"])
+
+
+def passive_accel_on(roads, kwargs: dict) -> float:
+    """The passive damper's mean RMS body acceleration [m/s^2] over ``roads``, each reset as a periodic
+    evaluation resets it (the env's own speed draw)."""
+    eps = [Episode(ENV_ID, ControllerSpec.passive(), c, None, s, env_kwargs(**kwargs)) for c, s in roads]
+    return float(np.mean([r.rms_body_accel_mps2 for r in run_episodes(eps, 1, False)]))
 
 
 def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
@@ -450,8 +493,10 @@ def trial_result(trial: Trial, runs: Path) -> dict:
         rows = list(csv.DictReader(f))
     best = max(rows, key=lambda r: float(r["score"]))
     cfg = yaml.safe_load((run / ENV_ID / "run.yml").read_text())
+    held = best.get("ride_vs_passive_runs")  # a trial held to the ride over the passive runs (Trial.ride)
+    runs_ride = {"ride_vs_passive_runs": float(held)} if held else {}
     return {"trial": dataclasses.asdict(trial), "point": trial.point, "power_w": float(best["mean_power_w"]),
-            "ride_vs_passive": float(best["ride_vs_passive"]), "score": float(best["score"]),
+            "ride_vs_passive": float(best["ride_vs_passive"]), **runs_ride, "score": float(best["score"]),
             "wall_time_s": cfg.get("wall_time_s"), "timesteps": cfg.get("trained_timesteps")}
 
 

@@ -5,7 +5,9 @@ over the fixed pick of a class?
     python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
                                          [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
                                          [--cpus 2] [--runs runs/front_per_class]
+                                         [--dual training|evaluation] [--ride env|passive]
                                          [--json docs/front/per_class.json]
+    python benchmarks/front_per_class.py --combine docs/front/per_class*.json   # docs/front/every_unit.json
 
 The front study (``python -m agents.front``) trains each point with one Lagrange multiplier on the ride of every
 training step pooled over classes A-D; its report reads the front per class. The two disagree where a fixed
@@ -27,6 +29,16 @@ on Ray Tune (the ``[ray]`` extra):
 - ``...@LAMBDA``: either, with the ride multiplier started at ``LAMBDA`` instead of the study's 0.05.
 - ``...~LOGSTD``: either (after any ``@LAMBDA``), with PPO's action noise started at log std ``LOGSTD`` instead of
   ppo.yml's -1 (``agents.front.Trial.log_std_init``).
+- ``--dual evaluation``: the multiplier takes one dual step per periodic evaluation, from the deterministic
+  policy's ride on its checkpoint roads, instead of from the training steps' (``agents.front.Trial.dual``);
+  ``--ride passive``: that ride, and the one its best checkpoint is scored by, is over the passive damper's own
+  runs on those roads, as the study measures ride, instead of the env normaliser's (``agents.front.Trial.ride``;
+  it matters on mixed roads, where the normaliser is an analytic pair from the segments' mean roughness).
+
+``--combine`` trains and plays nothing: it pools the units of earlier runs' JSONs with the study's records into
+one learned front (``combine``) and writes the acceptance items over all of them, the 10 % target on class C
+included (``target``), to ``docs/front/every_unit.json``, from which docs/FRONT.md's *Acceptance with every unit*
+is rendered (``python -m agents.front --sections-only``).
 
 Every trial is played on the study's selection and held-out roads and compared with the study's picks from
 ``docs/front/records.json``, made as the study makes them: per class and ride level, each family's unit with the
@@ -60,6 +72,7 @@ from agents.front import (  # noqa: E402
     FRONT_ENV_KWARGS,
     LEVELS,
     LOG_STD_RANGE,
+    RIDES,
     SEED_BASE,
     STUDY_ENV_KWARGS,
     STUDY_TIMESTEPS,
@@ -69,7 +82,7 @@ from agents.front import (  # noqa: E402
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
-from agents.reports.front import RL_FAMILIES, paired_interval  # noqa: E402
+from agents.reports.front import BOOTSTRAP, RL_FAMILIES, paired_interval  # noqa: E402
 
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
 # one policy per class, trained on that class alone from the fixed pick of its class (agents.front.CLASS_BASES)
@@ -89,6 +102,8 @@ DEFAULT_POINTS = ("all:1.3", "C:1.3", "D:1.1", "D:1.3", "D:1.28", "D:1.08", "D:1
                   "mixed:1.38", "B:0.98", "mixed:1.06", "mixed:1.03")
 FINER_LOADS = (100.0, 150.0, 175.0, 250.0, 300.0, 400.0)  # [ohm]
 FINER_OPENINGS = (0.0, 0.05, 0.1, 0.15, 0.2, 0.25)  # bypass openings [-]
+# Issue 13's target: at a ride no worse than the passive damper's on class C, at least 10 % of the road's input
+TARGET_RIDE, TARGET_SHARE = 1.0, 0.10
 
 
 def family_of(trial: Trial) -> str:
@@ -100,7 +115,26 @@ def unit_of(trial: Trial) -> str:
     lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
     std = "" if trial.log_std_init is None else f" log std {trial.log_std_init:g}"
     dual = " dual on evaluations" if trial.dual == "evaluation" else ""
-    return f"{family_of(trial)}{on} ride<={trial.limit:.2f}{lam}{std}{dual}"
+    ride = " over the passive runs" if trial.ride == "passive" else ""
+    return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}"
+            f"{exponent_tag(trial.opening_exponent)}")
+
+
+def exponent_tag(exponent: float) -> str:
+    """A unit name's mark of a bypass curve other than the study's (none for the study's own)."""
+    return "" if exponent == FRONT_ENV_KWARGS["opening_exponent"] else f" bypass exponent {exponent:g}"
+
+
+def _named(r: dict) -> dict:
+    """A record of a per-class JSON with its unit named as ``unit_of`` names it now: JSONs written before the
+    bypass curve was in the name (per_class_linear.json) give a linear-curve unit the cubic one's name."""
+    if r.get("training_seed") is None:
+        return r
+    tag = exponent_tag(float(r.get("env_kwargs", {}).get("opening_exponent", FRONT_ENV_KWARGS["opening_exponent"])))
+    if not tag or r["unit"].endswith(tag):
+        return r
+    unit = r["unit"] + tag
+    return {**r, "unit": unit, "controller": f"{unit} s{r['training_seed']}"}
 
 
 def parse_point(text: str) -> tuple[str | None, float, float | None, float | None]:
@@ -199,6 +233,11 @@ def compare(study: dict, classes, families, seed: int = 0) -> dict:
                     if key not in ("fixed", FINER, "heuristic") and picks[ref] is not None:
                         m, lo, hi = paired_interval(test_units[name], test_units[picks[ref]], rng)
                         cell[tag] = {"mean": m, "lo": lo, "hi": hi}
+                if key not in ("fixed", FINER, "heuristic") and all(picks[b] is None for b in ("fixed", FINER,
+                                                                                                  "heuristic")):
+                    # only the passive damper rides this soft: the learned pick is held against it
+                    m, lo, hi = paired_interval(test_units[name], test_units["passive damper"], rng)
+                    cell["vs_passive"] = {"mean": m, "lo": lo, "hi": hi}
                 row[key] = cell
             rows.append(row)
         out[cls] = rows
@@ -226,6 +265,108 @@ def at_own_ride(study: dict, classes, families, seed: int = 1) -> dict:
             rows.append(row)
         out[cls] = rows
     return out
+
+
+def pooled_records(paths) -> tuple[list[dict], list[dict]]:
+    """The records of every per-class JSON in ``paths`` (``--json`` files of earlier runs), each controller's
+    once, and each run's ``{"json", "command", "families", "points"}``. A finer-grid setting, or a trial an
+    earlier run also scored, is played by several runs on the same roads: its first copy is kept, and a later
+    copy whose values differ is refused (the runs would not be comparable)."""
+    out, seen, runs = [], {}, []
+    for path in paths:
+        d = json.loads(Path(path).read_text())
+        if "records" not in d or "families" not in d:
+            raise ValueError(f"{path} is not a JSON of benchmarks/front_per_class.py (no records or families)")
+        runs.append({"json": _shown(path), "command": d["command"], "families": d["families"],
+                     "points": d["points"]})
+        for r in map(_named, d["records"]):
+            key = (r["set"], r["road_class"], r["controller"])
+            if key in seen:
+                first, src = seen[key]
+                if (first["road_seeds"], first["power_w_by_road"], first["rms_accel_by_road"]) != (
+                        r["road_seeds"], r["power_w_by_road"], r["rms_accel_by_road"]):
+                    raise ValueError(f"{r['controller']} on the {r['set']} roads of class {r['road_class']}: "
+                                     f"{path} and {src} hold different episodes")
+                continue
+            seen[key] = (r, path)
+            out.append(r)
+    return out, runs
+
+
+def _shown(path) -> str:
+    """A path as the report names it: relative to the repository when inside it."""
+    p = Path(path).resolve()
+    return str(p.relative_to(ROOT)) if p.is_relative_to(ROOT) else str(p)
+
+
+def unit_figures(unit: dict, passive: dict, road_power_w: float, rng) -> dict:
+    """A unit's held-out power, ride and share of the road's input (``road_power_w``, the class's analytic input
+    [W]) with 95 % intervals from the two-level bootstrap of ``agents.reports.front.paired_interval`` (training
+    seeds, then roads, resampled with replacement; the ride over the passive damper's on the same resampled
+    roads), and each seed's."""
+    p = np.array([v["power"] for v in unit["seeds"].values()], float)  # seeds x roads
+    a = np.array([v["accel"] for v in unit["seeds"].values()], float)
+    pa = np.asarray(passive["seeds"][0]["accel"], float)
+    draws = rng.integers(0, p.shape[0], (BOOTSTRAP, p.shape[0]))
+    w = np.stack([np.bincount(d, minlength=p.shape[0]) for d in draws]) / p.shape[0]
+    roads = rng.integers(0, p.shape[1], (BOOTSTRAP, p.shape[1]))
+    power = np.take_along_axis(w @ p, roads, axis=1).mean(1)
+    ride = np.take_along_axis(w @ a, roads, axis=1).mean(1) / pa[roads].mean(1)
+    (p_lo, p_hi), (r_lo, r_hi) = np.percentile(power, [2.5, 97.5]), np.percentile(ride, [2.5, 97.5])
+    return {"power_w": float(p.mean()), "power_lo": float(p_lo), "power_hi": float(p_hi),
+            "ride": float(a.mean() / pa.mean()), "ride_lo": float(r_lo), "ride_hi": float(r_hi),
+            "share": float(p.mean() / road_power_w), "share_lo": float(p_lo / road_power_w),
+            "share_hi": float(p_hi / road_power_w), "road_power_w": road_power_w,
+            "per_seed": {str(k): {"power_w": float(np.mean(v["power"])), "ride": float(np.mean(v["accel"]) / pa.mean()),
+                                  "share": float(np.mean(v["power"]) / road_power_w)}
+                         for k, v in unit["seeds"].items()}}
+
+
+def road_input_w(cls: str, speed: float = 10.0) -> float:
+    """The road's input power [W] into the env's car on an ISO class at ``speed`` [m/s]: the env's own reward
+    normaliser (``rhes_gym.rewards.Normalisers.of_iso``), the denominator of every harvest share in the study."""
+    from rhes_gym.params import RHESParams
+    from rhes_gym.rewards import Normalisers
+    from rhes_gym.road import iso_phi0
+
+    return float(Normalisers.of_iso(iso_phi0(cls), speed, RHESParams().car).road_power)
+
+
+def target(study: dict, families, cls: str = "C", level: float = TARGET_RIDE, seed: int = 2) -> list[dict]:
+    """Issue 13's target on class ``cls``: at a ride no worse than the passive damper's, at least
+    ``TARGET_SHARE`` of the road's input. Each family's pick at ``level`` (on the selection roads, as every pick
+    here) and the learned front's (any learned family), with ``unit_figures`` on the held-out roads."""
+    sel_units, test_units, sel, _ = class_sets(study, cls)
+    rng = np.random.default_rng(seed)
+    road_w = road_input_w(cls)
+    groups = [("RL", (*RL_FAMILIES, *families)), ("heuristic", ("heuristic",)), ("fixed", ("fixed", FINER)),
+              *((f, (f,)) for f in (*RL_FAMILIES, *families))]
+    rows = []
+    for key, fams in groups:
+        name = pick(sel, sel_units, fams, level)
+        if name is None:
+            rows.append({"family": key, "unit": None})
+            continue
+        if key != "RL" and name == rows[0]["unit"]:  # the learned front's pick, already there
+            continue
+        fig = unit_figures(test_units[name], test_units["passive damper"], road_w, rng)
+        fig["met"] = fig["share"] >= TARGET_SHARE and fig["ride"] <= level
+        rows.append({"family": key, "unit": name, "unit_family": sel_units[name]["family"],
+                     "selection_ride": sel[name][1], **fig})
+    return rows
+
+
+def combine(paths, records: list[dict], classes) -> dict:
+    """Every unit of the per-class runs in ``paths`` with the study's (``records``), compared as one learned front:
+    the picks per class and level (``compare``) and the target (``target``)."""
+    pooled, runs = pooled_records(paths)
+    families = sorted({f for r in runs for f in r["families"]})
+    full = study_units([r for r in records + pooled if r["road_class"] in classes])
+    units = {r["unit"] for r in pooled if r["family"] in families}
+    trials = {(r["unit"], r.get("training_seed")) for r in pooled if r["family"] in families}
+    return {"runs": runs, "families": families, "classes": list(classes), "units": len(units),
+            "trials": len(trials), "comparison": compare(full, classes, families),
+            "target": target(full, families) if "C" in classes else []}
 
 
 def episodes_of(trials, runs: Path, roads) -> list[Episode]:
@@ -265,7 +406,7 @@ def trial_fields(t: Trial) -> dict:
     return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
             "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
             "train_class": t.train_class, "multiplier_start": t.multiplier_start, "log_std_init": t.log_std_init,
-            "dual": t.dual,
+            "dual": t.dual, "ride": t.ride,
             "base": t.hyperparams["env_wrapper"][0]}
 
 
@@ -280,6 +421,10 @@ def main(argv=None) -> int:
     ap.add_argument("--dual", default="training", choices=DUALS,
                     help="the ride the multiplier follows: the training steps' (default) or the deterministic "
                          "policy's on each periodic evaluation (class-specialised points only)")
+    ap.add_argument("--ride", default="env", choices=RIDES,
+                    help="the ride a class-specialised trial's checkpoints are held to and scored by: the env's "
+                         "normaliser (default) or the passive damper's own runs on the checkpoint roads, as the "
+                         "study scores ride (agents.front.RIDES)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
     ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
@@ -294,7 +439,11 @@ def main(argv=None) -> int:
                     help="the front study's records (default docs/front/records.json)")
     ap.add_argument("--runs", default=str(ROOT / "runs" / "front_per_class"), help="trial run folders")
     ap.add_argument("--cpus", type=int, default=2, help="CPUs for training and evaluation (default 2)")
-    ap.add_argument("--json", default=str(ROOT / "docs" / "front" / "per_class.json"), help="the results")
+    ap.add_argument("--json", default=None,
+                    help="the results (default docs/front/per_class.json; with --combine docs/front/every_unit.json)")
+    ap.add_argument("--combine", nargs="+", metavar="JSON", default=None,
+                    help="train and play nothing: pool the units of these earlier runs' JSONs with the study's and "
+                         "write the acceptance items over all of them (docs/FRONT.md's *Acceptance with every unit*)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     for name in ("seeds", "episodes", "cpus"):
@@ -324,12 +473,15 @@ def main(argv=None) -> int:
         for c in classes:
             if c not in study.get(set_name, {}):
                 ap.error(f"--records {args.records} has no {set_name} records of class {c}")
+    if args.combine:
+        return write_combined(ap, args, argv, records, classes)
+    args.json = args.json or str(ROOT / "docs" / "front" / "per_class.json")
     steps = args.timesteps or STUDY_TIMESTEPS[args.algo]
     if not 1.0 <= args.opening_exponent <= 5.0:
         ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
     try:
         trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
-                        train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual)
+                        train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual, ride=args.ride)
                   for cls, lim, lam0, std in points for s in range(args.seeds)]
     except ValueError as exc:  # such as ~LOGSTD with --algo sac
         ap.error(f"--points: {exc}")
@@ -390,6 +542,32 @@ def main(argv=None) -> int:
                   + ("" if f is None else f"; {f['unit']} {f['power_w']:.2f} W at {f['ride']:.3f}: "
                      f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}] W"))
     print(f"per class: training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote {args.json}")
+    return 0
+
+
+def write_combined(ap, args, argv, records: list[dict], classes) -> int:
+    """``--combine``: ``combine`` over the named JSONs, written to ``--json``, its acceptance lines printed."""
+    from agents.reports.front import per_class_checks, target_lines
+
+    path = Path(args.json or ROOT / "docs" / "front" / "every_unit.json")
+    for src in args.combine:
+        if not Path(src).is_file():
+            ap.error(f"--combine {src} does not exist")
+        if Path(src).resolve() == path.resolve():
+            ap.error(f"--combine {src} is also the output (--json); name another")
+    try:
+        out = combine(args.combine, records, classes)
+    except ValueError as exc:
+        ap.error(f"--combine: {exc}")
+    out = {"command": ("python benchmarks/front_per_class.py "
+                       + " ".join(argv if argv is not None else sys.argv[1:])).strip(),
+           "records": _shown(args.records), **out}
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps(out, indent=1))
+    for line in per_class_checks(out["comparison"]) + target_lines(out["target"]):
+        print(line)
+    print(f"per class, combined: {out['units']} units ({out['trials']} trials) of {len(out['runs'])} runs with the "
+          f"study's; wrote {path}")
     return 0
 
 

@@ -213,6 +213,15 @@ def test_the_ride_one_check_compares_only_the_families_that_ride_that_soft():
     assert checks(rows(up, down), {}, ["B"])[0].endswith("not met.")
     assert checks(rows(None, None), {}, ["B"])[0].endswith("not met.")  # nothing to beat is not a win
     assert checks(rows(up, up), {}, ["B"])[0].endswith(": met.")
+    # ... but where no fixed setting or rule rides that soft, the passive damper does, harvesting nothing: the
+    # pick is held against it (equal_ride writes vs_passive only then)
+    alone = rows(None, None)
+    alone[0]["vs_passive"] = up
+    text = checks(alone, {}, ["B"])[0]
+    assert "+0.50 W [+0.10, +0.90] vs the passive damper, the only baseline riding this soft" in text
+    assert text.endswith(": met (no fixed setting or rule rides this soft).")
+    alone[0]["vs_passive"] = down
+    assert checks(alone, {}, ["B"])[0].endswith("not met.")
 
 
 def test_class_multipliers_hold_the_limit_on_each_class_not_on_their_pool():
@@ -366,3 +375,52 @@ def test_the_multiplier_can_follow_the_evaluated_ride_instead_of_the_training_st
           {"learning_starts": 100, "batch_size": 32, "eval_freq": 100, "eval_roads": 1}, progress=False, hooks=rec)
     assert len(rec.seen) >= 2 and len(rec.multiplier.history) == len(rec.seen)
     assert rec.multiplier.last_ride == pytest.approx(rec.seen[-1])
+
+
+def test_a_class_specialised_trial_can_be_held_to_the_ride_over_the_passive_runs(tmp_path):
+    """ride = "passive": each periodic evaluation's ride is its mean RMS acceleration over the passive damper's
+    own runs on its checkpoint roads (the study's measure), not the env normaliser's; the multiplier follows it
+    and the best checkpoint is scored by it. The passive runs are the evaluation's roads, reset as it resets them."""
+    from agents.front import ConstraintHooks, Trial, checkpoint_roads, passive_accel_on, trial_hooks
+    from agents.harness import TRAIN_SEED
+
+    t = Trial("ppo", 0.98, 0, 1000, residual=True, train_class="mixed", dual="evaluation", ride="passive")
+    assert t.run_dir(tmp_path).name == "residual_ride_0.98_on_mixed_evaldual_passiveride_s0"
+    roads = checkpoint_roads(t)
+    assert roads == [("mixed", TRAIN_SEED + 500 + k) for k in range(8)]
+    one = passive_accel_on(roads[:1], t.train_env_kwargs)
+    assert 0.05 < one < 5.0
+    hooks = ConstraintHooks("ppo", 0.98, 1.0, initial=1.0, dual="evaluation")
+    hooks.passive_accel = 0.5
+    ev = {"ride_vs_passive": 1.05, "rms_body_accel_mps2": 0.48, "mean_power_w": 3.0}
+    hooks.on_evaluation(ev)
+    assert ev["ride_vs_passive_runs"] == pytest.approx(0.96)  # 0.48 / 0.5: within 0.98, the env's 1.05 is not
+    assert hooks.multiplier.value < 1.0 and hooks.score(ev) == 3.0
+    env_held = ConstraintHooks("ppo", 0.98, 1.0, initial=1.0, dual="evaluation")
+    plain = {"ride_vs_passive": 1.05, "rms_body_accel_mps2": 0.48, "mean_power_w": 3.0}
+    env_held.on_evaluation(plain)
+    assert "ride_vs_passive_runs" not in plain and env_held.multiplier.value > 1.0 and env_held.score(plain) < 0
+    for bad, msg in ((dict(ride="own"), "ride = 'own' is not valid"),
+                     (dict(ride="passive", train_class=None), "only a class-specialised trial")):
+        with pytest.raises(ValueError, match=msg):
+            Trial("ppo", 0.98, 0, 1000, residual=True, **{"train_class": "mixed", **bad})
+    assert trial_hooks(Trial("ppo", 0.98, 0, 1000, residual=True, train_class="mixed"), 1.0).passive_accel is None
+
+
+def test_the_equal_ride_table_holds_a_pick_against_the_passive_damper_only_where_nothing_else_rides():
+    from agents.reports.front import equal_ride
+
+    def s(family, power, ride):
+        return {"family": family, "mean_power_w": power, "ci95_power_w": 0.1, "accel_vs_passive": ride,
+                "n_seeds": 1, "per_seed": {}}
+
+    summ = {"C": {"passive damper": s("passive", 0.0, 1.0), "fixed load=200 bypass=0": s("fixed", 20.0, 1.28),
+                  "PPO ride<=1.00": s("PPO", 2.0, 0.97)}}
+    units = {"C": {n: {"family": v["family"], "seeds": {0: {"power": [v["mean_power_w"]] * 3}}}
+                   for n, v in summ["C"].items()}}
+    rows = equal_ride(units, units, summ, summ, ["C"])
+    soft = next(r for r in rows if r["level"] == 1.0 and r["family"] == "RL")
+    assert soft["unit"] == "PPO ride<=1.00" and soft["vs_passive"]["mean"] == pytest.approx(2.0)
+    assert "vs_fixed" not in soft and "vs_heuristic" not in soft
+    rough = next(r for r in rows if r["level"] == 1.3 and r["family"] == "RL")
+    assert rough["vs_fixed"]["mean"] == pytest.approx(-18.0) and "vs_passive" not in rough

@@ -147,6 +147,10 @@ def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
 
     t1 = Trial("ppo", 1.08, 2, 1000, residual=True, train_class="D", multiplier_start=1.0)
     assert t1.folder == "residual_ride_1.08_on_D_lam1" and fpc.unit_of(t1).endswith("ride<=1.08 from lambda 1")
+    t2 = Trial("ppo", 0.98, 0, 1000, opening_exponent=1.0, residual=True, train_class="mixed", dual="evaluation",
+               ride="passive")
+    assert fpc.unit_of(t2) == (f"{FAM} on mixed ride<=0.98 over the passive runs dual on evaluations bypass "
+                               "exponent 1")
     m = trial_hooks(t1, 1.0).multiplier
     assert (m.value, m.limit) == (1.0, 1.08) and trial_hooks(t, 1.0).multiplier.value == DUAL["initial"]
     with pytest.raises(ValueError, match=r"multiplier_start = 0.0 is outside its valid range \[0.001, 1000\]"):
@@ -171,8 +175,79 @@ def test_the_script_refuses_bad_input_before_training(tmp_path):
                       (["--records", str(tmp_path / "none.json")], "does not exist"),
                       (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range"),
                       (["--points", "all:1.3", "--dual", "evaluation"], "not per_class"),
-                      (["--points", "C:1.0~-3", "--algo", "sac"], "only a residual PPO policy takes it")):
+                      (["--points", "C:1.0~-3", "--algo", "sac"], "only a residual PPO policy takes it"),
+                      (["--points", "all:1.3", "--ride", "passive"], "only a class-specialised trial"),
+                      (["--combine", str(tmp_path / "none.json")], "--combine"),
+                      (["--combine", str(ROOT / "docs" / "front" / "per_class.json"), "--json",
+                        str(ROOT / "docs" / "front" / "per_class.json")], "is also the output")):
         proc = subprocess.run([sys.executable, script, "--runs", str(tmp_path / "runs"), *args],
                               capture_output=True, text=True, timeout=120)
         assert proc.returncode == 2 and msg in proc.stderr, (args, proc.stderr[-400:])
     assert not (tmp_path / "runs").exists()  # nothing trained, nothing written
+
+
+def _run_json(path, records, families=(FAM,), points=("C:0.99",)):
+    path.write_text(json.dumps({"command": f"python benchmarks/front_per_class.py --json {path.name}",
+                                "families": list(families), "points": list(points), "records": records}))
+    return path
+
+
+def _soft_unit(unit, seed, power, accel=(0.98, 0.98, 0.98), env_kwargs=None):
+    return [dict(_rec(s, unit, FAM, power, accel, seed), controller=f"{unit} s{seed}",
+                 env_kwargs=env_kwargs or {"opening_exponent": 3.0}) for s in ("selection", "held_out")]
+
+
+def test_every_runs_units_are_pooled_with_the_studys_into_one_front(tmp_path):
+    """--combine: the units of several per-class JSONs and the study's as one learned front; a record two runs
+    both played is kept once, two that differ are refused, and a unit of another bypass curve keeps its own name."""
+    unit = f"{FAM} on C ride<=0.99"
+    finer = [dict(_rec(s, "fixed load=150 bypass=0", fpc.FINER, [9, 9, 9], [1.1] * 3), controller="fixed load=150 "
+                  "bypass=0") for s in ("selection", "held_out")]
+    a = _run_json(tmp_path / "a.json", _soft_unit(unit, 0, [4.4] * 3) + finer)
+    b = _run_json(tmp_path / "b.json", _soft_unit(unit, 1, [5.6] * 3) + finer
+                  + _soft_unit(f"{FAM} ride<=1.30", 0, [30] * 3, [1.25] * 3, {"opening_exponent": 1.0}))
+    out = fpc.combine([a, b], _records(), ["C"])
+    assert out["units"] == 2 and out["trials"] == 3 and [r["json"] for r in out["runs"]] == [str(a), str(b)]
+    row = next(r for r in out["comparison"]["C"] if r["level"] == 1.0)
+    assert row["RL with these"]["unit"] == unit and row["RL with these"]["seeds"] == 2  # one seed from each run
+    assert row["RL with these"]["power_w"] == pytest.approx(5.0)
+    # the linear-curve unit was written with the cubic one's name (per_class_linear.json): named apart now
+    top = next(r for r in out["comparison"]["C"] if r["level"] == 1.3)
+    assert top["RL with these"]["unit"] == f"{FAM} ride<=1.30 bypass exponent 1"
+    # the target: 5.0 W of the road's 45.2 W on C is 11.1 %, at ride 0.98; one seed (4.4 W, 9.7 %) is short of it
+    best = out["target"][0]
+    assert best["family"] == "RL" and best["unit"] == unit and best["met"]
+    assert best["road_power_w"] == pytest.approx(45.239, abs=1e-3)
+    assert best["share"] == pytest.approx(5.0 / best["road_power_w"]) and best["ride"] == pytest.approx(0.98)
+    assert best["share_lo"] == pytest.approx(4.4 / best["road_power_w"])  # a seed resampled twice: its share
+    assert best["per_seed"]["0"]["share"] == pytest.approx(4.4 / best["road_power_w"])
+    assert [r["family"] for r in out["target"] if r["unit"] == unit] == ["RL"]  # its family's pick, said once
+    assert next(r for r in out["target"] if r["family"] == "fixed")["unit"] is None
+    clash = _run_json(tmp_path / "c.json", _soft_unit(unit, 1, [5.7] * 3))
+    with pytest.raises(ValueError, match=f"{unit} s1 on the selection roads of class C: .*c.json and .*b.json"):
+        fpc.combine([a, b, clash], _records(), ["C"])
+    (tmp_path / "bad.json").write_text("{}")
+    with pytest.raises(ValueError, match="not a JSON of benchmarks/front_per_class.py"):
+        fpc.pooled_records([tmp_path / "bad.json"])
+
+
+def test_the_pooled_section_gives_the_acceptance_items_and_the_target(tmp_path):
+    from agents.reports.front import every_unit_section
+
+    assert every_unit_section(tmp_path / "every_unit.json") == []
+    unit = f"{FAM} on C ride<=0.99"
+    a = _run_json(tmp_path / "a.json", _soft_unit(unit, 0, [4.4] * 3) + _soft_unit(unit, 1, [5.6] * 3))
+    d = {"command": "python benchmarks/front_per_class.py --combine a.json", "records": "records.json",
+         **fpc.combine([a], _records(), ["C"])}
+    (tmp_path / "every_unit.json").write_text(json.dumps(d))
+    text = "\n".join(every_unit_section(tmp_path / "every_unit.json"))
+    assert "## Acceptance with every unit" in text and d["command"] in text and "1 run, 1 unit of 2 trials" in text
+    assert f"| C | 1 | - | - | - | 5.00 (0.98) | {unit} |" in text
+    # no fixed setting or rule rides this soft: held against the passive damper, which harvests nothing
+    assert (f"- class C, ride 1.0: {unit} harvests 5.00 W (ride 0.98): no fixed point; no heuristic point; +5.00 W "
+            "[+4.40, +5.60] vs the passive damper, the only baseline riding this soft: met.") in text
+    line = next(x for x in text.splitlines() if x.startswith("- class C, ride at most passive, the learned front"))
+    assert f"(its pick, of {FAM}): {unit} harvests **11.1 %** of the road's input (5.00 W of 45.2 W" in line
+    assert "its seeds 9.7 % at 0.980, 12.4 % at 0.980" in line
+    assert line.endswith("target 10 %: met by the mean (1 of 2 seeds below 10 % or above passive ride; the "
+                         "interval reaches 9.7 %).")

@@ -25,6 +25,9 @@ STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:ora
          "residual SAC": ("tab:green", "X"), "residual PPO": ("tab:cyan", "v"),
          "conditioned SAC": ("tab:purple", "D"), "passive": ("black", "*")}
 BOOTSTRAP = 2000
+# the first line of *Acceptance, in words*: its verdicts are the study's units' alone
+POOLED_POINTER = ("These verdicts are over the study's own units. *Acceptance with every unit*, where "
+                  "`benchmarks/front_per_class.py --combine` has run, pools the per-class benchmark's units with them.")
 # the learned families; a residual policy (agents.residual) is learned on top of the skyhook rule
 RL_FAMILIES = ("SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC")
 
@@ -140,6 +143,10 @@ def equal_ride(sel_units, test_units, sel_sum, test_sum, classes, seed=0) -> lis
                         if fam != base and other is not None:
                             m, lo, hi = paired_interval(test_units[cls][name], test_units[cls][other], rng)
                             row[f"vs_{base}"] = {"mean": m, "lo": lo, "hi": hi, "against": other}
+                    if fam in (*RL_FAMILIES, "RL") and picks.get("fixed") is None and picks.get("heuristic") is None:
+                        # only the passive damper rides this soft (_beats_baselines)
+                        m, lo, hi = paired_interval(test_units[cls][name], test_units[cls]["passive damper"], rng)
+                        row["vs_passive"] = {"mean": m, "lo": lo, "hi": hi, "against": "passive damper"}
                 rows.append(row)
     return rows
 
@@ -167,10 +174,15 @@ def _diff(d: dict) -> str:
 def _beats_baselines(cell: dict) -> tuple[list[str], list[str], bool]:
     """Ride 1.0's item for an RL pick with its ``vs_fixed`` / ``vs_heuristic`` differences: the text of each,
     the baselines that have a point, and whether it is above every one of them. A family with no point at the
-    level is marked, not compared (the issue's rule for the table); at least one baseline must be there to beat."""
+    level is marked, not compared (the issue's rule for the table). Where neither has one, the pick is held
+    against the passive damper (``vs_passive``), the only baseline that rides that soft: it harvests nothing, so
+    the pick beats every baseline at that ride if its power is measurably above zero."""
     parts = [f"{_diff(cell[f'vs_{b}'])} vs the {b} pick" if cell.get(f"vs_{b}") is not None else f"no {b} point"
              for b in ("fixed", "heuristic")]
     there = [b for b in ("fixed", "heuristic") if cell.get(f"vs_{b}") is not None]
+    if not there and cell.get("vs_passive") is not None:
+        parts.append(f"{_diff(cell['vs_passive'])} vs the passive damper, the only baseline riding this soft")
+        there = ["passive"]
     return parts, there, bool(there) and all(cell[f"vs_{b}"]["lo"] > 0 for b in there)
 
 
@@ -193,7 +205,9 @@ def checks(rows, test_sum, classes, test_units=None) -> list[str]:
         parts, there, ok = _beats_baselines(best)
         missing = [b for b in ("fixed", "heuristic") if b not in there]
         verdict = "met" if ok else "not met"
-        if ok and missing:
+        if ok and there == ["passive"]:
+            verdict += " (no fixed setting or rule rides this soft)"
+        elif ok and missing:
             verdict += f" (against the {' and '.join(there)} pick; no {' or '.join(missing)} setting rides this soft)"
         out.append(f"- class {cls}, ride 1.0: best RL point {best['unit']} harvests {best['power_w']:.2f} W: "
                    f"{'; '.join(parts)}: {verdict}.")
@@ -362,7 +376,7 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
              "residual policies (the action a learned correction added to a base controller's, the skyhook rule's "
              "or a fixed setting's, `agents/residual.py`) at some of them, and one weight-conditioned SAC. How units are picked and compared: "
              "`agents/reports/front.py`.", "",
-             f"![power against ride]({fig_name})", "", "## Acceptance, in words", ""]
+             f"![power against ride]({fig_name})", "", "## Acceptance, in words", "", POOLED_POINTER, ""]
     lines += checks(rows, test_sum, classes, test_units)
     lines += ["", "## How the points were trained, and what mattered", ""] + method(meta, trials)
     lines += ["", "## Power at equal ride", "",
@@ -522,6 +536,83 @@ def per_class_checks(comparison: dict) -> list[str]:
     return out
 
 
+TARGET_LABELS = {"RL": "the learned front", "fixed": "fixed (the study's grid and the finer one)"}
+
+
+def target_lines(rows: list[dict]) -> list[str]:
+    """The target's lines (``benchmarks/front_per_class.target``): each pick at the passive damper's ride on class
+    C, its share of the road's input with its interval and each seed's; met when the mean share is at least 10 %
+    at a held-out ride no worse than passive, with what the interval and the seeds say beside it."""
+    out = []
+    for r in rows:
+        label = TARGET_LABELS.get(r["family"], r["family"])
+        if r["family"] == "RL" and r["unit"] is not None:
+            label += f" (its pick, of {r['unit_family']})"
+        if r["unit"] is None:
+            out.append(f"- class C, ride at most passive, {label}: no unit rides within 1.0 on the selection roads.")
+            continue
+        seeds = r["per_seed"]
+        over = "training seeds and roads" if len(seeds) > 1 else "roads"
+        text = (f"- class C, ride at most passive, {label}: {r['unit']} harvests **{100 * r['share']:.1f} %** of the "
+                f"road's input ({r['power_w']:.2f} W of {r['road_power_w']:.1f} W; 95 % interval over {over} "
+                f"{100 * r['share_lo']:.1f}-{100 * r['share_hi']:.1f} %) at ride {r['ride']:.3f} "
+                f"({r['ride_lo']:.3f}-{r['ride_hi']:.3f}) on the held-out roads")
+        if len(seeds) > 1:
+            text += "; its seeds " + ", ".join(f"{100 * v['share']:.1f} % at {v['ride']:.3f}" for v in seeds.values())
+        verdict = "met" if r["met"] else "not met"
+        if r["met"]:
+            short = [v for v in seeds.values() if v["share"] < 0.10 or v["ride"] > 1.0]
+            caveats = ([f"{len(short)} of {len(seeds)} seeds below 10 % or above passive ride"] if short else []) + (
+                [f"the interval reaches {100 * r['share_lo']:.1f} %"] if r["share_lo"] < 0.10 else []) + (
+                [f"the ride's interval reaches {r['ride_hi']:.3f}"] if r["ride_hi"] > 1.0 else [])
+            if caveats:
+                verdict += " by the mean (" + "; ".join(caveats) + ")"
+        out.append(f"{text}; target 10 %: {verdict}.")
+    return out
+
+
+def _count(n: int, word: str) -> str:
+    return f"{n} {word}" + ("" if n == 1 else "s")
+
+
+def every_unit_section(path: Path) -> list[str]:
+    """The section on ``benchmarks/front_per_class.py --combine``'s JSON: the learned front with every unit of
+    the per-class runs among the study's, its acceptance items and the target (nothing without that JSON)."""
+    if not Path(path).is_file():
+        return []
+    d = json.loads(Path(path).read_text())
+    runs = d["runs"]
+    lines = ["", "## Acceptance with every unit", "",
+             f"The study's units and every unit of the per-class runs in *The front per road class* below "
+             f"({_count(len(runs), 'run')}, {_count(d['units'], 'unit')} of {_count(d['trials'], 'trial')}: "
+             + ", ".join(f"`{r['json']}`" for r in runs) + ") as one learned front: each family's pick at a ride "
+             "level made on the selection roads, its power and ride and its paired differences on the held-out "
+             "roads, as everywhere in this report (95 % intervals over training seeds and roads). "
+             f"`{d['command']}` (it trains and plays nothing: it reads `{d['records']}` and those JSONs). Each "
+             "cell: held-out power [W] (ride); then the paired differences against the fixed pick of the study's "
+             "grid, the finer grid's pick and (H) the heuristic pick.", "",
+             "| class | ride | fixed | fixed, finer grid | heuristic | learned front | its unit |",
+             "|---|---|---|---|---|---|---|"]
+    for cls, rows in d["comparison"].items():
+        for row in rows:
+            cells = []
+            for key in ("fixed", "fixed finer", "heuristic", "RL with these"):
+                c = row[key]
+                txt = "-" if c is None else f"{c['power_w']:.2f} ({c['ride']:.2f})"
+                for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
+                    if c is not None and tag in c:
+                        v = c[tag]
+                        txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+                cells.append(txt)
+            best = row["RL with these"]
+            cells.append("-" if best is None else best["unit"])
+            lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
+    lines += ["", "The acceptance items over every unit (against the study's fixed grid, as in *Acceptance, in "
+              "words*; the finer grid's pick named where the front is below it):", "",
+              *per_class_checks(d["comparison"]), *target_lines(d.get("target", []))]
+    return lines
+
+
 def per_class_section(paths) -> list[str]:
     """The section on ``benchmarks/front_per_class.py``: one table per JSON it wrote, nothing when there is
     none (a run into another folder, such as the tiny one)."""
@@ -564,6 +655,8 @@ def per_class_section(paths) -> list[str]:
                               + (f"@{r['trial']['multiplier_start']:g}" if r['trial'].get('multiplier_start') else "")
                               + " seed "
                               f"{r['trial']['seed']}: {r['power_w']:.2f} W, mean ride {r['ride_vs_passive']:.2f}"
+                              + (f" ({r['ride_vs_passive_runs']:.3f} over the passive runs)"
+                                 if "ride_vs_passive_runs" in r else "")
                               for r in res) + ". Finer fixed grid: loads "
                   + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
                   + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid."
@@ -665,14 +758,15 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
 
 
 # The headings of the sections appended from the benchmarks' JSONs, in the order they come
-EXTRA_HEADINGS = ("## A clairvoyant reference: a search that knows the road", "## The front per road class")
+EXTRA_HEADINGS = ("## Acceptance with every unit", "## A clairvoyant reference: a search that knows the road",
+                  "## The front per road class")
 
 
 def extra_sections(out: Path) -> list[str]:
     """The report's sections from ``benchmarks/preview_search.py``'s and ``benchmarks/front_per_class.py``'s
     JSONs in ``out``."""
-    return preview_section(sorted(out.glob("preview_search*.json"))) + per_class_section(
-        sorted(out.glob("per_class*.json")))
+    return (every_unit_section(out / "every_unit.json") + preview_section(sorted(out.glob("preview_search*.json")))
+            + per_class_section(sorted(out.glob("per_class*.json"))))
 
 
 def rewrite_extra_sections(out: Path, report: Path) -> Path:
