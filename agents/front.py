@@ -79,9 +79,9 @@ RESIDUAL_BASES = {1.2: {"agents.residual.ResidualRule": {"rule": "FixedSetting",
 # at 1.03 still rode above passive on those roads, so mixed 0.98 aims below it; class C at 1.0 and 1.02 (from the
 # rule, as B at 0.98) aim at the issue's 10 % of the road's input at a ride no worse than passive; at 0.99 and 0.98
 # with the multiplier on the evaluated ride (Trial.dual), whose units at 1.0 rode 1.003 on the held-out roads.
-# Mixed 0.96 and class D 0.98 are limits over the passive damper's own runs (Trial.ride = "passive"): a mixed
-# road's RMS is mostly its class D segments', and on class D no fixed setting, rule or learned unit rode below
-# 1.035 times passive on the selection roads
+# Mixed 0.96 and class D 0.98 and 0.96 are limits over the passive damper's own runs (Trial.ride): a mixed road's
+# RMS is mostly its class D segments', and on class D no fixed setting, rule or learned unit had ridden below
+# 1.036 times passive on the selection roads
 def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
@@ -94,7 +94,7 @@ CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
                                                    ("mixed", 1.38): (200.0, 0.0)}.items()},
                **{key: RESIDUAL_WRAPPER for key in (("B", 0.98), ("mixed", 1.06), ("mixed", 1.03), ("mixed", 0.98),
                                                     ("C", 1.0), ("C", 1.02), ("C", 0.99), ("C", 0.98),
-                                                    ("mixed", 0.96), ("D", 0.98))}}
+                                                    ("mixed", 0.96), ("D", 0.98), ("D", 0.96))}}
 
 
 # ... and is evaluated every 20,000 steps (PPO; the study's residual PPO every 100,000): it starts at its limit
@@ -113,8 +113,13 @@ DUALS = ("training", "evaluation")
 # in the env's normaliser (on a mixed road an analytic pair from its segments' mean roughness), or "passive",
 # the mean RMS body acceleration over its roads over the passive damper's own runs on them: the ride the study
 # scores. On mixed roads the two weigh roads differently: the class-specialised units at 0.98 in the env's ride
-# rode 1.027-1.042 there on their checkpoint roads and 1.010-1.021 over the passive runs on the selection roads
-RIDES = ("env", "passive")
+# rode 1.027-1.042 there on their checkpoint roads and 1.010-1.021 over the passive runs on the selection roads.
+# "pooled": the checkpoints as "passive", and the training steps' constrained ride over that same passive mean
+# (agents.lagrangian.RideConstraint's reference_accel) instead of each road's own normaliser. Tried because, held
+# to "passive" with the multiplier started at 10, mixed-road policies rode rougher as training went on (0.99 to
+# 1.06 over the passive runs), as if smoothing the roads the env's normaliser weighs most; pooled, they did so
+# too (docs/front/per_class_pooled.json), so that weighting is not what drives it
+RIDES = ("env", "passive", "pooled")
 
 
 def residual_base(limit: float) -> dict:
@@ -196,7 +201,7 @@ class Trial:
         if self.ride not in RIDES:
             raise ValueError(f"ride = {self.ride!r} is not valid; choose one of {', '.join(map(repr, RIDES))}")
         if self.ride != "env" and self.train_class is None:
-            raise ValueError("ride = 'passive': only a class-specialised trial (train_class) is held to it")
+            raise ValueError(f"ride = {self.ride!r}: only a class-specialised trial (train_class) is held to it")
         if self.dual not in DUALS:
             raise ValueError(f"dual = {self.dual!r} is not valid; choose one of {', '.join(map(repr, DUALS))}")
         if self.dual != "training" and (self.limit is None or self.per_class):
@@ -270,7 +275,8 @@ class Trial:
                 + (f"_lam{self.multiplier_start:g}" if self.multiplier_start is not None else "")
                 + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else "")
                 + ("_evaldual" if self.dual == "evaluation" else "")
-                + ("_passiveride" if self.ride == "passive" else ""))
+                + ("_passiveride" if self.ride == "passive" else "")
+                + ("_pooledride" if self.ride == "pooled" else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -310,6 +316,7 @@ class ConstraintHooks(TrainingHooks):
         self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=window)
         # [m/s^2] the passive damper's mean RMS on the checkpoint roads (Trial.ride "passive"; trial_hooks sets it)
         self.passive_accel: float | None = None
+        self.reference_accel: float | None = None  # [m/s^2] the training steps' ride reference (Trial.ride "pooled")
 
     def ride_of(self, evaluation) -> float:
         """The ride an evaluation is held to: the env's, or over the passive damper's runs (``passive_accel``),
@@ -325,7 +332,7 @@ class ConstraintHooks(TrainingHooks):
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint
 
-        return RideConstraint(venv, self.multiplier, self.w_env)
+        return RideConstraint(venv, self.multiplier, self.w_env, self.reference_accel)
 
     def algo_kwargs(self, run_dir):
         if self.algo != "sac":
@@ -451,8 +458,10 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
     if trial.per_class:
         return ClassConstraintHooks(trial.algo, trial.limit, w_env, lam0)
     hooks = ConstraintHooks(trial.algo, trial.limit, w_env, lam0, dual=trial.dual)
-    if trial.ride == "passive":
+    if trial.ride in ("passive", "pooled"):
         hooks.passive_accel = passive_accel_on(checkpoint_roads(trial), trial.train_env_kwargs)
+    if trial.ride == "pooled":
+        hooks.reference_accel = hooks.passive_accel
     return hooks
 
 

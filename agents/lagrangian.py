@@ -153,21 +153,32 @@ def ride2_of(infos) -> np.ndarray:
 class RideConstraint(VecEnvWrapper):
     """The env's reward with ``multiplier.value`` in place of its comfort weight (module docstring). Needs the
     infos of ``rhes_gym.vector.as_sb3`` (or of the single env): ``body_accel_rms_mps2`` and
-    ``passive_accel_rms_mps2`` of the step."""
+    ``passive_accel_rms_mps2`` of the step.
 
-    def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float):
+    ``reference_accel`` [m/s^2]: the constrained step ride is ``(a_rms / reference_accel)^2`` instead of the env's
+    ``(a_rms / a_passive)^2``, one reference for every road. The env's normaliser differs by road (on a mixed road
+    an analytic pair from its segments' mean roughness), so its ride weighs a smooth road's steps above a rough
+    one's; over one reference the episodes' mean is the mean square acceleration over the passive damper's, the
+    ride of a set of roads as the front study scores it, which the rough roads dominate."""
+
+    def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float, reference_accel: float | None = None):
         super().__init__(venv)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
+        if reference_accel is not None and not (math.isfinite(reference_accel) and reference_accel > 0.0):
+            raise ValueError(f"reference_accel = {reference_accel!r} m/s^2 must be finite and above 0")
+        self.reference_accel = reference_accel
 
     def reset(self):
         return self.venv.reset()
 
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
-        ride2 = ride2_of(infos)
+        env_ride2 = ride2_of(infos)
+        ride2 = env_ride2 if self.reference_accel is None else np.array(
+            [(i["body_accel_rms_mps2"] / self.reference_accel) ** 2 for i in infos])
         lam, codes = _lambdas(self.multiplier, infos)
-        # the env's reward holds -w_env ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
-        rewards = ((rewards + (self.w_env - lam) * ride2) / (1.0 + lam)).astype(np.float32)
+        # the env's reward holds -w_env env_ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
+        rewards = ((rewards + self.w_env * env_ride2 - lam * ride2) / (1.0 + lam)).astype(np.float32)
         for k, (i, r2) in enumerate(zip(infos, ride2)):
             i["ride2"], i["ride_lambda"] = float(r2), float(lam[k])
             if codes is not None:

@@ -5,7 +5,7 @@ over the fixed pick of a class?
     python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
                                          [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
                                          [--cpus 2] [--runs runs/front_per_class]
-                                         [--dual training|evaluation] [--ride env|passive]
+                                         [--dual training|evaluation] [--ride env|passive|pooled]
                                          [--json docs/front/per_class.json]
     python benchmarks/front_per_class.py --combine docs/front/per_class*.json   # docs/front/every_unit.json
 
@@ -33,7 +33,9 @@ on Ray Tune (the ``[ray]`` extra):
   policy's ride on its checkpoint roads, instead of from the training steps' (``agents.front.Trial.dual``);
   ``--ride passive``: that ride, and the one its best checkpoint is scored by, is over the passive damper's own
   runs on those roads, as the study measures ride, instead of the env normaliser's (``agents.front.Trial.ride``;
-  it matters on mixed roads, where the normaliser is an analytic pair from the segments' mean roughness).
+  it matters on mixed roads, where the normaliser is an analytic pair from the segments' mean roughness);
+  ``--ride pooled``: that, and the training steps' constrained ride over the same passive mean, one reference for
+  every road (``agents.lagrangian.RideConstraint``'s ``reference_accel``).
 
 ``--combine`` trains and plays nothing: it pools the units of earlier runs' JSONs with the study's records into
 one learned front (``combine``) and writes the acceptance items over all of them, the 10 % target on class C
@@ -115,7 +117,8 @@ def unit_of(trial: Trial) -> str:
     lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
     std = "" if trial.log_std_init is None else f" log std {trial.log_std_init:g}"
     dual = " dual on evaluations" if trial.dual == "evaluation" else ""
-    ride = " over the passive runs" if trial.ride == "passive" else ""
+    ride = {"env": "", "passive": " over the passive runs", "pooled": " over the passive runs, pooled in training"}[
+        trial.ride]
     return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}"
             f"{exponent_tag(trial.opening_exponent)}")
 
@@ -424,7 +427,8 @@ def main(argv=None) -> int:
     ap.add_argument("--ride", default="env", choices=RIDES,
                     help="the ride a class-specialised trial's checkpoints are held to and scored by: the env's "
                          "normaliser (default) or the passive damper's own runs on the checkpoint roads, as the "
-                         "study scores ride (agents.front.RIDES)")
+                         "study scores ride; pooled: that, and the training steps' ride over the same passive mean "
+                         "(agents.front.RIDES)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
     ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],

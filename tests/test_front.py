@@ -137,7 +137,8 @@ def test_the_constraint_reward_is_the_lagrangian_over_one_plus_lambda():
     venv.reset()
     _, reward, _, infos = venv.step(np.zeros((1, 2), dtype=np.float32))
     terms = infos[0]["rewards"]
-    expect = (terms["power"] + terms["travel"] + terms["end_stop"] - 1000.0 * infos[0]["ride2"]) / 1001.0
+    # the env's reward is power + comfort + end_stop (its travel_weight is 0 by default)
+    expect = (terms["power"] + terms["end_stop"] - 1000.0 * infos[0]["ride2"]) / 1001.0
     assert reward[0] == pytest.approx(expect, rel=1e-5) and abs(reward[0]) < 10.0  # bounded at any multiplier
 
 
@@ -424,3 +425,34 @@ def test_the_equal_ride_table_holds_a_pick_against_the_passive_damper_only_where
     assert "vs_fixed" not in soft and "vs_heuristic" not in soft
     rough = next(r for r in rows if r["level"] == 1.3 and r["family"] == "RL")
     assert rough["vs_fixed"]["mean"] == pytest.approx(-18.0) and "vs_passive" not in rough
+
+
+def test_the_constraint_can_hold_every_road_to_one_reference_acceleration():
+    """reference_accel: the constrained ride is (a_rms / reference)^2 for every road, not over the env's own
+    normaliser of that road; the env's comfort term comes out of the reward as before. Trial.ride "pooled" gives
+    it the passive damper's mean on the checkpoint roads."""
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.front import Trial, trial_hooks
+    from agents.lagrangian import Multiplier, RideConstraint
+
+    m = Multiplier(1.0, initial=2.0)
+    venv = RideConstraint(DummyVecEnv([lambda: gym.make("RHESSemiActive-v0", road_classes="mixed")]), m, 1.0,
+                          reference_accel=0.5)
+    venv.seed(0)
+    venv.reset()
+    _, reward, _, infos = venv.step(np.zeros((1, 2), dtype=np.float32))
+    i = infos[0]
+    assert i["ride2"] == pytest.approx((i["body_accel_rms_mps2"] / 0.5) ** 2)
+    assert i["passive_accel_rms_mps2"] != pytest.approx(0.5)  # the env's own normaliser is another
+    terms = i["rewards"]
+    # the env's reward is power + comfort + end_stop (travel_weight 0 by default); its comfort term is replaced
+    assert reward[0] == pytest.approx((terms["power"] + terms["end_stop"] - 2.0 * i["ride2"]) / 3.0, rel=1e-5)
+    for bad in (0.0, float("nan")):
+        with pytest.raises(ValueError, match="reference_accel"):
+            RideConstraint(venv.venv, m, 1.0, reference_accel=bad)
+    t = Trial("ppo", 0.96, 0, 1000, residual=True, train_class="mixed", dual="evaluation", ride="pooled")
+    assert t.folder.endswith("_evaldual_pooledride")
+    hooks = trial_hooks(t, 1.0)
+    assert hooks.reference_accel == hooks.passive_accel and 0.05 < hooks.passive_accel < 5.0
