@@ -84,7 +84,7 @@ from agents.front import (  # noqa: E402
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
-from agents.reports.front import BOOTSTRAP, RL_FAMILIES, paired_interval  # noqa: E402
+from agents.reports.front import BOOTSTRAP, RL_FAMILIES, paired_interval, seed_weights  # noqa: E402
 
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
 # one policy per class, trained on that class alone from the fixed pick of its class (agents.front.CLASS_BASES)
@@ -310,8 +310,7 @@ def unit_figures(unit: dict, passive: dict, road_power_w: float, rng) -> dict:
     p = np.array([v["power"] for v in unit["seeds"].values()], float)  # seeds x roads
     a = np.array([v["accel"] for v in unit["seeds"].values()], float)
     pa = np.asarray(passive["seeds"][0]["accel"], float)
-    draws = rng.integers(0, p.shape[0], (BOOTSTRAP, p.shape[0]))
-    w = np.stack([np.bincount(d, minlength=p.shape[0]) for d in draws]) / p.shape[0]
+    w = seed_weights(p.shape[0], rng)
     roads = rng.integers(0, p.shape[1], (BOOTSTRAP, p.shape[1]))
     power = np.take_along_axis(w @ p, roads, axis=1).mean(1)
     ride = np.take_along_axis(w @ a, roads, axis=1).mean(1) / pa[roads].mean(1)

@@ -105,6 +105,13 @@ def pick(sel: dict, family: str, level: float) -> str | None:
     return max(ok, key=lambda n: sel[n]["mean_power_w"]) if ok else None
 
 
+def seed_weights(n_seeds: int, rng) -> np.ndarray:
+    """The first level of the two-level bootstrap: (BOOTSTRAP, n_seeds) weights, each row one draw of the
+    training seeds with replacement (``weights @ per_seed_values`` is that draw's seed mean, road by road)."""
+    draws = rng.integers(0, n_seeds, (BOOTSTRAP, n_seeds))
+    return np.stack([np.bincount(d, minlength=n_seeds) for d in draws]) / n_seeds
+
+
 def paired_interval(a_unit: dict, b_unit: dict, rng) -> tuple[float, float, float]:
     """Mean paired power difference a - b [W] (seed means, road by road) and its 95 % interval: a two-level
     bootstrap over a's (and b's) training seeds and the roads."""
@@ -112,13 +119,7 @@ def paired_interval(a_unit: dict, b_unit: dict, rng) -> tuple[float, float, floa
     b = np.array([v["power"] for v in b_unit["seeds"].values()], float)
     diff = a.mean(0) - b.mean(0)
     n = diff.size
-
-    def resampled_mean(x):  # each bootstrap draw's mean over resampled seeds: (BOOTSTRAP, roads)
-        draws = rng.integers(0, x.shape[0], (BOOTSTRAP, x.shape[0]))
-        weights = np.stack([np.bincount(d, minlength=x.shape[0]) for d in draws]) / x.shape[0]
-        return weights @ x
-
-    d = resampled_mean(a) - resampled_mean(b)
+    d = seed_weights(a.shape[0], rng) @ a - seed_weights(b.shape[0], rng) @ b  # (BOOTSTRAP, roads)
     stats = np.take_along_axis(d, rng.integers(0, n, (BOOTSTRAP, n)), axis=1).mean(1)  # ... and resampled roads
     lo, hi = np.percentile(stats, [2.5, 97.5])
     return float(diff.mean()), float(lo), float(hi)
@@ -595,15 +596,7 @@ def every_unit_section(path: Path) -> list[str]:
              "|---|---|---|---|---|---|---|"]
     for cls, rows in d["comparison"].items():
         for row in rows:
-            cells = []
-            for key in ("fixed", "fixed finer", "heuristic", "RL with these"):
-                c = row[key]
-                txt = "-" if c is None else f"{c['power_w']:.2f} ({c['ride']:.2f})"
-                for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
-                    if c is not None and tag in c:
-                        v = c[tag]
-                        txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
-                cells.append(txt)
+            cells = [_pick_cell(row[key]) for key in ("fixed", "fixed finer", "heuristic", "RL with these")]
             best = row["RL with these"]
             cells.append("-" if best is None else best["unit"])
             lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
@@ -680,20 +673,23 @@ def _per_class_rows(comparison: dict, fams, heur: bool) -> list[str]:
     lines = []
     for cls, rows in comparison.items():
         for row in rows:
-            cells = []
-            for key in ("fixed", "fixed finer", *(("heuristic",) if heur else ()), "study RL", *fams, "RL with these"):
-                c = row[key]
-                if c is None:
-                    cells.append("-")
-                    continue
-                txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
-                for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
-                    if tag in c:
-                        v = c[tag]
-                        txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
-                cells.append(txt)
+            cells = [_pick_cell(row[key]) for key in
+                     ("fixed", "fixed finer", *(("heuristic",) if heur else ()), "study RL", *fams, "RL with these")]
             lines.append(f"| {cls} | {row['level']:g} | " + " | ".join(cells) + " |")
     return lines
+
+
+def _pick_cell(c: dict | None) -> str:
+    """A per-class table's cell: a pick's held-out power [W] (ride), then its paired differences against the
+    fixed pick, the finer grid's pick and (H) the heuristic pick; ``-`` for no pick."""
+    if c is None:
+        return "-"
+    txt = f"{c['power_w']:.2f} ({c['ride']:.2f})"
+    for tag, mark in (("vs_fixed", ""), ("vs_finer", ""), ("vs_heuristic", "H ")):
+        if tag in c:
+            v = c[tag]
+            txt += f"; {mark}{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
+    return txt
 
 
 def _own_ride_table(own: dict) -> list[str]:
