@@ -118,8 +118,13 @@ DUALS = ("training", "evaluation")
 # (agents.lagrangian.RideConstraint's reference_accel) instead of each road's own normaliser. Tried because, held
 # to "passive" with the multiplier started at 10, mixed-road policies rode rougher as training went on (0.99 to
 # 1.06 over the passive runs), as if smoothing the roads the env's normaliser weighs most; pooled, they did so
-# too (docs/front/per_class_pooled.json), so that weighting is not what drives it
-RIDES = ("env", "passive", "pooled")
+# too (docs/front/per_class_pooled.json), so that weighting is not what drives it. "segment": the checkpoints as
+# "passive", and each training step's ride over the env's passive normaliser of its own segment's class
+# (segment_normalisers) instead of the road's one pair: a mixed road's episode ride then no longer depends on
+# which classes its segments drew, the spread that benchmarks/ride_noise.py measures (the rule's episode ride^2:
+# coefficient of variation 0.198 on mixed roads, 0.031 on class D, 32 roads each), where the units trained on
+# class D get softer and those trained on mixed roads do not
+RIDES = ("env", "passive", "pooled", "segment")
 
 
 def residual_base(limit: float) -> dict:
@@ -276,7 +281,8 @@ class Trial:
                 + (f"_logstd{self.log_std_init:g}" if self.log_std_init is not None else "")
                 + ("_evaldual" if self.dual == "evaluation" else "")
                 + ("_passiveride" if self.ride == "passive" else "")
-                + ("_pooledride" if self.ride == "pooled" else ""))
+                + ("_pooledride" if self.ride == "pooled" else "")
+                + ("_segmentride" if self.ride == "segment" else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -316,7 +322,8 @@ class ConstraintHooks(TrainingHooks):
         self.multiplier = Multiplier(limit, initial=initial, rate=rate, window=window)
         # [m/s^2] the passive damper's mean RMS on the checkpoint roads (Trial.ride "passive"; trial_hooks sets it)
         self.passive_accel: float | None = None
-        self.reference_accel: float | None = None  # [m/s^2] the training steps' ride reference (Trial.ride "pooled")
+        # [m/s^2] the training steps' ride reference: one (Trial.ride "pooled") or one a road class ("segment")
+        self.reference_accel: float | dict | None = None
 
     def ride_of(self, evaluation) -> float:
         """The ride an evaluation is held to: the env's, or over the passive damper's runs (``passive_accel``),
@@ -458,11 +465,31 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
     if trial.per_class:
         return ClassConstraintHooks(trial.algo, trial.limit, w_env, lam0)
     hooks = ConstraintHooks(trial.algo, trial.limit, w_env, lam0, dual=trial.dual)
-    if trial.ride in ("passive", "pooled"):
+    if trial.ride in ("passive", "pooled", "segment"):
         hooks.passive_accel = passive_accel_on(checkpoint_roads(trial), trial.train_env_kwargs)
     if trial.ride == "pooled":
         hooks.reference_accel = hooks.passive_accel
+    if trial.ride == "segment":
+        hooks.reference_accel = segment_normalisers(trial.env_kwargs)
     return hooks
+
+
+def segment_normalisers(kwargs: dict, classes: str = "ABCD") -> dict:
+    """{class: the env's passive normaliser [m/s^2] of a road of that class} at the env's speed: analytic (from
+    the class's roughness, the same for every road of it), what the env divides a single-class road's
+    acceleration by (Trial.ride "segment")."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    out = {}
+    for c in classes:
+        env = gym.make(ENV_ID, **{**kwargs, "road_classes": c})
+        env.reset(seed=0)
+        info = env.step(np.zeros(env.action_space.shape, dtype=np.float32))[-1]
+        out[c] = float(info["passive_accel_rms_mps2"])
+        env.close()
+    return out
 
 
 def checkpoint_roads(trial: Trial) -> list[tuple[str, int]]:
@@ -489,8 +516,16 @@ def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
 
 
 def trial_done(trial: Trial, runs: Path) -> bool:
+    """Whether the trial's run folder holds a complete run. A complete run of another length is an error, not a
+    done trial: the folder's name does not carry the steps, and it would be scored as this trial."""
     path = trial.run_dir(runs) / ENV_ID / "run.yml"
-    return path.is_file() and "wall_time_s" in (yaml.safe_load(path.read_text()) or {})
+    cfg = (yaml.safe_load(path.read_text()) or {}) if path.is_file() else {}
+    if "wall_time_s" not in cfg:
+        return False
+    if trial.timesteps is not None and cfg.get("timesteps") not in (None, trial.timesteps):
+        raise ValueError(f"{trial.run_dir(runs)} holds a run of {cfg['timesteps']:,} steps, not this trial's "
+                         f"{trial.timesteps:,}: give another --runs folder or move that one")
+    return True
 
 
 def trial_result(trial: Trial, runs: Path) -> dict:
@@ -767,7 +802,10 @@ def main(argv=None) -> int:
         # the command that trained and evaluated (a study run before it was saved: the study's defaults)
         command = f"{saved.get('command', 'python -m agents.front')}; report: {command.strip()}"
     else:
-        results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
+        try:
+            results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
+        except ValueError as exc:  # a run folder of another length
+            ap.error(str(exc))
         t_train = time.perf_counter() - t0
         records, sets = evaluate(trials, runs, classes, args.episodes, select, args.cpus, not args.no_progress,
                                  {} if args.re_evaluate else reusable(runs))

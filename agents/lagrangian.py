@@ -159,14 +159,32 @@ class RideConstraint(VecEnvWrapper):
     ``(a_rms / a_passive)^2``, one reference for every road. The env's normaliser differs by road (on a mixed road
     an analytic pair from its segments' mean roughness), so its ride weighs a smooth road's steps above a rough
     one's; over one reference the episodes' mean is the mean square acceleration over the passive damper's, the
-    ride of a set of roads as the front study scores it, which the rough roads dominate."""
+    ride of a set of roads as the front study scores it, which the rough roads dominate.
 
-    def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float, reference_accel: float | None = None):
+    ``reference_accel`` a ``{road class: m/s^2}`` mapping: each step over its own class's reference (its info's
+    ``road_class``; on a mixed road the segment's), so that a mixed road's episode ride no longer depends on which
+    classes its segments drew (benchmarks/ride_noise.py: on mixed roads the episode ride^2 of the rule spreads
+    with a coefficient of variation of 0.20 over the road's one normaliser, 0.03 on class D roads)."""
+
+    def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float,
+                 reference_accel: float | dict | None = None):
         super().__init__(venv)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
-        if reference_accel is not None and not (math.isfinite(reference_accel) and reference_accel > 0.0):
-            raise ValueError(f"reference_accel = {reference_accel!r} m/s^2 must be finite and above 0")
-        self.reference_accel = reference_accel
+        refs = reference_accel.items() if isinstance(reference_accel, dict) else [(None, reference_accel)]
+        for cls, ref in refs:
+            if reference_accel is not None and not (isinstance(ref, (int, float)) and math.isfinite(ref) and ref > 0.0):
+                name = "reference_accel" if cls is None else f"reference_accel[{cls!r}]"
+                raise ValueError(f"{name} = {ref!r} m/s^2 must be finite and above 0")
+        self.reference_accel = dict(reference_accel) if isinstance(reference_accel, dict) else reference_accel
+
+    def _reference(self, info) -> float:
+        if not isinstance(self.reference_accel, dict):
+            return self.reference_accel
+        try:
+            return self.reference_accel[info["road_class"]]
+        except KeyError:
+            raise ValueError(f"a step's road_class {info.get('road_class')!r} has no reference_accel (it has "
+                             f"{', '.join(map(str, self.reference_accel))})") from None
 
     def reset(self):
         return self.venv.reset()
@@ -175,7 +193,7 @@ class RideConstraint(VecEnvWrapper):
         obs, rewards, dones, infos = self.venv.step_wait()
         env_ride2 = ride2_of(infos)
         ride2 = env_ride2 if self.reference_accel is None else np.array(
-            [(i["body_accel_rms_mps2"] / self.reference_accel) ** 2 for i in infos])
+            [(i["body_accel_rms_mps2"] / self._reference(i)) ** 2 for i in infos])
         lam, codes = _lambdas(self.multiplier, infos)
         # the env's reward holds -w_env env_ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
         rewards = ((rewards + self.w_env * env_ride2 - lam * ride2) / (1.0 + lam)).astype(np.float32)

@@ -5,7 +5,7 @@ over the fixed pick of a class?
     python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
                                          [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
                                          [--cpus 2] [--runs runs/front_per_class]
-                                         [--dual training|evaluation] [--ride env|passive|pooled]
+                                         [--dual training|evaluation] [--ride env|passive|pooled|segment]
                                          [--json docs/front/per_class.json]
     python benchmarks/front_per_class.py --combine docs/front/per_class*.json   # docs/front/every_unit.json
 
@@ -35,7 +35,10 @@ on Ray Tune (the ``[ray]`` extra):
   runs on those roads, as the study measures ride, instead of the env normaliser's (``agents.front.Trial.ride``;
   it matters on mixed roads, where the normaliser is an analytic pair from the segments' mean roughness);
   ``--ride pooled``: that, and the training steps' constrained ride over the same passive mean, one reference for
-  every road (``agents.lagrangian.RideConstraint``'s ``reference_accel``).
+  every road (``agents.lagrangian.RideConstraint``'s ``reference_accel``); ``--ride segment``: the checkpoints as
+  ``passive``, and each training step's ride over the env's normaliser of its own segment's class
+  (``agents.front.segment_normalisers``), so a mixed road's episode ride no longer depends on the classes its
+  segments drew (``benchmarks/ride_noise.py``).
 
 ``--combine`` trains and plays nothing: it pools the units of earlier runs' JSONs with the study's records into
 one learned front (``combine``) and writes the acceptance items over all of them, the 10 % target on class C
@@ -117,10 +120,21 @@ def unit_of(trial: Trial) -> str:
     lam = "" if trial.multiplier_start is None else f" from lambda {trial.multiplier_start:g}"
     std = "" if trial.log_std_init is None else f" log std {trial.log_std_init:g}"
     dual = " dual on evaluations" if trial.dual == "evaluation" else ""
-    ride = {"env": "", "passive": " over the passive runs", "pooled": " over the passive runs, pooled in training"}[
-        trial.ride]
+    ride = {"env": "", "passive": " over the passive runs", "pooled": " over the passive runs, pooled in training",
+            "segment": " over the passive runs, per segment in training"}[trial.ride]
     return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}"
-            f"{exponent_tag(trial.opening_exponent)}")
+            f"{exponent_tag(trial.opening_exponent)}{steps_tag(trial)}")
+
+
+def steps_tag(trial: Trial) -> str:
+    """A unit name's mark of a training length other than the study's (none for the study's own)."""
+    return _steps_tag(trial.algo, trial.timesteps)
+
+
+def _steps_tag(algo: str, steps: int | None) -> str:
+    if steps is None or steps == STUDY_TIMESTEPS[algo]:
+        return ""
+    return f" {steps / 1e6:g} M steps" if steps >= 100_000 else f" {steps:,} steps"
 
 
 def exponent_tag(exponent: float) -> str:
@@ -128,12 +142,15 @@ def exponent_tag(exponent: float) -> str:
     return "" if exponent == FRONT_ENV_KWARGS["opening_exponent"] else f" bypass exponent {exponent:g}"
 
 
-def _named(r: dict) -> dict:
+def _named(r: dict, steps: str = "") -> dict:
     """A record of a per-class JSON with its unit named as ``unit_of`` names it now: JSONs written before the
-    bypass curve was in the name (per_class_linear.json) give a linear-curve unit the cubic one's name."""
+    bypass curve was in the name (per_class_linear.json) give a linear-curve unit the cubic one's name, and those
+    written before the training length was (per_class_d_long.json: 3 M steps) the study's length's name.
+    ``steps``: the JSON's ``_steps_tag``."""
     if r.get("training_seed") is None:
         return r
     tag = exponent_tag(float(r.get("env_kwargs", {}).get("opening_exponent", FRONT_ENV_KWARGS["opening_exponent"])))
+    tag += steps
     if not tag or r["unit"].endswith(tag):
         return r
     unit = r["unit"] + tag
@@ -282,7 +299,8 @@ def pooled_records(paths) -> tuple[list[dict], list[dict]]:
             raise ValueError(f"{path} is not a JSON of benchmarks/front_per_class.py (no records or families)")
         runs.append({"json": _shown(path), "command": d["command"], "families": d["families"],
                      "points": d["points"]})
-        for r in map(_named, d["records"]):
+        steps = _steps_tag(d.get("algo", "ppo"), d.get("timesteps"))
+        for r in (_named(r, steps) for r in d["records"]):
             key = (r["set"], r["road_class"], r["controller"])
             if key in seen:
                 first, src = seen[key]
@@ -426,8 +444,9 @@ def main(argv=None) -> int:
     ap.add_argument("--ride", default="env", choices=RIDES,
                     help="the ride a class-specialised trial's checkpoints are held to and scored by: the env's "
                          "normaliser (default) or the passive damper's own runs on the checkpoint roads, as the "
-                         "study scores ride; pooled: that, and the training steps' ride over the same passive mean "
-                         "(agents.front.RIDES)")
+                         "study scores ride; pooled: that, and the training steps' ride over the same passive mean; "
+                         "segment: the passive runs, and each training step's ride over its segment class's "
+                         "normaliser (agents.front.RIDES)")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
     ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
@@ -503,7 +522,10 @@ def main(argv=None) -> int:
                          f"(--episodes must be the study's)")
     runs = Path(args.runs)
     t0 = time.perf_counter()
-    results = run_trials(trials, runs, args.cpus, None, not args.no_progress)
+    try:
+        results = run_trials(trials, runs, args.cpus, None, not args.no_progress)
+    except ValueError as exc:  # a run folder of another length
+        ap.error(str(exc))
     t_train = time.perf_counter() - t0
     new = []
     for set_name, roads in sets.items():

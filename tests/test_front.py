@@ -456,3 +456,59 @@ def test_the_constraint_can_hold_every_road_to_one_reference_acceleration():
     assert t.folder.endswith("_evaldual_pooledride")
     hooks = trial_hooks(t, 1.0)
     assert hooks.reference_accel == hooks.passive_accel and 0.05 < hooks.passive_accel < 5.0
+
+
+def test_the_constraint_can_hold_each_step_to_its_segments_class():
+    """reference_accel as a {class: m/s^2} mapping: each step's ride over its own segment class's normaliser
+    (the env's, segment_normalisers), so on a mixed road the steps of different segments have different
+    references; a class without one is refused by name. Trial.ride "segment" gives the env's normalisers."""
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.front import FRONT_ENV_KWARGS, Trial, segment_normalisers, trial_hooks
+    from agents.lagrangian import Multiplier, RideConstraint
+
+    refs = segment_normalisers(FRONT_ENV_KWARGS)
+    assert list(refs) == list("ABCD")
+    for lo, hi in zip("ABC", "BCD"):  # ISO 8608: each class twice the amplitude of the one below
+        assert refs[hi] == pytest.approx(2.0 * refs[lo], rel=1e-9)
+    env = gym.make("RHESSemiActive-v0", road_classes="C", **FRONT_ENV_KWARGS)
+    env.reset(seed=5)
+    assert env.step(np.zeros(2, dtype=np.float32))[-1]["passive_accel_rms_mps2"] == pytest.approx(refs["C"])
+    m = Multiplier(1.0, initial=2.0)
+    venv = RideConstraint(DummyVecEnv([lambda: gym.make("RHESSemiActive-v0", road_classes="mixed",
+                                                        **FRONT_ENV_KWARGS)]), m, 1.0, reference_accel=refs)
+    venv.seed(3)
+    venv.reset()
+    seen = set()
+    for _ in range(400):  # 40 m: at least two 25 m segments
+        _, _, _, infos = venv.step(np.zeros((1, 2), dtype=np.float32))
+        i = infos[0]
+        assert i["ride2"] == pytest.approx((i["body_accel_rms_mps2"] / refs[i["road_class"]]) ** 2)
+        seen.add(i["road_class"])
+    assert len(seen) >= 2, seen
+    with pytest.raises(ValueError, match=r"reference_accel\['B'\] = 0.0 m/s\^2 must be finite and above 0"):
+        RideConstraint(venv.venv, m, 1.0, reference_accel={**refs, "B": 0.0})
+    short = RideConstraint(venv.venv, m, 1.0, reference_accel={"Z": 1.0})
+    with pytest.raises(ValueError, match=r"road_class '[ABCD]' has no reference_accel \(it has Z\)"):
+        short.step(np.zeros((1, 2), dtype=np.float32))
+    t = Trial("ppo", 0.96, 0, 1000, residual=True, train_class="mixed", dual="evaluation", ride="segment")
+    assert t.folder.endswith("_evaldual_segmentride")
+    hooks = trial_hooks(t, 1.0)
+    assert hooks.reference_accel == refs and 0.05 < hooks.passive_accel < 5.0  # checkpoints over the passive runs
+
+
+def test_a_run_folder_of_another_length_is_refused_not_taken_as_done(tmp_path):
+    from agents.front import ENV_ID, Trial, trial_done
+
+    t = Trial("ppo", 0.96, 0, 3_000_000, residual=True, train_class="D", multiplier_start=10.0)
+    cfg = t.run_dir(tmp_path) / ENV_ID / "run.yml"
+    assert not trial_done(t, tmp_path)  # no folder
+    cfg.parent.mkdir(parents=True)
+    cfg.write_text(yaml.safe_dump({"timesteps": 3_000_000}))
+    assert not trial_done(t, tmp_path)  # begun, not complete
+    cfg.write_text(yaml.safe_dump({"timesteps": 3_000_000, "wall_time_s": 1.0}))
+    assert trial_done(t, tmp_path)
+    cfg.write_text(yaml.safe_dump({"timesteps": 1_000_000, "wall_time_s": 1.0}))  # the same point, 1 M steps
+    with pytest.raises(ValueError, match=r"holds a run of 1,000,000 steps, not this trial's 3,000,000"):
+        trial_done(t, tmp_path)

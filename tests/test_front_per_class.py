@@ -119,7 +119,7 @@ def test_a_residual_ppo_trial_can_start_with_less_action_noise():
     from agents.front import Trial
     from agents.training import load_hyperparams
 
-    t = Trial("ppo", 1.0, 1, 1000, residual=True, train_class="C", log_std_init=-3.0)
+    t = Trial("ppo", 1.0, 1, None, residual=True, train_class="C", log_std_init=-3.0)
     policy = load_hyperparams("ppo", "RHESSemiActive-v0")["policy_kwargs"]
     assert t.hyperparams["policy_kwargs"] == {**policy, "log_std_init": -3.0} and policy["log_std_init"] == -1.0
     assert t.run_dir(Path("r")) == Path("r/ppo/residual_ride_1.00_on_C_logstd-3_s1")  # its own run folder
@@ -134,7 +134,7 @@ def test_a_residual_ppo_trial_can_start_with_less_action_noise():
 def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
     from agents.front import Trial
 
-    t = Trial("ppo", 1.1, 2, 1000, residual=True, train_class="D")
+    t = Trial("ppo", 1.1, 2, None, residual=True, train_class="D")
     assert t.train_env_kwargs["road_classes"] == "D" and "road_classes" not in t.env_kwargs  # evaluated on every class
     assert t.hyperparams["eval_classes"] == ["D"] and t.hyperparams["eval_freq"] == 20_000  # early checkpoints
     base = t.hyperparams["env_wrapper"][0]["agents.residual.ResidualRule"]
@@ -145,12 +145,19 @@ def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
     # started at another multiplier: its own folder and unit, and the multiplier starts there
     from agents.front import DUAL, trial_hooks
 
-    t1 = Trial("ppo", 1.08, 2, 1000, residual=True, train_class="D", multiplier_start=1.0)
+    t1 = Trial("ppo", 1.08, 2, None, residual=True, train_class="D", multiplier_start=1.0)
     assert t1.folder == "residual_ride_1.08_on_D_lam1" and fpc.unit_of(t1).endswith("ride<=1.08 from lambda 1")
-    t2 = Trial("ppo", 0.98, 0, 1000, opening_exponent=1.0, residual=True, train_class="mixed", dual="evaluation",
+    t2 = Trial("ppo", 0.98, 0, 1_000_000, opening_exponent=1.0, residual=True, train_class="mixed", dual="evaluation",
                ride="passive")
     assert fpc.unit_of(t2) == (f"{FAM} on mixed ride<=0.98 over the passive runs dual on evaluations bypass "
                                "exponent 1")
+    t4 = Trial("ppo", 0.96, 0, None, residual=True, train_class="mixed", dual="evaluation", ride="segment")
+    assert fpc.unit_of(t4) == (f"{FAM} on mixed ride<=0.96 over the passive runs, per segment in training dual "
+                               "on evaluations")
+    # trained for another length than the study's 1 M steps: the unit says so (its records pool with others)
+    t3 = Trial("ppo", 0.96, 0, 3_000_000, residual=True, train_class="D", multiplier_start=10.0)
+    assert fpc.unit_of(t3) == f"{FAM} on D ride<=0.96 from lambda 10 3 M steps"
+    assert fpc.unit_of(Trial("ppo", 1.1, 0, 2000, residual=True, train_class="D")).endswith("ride<=1.10 2,000 steps")
     m = trial_hooks(t1, 1.0).multiplier
     assert (m.value, m.limit) == (1.0, 1.08) and trial_hooks(t, 1.0).multiplier.value == DUAL["initial"]
     with pytest.raises(ValueError, match=r"multiplier_start = 0.0 is outside its valid range \[0.001, 1000\]"):
@@ -186,9 +193,9 @@ def test_the_script_refuses_bad_input_before_training(tmp_path):
     assert not (tmp_path / "runs").exists()  # nothing trained, nothing written
 
 
-def _run_json(path, records, families=(FAM,), points=("C:0.99",)):
+def _run_json(path, records, families=(FAM,), points=("C:0.99",), **top):
     path.write_text(json.dumps({"command": f"python benchmarks/front_per_class.py --json {path.name}",
-                                "families": list(families), "points": list(points), "records": records}))
+                                "families": list(families), "points": list(points), "records": records, **top}))
     return path
 
 
@@ -226,6 +233,12 @@ def test_every_runs_units_are_pooled_with_the_studys_into_one_front(tmp_path):
     clash = _run_json(tmp_path / "c.json", _soft_unit(unit, 1, [5.7] * 3))
     with pytest.raises(ValueError, match=f"{unit} s1 on the selection roads of class C: .*c.json and .*b.json"):
         fpc.combine([a, b, clash], _records(), ["C"])
+    # a run of another length than the study's, written before the length was in the name: named apart now
+    long = _run_json(tmp_path / "long.json", _soft_unit(f"{FAM} on C ride<=0.98", 0, [3.0] * 3), algo="ppo",
+                     timesteps=3_000_000)
+    recs, _ = fpc.pooled_records([long, a])
+    assert {r["unit"] for r in recs if r["family"] == FAM} == {f"{FAM} on C ride<=0.98 3 M steps", unit}
+    assert {r["controller"] for r in recs if "3 M" in r["unit"]} == {f"{FAM} on C ride<=0.98 3 M steps s0"}
     (tmp_path / "bad.json").write_text("{}")
     with pytest.raises(ValueError, match="not a JSON of benchmarks/front_per_class.py"):
         fpc.pooled_records([tmp_path / "bad.json"])
