@@ -54,3 +54,29 @@ def test_learning_curves_keep_the_committed_curves_they_have_no_run_for(tmp_path
     assert curves["sac"]["scratch"]["0"] == kept  # no run folder: the committed curve
     assert curves["sac"]["scratch"]["1"]["mean_reward"] == [-800.0] and not curves["sac"]["scratch"]["1"]["residual"]
     assert learning_curves.setups_of("ppo", ["new", "old", "scratch"]) == ["new", "old"]  # no PPO recipe from scratch
+
+
+def test_the_ride_noise_benchmark_measures_the_spread_it_reports(tmp_path, capsys):
+    """benchmarks/ride_noise.py on a tiny budget: its figures are the arrays' own statistics, and bad input is
+    refused by name."""
+    import json
+
+    import numpy as np
+    import ride_noise
+
+    base, other = np.array([1.0, 1.1, 0.9, 1.2]), np.array([1.05, 1.12, 0.97, 1.22])
+    f = ride_noise.dispersion(base, other)
+    d = other ** 2 - base ** 2
+    assert f["ride2_sd"] == pytest.approx(np.std(base ** 2, ddof=1)) and f["difference_mean"] == pytest.approx(d.mean())
+    assert f["episodes_paired"] == pytest.approx(4 * np.var(d, ddof=1) / d.mean() ** 2)
+    out = tmp_path / "noise.json"
+    assert ride_noise.main(["--classes", "C", "--roads", "3", "--cpus", "1", "--no-progress", "--json", str(out)]) == 0
+    c = json.loads(out.read_text())["classes"]["C"]
+    assert c["roads"] == 3 and 0.5 < c["ride"] < 2.0 and np.isfinite(c["episodes_unpaired"])
+    assert "| C |" in capsys.readouterr().out
+    for argv, msg in ((["--roads", "2"], "--roads 2 is outside its valid range"),
+                      (["--classes", "Q"], "--classes: 'Q' is not one of"),
+                      (["--neighbour-hard", "0.25"], "--neighbour-hard 0.25 is outside its valid range")):
+        with pytest.raises(SystemExit):
+            ride_noise.main(argv)
+        assert msg in capsys.readouterr().err
