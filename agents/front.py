@@ -120,10 +120,12 @@ DUALS = ("training", "evaluation")
 # 1.06 over the passive runs), as if smoothing the roads the env's normaliser weighs most; pooled, they did so
 # too (docs/front/per_class_pooled.json), so that weighting is not what drives it. "segment": the checkpoints as
 # "passive", and each training step's ride over the env's passive normaliser of its own segment's class
-# (segment_normalisers) instead of the road's one pair: a mixed road's episode ride then no longer depends on
-# which classes its segments drew, the spread that benchmarks/ride_noise.py measures (the rule's episode ride^2:
-# coefficient of variation 0.198 on mixed roads, 0.031 on class D, 32 roads each), where the units trained on
-# class D get softer and those trained on mixed roads do not
+# (segment_normalisers) instead of the road's one pair. Tried because a mixed road's episode ride spreads far
+# more than a class D road's (benchmarks/ride_noise.py, docs/front/ride_noise.json: the rule's episode ride^2 has
+# a coefficient of variation of 0.198 on mixed roads, 0.031 on class D, 32 roads each), and the units trained
+# on D get softer while those trained on mixed roads do not. It spreads more, not less (0.458: a smooth
+# segment's steps carry the body's response to the rough one before it, far above their own class's passive
+# level), and its units rode rougher as they trained like the others (docs/front/per_class_segment.json)
 RIDES = ("env", "passive", "pooled", "segment")
 
 
@@ -477,7 +479,7 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
 def segment_normalisers(kwargs: dict, classes: str = "ABCD") -> dict:
     """{class: the env's passive normaliser [m/s^2] of a road of that class} at the env's speed: analytic (from
     the class's roughness, the same for every road of it), what the env divides a single-class road's
-    acceleration by (Trial.ride "segment")."""
+    acceleration by (Trial.ride "segment", which divides each step of a mixed road by its segment class's)."""
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401

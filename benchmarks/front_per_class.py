@@ -37,8 +37,7 @@ on Ray Tune (the ``[ray]`` extra):
   ``--ride pooled``: that, and the training steps' constrained ride over the same passive mean, one reference for
   every road (``agents.lagrangian.RideConstraint``'s ``reference_accel``); ``--ride segment``: the checkpoints as
   ``passive``, and each training step's ride over the env's normaliser of its own segment's class
-  (``agents.front.segment_normalisers``), so a mixed road's episode ride no longer depends on the classes its
-  segments drew (``benchmarks/ride_noise.py``).
+  (``agents.front.segment_normalisers``; ``benchmarks/ride_noise.py`` measures how it spreads).
 
 ``--combine`` trains and plays nothing: it pools the units of earlier runs' JSONs with the study's records into
 one learned front (``combine``) and writes the acceptance items over all of them, the 10 % target on class C

@@ -2,7 +2,9 @@
 comfort term: RMS body acceleration over the env's passive normaliser, ``EpisodeRecord.ride_vs_passive``) of
 the skyhook rule the residual policies start from, and of a neighbour rule, on the same random roads: the
 spread of the episode's ride^2 across roads, the paired difference, and how many episodes resolve that
-difference at two standard errors, on independent roads and on the same roads.
+difference at two standard errors, on independent roads and on the same roads. On mixed roads also with every
+step over its own segment class's normaliser (``mixed per segment``: the training ride of
+``benchmarks/front_per_class.py --ride segment``).
 
     python benchmarks/ride_noise.py [--classes C,D,mixed] [--roads 32] [--neighbour-hard 0.1] [--cpus 2]
                                     [--json docs/front/ride_noise.json]
@@ -10,8 +12,10 @@ difference at two standard errors, on independent roads and on the same roads.
 Why it is asked (docs/FRONT.md, *The front per road class*): the class-specialised units trained on mixed roads
 ride rougher as they train, while those trained on class D get softer. A mixed road is 25 m segments of random
 classes A-D (``RHESEnv.mixed_segment``) under one passive normaliser from their mean roughness, so its episode
-ride varies with the draw of segments far more than a class D road's does: a policy gradient that must tell
-two nearby policies apart from their episodes has that much less to go on.
+ride varies with the draw of segments far more than a class D road's does, which leaves a policy gradient
+that must tell two nearby policies apart less to go on. That this is why those units drift is a hypothesis
+the figures allow, not one they prove: held to each segment's own normaliser (``--ride segment``), the ride
+spreads more still, and those units drifted as before.
 """
 
 from __future__ import annotations
@@ -53,7 +57,33 @@ def dispersion(base: np.ndarray, other: np.ndarray) -> dict:
             "episodes_paired": 4.0 * sd_d ** 2 / mean_d ** 2 if mean_d else float("inf")}
 
 
+def segment_rides(spec: ControllerSpec, roads: int) -> np.ndarray:
+    """Each mixed road's episode ride with every step over its own segment class's normaliser
+    (``agents.front.segment_normalisers``, the training ride of ``--ride segment``), not over the road's one
+    pair: one env, step by step, as the constraint sees the steps."""
+    import gymnasium as gym
+
+    from agents.front import segment_normalisers
+    from agents.harness import build
+
+    refs = segment_normalisers(FRONT_ENV_KWARGS)
+    env = gym.make(ENV_ID, road_classes="mixed", **FRONT_ENV_KWARGS)
+    ctrl = build(spec, env.unwrapped)
+    out = []
+    for k in range(roads):
+        obs, _ = env.reset(seed=SEED + k)
+        ride2, done = [], False
+        while not done:
+            obs, _, term, trunc, info = env.step(ctrl.predict(obs)[0])
+            ride2.append((info["body_accel_rms_mps2"] / refs[info["road_class"]]) ** 2)
+            done = term or trunc
+        out.append(np.sqrt(np.mean(ride2)))
+    env.close()
+    return np.array(out)
+
+
 def measure(classes, roads: int, neighbour_hard: float, cpus: int, progress: bool = True) -> dict:
+    """``dispersion`` per class, and on mixed roads also over the segments' normalisers (``mixed per segment``)."""
     specs = rules(neighbour_hard)
     kw = env_kwargs(**FRONT_ENV_KWARGS)
     eps = [Episode(ENV_ID, spec, c, 10.0, SEED + k, kw) for spec in specs.values() for c in classes
@@ -64,6 +94,8 @@ def measure(classes, roads: int, neighbour_hard: float, cpus: int, progress: boo
         ride = {name: np.array([r.ride_vs_passive for r in recs if r.road_class == c and r.controller == spec.name])
                 for name, spec in specs.items()}
         out[c] = dispersion(ride["rule"], ride["neighbour"])
+    if "mixed" in classes:
+        out["mixed per segment"] = dispersion(*(segment_rides(specs[n], roads) for n in ("rule", "neighbour")))
     return out
 
 

@@ -74,6 +74,15 @@ def test_the_ride_noise_benchmark_measures_the_spread_it_reports(tmp_path, capsy
     c = json.loads(out.read_text())["classes"]["C"]
     assert c["roads"] == 3 and 0.5 < c["ride"] < 2.0 and np.isfinite(c["episodes_unpaired"])
     assert "| C |" in capsys.readouterr().out
+    from agents.reports.front import ride_noise_section
+
+    section = ride_noise_section(out)  # docs/FRONT.md's section from it; none without the JSON
+    assert section[1] == "## How noisy the ride a policy trains on is"
+    assert any(r.startswith("| C | 3 |") for r in section)
+    assert ride_noise_section(tmp_path / "none.json") == []
+    mixed = ride_noise.measure(["mixed"], 3, 0.1, 1, False)  # on mixed roads also over the segments' normalisers
+    assert mixed["mixed per segment"]["roads"] == 3 and 0.5 < mixed["mixed per segment"]["ride"] < 2.0
+    assert mixed["mixed per segment"]["ride2_mean"] != pytest.approx(mixed["mixed"]["ride2_mean"])
     for argv, msg in ((["--roads", "2"], "--roads 2 is outside its valid range"),
                       (["--classes", "Q"], "--classes: 'Q' is not one of"),
                       (["--neighbour-hard", "0.25"], "--neighbour-hard 0.25 is outside its valid range")):

@@ -755,14 +755,45 @@ def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta:
 
 # The headings of the sections appended from the benchmarks' JSONs, in the order they come
 EXTRA_HEADINGS = ("## Acceptance with every unit", "## A clairvoyant reference: a search that knows the road",
-                  "## The front per road class")
+                  "## The front per road class", "## How noisy the ride a policy trains on is")
 
 
 def extra_sections(out: Path) -> list[str]:
-    """The report's sections from ``benchmarks/preview_search.py``'s and ``benchmarks/front_per_class.py``'s
-    JSONs in ``out``."""
+    """The report's sections from ``benchmarks/preview_search.py``'s, ``benchmarks/front_per_class.py``'s and
+    ``benchmarks/ride_noise.py``'s JSONs in ``out``."""
     return (every_unit_section(out / "every_unit.json") + preview_section(sorted(out.glob("preview_search*.json")))
-            + per_class_section(sorted(out.glob("per_class*.json"))))
+            + per_class_section(sorted(out.glob("per_class*.json"))) + ride_noise_section(out / "ride_noise.json"))
+
+
+def ride_noise_section(path: Path) -> list[str]:
+    """The section on ``benchmarks/ride_noise.py`` (nothing without its JSON): per class, how far the episode
+    ride the training reward weighs spreads over roads, and how many episodes tell two nearby rules apart."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    d = json.loads(path.read_text())
+    lines = ["", EXTRA_HEADINGS[3], "",
+             f"`{d['command']}`: the skyhook rule the residual policies start from (bypass 25 % open when hard) and "
+             f"a neighbour (hard {d['neighbour_hard']:g}) on the same random roads at 10 m/s (seeds {d['seed']}+k, "
+             "none of the study's), each episode's ride as the training reward weighs it: RMS body acceleration over "
+             "the env's passive normaliser (on a mixed road one pair from its segments' mean roughness; *per "
+             "segment*: each step over its own segment class's, `--ride segment`). Episodes to resolve the "
+             "neighbour's difference at two standard errors: 8 s^2 / d^2 on independent roads, 4 s_d^2 / d^2 on the "
+             "same roads.", "",
+             "| roads | episodes | ride | sd of ride^2 | cv | neighbour - rule (ride^2) | its sd | episodes, "
+             "independent roads | episodes, same roads |", "|---|---|---|---|---|---|---|---|---|"]
+    for c, f in d["classes"].items():
+        lines.append(f"| {c} | {f['roads']} | {f['ride']:.3f} | {f['ride2_sd']:.4f} | {f['ride2_cv']:.3f} | "
+                     f"{f['difference_mean']:+.4f} | {f['difference_sd']:.4f} | {f['episodes_unpaired']:.0f} | "
+                     f"{f['episodes_paired']:.1f} |")
+    lines += ["", "A PPO update of the study's recipe is 4,096 steps, about four episodes. Trained on class D roads, "
+              "the class-specialised units get softer (1.018-1.019 times passive on the held-out D roads, the rule "
+              "1.035); trained on mixed roads, where the ride spreads about six times as far, they ride rougher as "
+              "they train, held to any of the rides tried (`--ride passive`, `pooled`, `segment` in the section "
+              "above). That the spread is why is a hypothesis these figures allow, not one they prove: per segment "
+              "the ride spreads further still (a smooth segment's steps carry the body's response to the rough one "
+              "before it), and those units drifted as before."]
+    return lines
 
 
 def rewrite_extra_sections(out: Path, report: Path) -> Path:
