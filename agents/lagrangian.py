@@ -164,7 +164,7 @@ class RideConstraint(VecEnvWrapper):
     ``reference_accel`` a ``{road class: m/s^2}`` mapping: each step over its own class's reference (its info's
     ``road_class``; on a mixed road the segment's). Measured (benchmarks/ride_noise.py), it does not make a mixed
     road's episode ride steadier: the skyhook rule's episode ride^2 spreads with a coefficient of variation of
-    0.458 so against 0.198 over the road's one normaliser (0.031 on class D roads), since a smooth segment's
+    0.458 against 0.198 over the road's one normaliser (0.031 on class D roads), since a smooth segment's
     steps carry the body's response to the rough segment before it."""
 
     def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float,
