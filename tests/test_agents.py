@@ -145,7 +145,8 @@ def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
     records are the one-by-one records bitwise; the W_k replay on the engine agrees with simulate's to 1e-6
     (the same 1 ms step cuts; the times are summed differently: 3.8e-7 measured on an AMD EPYC, AVX2, under
     1e-7 on the host the test was written on); an SB3 policy's batched forward pass moves
-    its figures by a few 1e-6 at most; the records come back in the given order."""
+    its figures by under 1e-4 (a switching policy's trajectory follows its last bits); the records come back in
+    the given order."""
     from agents.controllers import ControllerSpec
     from agents.harness import Episode, batches, env_kwargs, run_batch, run_episode, run_episodes
 
@@ -157,13 +158,18 @@ def test_a_batch_of_roads_gives_the_one_by_one_records(trained):
         eps = [Episode("RHESSemiActive-v0", spec, c, 10.0, 7 + k, kw, wk=True) for c in ("C", "mixed") for k in (0, 1)]
         one = [run_episode(e).to_dict() for e in eps]
         batch = [r.to_dict() for r in run_batch(eps)]  # two classes in one batch: a partial reset
+        # a policy's batched forward pass moves its actions in the last bits; the session's SAC corrects the
+        # on/off skyhook rule, and a last-bit change at a switching instant moves the rest of the episode: on one
+        # of these roads (mixed, seed 8) mean power by 5.5e-5, reward by 4.5e-5 and W_k by 1.2e-6 relative
+        # (2026-12-20), the others by 1e-8 to 3e-6. A baseline's replays stay within 1e-6 (7e-11 here).
+        tol = 1e-4 if spec.family == "rl" else 1e-6
         for a, b in zip(one, batch):
             wk_a, wk_b = a.pop("wk_rms_body_accel_mps2"), b.pop("wk_rms_body_accel_mps2")
-            assert wk_b == pytest.approx(wk_a, rel=1e-6)
-            assert b.pop("replay_rms_body_accel_mps2") == pytest.approx(a.pop("replay_rms_body_accel_mps2"), rel=1e-6)
+            assert wk_b == pytest.approx(wk_a, rel=tol)
+            assert b.pop("replay_rms_body_accel_mps2") == pytest.approx(a.pop("replay_rms_body_accel_mps2"), rel=tol)
             if spec.family == "rl":
-                assert b["mean_power_w"] == pytest.approx(a["mean_power_w"], rel=1e-5)
-                assert b["reward"] == pytest.approx(a["reward"], rel=1e-5)
+                assert b["mean_power_w"] == pytest.approx(a["mean_power_w"], rel=tol)
+                assert b["reward"] == pytest.approx(a["reward"], rel=tol)
             else:
                 assert a == b
     traced = Episode("RHESSemiActive-v0", specs[0], "C", 10.0, 8, kw, trace=True)
