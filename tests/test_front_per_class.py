@@ -174,10 +174,7 @@ def test_each_unit_is_compared_with_the_fixed_setting_at_its_own_ride():
                                                                                    "1": {"power_w": 25.0}}
 
 
-def test_the_script_refuses_bad_input_before_training(tmp_path):
-    import subprocess
-
-    script = str(ROOT / "benchmarks" / "front_per_class.py")
+def test_the_script_refuses_bad_input_before_training(tmp_path, capsys):
     for args, msg in ((["--episodes", "5"], "are not the records'"), (["--points", "B:1.3"], "no base for class B"),
                       (["--records", str(tmp_path / "none.json")], "does not exist"),
                       (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range"),
@@ -187,9 +184,10 @@ def test_the_script_refuses_bad_input_before_training(tmp_path):
                       (["--combine", str(tmp_path / "none.json")], "--combine"),
                       (["--combine", str(ROOT / "docs" / "front" / "per_class.json"), "--json",
                         str(ROOT / "docs" / "front" / "per_class.json")], "is also the output")):
-        proc = subprocess.run([sys.executable, script, "--runs", str(tmp_path / "runs"), *args],
-                              capture_output=True, text=True, timeout=120)
-        assert proc.returncode == 2 and msg in proc.stderr, (args, proc.stderr[-400:])
+        with pytest.raises(SystemExit) as stop:  # in this process: a subprocess a case cost 5 s of imports
+            fpc.main(["--runs", str(tmp_path / "runs"), *args])
+        err = capsys.readouterr().err
+        assert stop.value.code == 2 and msg in err, (args, err[-400:])
     assert not (tmp_path / "runs").exists()  # nothing trained, nothing written
 
 
