@@ -89,3 +89,35 @@ def test_the_ride_noise_benchmark_measures_the_spread_it_reports(tmp_path, capsy
         with pytest.raises(SystemExit):
             ride_noise.main(argv)
         assert msg in capsys.readouterr().err
+
+
+def test_the_ride_by_segment_benchmark_splits_a_mixed_roads_ride_by_class(tmp_path, capsys):
+    """benchmarks/ride_by_segment.py on one road: the passive damper over itself rides 1 on every class, the
+    shares add up to 1, the JSON renders as FRONT.md's subsection; bad input is refused by name."""
+    import json
+
+    import ride_by_segment as rbs
+
+    from agents.controllers import ControllerSpec
+    from agents.harness import build
+    from agents.reports.front import ride_by_segment_section
+
+    passive = rbs.accel_by_class(lambda env: build(ControllerSpec.passive(), env), 1, passive=True)
+    own = rbs.rides(passive, passive)
+    assert own["pooled"] == pytest.approx(1.0)
+    assert all(v["ride"] == pytest.approx(1.0) for v in own["by_class"].values())
+    assert sum(v["share"] for v in own["by_class"].values()) == pytest.approx(1.0)
+    out = tmp_path / "seg.json"
+    assert rbs.main(["--roads", "1", "--json", str(out)]) == 0
+    d = json.loads(out.read_text())
+    (name, rule), = d["controllers"].items()
+    assert name.startswith("skyhook rule") and 0.5 < rule["pooled"] < 2.0
+    section = ride_by_segment_section(out)
+    assert section[1] == "### Where on a mixed road the units ride rough" and "none played" in section[-1]
+    assert ride_by_segment_section(tmp_path / "none.json") == []
+    capsys.readouterr()
+    for argv, msg in ((["--roads", "0"], "--roads 0 is outside its valid range"),
+                      (["--models", str(tmp_path / "none.zip")], "none.zip' does not exist")):
+        with pytest.raises(SystemExit):
+            rbs.main(argv)
+        assert msg in capsys.readouterr().err

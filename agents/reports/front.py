@@ -759,10 +759,11 @@ EXTRA_HEADINGS = ("## Acceptance with every unit", "## A clairvoyant reference: 
 
 
 def extra_sections(out: Path) -> list[str]:
-    """The report's sections from ``benchmarks/preview_search.py``'s, ``benchmarks/front_per_class.py``'s and
-    ``benchmarks/ride_noise.py``'s JSONs in ``out``."""
+    """The report's sections from the JSONs in ``out`` of ``benchmarks/preview_search.py``,
+    ``benchmarks/front_per_class.py``, ``benchmarks/ride_noise.py`` and ``benchmarks/ride_by_segment.py``."""
     return (every_unit_section(out / "every_unit.json") + preview_section(sorted(out.glob("preview_search*.json")))
-            + per_class_section(sorted(out.glob("per_class*.json"))) + ride_noise_section(out / "ride_noise.json"))
+            + per_class_section(sorted(out.glob("per_class*.json"))) + ride_noise_section(out / "ride_noise.json")
+            + ride_by_segment_section(out / "ride_by_segment.json"))
 
 
 def ride_noise_section(path: Path) -> list[str]:
@@ -793,6 +794,41 @@ def ride_noise_section(path: Path) -> list[str]:
               "above). That the spread is why is a hypothesis these figures allow, not one they prove: per segment "
               "the ride spreads further still (a smooth segment's steps carry the body's response to the rough one "
               "before it), and those units drifted as before."]
+    return lines
+
+
+def ride_by_segment_section(path: Path) -> list[str]:
+    """The subsection on ``benchmarks/ride_by_segment.py`` (nothing without its JSON): per controller, the ride
+    over the passive damper's on each segment class of mixed roads and that class's share of the acceleration
+    energy."""
+    path = Path(path)
+    if not path.is_file():
+        return []
+    d = json.loads(path.read_text())
+    lines = ["", "### Where on a mixed road the units ride rough", "",
+             f"`{d['command']}`: {d['roads']} mixed roads at 10 m/s (seeds {d['seed']}+k, none of the study's), "
+             "played step by step; per segment class the RMS body acceleration over the passive damper's on the "
+             "same segments, with that class's share of the controller's acceleration energy, and pooled over the "
+             "roads as the study measures ride. `best_model.zip` is a trial's kept checkpoint, "
+             "`RHESSemiActive-v0.zip` its last.", "",
+             "| controller | pooled | A | B | C | D |", "|---|---|---|---|---|---|"]
+    for name, r in d["controllers"].items():
+        cells = [f"{r['by_class'][c]['ride']:.3f} ({100 * r['by_class'][c]['share']:.0f} %)" if c in r["by_class"]
+                 else "-" for c in "ABCD"]
+        lines.append(f"| {name} | {r['pooled']:.3f} | " + " | ".join(cells) + " |")
+    (base_name, base), *others = d["controllers"].items()
+    d_share = base["by_class"].get("D", {}).get("share")
+
+    def softer_on(r: dict) -> str:
+        ok = [c for c in "ABCD" if c in r["by_class"] and c in base["by_class"]
+              and r["by_class"][c]["ride"] < base["by_class"][c]["ride"]]
+        return ", ".join(ok) or "none"
+
+    softer = [f"{name}: {softer_on(r)}" for name, r in others]
+    share = (f"Under the first row's {base_name}, class D segments carry {100 * d_share:.0f} % of the acceleration "
+             "energy. " if d_share is not None else "")
+    lines += ["", share + "The segment classes on which each controller rides softer than the rule: "
+              + ("; ".join(softer) if softer else "none played") + "."]
     return lines
 
 
