@@ -171,10 +171,11 @@ class RideConstraint(VecEnvWrapper):
                  reference_accel: float | dict | None = None):
         super().__init__(venv)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
-        refs = reference_accel.items() if isinstance(reference_accel, dict) else [(None, reference_accel)]
-        for cls, ref in refs:
-            if reference_accel is not None and not (isinstance(ref, (int, float)) and math.isfinite(ref) and ref > 0.0):
-                name = "reference_accel" if cls is None else f"reference_accel[{cls!r}]"
+        refs = {} if reference_accel is None else (
+            {f"reference_accel[{c!r}]": v for c, v in reference_accel.items()} if isinstance(reference_accel, dict)
+            else {"reference_accel": reference_accel})
+        for name, ref in refs.items():
+            if not (isinstance(ref, (int, float)) and math.isfinite(ref) and ref > 0.0):
                 raise ValueError(f"{name} = {ref!r} m/s^2 must be finite and above 0")
         self.reference_accel = dict(reference_accel) if isinstance(reference_accel, dict) else reference_accel
 

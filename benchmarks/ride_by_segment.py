@@ -25,14 +25,16 @@ sys.path.insert(0, str(ROOT))
 
 from agents.controllers import ControllerSpec  # noqa: E402
 from agents.front import ENV_ID, FRONT_ENV_KWARGS  # noqa: E402
+from agents.reports.front import ride_by_segment_table  # noqa: E402
 
 SEED = 910_000  # road seeds SEED + k: none of the study's selection, held-out or checkpoint roads
 CLASSES = "ABCD"
 
 
-def accel_by_class(make, roads: int, passive: bool = False) -> dict:
-    """{class: the steps' mean square body acceleration [m^2/s^4] on that class's segments, and their count} over
-    ``roads`` mixed roads; ``make(env)`` builds the controller for the env."""
+def segment_steps(make, roads: int, seed: int = SEED, passive: bool = False) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Each of ``roads`` mixed roads (seeds ``seed`` + k) played step by step on one env: its steps' segment
+    classes and mean square body accelerations [m^2/s^4] (each step's integral of a^2 over its length);
+    ``make(env)`` builds the controller for the env, ``passive`` runs the env's passive damper."""
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
@@ -40,18 +42,28 @@ def accel_by_class(make, roads: int, passive: bool = False) -> dict:
     kw = {**FRONT_ENV_KWARGS, "road_classes": "mixed", **({"damper": "passive"} if passive else {})}
     env = gym.make(ENV_ID, **kw)
     ctrl = make(env.unwrapped)
-    sums = {c: [0.0, 0] for c in CLASSES}
+    out = []
     for k in range(roads):
-        obs, _ = env.reset(seed=SEED + k)
-        done = False
+        obs, _ = env.reset(seed=seed + k)
+        classes, a2, done = [], [], False
         while not done:
             obs, _, term, trunc, info = env.step(ctrl.predict(obs)[0])
-            s = sums[info["road_class"]]
-            s[0] += info["body_accel_rms_mps2"] ** 2  # the step's integral of a^2 over its length
-            s[1] += 1
+            classes.append(info["road_class"])
+            a2.append(info["body_accel_rms_mps2"] ** 2)
             done = term or trunc
+        out.append((np.array(classes), np.array(a2)))
     env.close()
-    return {c: {"a2": s[0] / s[1] if s[1] else float("nan"), "steps": s[1]} for c, s in sums.items()}
+    return out
+
+
+def accel_by_class(make, roads: int, passive: bool = False) -> dict:
+    """{class: the steps' mean square body acceleration [m^2/s^4] on that class's segments, and their count} over
+    ``roads`` mixed roads (``segment_steps``)."""
+    steps = segment_steps(make, roads, passive=passive)
+    classes = np.concatenate([c for c, _ in steps])
+    a2 = np.concatenate([a for _, a in steps])
+    return {c: {"a2": float(a2[classes == c].mean()) if (classes == c).any() else float("nan"),
+                "steps": int((classes == c).sum())} for c in CLASSES}
 
 
 def rides(own: dict, passive: dict) -> dict:
@@ -95,12 +107,7 @@ def main(argv=None) -> int:
     out = measure(args.models, args.roads)
     print(f"{args.roads} mixed roads at 10 m/s (seeds {SEED}+k): ride over the passive damper's per segment class "
           "(the class's share of the controller's acceleration energy)")
-    print("| controller | pooled | " + " | ".join(CLASSES) + " |")
-    print("|---|---|" + "---|" * len(CLASSES))
-    for name, r in out.items():
-        cells = [f"{r['by_class'][c]['ride']:.3f} ({100 * r['by_class'][c]['share']:.0f} %)"
-                 if c in r["by_class"] else "-" for c in CLASSES]
-        print(f"| {name} | {r['pooled']:.3f} | " + " | ".join(cells) + " |")
+    print("\n".join(ride_by_segment_table(out)))
     if args.json:
         command = "python benchmarks/ride_by_segment.py " + " ".join(argv if argv is not None else sys.argv[1:])
         Path(args.json).write_text(json.dumps({"command": command.strip(), "seed": SEED, "roads": args.roads,

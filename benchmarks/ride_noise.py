@@ -33,6 +33,7 @@ sys.path.insert(0, str(ROOT))
 from agents.controllers import ControllerSpec  # noqa: E402
 from agents.front import CLASSES, ENV_ID, FRONT_ENV_KWARGS  # noqa: E402
 from agents.harness import Episode, env_kwargs, run_episodes  # noqa: E402
+from agents.reports.front import ride_noise_table  # noqa: E402
 
 SEED = 900_000  # road seeds SEED + k: none of the study's selection, held-out or checkpoint roads
 BASE_HARD = 0.25  # the residual policies' base: agents.baselines.SkyhookRule's defaults (hard 25 % open)
@@ -61,25 +62,14 @@ def segment_rides(spec: ControllerSpec, roads: int) -> np.ndarray:
     """Each mixed road's episode ride with every step over its own segment class's normaliser
     (``agents.front.segment_normalisers``, the training ride of ``--ride segment``), not over the road's one
     pair: one env, step by step, as the constraint sees the steps."""
-    import gymnasium as gym
+    from ride_by_segment import segment_steps
 
     from agents.front import segment_normalisers
     from agents.harness import build
 
     refs = segment_normalisers(FRONT_ENV_KWARGS)
-    env = gym.make(ENV_ID, road_classes="mixed", **FRONT_ENV_KWARGS)
-    ctrl = build(spec, env.unwrapped)
-    out = []
-    for k in range(roads):
-        obs, _ = env.reset(seed=SEED + k)
-        ride2, done = [], False
-        while not done:
-            obs, _, term, trunc, info = env.step(ctrl.predict(obs)[0])
-            ride2.append((info["body_accel_rms_mps2"] / refs[info["road_class"]]) ** 2)
-            done = term or trunc
-        out.append(np.sqrt(np.mean(ride2)))
-    env.close()
-    return np.array(out)
+    steps = segment_steps(lambda env: build(spec, env), roads, seed=SEED)
+    return np.array([np.sqrt(np.mean(a2 / np.array([refs[c] for c in classes]) ** 2)) for classes, a2 in steps])
 
 
 def measure(classes, roads: int, neighbour_hard: float, cpus: int, progress: bool = True) -> dict:
@@ -128,12 +118,7 @@ def main(argv=None) -> int:
     out = measure(classes, args.roads, args.neighbour_hard, args.cpus, not args.no_progress)
     print(f"the skyhook rule (hard {BASE_HARD:g}) and its neighbour (hard {args.neighbour_hard:g}), "
           f"{args.roads} roads a class at 10 m/s (seeds {SEED}+k), ride in the env's normaliser:")
-    print("| class | ride | sd of ride^2 | cv | neighbour - rule in ride^2 | sd of that | episodes, independent "
-          "roads | episodes, same roads |")
-    print("|---|---|---|---|---|---|---|---|")
-    for c, f in out.items():
-        print(f"| {c} | {f['ride']:.3f} | {f['ride2_sd']:.4f} | {f['ride2_cv']:.3f} | {f['difference_mean']:+.4f} | "
-              f"{f['difference_sd']:.4f} | {f['episodes_unpaired']:.0f} | {f['episodes_paired']:.1f} |")
+    print("\n".join(ride_noise_table(out)))
     if args.json:
         command = "python benchmarks/ride_noise.py " + " ".join(argv if argv is not None else sys.argv[1:])
         Path(args.json).write_text(json.dumps({"command": command.strip(), "seed": SEED,

@@ -781,12 +781,7 @@ def ride_noise_section(path: Path) -> list[str]:
              "segment*: each step over its own segment class's, `--ride segment`). Episodes to resolve the "
              "neighbour's difference at two standard errors: 8 s^2 / d^2 on independent roads, 4 s_d^2 / d^2 on the "
              "same roads.", "",
-             "| roads | episodes | ride | sd of ride^2 | cv | neighbour - rule (ride^2) | its sd | episodes, "
-             "independent roads | episodes, same roads |", "|---|---|---|---|---|---|---|---|---|"]
-    for c, f in d["classes"].items():
-        lines.append(f"| {c} | {f['roads']} | {f['ride']:.3f} | {f['ride2_sd']:.4f} | {f['ride2_cv']:.3f} | "
-                     f"{f['difference_mean']:+.4f} | {f['difference_sd']:.4f} | {f['episodes_unpaired']:.0f} | "
-                     f"{f['episodes_paired']:.1f} |")
+             *ride_noise_table(d["classes"])]
     lines += ["", "A PPO update of the study's recipe is 4,096 steps, about four episodes. Trained on class D roads, "
               "the class-specialised units get softer (1.018-1.019 times passive on the held-out D roads, the rule "
               "1.035); trained on mixed roads, where the ride spreads about six times as far, they ride rougher as "
@@ -794,6 +789,27 @@ def ride_noise_section(path: Path) -> list[str]:
               "above). That the spread is why is a hypothesis these figures allow, not one they prove: per segment "
               "the ride spreads further still (a smooth segment's steps carry the body's response to the rough one "
               "before it), and those units drifted as before."]
+    return lines
+
+
+def ride_noise_table(classes: dict) -> list[str]:
+    """``benchmarks/ride_noise.py``'s figures per class (its ``measure``) as a markdown table."""
+    lines = ["| class | roads | ride | sd of ride^2 | cv | neighbour - rule (ride^2) | its sd | episodes, "
+             "independent roads | episodes, same roads |", "|---|---|---|---|---|---|---|---|---|"]
+    for c, f in classes.items():
+        lines.append(f"| {c} | {f['roads']} | {f['ride']:.3f} | {f['ride2_sd']:.4f} | {f['ride2_cv']:.3f} | "
+                     f"{f['difference_mean']:+.4f} | {f['difference_sd']:.4f} | {f['episodes_unpaired']:.0f} | "
+                     f"{f['episodes_paired']:.1f} |")
+    return lines
+
+
+def ride_by_segment_table(controllers: dict) -> list[str]:
+    """``benchmarks/ride_by_segment.py``'s figures per controller (its ``measure``) as a markdown table."""
+    lines = ["| controller | pooled | A | B | C | D |", "|---|---|---|---|---|---|"]
+    for name, r in controllers.items():
+        cells = [f"{r['by_class'][c]['ride']:.3f} ({100 * r['by_class'][c]['share']:.0f} %)" if c in r["by_class"]
+                 else "-" for c in "ABCD"]
+        lines.append(f"| {name} | {r['pooled']:.3f} | " + " | ".join(cells) + " |")
     return lines
 
 
@@ -810,12 +826,7 @@ def ride_by_segment_section(path: Path) -> list[str]:
              "played step by step; per segment class the RMS body acceleration over the passive damper's on the "
              "same segments, with that class's share of the controller's acceleration energy, and pooled over the "
              "roads as the study measures ride. `best_model.zip` is a trial's kept checkpoint, "
-             "`RHESSemiActive-v0.zip` its last.", "",
-             "| controller | pooled | A | B | C | D |", "|---|---|---|---|---|---|"]
-    for name, r in d["controllers"].items():
-        cells = [f"{r['by_class'][c]['ride']:.3f} ({100 * r['by_class'][c]['share']:.0f} %)" if c in r["by_class"]
-                 else "-" for c in "ABCD"]
-        lines.append(f"| {name} | {r['pooled']:.3f} | " + " | ".join(cells) + " |")
+             "`RHESSemiActive-v0.zip` its last.", "", *ride_by_segment_table(d["controllers"])]
     (base_name, base), *others = d["controllers"].items()
     d_share = base["by_class"].get("D", {}).get("share")
 
