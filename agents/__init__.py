@@ -4,6 +4,6 @@ Importable from the repository root (``import agents``); deliberately not instal
 where other packages use the name ``agents``.
 """
 
-from .baselines import FixedSetting, GroundhookRule, PressureRule, SkyhookRule, action_for
+from .baselines import FixedSetting, GroundhookRule, PressureRule, SkyhookADDRule, SkyhookRule, action_for
 
-__all__ = ["FixedSetting", "SkyhookRule", "GroundhookRule", "PressureRule", "action_for"]
+__all__ = ["FixedSetting", "SkyhookRule", "GroundhookRule", "SkyhookADDRule", "PressureRule", "action_for"]

@@ -10,6 +10,11 @@ models and baselines alike.
   same sign, a damper force opposing the rate also opposes the body's motion: damp hard (low load, bypass
   closed). Elsewhere it would push the body: go soft (high load, bypass open).
 - ``GroundhookRule``: the same with the wheel's velocity (road holding rather than comfort).
+- ``SkyhookADDRule``: mixed skyhook / acceleration-driven damper (Savaresi & Spelta 2007): skyhook's condition
+  where the body moves slowly against its acceleration, the ADD condition (damp hard where the body's
+  acceleration and the suspension's rate have the same sign) where it moves fast. Not in the paper; the
+  textbook rule for comfort at every frequency, and the one that rides softer than the passive damper on
+  mixed roads (docs/FRONT.md).
 - ``PressureRule``: open the bypass when the motor-line pressure exceeds a threshold (force limiting).
 """
 
@@ -126,6 +131,41 @@ class GroundhookRule(_TwoState):
     @staticmethod
     def _hard_condition(v, rate):
         return v * rate < 0.0
+
+
+CROSSOVER_RANGE = (0.0, 50.0)  # [Hz] SkyhookADDRule's crossover frequency
+
+
+class SkyhookADDRule(_TwoState):
+    """Mixed skyhook-ADD (S. M. Savaresi, C. Spelta, "Mixed sky-hook and ADD: approaching the filtering limits of
+    a semi-active suspension", ASME J. Dyn. Syst. Meas. Control 129(4), 382-392, 2007), on the env's sensors.
+
+    Hard when ``(a^2 <= (2 pi f)^2 v^2 and v * rate > 0) or (a^2 > (2 pi f)^2 v^2 and a * rate > 0)``, with ``a`` the
+    body's acceleration [m/s^2], ``v`` its absolute velocity [m/s], ``rate`` the suspension's [m/s] and ``f`` =
+    ``crossover_hz``: below the crossover the body's motion is slow and skyhook damps it; above it a harder damper
+    lowers the body's acceleration at once exactly when ``a * rate > 0`` (the damper's force on the body is
+    ``-c * rate``), the acceleration-driven damper (ADD). ``crossover_hz`` 0 is ADD alone, a large one skyhook
+    alone. The hard and soft settings are ``_TwoState``'s; the study sweeps them (agents.front.baselines)."""
+
+    velocity = "body_accel"
+
+    def __init__(self, env, crossover_hz: float = 1.5, **settings):
+        lo, hi = CROSSOVER_RANGE
+        if not (isinstance(crossover_hz, (int, float)) and math.isfinite(crossover_hz) and lo <= crossover_hz <= hi):
+            raise ValueError(f"crossover_hz = {crossover_hz!r} Hz is outside its valid range [{lo:g}, {hi:g}]")
+        super().__init__(env, **settings)
+        from rhes_gym.env import SENSOR_SCALE
+
+        self.crossover_hz = float(crossover_hz)
+        self._ib = self._index("body_velocity")
+        # the observation is each sensor over its scale: back to m/s and m/s^2 for the crossover test
+        self._sa, self._sv = SENSOR_SCALE["body_accel"], SENSOR_SCALE["body_velocity"]
+
+    def _actions(self, obs):
+        a, v, rate = obs[:, self._iv] * self._sa, obs[:, self._ib] * self._sv, obs[:, self._ir]
+        w = 2.0 * math.pi * self.crossover_hz  # [rad/s]
+        hard = np.where(a * a <= w * w * v * v, v * rate > 0.0, a * rate > 0.0)
+        return np.where(hard[:, None], self._hard[None, :], self._soft[None, :])
 
 
 class PressureRule(_Baseline):

@@ -12,8 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 FAMILIES = ("rl", "fixed", "heuristic", "passive")
-RULES = ("SkyhookRule", "GroundhookRule", "PressureRule")
-RULE_NAMES = {"SkyhookRule": "skyhook", "GroundhookRule": "groundhook", "PressureRule": "pressure"}
+RULES = ("SkyhookRule", "GroundhookRule", "SkyhookADDRule", "PressureRule")
+RULE_NAMES = {"SkyhookRule": "skyhook", "GroundhookRule": "groundhook", "SkyhookADDRule": "skyhook-ADD",
+              "PressureRule": "pressure"}
 ALGOS = ("ppo", "sac")
 
 
@@ -78,6 +79,8 @@ class ControllerSpec:
                 return f"load {_fmt(kw['hard_load'])}/{_fmt(kw['soft_load'])}"
             else:
                 text = f"bypass {_fmt(kw.get('hard_bypass', 0.25))}/{_fmt(kw.get('soft_bypass', 1.0))}"
+            if self.factory == "SkyhookADDRule":  # its crossover frequency first
+                text = f"{_fmt(float(kw.get('crossover_hz', 1.5)))} Hz {text}"
             load = kw.get("hard_load", 200.0)
             return text + (f" load {_fmt(load)}" if load is not None else "")
         return ""

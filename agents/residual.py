@@ -31,7 +31,7 @@ import numpy as np
 
 from . import baselines
 
-RULES = ("SkyhookRule", "GroundhookRule", "FixedSetting")  # the base: an on/off rule or a fixed setting
+RULES = ("SkyhookRule", "GroundhookRule", "SkyhookADDRule", "FixedSetting")  # the base: a rule or a fixed setting
 SCALE_RANGE = (0.0, 2.0)  # [-] the residual's reach, in units of the action range's half-width
 
 
