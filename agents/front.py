@@ -86,6 +86,20 @@ def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
 
+# ... or, with Trial.base "skyhook-ADD", the mixed skyhook-ADD rule (agents.baselines.SkyhookADDRule) whatever the
+# limit: the causal rule that rides softest on mixed roads (on 10 mixed roads, seeds 910000+: 0.988 times passive
+# at 4.67 W with a 2.5 Hz crossover, 200 ohm closed when hard, 500 ohm fully open when soft, against the skyhook
+# rule's 1.027 at 4.86 W), and on classes B and C the same with the soft bypass half open (0.989 at 1.27 W on B,
+# 1.010 at 5.46 W on C, 8 roads each), whose ride is nearest passive there
+def _shadd_base(soft_bypass: float) -> dict:
+    return {"agents.residual.ResidualRule": {"rule": "SkyhookADDRule", "scale": 1.0, "crossover_hz": 2.5,
+                                             "hard_load": 200.0, "soft_load": 500.0, "hard_bypass": 0.0,
+                                             "soft_bypass": soft_bypass}}
+
+
+BASES = ("class", "skyhook-ADD")  # Trial.base: CLASS_BASES' entry of (class, limit), or SHADD_BASES' of the class
+SHADD_BASES = {"A": _shadd_base(0.5), "B": _shadd_base(0.5), "C": _shadd_base(0.5), "D": _shadd_base(1.0),
+               "mixed": _shadd_base(1.0)}
 CLASS_BASES = {**{(c, lim): _fixed_base(load, bypass)
                   for (c, lim), (load, bypass) in {("C", 1.3): (200.0, 0.0), ("D", 1.3): (200.0, 0.0),
                                                    ("mixed", 1.3): (200.0, 0.0), ("D", 1.1): (500.0, 0.25),
@@ -151,6 +165,10 @@ FRONT_LOADS = (50.0, 200.0, 500.0)  # [ohm] the fine fixed grid ...
 FRONT_OPENINGS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.5, 1.0)  # ... and bypass openings (the front bends < 0.25)
 HEURISTIC_HARD = (0.0, 0.1, 0.25)  # bypass opening when the rule says "hard"
 HEURISTIC_SOFT = (0.5, 1.0)  # ... and "soft"
+# ... and the mixed skyhook-ADD rule (agents.baselines.SkyhookADDRule) at these crossovers [Hz] with the same hard /
+# soft openings. It came after the study's records (docs/front/records.json hold none): benchmarks/front_per_class.py
+# plays it beside them
+SHADD_HZ = (1.5, 2.5, 4.0)
 CLASSES = ("A", "B", "C", "D", "mixed")
 # The dual ascent of the ride constraint: the multiplier starts small (power first: the policy finds the
 # harvesting regime before the constraint bites), and moves by up to exp(rate * (ride^2 / L^2 - 1)) per window
@@ -203,8 +221,20 @@ class Trial:
     log_std_init: float | None = None  # PPO's initial log std of its action noise; None: ppo.yml's (-1)
     dual: str = "training"  # the ride the multiplier follows (DUALS)
     ride: str = "env"  # the ride its periodic evaluations are held to and scored by (RIDES)
+    base: str = "class"  # a class-specialised trial's base (BASES)
+    shadow: bool = False  # its reward less a shadow car's under its base on the same road (agents.shadow)
 
     def __post_init__(self):
+        if self.limit is not None and round(self.limit, 2) != self.limit:
+            raise ValueError(f"limit = {self.limit!r} has more than two decimals: its run folder and unit name "
+                             f"carry two ({point_name(self.limit)}), and would name another limit's")
+        if self.base not in BASES:
+            raise ValueError(f"base = {self.base!r} is not valid; choose one of {', '.join(map(repr, BASES))}")
+        if self.base != "class" and self.train_class is None:
+            raise ValueError(f"base = {self.base!r}: only a class-specialised trial (train_class) takes it")
+        if self.shadow and (self.algo != "ppo" or self.train_class is None or self.per_class):
+            raise ValueError("shadow: only a class-specialised residual PPO trial takes it (SAC's replay buffer "
+                             "relabels the reward's own form)")
         if self.ride not in RIDES:
             raise ValueError(f"ride = {self.ride!r} is not valid; choose one of {', '.join(map(repr, RIDES))}")
         if self.ride != "env" and self.train_class is None:
@@ -256,7 +286,9 @@ class Trial:
         if not self.residual:
             return dict(SCRATCH_HYPERPARAMS[self.algo])
         if self.train_class is not None:  # from its class's base (CLASS_BASES), checkpoints on its class
-            hp = {"env_wrapper": [CLASS_BASES[(self.train_class, self.limit)]], **RESIDUAL_HYPERPARAMS[self.algo],
+            wrapper = (CLASS_BASES[(self.train_class, self.limit)] if self.base == "class"
+                       else SHADD_BASES[self.train_class])
+            hp = {"env_wrapper": [wrapper], **RESIDUAL_HYPERPARAMS[self.algo],
                   "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
         else:
             hp = {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
@@ -284,7 +316,9 @@ class Trial:
                 + ("_evaldual" if self.dual == "evaluation" else "")
                 + ("_passiveride" if self.ride == "passive" else "")
                 + ("_pooledride" if self.ride == "pooled" else "")
-                + ("_segmentride" if self.ride == "segment" else ""))
+                + ("_segmentride" if self.ride == "segment" else "")
+                + ("_shadd" if self.base == "skyhook-ADD" else "")
+                + ("_shadow" if self.shadow else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,
@@ -326,6 +360,8 @@ class ConstraintHooks(TrainingHooks):
         self.passive_accel: float | None = None
         # [m/s^2] the training steps' ride reference: one (Trial.ride "pooled") or one a road class ("segment")
         self.reference_accel: float | dict | None = None
+        # (env id, env kwargs, base wrapper) of the shadow cars whose reward is subtracted (Trial.shadow)
+        self.shadow: tuple | None = None
 
     def ride_of(self, evaluation) -> float:
         """The ride an evaluation is held to: the env's, or over the passive damper's runs (``passive_accel``),
@@ -341,7 +377,12 @@ class ConstraintHooks(TrainingHooks):
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint
 
-        return RideConstraint(venv, self.multiplier, self.w_env, self.reference_accel)
+        shadow = None
+        if self.shadow is not None:
+            from .shadow import ShadowCars, vector_env_of
+
+            shadow = ShadowCars(vector_env_of(venv), *self.shadow)
+        return RideConstraint(venv, self.multiplier, self.w_env, self.reference_accel, shadow)
 
     def algo_kwargs(self, run_dir):
         if self.algo != "sac":
@@ -473,6 +514,8 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
         hooks.reference_accel = hooks.passive_accel
     if trial.ride == "segment":
         hooks.reference_accel = segment_normalisers(trial.env_kwargs)
+    if trial.shadow:
+        hooks.shadow = (ENV_ID, trial.train_env_kwargs, trial.hyperparams["env_wrapper"][0])
     return hooks
 
 
@@ -607,7 +650,15 @@ def baselines() -> list[ControllerSpec]:
     fixed = [ControllerSpec.fixed(load=ld, bypass=b) for ld in FRONT_LOADS for b in FRONT_OPENINGS]
     rules = [ControllerSpec.rule(r, hard_load=200.0, soft_load=500.0, hard_bypass=h, soft_bypass=s)
              for r in ("SkyhookRule", "GroundhookRule") for h in HEURISTIC_HARD for s in HEURISTIC_SOFT]
-    return fixed + rules + [ControllerSpec.passive()]
+    return fixed + rules + shadd_specs(SHADD_HZ) + [ControllerSpec.passive()]
+
+
+def shadd_specs(crossovers) -> list[ControllerSpec]:
+    """The mixed skyhook-ADD rules at these crossover frequencies [Hz], each with the skyhook grid's hard / soft
+    openings (HEURISTIC_HARD x HEURISTIC_SOFT) at 200 / 500 ohm."""
+    return [ControllerSpec.rule("SkyhookADDRule", crossover_hz=float(f), hard_load=200.0, soft_load=500.0,
+                                hard_bypass=h, soft_bypass=s)
+            for f in crossovers for h in HEURISTIC_HARD for s in HEURISTIC_SOFT]
 
 
 def rl_specs(trials: list[Trial], runs: Path) -> list[tuple[ControllerSpec, dict]]:

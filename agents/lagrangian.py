@@ -168,8 +168,9 @@ class RideConstraint(VecEnvWrapper):
     steps carry the body's response to the rough segment before it."""
 
     def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float,
-                 reference_accel: float | dict | None = None):
+                 reference_accel: float | dict | None = None, shadow=None):
         super().__init__(venv)
+        self.shadow = shadow  # agents.shadow.ShadowCars: its weighted reward is subtracted (a control variate)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
         refs = {} if reference_accel is None else (
             {f"reference_accel[{c!r}]": v for c, v in reference_accel.items()} if isinstance(reference_accel, dict)
@@ -189,16 +190,33 @@ class RideConstraint(VecEnvWrapper):
                              f"{', '.join(map(str, self.reference_accel))})") from None
 
     def reset(self):
-        return self.venv.reset()
+        obs = self.venv.reset()
+        if self.shadow is not None:
+            self.shadow.start(np.arange(self.num_envs))
+        return obs
 
-    def step_wait(self):
-        obs, rewards, dones, infos = self.venv.step_wait()
+    def _weighted(self, rewards, infos, lam):
+        """The env's reward with ``-w_env env_ride2`` replaced by ``-lambda ride2``, scaled by 1 / (1 + lambda), and
+        the step's ride^2 over the constraint's reference."""
         env_ride2 = ride2_of(infos)
         ride2 = env_ride2 if self.reference_accel is None else np.array(
             [(i["body_accel_rms_mps2"] / self._reference(i)) ** 2 for i in infos])
+        return (np.asarray(rewards) + self.w_env * env_ride2 - lam * ride2) / (1.0 + lam), ride2
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
         lam, codes = _lambdas(self.multiplier, infos)
-        # the env's reward holds -w_env env_ride2; replace it by -lambda ride2, and scale by 1 / (1 + lambda)
-        rewards = ((rewards + self.w_env * env_ride2 - lam * ride2) / (1.0 + lam)).astype(np.float32)
+        rewards, ride2 = self._weighted(rewards, infos, lam)
+        if self.shadow is not None:  # the same weighting of the shadow cars' steps on the same roads, subtracted
+            s_rewards, s_infos, counted = self.shadow.step()
+            rows = [{k: s_infos[k][i] for k in ("body_accel_rms_mps2", "passive_accel_rms_mps2", "road_class")}
+                    if counted[i] else {"body_accel_rms_mps2": 0.0, "passive_accel_rms_mps2": 1.0,
+                                        "road_class": infos[i]["road_class"]} for i in range(self.num_envs)]
+            s_weighted, _ = self._weighted(s_rewards, rows, lam)
+            rewards = rewards - np.where(counted, s_weighted, 0.0)
+            if dones.any():
+                self.shadow.start(np.flatnonzero(dones))
+        rewards = rewards.astype(np.float32)
         for k, (i, r2) in enumerate(zip(infos, ride2)):
             i["ride2"], i["ride_lambda"] = float(r2), float(lam[k])
             if codes is not None:

@@ -67,8 +67,10 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
+from agents.baselines import CROSSOVER_RANGE  # noqa: E402
 from agents.controllers import ControllerSpec  # noqa: E402
 from agents.front import (  # noqa: E402
+    BASES,
     CLASS_BASES,
     CLASSES,
     DUALS,
@@ -78,11 +80,13 @@ from agents.front import (  # noqa: E402
     LOG_STD_RANGE,
     RIDES,
     SEED_BASE,
+    SHADD_HZ,
     STUDY_ENV_KWARGS,
     STUDY_TIMESTEPS,
     Trial,
     road_list,
     run_trials,
+    shadd_specs,
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
@@ -121,7 +125,9 @@ def unit_of(trial: Trial) -> str:
     dual = " dual on evaluations" if trial.dual == "evaluation" else ""
     ride = {"env": "", "passive": " over the passive runs", "pooled": " over the passive runs, pooled in training",
             "segment": " over the passive runs, per segment in training"}[trial.ride]
-    return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}"
+    base = " from skyhook-ADD" if trial.base == "skyhook-ADD" else ""
+    base += " less a shadow's reward" if trial.shadow else ""
+    return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}{base}"
             f"{exponent_tag(trial.opening_exponent)}{steps_tag(trial)}")
 
 
@@ -156,10 +162,11 @@ def _named(r: dict, steps: str = "") -> dict:
     return {**r, "unit": unit, "controller": f"{unit} s{r['training_seed']}"}
 
 
-def parse_point(text: str) -> tuple[str | None, float, float | None, float | None]:
+def parse_point(text: str, base: str = "class") -> tuple[str | None, float, float | None, float | None]:
     """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone), either with
     ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``agents.front.DUAL``), and then
-    ``~LOGSTD``: PPO's initial log std of its action noise (default: ppo.yml's)."""
+    ``~LOGSTD``: PPO's initial log std of its action noise (default: ppo.yml's). With ``base`` "class" a class's
+    limit needs an entry of ``agents.front.CLASS_BASES``; the skyhook-ADD base takes any."""
     rest, tilde, std = text.partition("~")
     point, at, lam = rest.partition("@")
     cls, sep, lim = point.partition(":")
@@ -178,7 +185,7 @@ def parse_point(text: str) -> tuple[str | None, float, float | None, float | Non
                          f"[{LAMBDA_RANGE[0]:g}, {LAMBDA_RANGE[1]:g}]")
     if not sep or (cls != "all" and cls not in CLASSES):
         raise ValueError(f"--points {text!r}: the class must be all or one of {', '.join(CLASSES)}")
-    if cls != "all" and (cls, limit) not in CLASS_BASES:
+    if cls != "all" and base == "class" and (cls, limit) not in CLASS_BASES:
         raise ValueError(f"--points {text!r}: no base for class {cls} at {limit:g} in agents.front.CLASS_BASES "
                          f"(it has {', '.join(f'{c}:{x:g}' for c, x in CLASS_BASES)})")
     if not 0.5 <= limit <= 3.0:
@@ -446,6 +453,15 @@ def main(argv=None) -> int:
                          "study scores ride; pooled: that, and the training steps' ride over the same passive mean; "
                          "segment: the passive runs, and each training step's ride over its segment class's "
                          "normaliser (agents.front.RIDES)")
+    ap.add_argument("--base", default="class", choices=BASES,
+                    help="a class-specialised point's base: its entry of agents.front.CLASS_BASES (default) or the "
+                         "mixed skyhook-ADD rule of its class (agents.front.SHADD_BASES), at any limit")
+    ap.add_argument("--shadow", action="store_true",
+                    help="train on the reward less a shadow car's on the same road under the point's base rule, "
+                         "a control variate (agents.shadow; class-specialised residual PPO only)")
+    ap.add_argument("--rule-hz", type=float, nargs="*", default=list(SHADD_HZ),
+                    help="crossover frequencies [Hz] of the skyhook-ADD rules played beside the study's heuristics "
+                         "(the study's records predate them; none: play none); default %(default)s")
     ap.add_argument("--seeds", type=int, default=3, help="training seeds per limit (default 3)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps per trial (default: the study's)")
     ap.add_argument("--opening-exponent", type=float, default=FRONT_ENV_KWARGS["opening_exponent"],
@@ -476,10 +492,13 @@ def main(argv=None) -> int:
     for x in args.fixed_bypass:
         if not 0.0 <= x <= 1.0:
             ap.error(f"--fixed-bypass {x:g} is outside its valid range [0, 1]")
+    for x in args.rule_hz:
+        if not CROSSOVER_RANGE[0] <= x <= CROSSOVER_RANGE[1]:
+            ap.error(f"--rule-hz {x:g} is outside its valid range [{CROSSOVER_RANGE[0]:g}, {CROSSOVER_RANGE[1]:g}] Hz")
     if args.timesteps is not None and args.timesteps < 1:
         ap.error(f"--timesteps {args.timesteps} is outside its valid range [1, inf)")
     try:
-        points = [parse_point(x) for x in args.points]
+        points = [parse_point(x, args.base) for x in args.points]
     except ValueError as exc:
         ap.error(str(exc))
     classes = [c.strip() for c in args.classes.split(",") if c.strip()]
@@ -502,7 +521,8 @@ def main(argv=None) -> int:
         ap.error(f"--opening-exponent {args.opening_exponent:g} is outside its valid range [1, 5]")
     try:
         trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
-                        train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual, ride=args.ride)
+                        train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual, ride=args.ride,
+                        base=args.base, shadow=args.shadow)
                   for cls, lim, lam0, std in points for s in range(args.seeds)]
     except ValueError as exc:  # such as ~LOGSTD with --algo sac
         ap.error(f"--points: {exc}")
@@ -536,6 +556,11 @@ def main(argv=None) -> int:
         recs = run_episodes(grid, args.cpus, not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
         new += class_records([{"controller": sp.name, "unit": sp.name, "family": FINER} for sp in specs], recs,
                              roads, set_name)
+        rules = [sp for sp in shadd_specs(args.rule_hz) if all(sp.name not in study[set_name][c] for c in classes)]
+        grid = [Episode(ENV_ID, sp, c, 10.0, s, env_kwargs(**STUDY_ENV_KWARGS)) for sp in rules for c, s in roads]
+        recs = run_episodes(grid, args.cpus, not args.no_progress, desc=f"skyhook-ADD rules: {set_name} roads")
+        new += class_records([{"controller": sp.name, "unit": sp.name, "family": "heuristic"} for sp in rules], recs,
+                             roads, set_name)
     t_eval = time.perf_counter() - t0 - t_train
     full = study_units([r for r in records + new if r["road_class"] in classes])
     command = "python benchmarks/front_per_class.py " + " ".join(argv if argv is not None else sys.argv[1:])
@@ -543,6 +568,7 @@ def main(argv=None) -> int:
            "opening_exponent": args.opening_exponent,
            "timesteps": steps, "seeds": args.seeds, "train_s": round(t_train, 1), "eval_s": round(t_eval, 1),
            "cpus": args.cpus, "finer_grid": {"loads_ohm": args.fixed_loads, "bypass": args.fixed_bypass},
+           "rule_hz": args.rule_hz, "base": args.base, "shadow": args.shadow,
            "trials": results, "records": new, "comparison": compare(full, classes, families),
            "at_own_ride": at_own_ride(full, classes, families)}
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)

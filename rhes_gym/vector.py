@@ -114,6 +114,14 @@ class RHESVectorEnv(VectorEnv):
         self._obs = obs
         return obs.copy(), infos
 
+    def episode(self, car: int):
+        """Car ``car``'s current episode (``rhes_gym.env.Episode``: its speed, road, class, normalisers, end), as
+        drawn at its last reset; ``reset(options={"road": ep.road, "speed": ep.speed, ...})`` drives it again."""
+        i = V.integer("car", car, 0, self.num_envs - 1)
+        if self._episodes[i] is None:
+            raise RuntimeError("call reset() before episode(): no car has an episode yet")
+        return self._episodes[i]
+
     def _reset_mask(self, mask) -> np.ndarray:
         """A partial reset's mask, checked: one bool per car, at least one set, after a full reset."""
         m = np.asarray(mask)

@@ -89,6 +89,11 @@ def test_the_report_section_shows_every_level_and_the_command(tmp_path):
     assert (f"| C | {FAM} ride<=1.30 | 24.00 (1.26) | 23.00, 25.00 | fixed load=200 bypass=0.1: 13.00 (1.20) | "
             "+11.00 [") in text
     assert per_class_section([]) == []
+    assert "Played beside the study's heuristics" not in text  # a JSON from before the rule was played
+    d["rule_hz"] = [1.5, 2.5]
+    path.write_text(json.dumps(d))
+    assert ("the mixed skyhook-ADD rule (`agents.baselines.SkyhookADDRule`) at crossovers 1.5, 2.5 Hz, each with "
+            "the skyhook grid's hard / soft openings.") in "\n".join(per_class_section([path]))
     for rows in d["comparison"].values():  # a JSON from before the heuristic pick: no heuristic column
         for row in rows:
             row.pop("heuristic")
@@ -113,6 +118,26 @@ def test_points_name_a_class_with_a_base_or_all():
                      ("C:1~-9", "log std -9 is outside its valid range")):
         with pytest.raises(ValueError, match=msg):
             fpc.parse_point(bad)
+    assert fpc.parse_point("B:1.3", "skyhook-ADD") == ("B", 1.3, None, None)  # that base has no table of limits
+
+
+def test_a_class_specialised_trial_can_start_from_the_skyhook_add_rule():
+    from agents.front import SHADD_BASES, Trial
+
+    t = Trial("ppo", 0.97, 1, None, residual=True, train_class="mixed", multiplier_start=10.0, dual="evaluation",
+              ride="passive", base="skyhook-ADD")
+    assert t.hyperparams["env_wrapper"] == [SHADD_BASES["mixed"]]
+    base = SHADD_BASES["mixed"]["agents.residual.ResidualRule"]
+    assert (base["rule"], base["crossover_hz"], base["hard_bypass"], base["soft_bypass"]) == (
+        "SkyhookADDRule", 2.5, 0.0, 1.0)
+    assert t.folder == "residual_ride_0.97_on_mixed_lam10_evaldual_passiveride_shadd"  # its own run folder
+    assert fpc.unit_of(t) == f"{FAM} on mixed ride<=0.97 over the passive runs from lambda 10 dual on evaluations " \
+                             "from skyhook-ADD"
+    with pytest.raises(ValueError, match=r"limit = 0.985 has more than two decimals.*\(ride_0.98\)"):
+        Trial("ppo", 0.985, 0, 1000, residual=True, train_class="mixed", base="skyhook-ADD")
+    for kw, msg in ((dict(train_class=None), "only a class-specialised trial"), (dict(base="ADD"), "not valid")):
+        with pytest.raises(ValueError, match=f"base = .*{msg}"):
+            Trial("ppo", 0.97, 0, 1000, **{"residual": True, "train_class": "C", "base": "skyhook-ADD", **kw})
 
 
 def test_a_residual_ppo_trial_can_start_with_less_action_noise():
@@ -178,6 +203,8 @@ def test_the_script_refuses_bad_input_before_training(tmp_path, capsys):
     for args, msg in ((["--episodes", "5"], "are not the records'"), (["--points", "B:1.3"], "no base for class B"),
                       (["--records", str(tmp_path / "none.json")], "does not exist"),
                       (["--fixed-bypass", "2"], "--fixed-bypass 2 is outside its valid range"),
+                      (["--rule-hz", "1.5", "-1"], "--rule-hz -1 is outside its valid range [0, 50] Hz"),
+                      (["--points", "all:1.3", "--base", "skyhook-ADD"], "only a class-specialised trial"),
                       (["--points", "all:1.3", "--dual", "evaluation"], "not per_class"),
                       (["--points", "C:1.0~-3", "--algo", "sac"], "only a residual PPO policy takes it"),
                       (["--points", "all:1.3", "--ride", "passive"], "only a class-specialised trial"),
@@ -240,6 +267,18 @@ def test_every_runs_units_are_pooled_with_the_studys_into_one_front(tmp_path):
     (tmp_path / "bad.json").write_text("{}")
     with pytest.raises(ValueError, match="not a JSON of benchmarks/front_per_class.py"):
         fpc.pooled_records([tmp_path / "bad.json"])
+
+
+def test_the_ride_1_item_names_the_heuristic_pick_it_is_held_against():
+    from agents.reports.front import per_class_checks
+
+    rule = "skyhook-ADD 2.5 Hz bypass 0/0.5 load 200"
+    cell = {"unit": f"{FAM} on C ride<=0.99", "power_w": 4.97, "ride": 0.996, "seeds": 3,
+            "vs_heuristic": {"mean": -0.5, "lo": -1.03, "hi": 0.07}}
+    row = {"level": 1.0, "fixed": None, "heuristic": {"unit": rule, "power_w": 5.47, "ride": 1.006, "seeds": 1},
+           "RL with these": cell}
+    (line,) = [x for x in per_class_checks({"C": [row]}) if "ride 1.0" in x]
+    assert line.endswith(f"no fixed point; -0.50 W [-1.03, +0.07] vs the heuristic pick ({rule}): not met."), line
 
 
 def test_the_pooled_section_gives_the_acceptance_items_and_the_target(tmp_path):

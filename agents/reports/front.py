@@ -172,14 +172,16 @@ def _diff(d: dict) -> str:
     return f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}]"
 
 
-def _beats_baselines(cell: dict) -> tuple[list[str], list[str], bool]:
+def _beats_baselines(cell: dict, names: dict | None = None) -> tuple[list[str], list[str], bool]:
     """Ride 1.0's item for an RL pick with its ``vs_fixed`` / ``vs_heuristic`` differences: the text of each,
     the baselines that have a point, and whether it is above every one of them. A family with no point at the
     level is marked, not compared (the issue's rule for the table). Where neither has one, the pick is held
     against the passive damper (``vs_passive``), the only baseline that rides that soft: it harvests nothing, so
-    the pick beats every baseline at that ride if its power is measurably above zero."""
-    parts = [f"{_diff(cell[f'vs_{b}'])} vs the {b} pick" if cell.get(f"vs_{b}") is not None else f"no {b} point"
-             for b in ("fixed", "heuristic")]
+    the pick beats every baseline at that ride if its power is measurably above zero. ``names``: a family's
+    pick's name, given where the text should say which it is."""
+    names = names or {}
+    parts = [f"{_diff(cell[f'vs_{b}'])} vs the {b} pick" + (f" ({names[b]})" if names.get(b) else "")
+             if cell.get(f"vs_{b}") is not None else f"no {b} point" for b in ("fixed", "heuristic")]
     there = [b for b in ("fixed", "heuristic") if cell.get(f"vs_{b}") is not None]
     if not there and cell.get("vs_passive") is not None:
         parts.append(f"{_diff(cell['vs_passive'])} vs the passive damper, the only baseline riding this soft")
@@ -521,7 +523,7 @@ def per_class_checks(comparison: dict) -> list[str]:
                        + (", nor any fixed setting or rule: only the passive damper rides this soft" if none else "")
                        + ": not met.")
             continue
-        parts, _, ok = _beats_baselines(c)
+        parts, _, ok = _beats_baselines(c, {b: row[b]["unit"] for b in ("fixed", "heuristic") if row[b]})
         out.append(f"- class {cls}, ride 1.0: {c['unit']} harvests {c['power_w']:.2f} W (ride {c['ride']:.2f}): "
                    f"{'; '.join(parts)}: {'met' if ok else 'not met'}.")
     for cls, rows in comparison.items():
@@ -625,7 +627,10 @@ def per_class_section(paths) -> list[str]:
                       "whose roughest class rides within the limit), and on one class alone from the fixed pick of "
                       "that class (*class-specialised*: like a fixed setting picked for a class, a controller for "
                       "roads of that class; its base is that class's fixed pick at the limit, or the study's rule at "
-                      "ride 1.0). `D:1.08` is a limit inside a level (1.1: the D units at 1.1 rode 1.105 on the "
+                      "ride 1.0; *from skyhook-ADD*: the mixed skyhook-ADD rule of its class, "
+                      "`agents.front.SHADD_BASES`; *less a shadow's reward*: trained on its reward less that of a "
+                      "shadow car driven by its base on the same road, a control variate, `agents/shadow.py`). "
+                      "`D:1.08` is a limit inside a level (1.1: the D units at 1.1 rode 1.105 on the "
                       "selection roads and were not picked there), `@1` a multiplier started at 1 instead of 0.05, "
                       "and a limit on mixed roads is in the env's ride, about 1.07-1.085 times the ride over the "
                       "passive damper's own runs there (`agents.front.CLASS_BASES`). Picks are made on the selection "
@@ -653,6 +658,10 @@ def per_class_section(paths) -> list[str]:
                               for r in res) + ". Finer fixed grid: loads "
                   + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
                   + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid."
+                  + (" Played beside the study's heuristics (its records predate them): the mixed skyhook-ADD rule "
+                     "(`agents.baselines.SkyhookADDRule`) at crossovers " + ", ".join(f"{x:g}" for x in d["rule_hz"])
+                     + " Hz, each with the skyhook grid's hard / soft openings."
+                     if d.get("rule_hz") else "")
                   + (" Each cell: held-out power [W] (ride), then its paired differences against the fixed pick, "
                      "the finer grid's pick and (H) the heuristic pick." if heur else ""), "",
                   "| class | ride | fixed | fixed, finer grid | " + ("heuristic | " if heur else "")
