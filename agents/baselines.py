@@ -147,8 +147,6 @@ class SkyhookADDRule(_TwoState):
     ``-c * rate``), the acceleration-driven damper (ADD). ``crossover_hz`` 0 is ADD alone, a large one skyhook
     alone. The hard and soft settings are ``_TwoState``'s; the study sweeps them (agents.front.baselines)."""
 
-    velocity = "body_accel"
-
     def __init__(self, env, crossover_hz: float = 1.5, **settings):
         lo, hi = CROSSOVER_RANGE
         if not (isinstance(crossover_hz, (int, float)) and math.isfinite(crossover_hz) and lo <= crossover_hz <= hi):
@@ -157,12 +155,12 @@ class SkyhookADDRule(_TwoState):
         from rhes_gym.env import SENSOR_SCALE
 
         self.crossover_hz = float(crossover_hz)
-        self._ib = self._index("body_velocity")
+        self._ia = self._index("body_accel")  # beside _TwoState's body velocity and suspension rate
         # the observation is each sensor over its scale: back to m/s and m/s^2 for the crossover test
         self._sa, self._sv = SENSOR_SCALE["body_accel"], SENSOR_SCALE["body_velocity"]
 
     def _actions(self, obs):
-        a, v, rate = obs[:, self._iv] * self._sa, obs[:, self._ib] * self._sv, obs[:, self._ir]
+        a, v, rate = obs[:, self._ia] * self._sa, obs[:, self._iv] * self._sv, obs[:, self._ir]
         w = 2.0 * math.pi * self.crossover_hz  # [rad/s]
         hard = np.where(a * a <= w * w * v * v, v * rate > 0.0, a * rate > 0.0)
         return np.where(hard[:, None], self._hard[None, :], self._soft[None, :])

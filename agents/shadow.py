@@ -30,7 +30,7 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
-from . import baselines
+from .residual import Residual
 
 
 def rule_of(wrapper: dict, env):
@@ -40,9 +40,7 @@ def rule_of(wrapper: dict, env):
     if name != "agents.residual.ResidualRule":
         raise ValueError(f"env_wrapper {name!r}: a shadow plays a residual policy's base rule "
                          "(agents.residual.ResidualRule)")
-    kw = dict(kwargs)
-    kw.pop("scale", None)
-    return getattr(baselines, kw.pop("rule", "SkyhookRule"))(env, **kw)
+    return Residual(env, **kwargs).rule  # the wrapper's own composition, its rule and settings checked there
 
 
 def vector_env_of(venv):

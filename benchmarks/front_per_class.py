@@ -412,6 +412,15 @@ def finer_specs(loads, openings, skip=()) -> list[ControllerSpec]:
     return [sp for sp in specs if sp.name not in skip]
 
 
+def baseline_records(specs, family: str, roads, set_name: str, cpus: int, progress: bool, desc: str) -> list[dict]:
+    """Fixed settings or rules (``specs``) played on ``roads`` as the study plays its own baselines, as records of
+    ``family``."""
+    grid = [Episode(ENV_ID, sp, c, 10.0, s, env_kwargs(**STUDY_ENV_KWARGS)) for sp in specs for c, s in roads]
+    recs = run_episodes(grid, cpus, progress, desc=desc)
+    return class_records([{"controller": sp.name, "unit": sp.name, "family": family} for sp in specs], recs, roads,
+                         set_name)
+
+
 def class_records(fields: list[dict], recs, roads, set_name: str) -> list[dict]:
     """Episodes as records of docs/front/records.json's form, one per controller and class: ``recs`` holds each
     controller's episodes on ``roads`` in turn, ``fields`` each controller's own entries (name, family, ...)."""
@@ -551,16 +560,12 @@ def main(argv=None) -> int:
         recs = run_episodes(episodes_of(trials, runs, roads), args.cpus, not args.no_progress,
                             desc=f"per class: {set_name} roads")
         new += class_records([trial_fields(t) for t in trials], recs, roads, set_name)
-        specs = finer_specs(args.fixed_loads, args.fixed_bypass, {u for c in classes for u in study[set_name][c]})
-        grid = [Episode(ENV_ID, sp, c, 10.0, s, env_kwargs(**STUDY_ENV_KWARGS)) for sp in specs for c, s in roads]
-        recs = run_episodes(grid, args.cpus, not args.no_progress, desc=f"finer fixed grid: {set_name} roads")
-        new += class_records([{"controller": sp.name, "unit": sp.name, "family": FINER} for sp in specs], recs,
-                             roads, set_name)
-        rules = [sp for sp in shadd_specs(args.rule_hz) if all(sp.name not in study[set_name][c] for c in classes)]
-        grid = [Episode(ENV_ID, sp, c, 10.0, s, env_kwargs(**STUDY_ENV_KWARGS)) for sp in rules for c, s in roads]
-        recs = run_episodes(grid, args.cpus, not args.no_progress, desc=f"skyhook-ADD rules: {set_name} roads")
-        new += class_records([{"controller": sp.name, "unit": sp.name, "family": "heuristic"} for sp in rules], recs,
-                             roads, set_name)
+        known = {u for c in classes for u in study[set_name][c]}  # the study's own come from its records
+        finer = finer_specs(args.fixed_loads, args.fixed_bypass, known)
+        rules = [sp for sp in shadd_specs(args.rule_hz) if sp.name not in known]
+        for specs, family, what in ((finer, FINER, "finer fixed grid"), (rules, "heuristic", "skyhook-ADD rules")):
+            new += baseline_records(specs, family, roads, set_name, args.cpus, not args.no_progress,
+                                    f"{what}: {set_name} roads")
     t_eval = time.perf_counter() - t0 - t_train
     full = study_units([r for r in records + new if r["road_class"] in classes])
     command = "python benchmarks/front_per_class.py " + " ".join(argv if argv is not None else sys.argv[1:])
