@@ -120,6 +120,10 @@ CLASS_EVAL_FREQ = {"ppo": 20_000, "sac": 5_000}
 # in training while their deterministic policy rode 1.00-1.04: the multiplier follows the noisy ride and grew to
 # 221 (class C 1.0, seed 0) without bringing it back, and the only checkpoint within the limit was the first
 LOG_STD_RANGE = (-5.0, 1.0)
+# A residual PPO's learning rate (Trial.learning_rate) and critic warm-up (Trial.critic_warmup, env steps): tried
+# because from the skyhook-ADD rule on mixed roads every unit ended below its base in power and ride, on its own
+# objective (docs/FRONT.md), as a policy moved by noisy advantages from an untrained critic would
+LR_RANGE = (1e-6, 1e-2)
 # The ride the multiplier follows (Trial.dual): "training", the training steps' (a dual step every DUAL window),
 # or "evaluation", the deterministic policy's on each periodic evaluation (the ride that is scored)
 DUALS = ("training", "evaluation")
@@ -223,6 +227,8 @@ class Trial:
     ride: str = "env"  # the ride its periodic evaluations are held to and scored by (RIDES)
     base: str = "class"  # a class-specialised trial's base (BASES)
     shadow: bool = False  # its reward less a shadow car's under its base on the same road (agents.shadow)
+    learning_rate: float | None = None  # a residual PPO's learning rate; None: ppo.yml's (1e-3)
+    critic_warmup: int = 0  # env steps whose updates train a residual PPO's value function alone (the policy frozen)
 
     def __post_init__(self):
         if self.limit is not None and round(self.limit, 2) != self.limit:
@@ -249,6 +255,16 @@ class Trial:
             lo, hi = LOG_STD_RANGE
             if not lo <= self.log_std_init <= hi:
                 raise ValueError(f"log_std_init = {self.log_std_init!r} is outside its valid range [{lo:g}, {hi:g}]")
+        if (self.learning_rate is not None or self.critic_warmup) and (self.algo != "ppo" or not self.residual):
+            raise ValueError("learning_rate, critic_warmup: only a residual PPO policy takes them")
+        if self.learning_rate is not None and not (isinstance(self.learning_rate, float)
+                                                   and LR_RANGE[0] <= self.learning_rate <= LR_RANGE[1]):
+            raise ValueError(f"learning_rate = {self.learning_rate!r} is outside its valid range "
+                             f"[{LR_RANGE[0]:g}, {LR_RANGE[1]:g}]")
+        steps = self.timesteps if self.timesteps is not None else STUDY_TIMESTEPS[self.algo]
+        if not (isinstance(self.critic_warmup, int) and 0 <= self.critic_warmup < steps):
+            raise ValueError(f"critic_warmup = {self.critic_warmup!r} is outside its valid range [0, {steps}) "
+                             "[env steps, below the trial's]")
         if self.train_class is not None and self.train_class not in CLASSES:
             raise ValueError(f"train_class = {self.train_class!r} is not one of {', '.join(CLASSES)}")
         if self.train_class is not None and (self.limit is None or not self.residual):
@@ -297,6 +313,10 @@ class Trial:
 
             policy = load_hyperparams(self.algo, ENV_ID).get("policy_kwargs", {})
             hp["policy_kwargs"] = {**policy, "log_std_init": float(self.log_std_init)}
+        if self.learning_rate is not None:
+            hp["learning_rate"] = self.learning_rate
+        if self.critic_warmup:
+            hp["critic_warmup"] = self.critic_warmup
         return hp
 
     def run_dir(self, runs: Path) -> Path:
@@ -318,7 +338,9 @@ class Trial:
                 + ("_pooledride" if self.ride == "pooled" else "")
                 + ("_segmentride" if self.ride == "segment" else "")
                 + ("_shadd" if self.base == "skyhook-ADD" else "")
-                + ("_shadow" if self.shadow else ""))
+                + ("_shadow" if self.shadow else "")
+                + (f"_lr{self.learning_rate:g}" if self.learning_rate is not None else "")
+                + (f"_warm{self.critic_warmup}" if self.critic_warmup else ""))
 
 
 def trials_of(algos, limits, seeds: int, timesteps, ppo_points: int, conditioned: bool,

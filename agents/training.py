@@ -3,7 +3,8 @@
 Hyperparameters come from ``agents/hyperparams/{algo}.yml`` in rl-baselines3-zoo's format (one entry per env
 id over a ``default`` anchor, YAML merge keys, only keys the zoo understands), with train.py's own settings in
 its ``train_py`` entry, which the zoo ignores: the vector env (``vec_env``: ``batched``, the default, or SB3's
-``dummy``/``subproc`` over single envs) and the periodic evaluation (``eval_freq``, ``eval_roads``). The
+``dummy``/``subproc`` over single envs), the periodic evaluation (``eval_freq``, ``eval_roads``) and, for PPO,
+``critic_warmup`` (env steps whose updates train the value function alone, ``critic_warmup_callback``). The
 command line goes over both. A run is written in the zoo's layout (``agents/models.py``),
 ``<log_dir>/<algo>/<env_id>_<n>/``:
 
@@ -37,7 +38,7 @@ import numpy as np
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 ALGOS = ("ppo", "sac")
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
-PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes")
+PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
 META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "env_wrapper") + PROJECT_KEYS
 
@@ -89,7 +90,7 @@ NUMERIC = {
     "ent_coef": (0.0, 10.0, False), "vf_coef": (0.0, 10.0, False), "max_grad_norm": (1e-6, 1e6, False),
     "buffer_size": (1, 1e9, True), "learning_starts": (0, 1e9, True), "train_freq": (1, 1e6, True),
     "gradient_steps": (-1, 1e6, True), "tau": (0.0, 1.0, False), "eval_freq": (1, 1e10, True),
-    "eval_roads": (1, 1e4, True),
+    "eval_roads": (1, 1e4, True), "critic_warmup": (0, 1e10, True),
 }
 
 
@@ -257,6 +258,51 @@ class TrainingHooks:
         return ctrl
 
 
+def critic_warmup_callback(steps: int):
+    """A PPO callback that freezes the policy (its actor network, action head and log std) for the updates of
+    the first ``steps`` env steps, so they train the value function alone; the burn-in of residual policy
+    learning (Silver et al. 2018, arXiv:1812.06298): a policy that starts at a good base controller meets a
+    critic that knows nothing, and its first advantages are noise that moves it off the base. The actor's
+    parameters take no gradient while frozen (Adam skips them), so it is the base controller, exactly."""
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    if not (isinstance(steps, int) and steps >= 0):
+        raise ValueError(f"critic_warmup = {steps!r} is outside its valid range [0, inf) [env steps]")
+
+    class CriticWarmup(BaseCallback):
+        def __init__(self):
+            super().__init__()
+            self.frozen = False
+
+        def _actor(self):
+            p = self.model.policy
+            if not (hasattr(p, "mlp_extractor") and hasattr(p, "action_net")):
+                raise ValueError(f"critic_warmup: {type(p).__name__} is not an actor-critic policy (PPO's)")
+            if p.share_features_extractor and any(True for _ in p.features_extractor.parameters()):
+                raise ValueError("critic_warmup: the policy shares a trainable feature extractor with the critic")
+            log_std = getattr(p, "log_std", None)  # a Gaussian policy's state-independent log std
+            return [*p.mlp_extractor.policy_net.parameters(), *p.action_net.parameters(),
+                    *([log_std] if log_std is not None else [])]
+
+        def _set(self, frozen: bool):
+            for q in self._actor():
+                q.requires_grad_(not frozen)
+            self.frozen = frozen
+
+        def _on_training_start(self):
+            if steps > 0:
+                self._set(True)
+
+        def _on_rollout_end(self):  # before the update of this rollout
+            if self.frozen and self.num_timesteps >= steps:
+                self._set(False)
+
+        def _on_step(self):
+            return True
+
+    return CriticWarmup()
+
+
 def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes=None, hooks=None, batched=None):
     from stable_baselines3.common.callbacks import BaseCallback
     from tqdm.auto import tqdm
@@ -340,6 +386,9 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     hp = load_hyperparams(algo, env_id, conf_file)
     hp.update(hyperparams or {})
     check_hyperparams(hp)
+    if hp.get("critic_warmup") and algo != "ppo":
+        raise ValueError(f"critic_warmup = {hp['critic_warmup']!r}: only PPO takes it (an on-policy actor-critic; "
+                         "SAC's learning_starts is its own burn-in)")
     n_envs = int(n_envs if n_envs is not None else hp.get("n_envs", 1))
     timesteps = int(timesteps if timesteps is not None else hp.get("n_timesteps", 100_000))
     for name, v, lo in (("timesteps", timesteps, 1), ("n_envs", n_envs, 1), ("seed", seed, 0)):
@@ -383,6 +432,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     batched = batched_eval_env(env_id, env_kwargs, wrappers, len(roads))
     cb = _callbacks(timesteps, eval_env, roads, eval_freq, run_dir, progress, max_minutes, hooks, batched)
     extra_cbs = list(hooks.callbacks(run_dir))
+    if hp.get("critic_warmup"):
+        extra_cbs.append(critic_warmup_callback(int(hp["critic_warmup"])))
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
     norm = model.get_vec_normalize_env()

@@ -127,6 +127,8 @@ def unit_of(trial: Trial) -> str:
             "segment": " over the passive runs, per segment in training"}[trial.ride]
     base = " from skyhook-ADD" if trial.base == "skyhook-ADD" else ""
     base += " less a shadow's reward" if trial.shadow else ""
+    base += f" lr {trial.learning_rate:g}" if trial.learning_rate is not None else ""
+    base += f" critic warm-up {trial.critic_warmup:,} steps" if trial.critic_warmup else ""
     return (f"{family_of(trial)}{on} ride<={trial.limit:.2f}{ride}{lam}{std}{dual}{base}"
             f"{exponent_tag(trial.opening_exponent)}{steps_tag(trial)}")
 
@@ -441,7 +443,7 @@ def trial_fields(t: Trial) -> dict:
     return {"env_kwargs": t.env_kwargs, "controller": f"{unit_of(t)} s{t.seed}", "unit": unit_of(t),
             "family": family_of(t), "algo": t.algo, "training_seed": t.seed, "trade_off_point": t.point,
             "train_class": t.train_class, "multiplier_start": t.multiplier_start, "log_std_init": t.log_std_init,
-            "dual": t.dual, "ride": t.ride,
+            "dual": t.dual, "ride": t.ride, "learning_rate": t.learning_rate, "critic_warmup": t.critic_warmup,
             "base": t.hyperparams["env_wrapper"][0]}
 
 
@@ -468,6 +470,11 @@ def main(argv=None) -> int:
     ap.add_argument("--shadow", action="store_true",
                     help="train on the reward less a shadow car's on the same road under the point's base rule, "
                          "a control variate (agents.shadow; class-specialised residual PPO only)")
+    ap.add_argument("--learning-rate", type=float, default=None,
+                    help="PPO's learning rate for every point (default: agents/hyperparams/ppo.yml's)")
+    ap.add_argument("--critic-warmup", type=int, default=0,
+                    help="env steps whose updates train the value function alone, the policy frozen at its base "
+                         "(default 0: none)")
     ap.add_argument("--rule-hz", type=float, nargs="*", default=list(SHADD_HZ),
                     help="crossover frequencies [Hz] of the skyhook-ADD rules played beside the study's heuristics "
                          "(the study's records predate them; none: play none); default %(default)s")
@@ -531,10 +538,11 @@ def main(argv=None) -> int:
     try:
         trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
                         train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual, ride=args.ride,
-                        base=args.base, shadow=args.shadow)
+                        base=args.base, shadow=args.shadow, learning_rate=args.learning_rate,
+                        critic_warmup=args.critic_warmup)
                   for cls, lim, lam0, std in points for s in range(args.seeds)]
-    except ValueError as exc:  # such as ~LOGSTD with --algo sac
-        ap.error(f"--points: {exc}")
+    except ValueError as exc:  # such as ~LOGSTD or --learning-rate with --algo sac
+        ap.error(str(exc))
     families = sorted({family_of(t) for t in trials})
     # the study's roads: its selection roads (at most 4 per class) and held-out roads, checked against its
     # records before anything is trained
@@ -573,7 +581,8 @@ def main(argv=None) -> int:
            "opening_exponent": args.opening_exponent,
            "timesteps": steps, "seeds": args.seeds, "train_s": round(t_train, 1), "eval_s": round(t_eval, 1),
            "cpus": args.cpus, "finer_grid": {"loads_ohm": args.fixed_loads, "bypass": args.fixed_bypass},
-           "rule_hz": args.rule_hz, "base": args.base, "shadow": args.shadow,
+           "rule_hz": args.rule_hz, "base": args.base, "shadow": args.shadow, "learning_rate": args.learning_rate,
+           "critic_warmup": args.critic_warmup,
            "trials": results, "records": new, "comparison": compare(full, classes, families),
            "at_own_ride": at_own_ride(full, classes, families)}
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)

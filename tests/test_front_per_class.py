@@ -156,6 +156,27 @@ def test_a_residual_ppo_trial_can_start_with_less_action_noise():
             Trial(kw.pop("algo"), 1.0, 0, 1000, **kw)
 
 
+def test_a_residual_ppo_trial_can_take_its_own_learning_rate_and_a_critic_warm_up():
+    from agents.front import Trial
+
+    t = Trial("ppo", 0.96, 0, None, residual=True, train_class="mixed", base="skyhook-ADD", learning_rate=1e-4,
+              critic_warmup=100_000)
+    assert (t.hyperparams["learning_rate"], t.hyperparams["critic_warmup"]) == (1e-4, 100_000)
+    assert t.folder == "residual_ride_0.96_on_mixed_shadd_lr0.0001_warm100000"  # its own run folder
+    assert fpc.unit_of(t).endswith("from skyhook-ADD lr 0.0001 critic warm-up 100,000 steps")
+    plain = Trial("ppo", 0.96, 0, None, residual=True, train_class="mixed", base="skyhook-ADD").hyperparams
+    assert "learning_rate" not in plain and "critic_warmup" not in plain
+    for bad, msg in ((dict(algo="sac"), "only a residual PPO"), (dict(residual=False, train_class=None, base="class"),
+                                                                  "only a residual PPO"),
+                     (dict(learning_rate=0.5), r"learning_rate = 0.5 is outside its valid range \[1e-06, 0.01\]"),
+                     (dict(critic_warmup=1000), r"critic_warmup = 1000 is outside its valid range \[0, 1000\)"),
+                     (dict(critic_warmup=-1), "critic_warmup = -1 is outside")):
+        kw = {"algo": "ppo", "residual": True, "train_class": "C", "base": "skyhook-ADD", "learning_rate": 1e-4,
+              **bad}
+        with pytest.raises(ValueError, match=msg):
+            Trial(kw.pop("algo"), 1.0, 0, 1000, **kw)
+
+
 def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
     from agents.front import Trial
 

@@ -156,3 +156,45 @@ def test_the_conditioned_controller_appends_its_feature_to_each_row_of_a_batch()
     out, _ = ctrl.predict(batch)
     assert out.shape == (2, 4) and np.all(out[:, -1] == np.float32(condition_feature(0.3)))
     assert np.array_equal(ctrl.predict(batch[1])[0], out[1])  # one observation: the same row
+
+
+def test_a_critic_warm_up_trains_the_value_function_alone_and_then_the_policy(tmp_path):
+    """train()'s critic_warmup: the policy (actor, action head, log std) takes no update while the value function
+    does; past the warm-up both learn. SAC refuses it, by name."""
+    import torch
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.env_util import make_vec_env
+
+    from agents.training import critic_warmup_callback, load_hyperparams, train
+
+    # two rollouts of 2 cars x 32 steps, so two updates
+    tiny = {"n_envs": 2, "n_steps": 32, "batch_size": 32, "n_epochs": 2, "eval_freq": 10_000, "eval_roads": 1,
+            "env_wrapper": [{"agents.residual.ResidualRule": {"rule": "SkyhookRule", "scale": 1.0}}]}
+
+    def learnt(warmup):
+        run = train(ENV_ID, "ppo", 128, 3, None, tmp_path, KW, {**tiny, "critic_warmup": warmup}, progress=False,
+                    run_name=f"warm{warmup}")
+        return PPO.load(str(run / f"{ENV_ID}.zip"), device="cpu").policy
+
+    def flat(params):
+        return torch.cat([q.detach().flatten() for q in params])
+
+    def actor(p):
+        return flat([*p.mlp_extractor.policy_net.parameters(), *p.action_net.parameters(), p.log_std])
+
+    def critic(p):
+        return flat([*p.mlp_extractor.value_net.parameters(), *p.value_net.parameters()])
+
+    frozen, once, free = learnt(10**6), learnt(65), learnt(0)  # both updates frozen, the first only, none
+    # the policy as train() builds it at seed 3, before any update (after train(): its one torch thread, which
+    # the orthogonal initialisation's last bits depend on)
+    start = PPO("MlpPolicy", make_vec_env(ENV_ID, 1, env_kwargs=KW), seed=3, device="cpu",
+                policy_kwargs=load_hyperparams("ppo", ENV_ID)["policy_kwargs"]).policy
+    assert torch.equal(actor(frozen), actor(start)) and torch.all(frozen.log_std == -1.0)
+    assert not torch.equal(critic(frozen), critic(start))  # the value function learnt meanwhile
+    assert not torch.equal(actor(once), actor(start)) and not torch.equal(actor(once), actor(free))
+    with pytest.raises(ValueError, match="critic_warmup = 100: only PPO takes it"):
+        train(ENV_ID, "sac", 300, 3, 2, tmp_path / "sac", KW, {"critic_warmup": 100}, progress=False)
+    assert not (tmp_path / "sac").exists()
+    with pytest.raises(ValueError, match=r"critic_warmup = -5 is outside its valid range \[0, inf\)"):
+        critic_warmup_callback(-5)

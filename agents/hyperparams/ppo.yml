@@ -28,13 +28,15 @@ RHESSemiActive-v0:
 
 # train.py only: vec_env (batched: rhes_gym.vector's one compiled call for all cars; dummy or subproc: SB3's
 # vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many),
-# eval_classes (the classes they cycle over).
+# eval_classes (the classes they cycle over), critic_warmup (env steps whose updates train the value function
+# alone, the policy frozen: agents.training.critic_warmup_callback; PPO only).
 train_py:
   default: &train_py
     vec_env: batched
     eval_freq: 200000
     eval_roads: 8
     eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
+    critic_warmup: 0
   RHES-v0:
     <<: *train_py
     eval_freq: 100000

@@ -36,3 +36,4 @@ train_py:
     eval_freq: 10000
     eval_roads: 8
     eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
+    critic_warmup: 0                    # PPO's alone: SAC's learning_starts is its burn-in
