@@ -97,6 +97,14 @@ def _shadd_base(soft_bypass: float) -> dict:
                                              "soft_bypass": soft_bypass}}
 
 
+def shadd_base(road_class: str, crossover_hz: float | None = None) -> dict:
+    """SHADD_BASES' entry of the class, at another crossover [Hz] if given (the pick on mixed roads at ride 1.0
+    was the rule at 4 Hz, 4.54 W at 0.997 on the held-out roads, where the 2.5 Hz base gave 3.79 W)."""
+    entry = SHADD_BASES[road_class]["agents.residual.ResidualRule"]
+    hz = {} if crossover_hz is None else {"crossover_hz": float(crossover_hz)}
+    return {"agents.residual.ResidualRule": {**entry, **hz}}
+
+
 BASES = ("class", "skyhook-ADD")  # Trial.base: CLASS_BASES' entry of (class, limit), or SHADD_BASES' of the class
 SHADD_BASES = {"A": _shadd_base(0.5), "B": _shadd_base(0.5), "C": _shadd_base(0.5), "D": _shadd_base(1.0),
                "mixed": _shadd_base(1.0)}
@@ -229,6 +237,7 @@ class Trial:
     shadow: bool = False  # its reward less a shadow car's under its base on the same road (agents.shadow)
     learning_rate: float | None = None  # a residual PPO's learning rate; None: ppo.yml's (1e-3)
     critic_warmup: int = 0  # env steps whose updates train a residual PPO's value function alone (the policy frozen)
+    base_hz: float | None = None  # the skyhook-ADD base's crossover [Hz]; None: SHADD_BASES' (2.5)
 
     def __post_init__(self):
         if self.limit is not None and round(self.limit, 2) != self.limit:
@@ -238,6 +247,14 @@ class Trial:
             raise ValueError(f"base = {self.base!r} is not valid; choose one of {', '.join(map(repr, BASES))}")
         if self.base != "class" and self.train_class is None:
             raise ValueError(f"base = {self.base!r}: only a class-specialised trial (train_class) takes it")
+        if self.base_hz is not None:
+            from .baselines import CROSSOVER_RANGE
+
+            if self.base != "skyhook-ADD":
+                raise ValueError(f"base_hz = {self.base_hz!r}: only the skyhook-ADD base has a crossover")
+            if not (isinstance(self.base_hz, float) and CROSSOVER_RANGE[0] <= self.base_hz <= CROSSOVER_RANGE[1]):
+                raise ValueError(f"base_hz = {self.base_hz!r} is outside its valid range [{CROSSOVER_RANGE[0]:g}, "
+                                 f"{CROSSOVER_RANGE[1]:g}] [Hz]")
         if self.shadow and (self.algo != "ppo" or self.train_class is None or self.per_class):
             raise ValueError("shadow: only a class-specialised residual PPO trial takes it (SAC's replay buffer "
                              "relabels the reward's own form)")
@@ -303,7 +320,7 @@ class Trial:
             return dict(SCRATCH_HYPERPARAMS[self.algo])
         if self.train_class is not None:  # from its class's base (CLASS_BASES), checkpoints on its class
             wrapper = (CLASS_BASES[(self.train_class, self.limit)] if self.base == "class"
-                       else SHADD_BASES[self.train_class])
+                       else shadd_base(self.train_class, self.base_hz))
             hp = {"env_wrapper": [wrapper], **RESIDUAL_HYPERPARAMS[self.algo],
                   "eval_classes": [self.train_class], "eval_freq": CLASS_EVAL_FREQ[self.algo]}
         else:
@@ -338,6 +355,7 @@ class Trial:
                 + ("_pooledride" if self.ride == "pooled" else "")
                 + ("_segmentride" if self.ride == "segment" else "")
                 + ("_shadd" if self.base == "skyhook-ADD" else "")
+                + (f"{self.base_hz:g}hz" if self.base_hz is not None else "")
                 + ("_shadow" if self.shadow else "")
                 + (f"_lr{self.learning_rate:g}" if self.learning_rate is not None else "")
                 + (f"_warm{self.critic_warmup}" if self.critic_warmup else ""))

@@ -126,6 +126,7 @@ def unit_of(trial: Trial) -> str:
     ride = {"env": "", "passive": " over the passive runs", "pooled": " over the passive runs, pooled in training",
             "segment": " over the passive runs, per segment in training"}[trial.ride]
     base = " from skyhook-ADD" if trial.base == "skyhook-ADD" else ""
+    base += f" {trial.base_hz:g} Hz" if trial.base_hz is not None else ""
     base += " less a shadow's reward" if trial.shadow else ""
     base += f" lr {trial.learning_rate:g}" if trial.learning_rate is not None else ""
     base += f" critic warm-up {trial.critic_warmup:,} steps" if trial.critic_warmup else ""
@@ -467,6 +468,8 @@ def main(argv=None) -> int:
     ap.add_argument("--base", default="class", choices=BASES,
                     help="a class-specialised point's base: its entry of agents.front.CLASS_BASES (default) or the "
                          "mixed skyhook-ADD rule of its class (agents.front.SHADD_BASES), at any limit")
+    ap.add_argument("--base-hz", type=float, default=None,
+                    help="the skyhook-ADD base's crossover [Hz] (default: agents.front.SHADD_BASES', 2.5)")
     ap.add_argument("--shadow", action="store_true",
                     help="train on the reward less a shadow car's on the same road under the point's base rule, "
                          "a control variate (agents.shadow; class-specialised residual PPO only)")
@@ -539,7 +542,7 @@ def main(argv=None) -> int:
         trials = [Trial(args.algo, lim, s, steps, args.opening_exponent, residual=True, per_class=cls is None,
                         train_class=cls, multiplier_start=lam0, log_std_init=std, dual=args.dual, ride=args.ride,
                         base=args.base, shadow=args.shadow, learning_rate=args.learning_rate,
-                        critic_warmup=args.critic_warmup)
+                        critic_warmup=args.critic_warmup, base_hz=args.base_hz)
                   for cls, lim, lam0, std in points for s in range(args.seeds)]
     except ValueError as exc:  # such as ~LOGSTD or --learning-rate with --algo sac
         ap.error(str(exc))
@@ -582,7 +585,7 @@ def main(argv=None) -> int:
            "timesteps": steps, "seeds": args.seeds, "train_s": round(t_train, 1), "eval_s": round(t_eval, 1),
            "cpus": args.cpus, "finer_grid": {"loads_ohm": args.fixed_loads, "bypass": args.fixed_bypass},
            "rule_hz": args.rule_hz, "base": args.base, "shadow": args.shadow, "learning_rate": args.learning_rate,
-           "critic_warmup": args.critic_warmup,
+           "critic_warmup": args.critic_warmup, "base_hz": args.base_hz,
            "trials": results, "records": new, "comparison": compare(full, classes, families),
            "at_own_ride": at_own_ride(full, classes, families)}
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)

@@ -133,6 +133,15 @@ def test_a_class_specialised_trial_can_start_from_the_skyhook_add_rule():
     assert t.folder == "residual_ride_0.97_on_mixed_lam10_evaldual_passiveride_shadd"  # its own run folder
     assert fpc.unit_of(t) == f"{FAM} on mixed ride<=0.97 over the passive runs from lambda 10 dual on evaluations " \
                              "from skyhook-ADD"
+    t4 = Trial("ppo", 0.96, 0, 1000, residual=True, train_class="mixed", base="skyhook-ADD", base_hz=4.0)
+    rule = t4.hyperparams["env_wrapper"][0]["agents.residual.ResidualRule"]
+    assert rule == {**SHADD_BASES["mixed"]["agents.residual.ResidualRule"], "crossover_hz": 4.0}
+    assert t4.folder == "residual_ride_0.96_on_mixed_shadd4hz" and fpc.unit_of(t4).endswith("from skyhook-ADD 4 Hz 1,000 steps")
+    for kw, msg in ((dict(base="class", limit=1.0, train_class="C"), "only the skyhook-ADD base has a crossover"),
+                    (dict(base_hz=-1.0), r"base_hz = -1.0 is outside its valid range \[0, 50\] \[Hz\]")):
+        kw = {"limit": 0.96, "residual": True, "train_class": "mixed", "base": "skyhook-ADD", "base_hz": 4.0, **kw}
+        with pytest.raises(ValueError, match=msg):
+            Trial("ppo", kw.pop("limit"), 0, 1000, **kw)
     with pytest.raises(ValueError, match=r"limit = 0.985 has more than two decimals.*\(ride_0.98\)"):
         Trial("ppo", 0.985, 0, 1000, residual=True, train_class="mixed", base="skyhook-ADD")
     for kw, msg in ((dict(train_class=None), "only a class-specialised trial"), (dict(base="ADD"), "not valid")):
