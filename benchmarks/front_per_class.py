@@ -87,6 +87,7 @@ from agents.front import (  # noqa: E402
     road_list,
     run_trials,
     shadd_specs,
+    ship_front,
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
@@ -500,6 +501,10 @@ def main(argv=None) -> int:
     ap.add_argument("--combine", nargs="+", metavar="JSON", default=None,
                     help="train and play nothing: pool the units of these earlier runs' JSONs with the study's and "
                          "write the acceptance items over all of them (docs/FRONT.md's *Acceptance with every unit*)")
+    ap.add_argument("--ship", default=None, metavar="DEST",
+                    help="ship the points' trained trials (training any that are missing) in rl-zoo3's layout, "
+                         "DEST/<unit's folder>/ppo/RHESSemiActive-v0_<seed + 1>, and stop: no evaluation, no JSON "
+                         "(for example agents/pretrained/front)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
     for name in ("seeds", "episodes", "cpus"):
@@ -566,6 +571,10 @@ def main(argv=None) -> int:
     except ValueError as exc:  # a run folder of another length
         ap.error(str(exc))
     t_train = time.perf_counter() - t0
+    if args.ship:  # the run that trained them holds their evaluation (its --json)
+        for folder in ship_front(trials, runs, Path(args.ship)):
+            print(f"per class: shipped {_shown(folder)}")
+        return 0
     new = []
     for set_name, roads in sets.items():
         recs = run_episodes(episodes_of(trials, runs, roads), args.cpus, not args.no_progress,

@@ -136,7 +136,8 @@ def test_a_class_specialised_trial_can_start_from_the_skyhook_add_rule():
     t4 = Trial("ppo", 0.96, 0, 1000, residual=True, train_class="mixed", base="skyhook-ADD", base_hz=4.0)
     rule = t4.hyperparams["env_wrapper"][0]["agents.residual.ResidualRule"]
     assert rule == {**SHADD_BASES["mixed"]["agents.residual.ResidualRule"], "crossover_hz": 4.0}
-    assert t4.folder == "residual_ride_0.96_on_mixed_shadd4hz" and fpc.unit_of(t4).endswith("from skyhook-ADD 4 Hz 1,000 steps")
+    assert t4.folder == "residual_ride_0.96_on_mixed_shadd4hz"
+    assert fpc.unit_of(t4).endswith("from skyhook-ADD 4 Hz 1,000 steps")
     for kw, msg in ((dict(base="class", limit=1.0, train_class="C"), "only the skyhook-ADD base has a crossover"),
                     (dict(base_hz=-1.0), r"base_hz = -1.0 is outside its valid range \[0, 50\] \[Hz\]")):
         kw = {"limit": 0.96, "residual": True, "train_class": "mixed", "base": "skyhook-ADD", "base_hz": 4.0, **kw}
@@ -331,3 +332,26 @@ def test_the_pooled_section_gives_the_acceptance_items_and_the_target(tmp_path):
     assert "its seeds 9.7 % at 0.980, 12.4 % at 0.980" in line
     assert line.endswith("target 10 %: met by the mean (1 of 2 seeds below 10 % or above passive ride; the "
                          "interval reaches 9.7 %).")
+
+
+@pytest.mark.ray
+def test_a_tiny_run_ships_its_units_in_the_zoo_layout_without_evaluating(tmp_path, capsys):
+    """--ship trains what is missing (here a residual PPO from the 4 Hz skyhook-ADD rule with its own learning
+    rate and critic warm-up), ships each seed as rl-zoo3's layout and writes no JSON."""
+    pytest.importorskip("ray.tune", reason="the [ray] extra is not installed: pip install -e '.[ray]'")
+    import yaml
+
+    ship, out = tmp_path / "ship", tmp_path / "unit.json"
+    assert fpc.main(["--points", "C:1.0@1", "--base", "skyhook-ADD", "--base-hz", "4", "--learning-rate", "1e-4",
+                     "--critic-warmup", "1000", "--timesteps", "2000", "--seeds", "1", "--cpus", "1",
+                     "--runs", str(tmp_path / "runs"), "--json", str(out), "--ship", str(ship),
+                     "--no-progress"]) == 0
+    folder = ship / "residual_ride_1.00_on_C_lam1_shadd4hz_lr0.0001_warm1000" / "ppo" / "RHESSemiActive-v0_1"
+    assert (folder / "RHESSemiActive-v0.zip").is_file() and not out.exists()
+    params = folder / "RHESSemiActive-v0"
+    config = yaml.safe_load((params / "config.yml").read_text())
+    assert config["env_wrapper"][0]["agents.residual.ResidualRule"]["crossover_hz"] == 4.0
+    assert config["learning_rate"] == 1e-4 and "critic_warmup" not in config  # the zoo's keys only
+    assert yaml.safe_load((params / "run.yml").read_text())["hyperparams"]["critic_warmup"] == 1000
+    assert (params / "record.yml").is_file()  # the replay test's record
+    assert f"shipped {folder}" in capsys.readouterr().out

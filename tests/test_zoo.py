@@ -49,7 +49,9 @@ def test_the_zoo_plays_each_shipped_model(algo, env_id, tmp_path):
     assert "Episode Length 1000" in out and "Mean reward" in out, out[-2000:]  # a whole episode played
 
 
-@pytest.mark.parametrize("point,algo", [("ride_1.00", "sac"), ("ride_1.00", "ppo")])
+# the last: a residual on the skyhook-ADD rule, which the zoo composes through the env_wrapper of its config.yml
+@pytest.mark.parametrize("point,algo", [("ride_1.00", "sac"), ("ride_1.00", "ppo"),
+                                        ("residual_ride_1.00_on_C_lam1_evaldual_passiveride_shadd_lr0.0001", "ppo")])
 def test_the_zoo_plays_a_shipped_front_point_with_its_env_kwargs(point, algo, tmp_path):
     folder = ROOT / "agents" / "pretrained" / "front" / point
     out = zoo("rl_zoo3.enjoy", "--algo", algo, "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
