@@ -130,7 +130,9 @@ CLASS_EVAL_FREQ = {"ppo": 20_000, "sac": 5_000}
 LOG_STD_RANGE = (-5.0, 1.0)
 # A residual PPO's learning rate (Trial.learning_rate) and critic warm-up (Trial.critic_warmup, env steps): tried
 # because from the skyhook-ADD rule on mixed roads every unit ended below its base in power and ride, on its own
-# objective (docs/FRONT.md), as a policy moved by noisy advantages from an untrained critic would
+# objective. Probed (README): a warm-up of 100,000 steps did not keep the policy on its base once it ended; the
+# learning rate set how fast it left (1e-3 and 3e-4 within 200,000 steps, 1e-4 after about 500,000), and at 1e-4
+# the class C units at ride 1.0 beat the rule (docs/front/per_class_shadd_lr*.json)
 LR_RANGE = (1e-6, 1e-2)
 # The ride the multiplier follows (Trial.dual): "training", the training steps' (a dual step every DUAL window),
 # or "evaluation", the deterministic policy's on each periodic evaluation (the ride that is scored)

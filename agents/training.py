@@ -262,8 +262,9 @@ def critic_warmup_callback(steps: int):
     """A PPO callback that freezes the policy (its actor network, action head and log std) for the updates of
     the first ``steps`` env steps, so they train the value function alone; the burn-in of residual policy
     learning (Silver et al. 2018, arXiv:1812.06298): a policy that starts at a good base controller meets a
-    critic that knows nothing, and its first advantages are noise that moves it off the base. The actor's
-    parameters take no gradient while frozen (Adam skips them), so it is the base controller, exactly."""
+    critic that knows nothing, and its first advantages are noise that could move it off the base. The actor's
+    parameters take no gradient while frozen (Adam skips them), so it is the base controller, exactly. (On the
+    front study's residuals it did not keep them on their base once it ended; the learning rate did: README.)"""
     from stable_baselines3.common.callbacks import BaseCallback
 
     if not (isinstance(steps, int) and steps >= 0):
