@@ -383,21 +383,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
 
     import rhes_gym
 
-    check_env_id(env_id)
-    hp = load_hyperparams(algo, env_id, conf_file)
-    hp.update(hyperparams or {})
-    check_hyperparams(hp)
-    if hp.get("critic_warmup") and algo != "ppo":
-        raise ValueError(f"critic_warmup = {hp['critic_warmup']!r}: only PPO takes it (an on-policy actor-critic; "
-                         "SAC's learning_starts is its own burn-in)")
-    n_envs = int(n_envs if n_envs is not None else hp.get("n_envs", 1))
-    timesteps = int(timesteps if timesteps is not None else hp.get("n_timesteps", 100_000))
-    for name, v, lo in (("timesteps", timesteps, 1), ("n_envs", n_envs, 1), ("seed", seed, 0)):
-        if v < lo:
-            raise ValueError(f"{name} = {v!r} is outside its valid range [{lo}, inf)")
-    hp["n_envs"], hp["n_timesteps"] = n_envs, timesteps
-    if max_minutes is not None and not max_minutes > 0:
-        raise ValueError(f"max_minutes = {max_minutes!r} is outside its valid range (0, inf) [min]")
+    hp = _resolved_hyperparams(env_id, algo, conf_file, hyperparams, n_envs, timesteps, seed, max_minutes)
+    n_envs, timesteps = hp["n_envs"], hp["n_timesteps"]
     env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
     gym.make(env_id, **env_kwargs).close()  # bad env kwargs fail here, before anything is written
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
@@ -453,6 +440,28 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     if batched is not None:
         batched[0].close()
     return run_dir
+
+
+def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,
+                          max_minutes) -> dict:
+    """train()'s hyperparameters: the file's entry with ``hyperparams`` over it and ``n_envs`` / ``n_timesteps``
+    resolved from the arguments, every one checked before anything is built or written."""
+    check_env_id(env_id)
+    hp = load_hyperparams(algo, env_id, conf_file)
+    hp.update(hyperparams or {})
+    check_hyperparams(hp)
+    if hp.get("critic_warmup") and algo != "ppo":
+        raise ValueError(f"critic_warmup = {hp['critic_warmup']!r}: only PPO takes it (an on-policy actor-critic; "
+                         "SAC's learning_starts is its own burn-in)")
+    n_envs = int(n_envs if n_envs is not None else hp.get("n_envs", 1))
+    timesteps = int(timesteps if timesteps is not None else hp.get("n_timesteps", 100_000))
+    for name, v, lo in (("timesteps", timesteps, 1), ("n_envs", n_envs, 1), ("seed", seed, 0)):
+        if v < lo:
+            raise ValueError(f"{name} = {v!r} is outside its valid range [{lo}, inf)")
+    hp["n_envs"], hp["n_timesteps"] = n_envs, timesteps
+    if max_minutes is not None and not max_minutes > 0:
+        raise ValueError(f"max_minutes = {max_minutes!r} is outside its valid range (0, inf) [min]")
+    return hp
 
 
 def _build_model(algo: str, hp: dict, venv, seed: int, run_dir: Path, extra: dict):
