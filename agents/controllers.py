@@ -4,7 +4,7 @@ code ever parses a controller's name back into settings. The grids of fixed sett
 the studies sweep are built here too.
 
 Families: ``"rl"`` (a trained SB3 model), ``"fixed"`` (a fixed load and openings, ``baselines.FixedSetting``),
-``"heuristic"`` (a switching rule of ``agents.baselines``), ``"passive"`` (the env run with its passive damper).
+``"heuristic"`` (a switching rule of ``rhes_gym.baselines``), ``"passive"`` (the env run with its passive damper).
 """
 
 from __future__ import annotations
@@ -47,7 +47,7 @@ class ControllerSpec:
 
     @classmethod
     def rule(cls, factory: str, **settings) -> ControllerSpec:
-        """A heuristic of ``agents.baselines`` (``SkyhookRule``, ``GroundhookRule``, ``PressureRule``)."""
+        """A heuristic of ``rhes_gym.baselines`` (``SkyhookRule``, ``GroundhookRule``, ``PressureRule``)."""
         if factory not in RULES:
             raise ValueError(f"factory = {factory!r} is not valid; choose one of {RULES}")
         return cls("heuristic", factory, tuple(sorted(settings.items())))

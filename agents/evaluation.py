@@ -15,13 +15,15 @@ from pathlib import Path
 
 import numpy as np
 
+from rhes_gym.road import COMMON_CLASSES
+
 from .controllers import ControllerSpec, evaluation_heuristics, fixed_grid
 from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes
 from .models import PRETRAINED, check_model, model_files, shipped_models
 from .stats import ci95
 
 ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
-CLASSES = "ABCD"
+CLASSES = COMMON_CLASSES
 SPEEDS = (10.0, 20.0)  # [m/s]
 
 

@@ -22,8 +22,7 @@ import numpy as np
 
 from .controllers import ControllerSpec
 
-HELD_OUT_SEED = 1_000_000
-TRAIN_SEED = 2_000_000
+from .seeds import HELD_OUT_SEED, TRAIN_SEED  # noqa: F401  (re-exported: the studies read them here too)
 REPLAY_OVERSAMPLE = 10  # the W_k replay samples the body acceleration this many times per control interval
 TERMS = ("power", "comfort", "travel", "end_stop")
 
@@ -111,7 +110,7 @@ def _env(env_id: str, kwargs: tuple, passive: bool):
 
 def build(spec: ControllerSpec, env):
     """The controller object ``spec`` describes, for ``env`` (a gym env)."""
-    from . import baselines
+    from rhes_gym import baselines
 
     if spec.family == "passive":
         return baselines.FixedSetting(env)  # the action is ignored: the env runs its passive damper
@@ -120,44 +119,6 @@ def build(spec: ControllerSpec, env):
 
         return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("weight"), env)
     return getattr(baselines, spec.factory)(env, **spec.kwargs())
-
-
-class _Sums:
-    """Running sums of an episode's step infos."""
-
-    def __init__(self):
-        self.terms = dict.fromkeys(TERMS, 0.0)
-        self.reward = self.energy = self.road_energy = self.acc2 = self.tyre2 = self.trav2 = 0.0
-        self.hits = self.steps = 0
-        self.in_contact = False
-
-    def add(self, reward, info):
-        self.reward += reward
-        for k in TERMS:
-            self.terms[k] += info["rewards"][k]
-        self.energy += info["power_w"]
-        self.road_energy += info["road_power_w"]
-        self.acc2 += info["body_accel_rms_mps2"] ** 2  # exact: the step's integral of a^2
-        self.tyre2 += info["dynamic_tyre_load_n"] ** 2
-        self.trav2 += info["travel_m"] ** 2
-        contact = info["penetration_m"] > 0.0
-        self.hits += contact and not self.in_contact
-        self.in_contact = contact
-        self.steps += 1
-
-    def record(self, env_id: str, spec: ControllerSpec | None, road_class: str, speed: float, seed: int,
-               terminated: bool, termination: str) -> EpisodeRecord:
-        """The episode's record from these sums."""
-        n = self.steps
-        return EpisodeRecord(
-            env_id=env_id, controller=spec.name if spec else "", family=spec.family if spec else "rl",
-            algo=spec.algo if spec else None, road_class=road_class, speed=float(speed), seed=seed, steps=n,
-            reward=float(self.reward), terms={k: float(v) for k, v in self.terms.items()},
-            mean_power_w=float(self.energy / n), road_power_w=float(self.road_energy / n),
-            rms_body_accel_mps2=math.sqrt(self.acc2 / n), rms_tyre_load_n=math.sqrt(self.tyre2 / n),
-            rms_travel_m=math.sqrt(self.trav2 / n), end_stop_hits=int(self.hits), terminated=bool(terminated),
-            termination=termination,
-        )
 
 
 def _road_options(road_class: str, speed: float | None) -> dict:
@@ -171,18 +132,17 @@ def play(env, ctrl, road_class: str, speed: float | None, seed: int, spec: Contr
     road of (class, speed, seed); ``speed=None`` draws it from the env's range. Returns its record, named
     after ``spec`` when given, and (if asked) the per-step commands (ohm, -, -)."""
     obs, info = env.reset(seed=seed, options=_road_options(road_class, speed))
-    sums, commands = _Sums(), []
+    sums, commands = EpisodeSums(1), []
     start, done = True, False
     while not done:
         action, _ = ctrl.predict(obs, episode_start=np.array([start]), deterministic=True)
         start = False
         obs, reward, term, trunc, info = env.step(action)
-        sums.add(reward, info)
+        sums.add_single(reward, term, trunc, info)
         if keep_commands:
             commands.append((info["load_ohm"], info["valve"], info["bypass"]))
         done = term or trunc
-    rec = sums.record(env_id, spec, road_class, env.unwrapped.speed, seed, term, info.get("termination", ""))
-    return rec, commands
+    return sums.record(0, env_id, spec, road_class, env.unwrapped.speed, seed), commands
 
 
 def run_episode(ep: Episode) -> EpisodeRecord:
@@ -283,8 +243,8 @@ def play_batch(venv, ctrl, eps: list[Episode], keep_actions: bool = False):
     over its first episode, the episodes as the cars drew them (speed, road), the actions (steps x cars x
     action entries, if ``keep_actions``) and each car's number of scored steps."""
     obs = _reset_roads(venv, eps)
-    episodes = list(venv._episodes)  # each car's first episode (an ended car starts another, not scored)
-    sums = _BatchSums(len(eps))
+    episodes = [venv.episode(i) for i in range(len(eps))]  # each car's first (an ended car starts another)
+    sums = EpisodeSums(len(eps))
     actions, start = [], np.ones(len(eps), dtype=bool)
     while sums.alive.any():
         action, _ = ctrl.predict(obs, episode_start=start, deterministic=True)
@@ -294,7 +254,9 @@ def play_batch(venv, ctrl, eps: list[Episode], keep_actions: bool = False):
             actions.append(action)
         obs, reward, term, trunc, info = venv.step(action)
         sums.add(reward, term, trunc, info)
-    recs = [sums.record(i, e, episodes[i].speed) for i, e in enumerate(eps)]
+    recs = [sums.record(i, e.env_id, e.controller, e.road_class, episodes[i].speed, e.seed) for i, e in enumerate(eps)]
+    for rec, e in zip(recs, eps):
+        rec.env_kwargs = dict(e.env_kwargs)
     return recs, episodes, np.array(actions), sums.steps
 
 
@@ -311,8 +273,9 @@ def _reset_roads(venv, eps: list[Episode]) -> np.ndarray:
     return obs
 
 
-class _BatchSums:
-    """``_Sums`` for a batch: each car's sums over its first episode."""
+class EpisodeSums:
+    """Running sums of the step infos of ``n`` cars over each car's first episode (the single env is one car):
+    the reward and its terms, power, road power, and the squares behind the RMS values."""
 
     def __init__(self, n: int):
         self.alive = np.ones(n, dtype=bool)
@@ -325,13 +288,14 @@ class _BatchSums:
         self.termination = [""] * n
 
     def add(self, reward, term, trunc, info):
+        """One step of every car: arrays over the cars, and infos as a vector env gives them."""
         a = self.alive  # every live car stepped (a car is reset only after its episode ended)
         self.reward[a] += reward[a]
         for k in TERMS:
             self.terms[k][a] += info["rewards"][k][a]
         self.energy[a] += info["power_w"][a]
         self.road_energy[a] += info["road_power_w"][a]
-        self.acc2[a] += info["body_accel_rms_mps2"][a] ** 2
+        self.acc2[a] += info["body_accel_rms_mps2"][a] ** 2  # exact: the step's integral of a^2
         self.tyre2[a] += info["dynamic_tyre_load_n"][a] ** 2
         self.trav2[a] += info["travel_m"][a] ** 2
         contact = info["penetration_m"] > 0.0
@@ -344,17 +308,29 @@ class _BatchSums:
             self.termination[i] = info["termination"][i] or ""
         self.alive = a & ~ended
 
-    def record(self, i: int, ep: Episode, speed: float) -> EpisodeRecord:
-        """Car i's record, built as ``play`` builds one (``_Sums.record``)."""
-        car = _Sums()
-        car.terms = {k: v[i] for k, v in self.terms.items()}
-        car.reward, car.energy, car.road_energy = self.reward[i], self.energy[i], self.road_energy[i]
-        car.acc2, car.tyre2, car.trav2 = self.acc2[i], self.tyre2[i], self.trav2[i]
-        car.hits, car.steps = int(self.hits[i]), int(self.steps[i])
-        rec = car.record(ep.env_id, ep.controller, ep.road_class, speed, ep.seed, self.terminated[i],
-                         self.termination[i])
-        rec.env_kwargs = dict(ep.env_kwargs)
-        return rec
+    def add_single(self, reward: float, term: bool, trunc: bool, info: dict) -> None:
+        """One step of a single env (its scalar reward and its info dict) as the step of a batch of one."""
+        one = {k: np.array([info[k]]) for k in _SUMMED}
+        one["rewards"] = {k: np.array([info["rewards"][k]]) for k in TERMS}
+        one["termination"] = [info.get("termination", "")]
+        self.add(np.array([reward]), np.array([term]), np.array([trunc]), one)
+
+    def record(self, i: int, env_id: str, spec: ControllerSpec | None, road_class: str, speed: float,
+               seed: int) -> EpisodeRecord:
+        """Car i's record from its sums."""
+        n = int(self.steps[i])
+        return EpisodeRecord(
+            env_id=env_id, controller=spec.name if spec else "", family=spec.family if spec else "rl",
+            algo=spec.algo if spec else None, road_class=road_class, speed=float(speed), seed=seed, steps=n,
+            reward=float(self.reward[i]), terms={k: float(v[i]) for k, v in self.terms.items()},
+            mean_power_w=float(self.energy[i] / n), road_power_w=float(self.road_energy[i] / n),
+            rms_body_accel_mps2=math.sqrt(self.acc2[i] / n), rms_tyre_load_n=math.sqrt(self.tyre2[i] / n),
+            rms_travel_m=math.sqrt(self.trav2[i] / n), end_stop_hits=int(self.hits[i]),
+            terminated=bool(self.terminated[i]), termination=self.termination[i],
+        )
+
+
+_SUMMED = ("power_w", "road_power_w", "body_accel_rms_mps2", "dynamic_tyre_load_n", "travel_m", "penetration_m")
 
 
 def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passive: bool):
@@ -364,16 +340,14 @@ def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passi
     Returns each car's W_k-weighted and plain RMS body acceleration [m/s^2] over its scored steps."""
     from scipy import signal
 
-    from rhes_gym import engine as E
     from rhes_gym.comfort import wk_sos
-    from rhes_gym.env import FULL_SENSORS
 
     n = len(episodes)
     sub = REPLAY_OVERSAMPLE
-    cfg, icfg = proto.engine_config()
-    cfg[E.CF_CLIP] = np.inf  # the replay reads a raw sensor, unclipped
-    icfg[E.IC_SENS], cfg[E.CF_SCALE] = [name for name, _, _ in FULL_SENSORS].index("body_accel"), 1.0
-    cars = E.Cars(n, len(proto.action_inputs), len(proto.observation_names), cfg, icfg, proto._p, parallel=True)
+    # the replay observes one raw sensor, unclipped: the body acceleration [m/s^2]
+    config = dataclasses.replace(proto.engine_config(), sensors=("body_accel",), sensor_scales=(1.0,),
+                                 obs_clip=np.inf)
+    cars = proto.make_cars(n, parallel=True, config=config)
     for i, ep in enumerate(episodes):
         proto.place_car(cars, i, ep)
     held = np.repeat(proto.action_of(proto.load, proto.valve, proto.bypass)[None, :], n, axis=0)
@@ -388,12 +362,12 @@ def _replay_batch(proto, episodes, actions: np.ndarray, steps: np.ndarray, passi
         a_s = np.zeros((sub * (n_w + k_end) + 1, group.size))
         a_s[0] = cars.OBS[group, 0]
         row = 1
-        cars.CFG[E.CF_DT] = t_w / (sub * n_w) if n_w else 0.0
+        cars.set_interval(t_w / (sub * n_w) if n_w else 0.0)
         for _ in range(sub * n_w):
             cars.step(group, held)
             a_s[row] = cars.OBS[group, 0]
             row += 1
-        cars.CFG[E.CF_DT] = proto.dt / sub
+        cars.set_interval(proto.dt / sub)
         for k in range(k_end):
             for _ in range(sub):
                 cars.step(group, actions[k])

@@ -21,7 +21,7 @@ makes a policy timid).
   and updates it; it adds ``ride2`` (the step's ``(a/a_passive)^2``) and ``ride_lambda`` to every info.
 - ``ClassMultipliers``: one multiplier per road class (the step's ``road_class`` info), so the limit holds on
   each class rather than on their pool; ``RideConstraint`` and ``RelabelledReplayBuffer`` take it in place of
-  a ``Multiplier`` (``benchmarks/front_per_class.py`` measures it).
+  a ``Multiplier`` (``studies/front/per_class.py`` measures it).
 - ``RelabelledReplayBuffer``: for SAC, a replay buffer that stores each transition's reward without its
   comfort part and its ``ride2``, and re-weights them with the multiplier *at sampling time*, so old
   transitions do not carry stale weights.
@@ -39,6 +39,8 @@ from stable_baselines3.common.buffers import ReplayBuffer
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.type_aliases import ReplayBufferSamples
 from stable_baselines3.common.vec_env import VecEnvWrapper
+
+from rhes_gym.road import COMMON_CLASSES
 
 LAMBDA_RANGE = (1e-3, 1e3)  # the multiplier's bounds [-]
 
@@ -95,7 +97,7 @@ class ClassMultipliers:
     multipliers. A step's class is its info's ``road_class`` (on a mixed road the segment's class, its ride
     still over the whole road's passive pair)."""
 
-    def __init__(self, limit: float, classes="ABCD", **kwargs):
+    def __init__(self, limit: float, classes=COMMON_CLASSES, **kwargs):
         self.classes = tuple(classes)
         if not self.classes or len(set(self.classes)) != len(self.classes):
             raise ValueError(f"classes = {classes!r} must name each road class once")
@@ -170,7 +172,7 @@ class RideConstraint(VecEnvWrapper):
     def __init__(self, venv, multiplier: Multiplier, env_comfort_weight: float,
                  reference_accel: float | dict | None = None, shadow=None):
         super().__init__(venv)
-        self.shadow = shadow  # agents.shadow.ShadowCars: its weighted reward is subtracted (a control variate)
+        self.shadow = shadow  # studies.front.shadow.ShadowCars: its weighted reward is subtracted (a control variate)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
         refs = {} if reference_accel is None else (
             {f"reference_accel[{c!r}]": v for c, v in reference_accel.items()} if isinstance(reference_accel, dict)

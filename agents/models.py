@@ -29,7 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from .controllers import ALGOS, ControllerSpec
-from .training import compose_actions
+from .policies import compose_actions
 
 PRETRAINED = Path(__file__).resolve().parent / "pretrained"
 # A policy's recorded episode replays bitwise only where torch picks the same CPU kernels: its matrix products are
@@ -194,9 +194,9 @@ class SB3Controller:
     def __init__(self, path, condition: float | None = None, env=None):
         from stable_baselines3 import PPO, SAC
 
-        from .training import env_wrappers
+        from .policies import env_wrappers
 
-        self.condition = condition  # a weight-conditioned policy's comfort weight (agents.front), else None
+        self.condition = condition  # a weight-conditioned policy's comfort weight (studies.front.study), else None
         files = model_files(path)
         self.files = files
         self._compose = []  # innermost first: the agent's action passes the outermost wrapper first

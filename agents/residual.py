@@ -29,7 +29,7 @@ import math
 import gymnasium as gym
 import numpy as np
 
-from . import baselines
+from rhes_gym import baselines
 
 RULES = ("SkyhookRule", "GroundhookRule", "SkyhookADDRule", "FixedSetting")  # the base: a rule or a fixed setting
 SCALE_RANGE = (0.0, 2.0)  # [-] the residual's reach, in units of the action range's half-width

@@ -36,7 +36,9 @@ from pathlib import Path
 import numpy as np
 
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
-ALGOS = ("ppo", "sac")
+from .controllers import ALGOS
+from .policies import Composed, env_wrappers, wrap_env
+from .seeds import TRAIN_SEED, offset
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
 PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
@@ -103,34 +105,6 @@ def check_hyperparams(hp: dict) -> None:
             (V.integer if whole else V.number)(key, hp[key], lo, hi)
 
 
-def env_wrappers(hp: dict) -> list[tuple[type, dict]]:
-    """The zoo's ``env_wrapper`` hyperparameter as (class, kwargs) pairs: a dotted class name, a one-entry
-    mapping of one to its kwargs, or a list of either (applied in order), with a clear error for a name that
-    does not import."""
-    import importlib
-
-    given = hp.get("env_wrapper")
-    if given is None:
-        return []
-    out = []
-    for item in given if isinstance(given, list) else [given]:
-        name, kwargs = next(iter(item.items())) if isinstance(item, dict) and len(item) == 1 else (item, {})
-        module, _, cls = str(name).rpartition(".")
-        try:
-            out.append((getattr(importlib.import_module(module), cls), dict(kwargs or {})))
-        except (ImportError, AttributeError, ValueError):
-            raise ValueError(f"env_wrapper = {item!r}: {name!r} is not an importable class "
-                             "(a dotted name such as agents.residual.ResidualRule)") from None
-    return out
-
-
-def wrap_env(env, wrappers):
-    """``env`` inside ``env_wrappers``' wrappers, innermost first."""
-    for cls, kwargs in wrappers:
-        env = cls(env, **kwargs)
-    return env
-
-
 def check_env_id(env_id: str) -> None:
     """A clear error for an env id that is not registered (``rhes_gym`` registers its ids on import)."""
     import gymnasium as gym
@@ -144,10 +118,8 @@ def check_env_id(env_id: str) -> None:
 
 def eval_roads(env, n: int, classes=None) -> list[tuple[str, int]]:
     """Fixed evaluation roads for training: (class, seed) pairs cycling over ``classes`` (default: the env's)."""
-    from .harness import TRAIN_SEED
-
     classes = list(env.unwrapped.road_classes if classes is None else classes)
-    return [(classes[k % len(classes)], TRAIN_SEED + 500 + k) for k in range(n)]
+    return [(classes[k % len(classes)], TRAIN_SEED + offset("training_eval") + k) for k in range(n)]
 
 
 class _Normalised:
@@ -160,26 +132,6 @@ class _Normalised:
         if self.norm is not None:
             obs = self.norm.normalize_obs(obs)
         return self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)
-
-
-def compose_actions(composes, raw, action):
-    """``action`` through the action wrappers' compositions (``env_wrapper``'s ``controller`` forms, innermost
-    first; the agent's action passes the outermost first), each given the raw observation ``raw``, as the
-    wrapped env would apply them."""
-    for compose in reversed(composes):
-        action = compose(raw, action)
-    return action
-
-
-class _Composed:
-    """A controller whose action passes the action wrappers' compositions (``compose_actions``)."""
-
-    def __init__(self, ctrl, composes):
-        self.ctrl, self.composes = ctrl, composes
-
-    def predict(self, obs, **kw):
-        action, state = self.ctrl.predict(obs, **kw)
-        return compose_actions(self.composes, np.asarray(obs, dtype=np.float32), action), state
 
 
 def batched_eval_env(env_id: str, env_kwargs: dict, wrappers, n: int):
@@ -210,7 +162,7 @@ def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
     if batched is not None:
         venv, composes = batched
         eps = [Episode(env.spec.id if env.spec else "", None, road_class, None, seed) for road_class, seed in roads]
-        recs = play_batch(venv, _Composed(ctrl, composes), eps)[0]
+        recs = play_batch(venv, Composed(ctrl, composes), eps)[0]
     else:
         recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
     rewards = [r.reward for r in recs]
@@ -376,7 +328,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring). Env kwargs given here
     override the hyperparameter file's ``env_kwargs``; ``max_minutes`` stops training after that much wall
     time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies such as
-    ``agents.front``) is a ``TrainingHooks``."""
+    ``studies.front.study``) is a ``TrainingHooks``."""
     import gymnasium as gym
     import torch
     from stable_baselines3.common.vec_env import VecNormalize

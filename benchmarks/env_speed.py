@@ -38,7 +38,7 @@ import gymnasium as gym
 import numpy as np
 
 import rhes_gym  # noqa: F401
-from rhes_gym import engine as E
+from rhes_gym import layout as E
 from rhes_gym.solvers import fast as F
 
 CARS = (1, 8, 64, 256)

@@ -15,7 +15,7 @@ import os
 import tempfile
 from pathlib import Path
 
-_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "rewards.py", "engine.py", "env.py")
+_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "rewards.py", "layout.py", "engine.py")  # layout: frozen into the kernels as constants
 _STAMP = "rhes_gym_jit.sha256"
 
 

@@ -20,7 +20,7 @@ import math
 import numpy as np
 
 from .params import RHESParams
-from .road import Road
+from .road import COMMON_CLASSES, Road
 from .simulate import simulate
 
 BUDGET = {"mean_power_w": 0.01, "rms_body_accel_mps2": 0.01, "mean_abs_damping_force_n": 0.05}
@@ -57,8 +57,8 @@ IMPACTS = (("E", 108, 0.69), ("F", 100, 0.56), ("G", 107, 0.27), ("H", 102, 0.32
 def cases():
     """Every budget case as (name, kwargs for ``simulate`` minus the solver)."""
     out = []
-    for cls in "ABCD":
-        road = dict(road_class=cls, seed=100 + "ABCD".index(cls))
+    for k, cls in enumerate(COMMON_CLASSES):
+        road = dict(road_class=cls, seed=100 + k)
         for load in (5.0, 20.0, 100.0):
             out.append((f"{cls}-{load:g}ohm", dict(road=road, load=load)))
         out.append((f"{cls}-random-load", dict(road=road, load=("random_load", 7))))
@@ -124,19 +124,18 @@ def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool
     import time
 
     from . import engine as E
+    from . import layout as L
     from . import model as M
     from .env import Episode, RHESEnv
     from .rewards import Normalisers
 
     proto = RHESEnv(action_mode="load+bypass", warmup_distance=0.0, rtol=rtol, load_jump=load_jump)
-    cfg, icfg = proto.engine_config()
-    n_obs = len(proto.observation_names)
     durations = [spec.get("duration", DURATION) for spec in specs]
     plans = [[f if callable(f) else (lambda t, c=f: c) for f in _schedules(spec, d)] for spec, d in zip(specs, durations)]
     groups = [list(range(len(specs)))] if batched else [[k] for k in range(len(specs))]
     out = [None] * len(specs)
     for group in groups:
-        cars = E.Cars(len(group), 2, n_obs, cfg, icfg, proto._p, parallel=batched)
+        cars = proto.make_cars(len(group), parallel=batched)
         for i, k in enumerate(group):
             spec, (load, bypass) = specs[k], plans[k]
             speed, road = spec.get("speed", SPEED), _road(spec)
@@ -160,19 +159,19 @@ def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool
             cars.step(moving, actions)
             for i in moving:
                 row = cars.INFO[i]
-                force[i].append(row[E.I_FORCE])
-                acc2[i] += row[E.I_ACC_RMS] ** 2 * CONTROL_INTERVAL
-                if row[E.I_CODE] != E.T_NONE or row[E.I_TRUNC] > 0.0:
+                force[i].append(row[L.I_FORCE])
+                acc2[i] += row[L.I_ACC_RMS] ** 2 * CONTROL_INTERVAL
+                if row[L.I_CODE] != L.T_NONE or row[L.I_TRUNC] > 0.0:
                     live[i] = False
         wall = time.perf_counter() - t0
         for i, k in enumerate(group):
             row = cars.INFO[i]
             dur = len(force[i]) * CONTROL_INTERVAL - CONTROL_INTERVAL
             f = np.abs(np.array(force[i]))
-            road_j = row[E.I_LED_ROAD]
-            out[k] = {"duration_s": dur, "mean_power_w": row[E.I_LED_REGEN] / dur,
+            road_j = row[L.I_LED_ROAD]
+            out[k] = {"duration_s": dur, "mean_power_w": row[L.I_LED_REGEN] / dur,
                       "rms_body_accel_mps2": math.sqrt(acc2[i] / dur),
                       "mean_abs_damping_force_n": float(np.trapezoid(f, dx=CONTROL_INTERVAL) / dur),
-                      "road_work_j": road_j, "ledger_residual_rel": row[E.I_LED_RES] / road_j if road_j > 0 else 0.0,
-                      "termination": int(row[E.I_CODE]), "wall_time_s": wall / len(group)}
+                      "road_work_j": road_j, "ledger_residual_rel": row[L.I_LED_RES] / road_j if road_j > 0 else 0.0,
+                      "termination": int(row[L.I_CODE]), "wall_time_s": wall / len(group)}
     return out

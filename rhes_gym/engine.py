@@ -1,108 +1,135 @@
 """The env's engine: every car's state in arrays and its control step in compiled code.
 
 One ``Cars`` holds any number of cars (the single env is one, the batched env many): their states, inputs,
-energy integrals, roads and results as arrays with one row per car. A control step of a car maps its
-action onto the commands, advances the fast solver over the interval (``solvers.fast.interval``) and then,
-in ``finish``, builds the observation, the reward terms and their combination (``rewards``), the
-termination, the ledger at an episode's end and the info values; ``step_cars`` runs it for many cars in one
-call, on the machine's cores (numba ``prange``; the serial twin ``step_cars_serial`` serves the single env).
-Both call the same ``car_step``, so car i of a batch and a single env driven alike give the same numbers, to
-the bit. The Python side resets cars (roads, normalisers, rest state) and reads the results.
+energy integrals, roads and results as arrays with one row per car, bundled as one ``CarArrays`` (a named
+tuple of arrays, which numba compiles as a struct, so no kernel takes a long positional list that two arrays
+of one type could be swapped in). A control step of a car maps its action onto the commands, advances the
+fast solver over the interval (``solvers.fast.interval``) and then, in ``finish``, builds the observation,
+the reward terms and their combination (``rewards``), the termination, the ledger at an episode's end and
+the info values; ``step_cars`` runs it for many cars in one call, on the machine's cores (numba ``prange``;
+the serial twin ``step_cars_serial`` serves the single env). Both call the same ``car_step``, so car i of a
+batch and a single env driven alike give the same numbers, to the bit. The Python side resets cars (roads,
+normalisers, rest state) and reads the results.
 
-Rows of the arrays: ``X`` state (model.STATE_NAMES), ``Q`` the step's integrals, ``LQ`` the episode's,
-``L0`` stored energies at the episode's start, ``CMD`` load [ohm], valve, bypass, ``LAST`` the last action,
-``US`` the solver's held inputs, ``SC`` scalars (SC_*), ``ST`` solver statistics (fast.ST_*), ``P`` packed
-parameters (a row per car: a batch may randomise its cars). ``CFG`` and ``ICFG`` are the shared settings.
+Every column index comes from ``layout`` (sensors, commands, per-car scalars SC_*, step results I_*, shared
+settings CF_* and IC_*); the rows of ``CarArrays`` are documented on the class. ``CarConfig`` is the shared
+configuration as named values, ``make_cars`` the one factory of a batch; ``warm_up`` compiles every kernel on
+arrays of its own (it builds no env).
+
+Why one long file: the compiled step of one car and its batch loops, the arrays they share and the one factory of
+a batch belong together: a kernel and the bundle it reads change together.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit, prange
 
+from . import layout as L
 from . import model as M
-from .rewards import N_SPEC, S_PEN, combine_kernel, terms_kernel
+from .layout import (CF_ACT_POWER, CF_CLIP, CF_DT, CF_HI, CF_HMAX, CF_LO, CF_OPEN_EXP, CF_PMAX, CF_PREV_DIST,
+                     CF_PREV_SCALE, CF_RTOL, CF_SCALE, CF_SETTLE, CF_SPEC, CF_SPEED_SCALE, CMD_BYPASS, CMD_LOAD,
+                     CMD_VALVE, IC_ACT, IC_BYPASS_ACT, IC_NACT, IC_NPREV, IC_NSENS, IC_SENS, IC_VALVE_ACT, N_SC,
+                     N_SENSORS, SC_APASS, SC_DONE, SC_H, SC_PROAD, SC_SPEED, SC_T, SC_XEND, SC_XSTART, T_IMPACT,
+                     T_NONE, T_NONFINITE, T_PRESSURE, T_SOLVER)
+from .rewards import N_SPEC, REWARD_TERMS, S_PEN, T_COMFORT, T_END, T_POWER, T_TRAVEL, combine_kernel, terms_kernel
 from .road import hermite, road_inputs
 from .solvers import fast as F
 
 NS, NQ = M.N_STATE, M.N_QUAD
+N_TERMS = len(REWARD_TERMS)
 
-# Per-car scalars (columns of SC)
-SC_T, SC_H, SC_SPEED, SC_XSTART, SC_XEND, SC_PROAD, SC_APASS, SC_DONE = range(8)
-N_SC = 8
-
-# Results of a step (columns of INFO)
-(I_REWARD, I_T_POWER, I_T_COMFORT, I_T_TRAVEL, I_T_END, I_EXCESS, I_POWER, I_REGEN, I_ACC_RMS, I_FORCE, I_TYRE,
- I_TRAVEL, I_PEN, I_LOAD, I_VALVE, I_BYPASS, I_PROAD, I_APASS, I_SPEED, I_XPOS, I_TIME, I_CODE, I_TRUNC,
- I_LED_ROAD, I_LED_REGEN, I_LED_RES, I_LED_REL, I_ACC) = range(28)
-N_INFO = 28
-
-# Why an episode terminated (INFO[:, I_CODE])
-T_NONE, T_SOLVER, T_NONFINITE, T_PRESSURE, T_IMPACT = range(5)
-
-# Per-car scratch (columns of ES): inputs, outputs, reward terms, stored energies, model.outputs' scratch
-ES_U, ES_OUT, ES_TERMS, ES_STORED = 0, M.N_INPUT, M.N_INPUT + M.N_OUT, M.N_INPUT + M.N_OUT + 4
-ES_MODEL = ES_STORED + M.N_STORED
+# Per-car scratch (columns of ES): inputs, outputs, reward terms, stored energies, the raw sensors,
+# model.outputs' scratch
+ES_U, ES_OUT = 0, M.N_INPUT
+ES_TERMS = ES_OUT + M.N_OUT
+ES_STORED = ES_TERMS + N_TERMS
+ES_RAW = ES_STORED + M.N_STORED
+ES_MODEL = ES_RAW + N_SENSORS
 N_ES = ES_MODEL + M.OUTPUTS_SCRATCH
 
-# Shared float settings (CFG): interval, tolerance, action map, validity, reward spec, observation scales
-CF_DT, CF_RTOL, CF_HMAX, CF_LO, CF_HI, CF_ACT_POWER, CF_PMAX, CF_CLIP, CF_SPEED_SCALE = range(9)
-CF_SPEC = 9  # + the N_SPEC slots of rewards.RewardSpec.as_vector
-CF_SCALE = CF_SPEC + N_SPEC  # + k: the scale of the k-th observed sensor
-N_SENSORS = 11  # rhes_gym.env.FULL_SENSORS
-CF_PREV_DIST = CF_SCALE + N_SENSORS  # [m] how far the road preview reaches ahead of the wheel
-CF_PREV_SCALE = CF_PREV_DIST + 1  # [m] the preview heights' scale
-CF_OPEN_EXP = CF_PREV_SCALE + 1  # [-] the openings' curve: opening = ((a + 1) / 2) ** CF_OPEN_EXP
-CF_SETTLE = CF_OPEN_EXP + 1  # 1: a load jump's electrical transient as a closed-form layer (fast.settle_current)
-N_CFG = CF_SETTLE + 1
-# Shared int settings (ICFG): the action's inputs (0 load, 1 valve, 2 bypass) and the observed sensors
-IC_NACT, IC_NSENS, IC_VALVE_ACT, IC_BYPASS_ACT = range(4)
-IC_ACT = 4  # + j, 3 slots
-IC_SENS = IC_ACT + 3  # + k, N_SENSORS slots
-IC_NPREV = IC_SENS + N_SENSORS  # points of the road preview (0: none)
-N_ICFG = IC_NPREV + 1
+
+class CarArrays(NamedTuple):
+    """Every array of a batch of cars, one row per car (but the shared settings and the road tables).
+
+    ``X`` state (model.STATE_NAMES), ``Q`` the step's integrals, ``LQ`` the episode's, ``L0`` stored energies at
+    the episode's start, ``CMD`` the held commands (layout.ACTIONS), ``LAST`` the last action, ``US`` the
+    solver's held inputs, ``SC`` scalars (layout.CAR_SCALARS), ``ST`` solver statistics (fast.ST_*), ``P``
+    packed parameters (a row per car: a batch may randomise its cars); the roads' tables ``knots``, ``z``,
+    ``dz`` concatenated, car i's in ``off[i]:off[i + 1]``; ``CFG`` and ``ICFG`` the shared settings
+    (layout.CONFIG_FLOATS, CONFIG_INTS); ``OBS`` observations, ``INFO`` step results (layout.STEP_RESULTS);
+    the solver's workspaces ``WS`` and ``PIV``; ``ES`` per-car scratch (ES_*)."""
+
+    X: np.ndarray
+    Q: np.ndarray
+    LQ: np.ndarray
+    L0: np.ndarray
+    CMD: np.ndarray
+    LAST: np.ndarray
+    US: np.ndarray
+    SC: np.ndarray
+    ST: np.ndarray
+    P: np.ndarray
+    knots: np.ndarray
+    z: np.ndarray
+    dz: np.ndarray
+    off: np.ndarray
+    CFG: np.ndarray
+    ICFG: np.ndarray
+    OBS: np.ndarray
+    INFO: np.ndarray
+    WS: np.ndarray
+    PIV: np.ndarray
+    ES: np.ndarray
 
 
 @njit(cache=True, error_model="numpy")
-def apply_action(i, A, CMD, LAST, CFG, ICFG):
+def apply_action(i, A, S):
     """Clip car i's action to [-1, 1] and map it onto its commands: the load on a log scale over
     [CF_LO, CF_HI] ohm, the openings as ((a + 1) / 2) ** CF_OPEN_EXP over [0, 1] (linear at 1)."""
+    CFG, ICFG = S.CFG, S.ICFG
     lo, hi = CFG[CF_LO], CFG[CF_HI]
     for j in range(ICFG[IC_NACT]):
         v = A[i, j]
         v = -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)  # documented: out-of-range actions are clipped
-        LAST[i, j] = v
+        S.LAST[i, j] = v
         inp = ICFG[IC_ACT + j]
-        if inp == 0:
-            CMD[i, 0] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
+        if inp == CMD_LOAD:
+            S.CMD[i, CMD_LOAD] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
         else:
-            CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
+            S.CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
 
 
 @njit(cache=True, error_model="numpy")
-def observe(i, X, CMD, LAST, SC, P, knots, z, dz, CFG, ICFG, OBS, ES):
+def observe(i, S, knots, z, dz):
     """Car i's physical outputs (``model.outputs``, into its ES_OUT scratch) and its observation row: the chosen
     sensors over their scales, the last action, the speed, and the road preview (the heights of the road's
     own table at IC_NPREV points evenly up to CF_PREV_DIST ahead of the wheel, relative to the height under
     it, over CF_PREV_SCALE; held at the table's last height beyond its end); clipped to +-CF_CLIP (NaN, only
     outside the model's validity where the step terminates, maps to +CF_CLIP)."""
-    x, speed = X[i], SC[i, SC_SPEED]
-    u, out = ES[i, ES_U : ES_U + M.N_INPUT], ES[i, ES_OUT : ES_OUT + M.N_OUT]
+    CFG, ICFG, SC, es = S.CFG, S.ICFG, S.SC, S.ES[i]
+    x, speed = S.X[i], SC[i, SC_SPEED]
+    u, out = es[ES_U : ES_U + M.N_INPUT], es[ES_OUT : ES_OUT + M.N_OUT]
     u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], speed)
-    u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = CMD[i, 0], CMD[i, 1], CMD[i, 2]
-    M.outputs(x, u, P[i], out, ES[i, ES_MODEL:])
-    pr = P[i, M.P_PR]
-    raw = (out[M.O_TRAVEL], x[M.V_S] - x[M.V_US], x[M.V_S], x[M.V_US], out[M.O_ACC], out[M.O_PA] - pr,
-           out[M.O_PB] - pr, out[M.O_PM] - pr, out[M.O_PAC] - pr, x[M.OMEGA], x[M.CURRENT])  # FULL_SENSORS
-    obs = OBS[i]
+    u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = S.CMD[i, CMD_LOAD], S.CMD[i, CMD_VALVE], S.CMD[i, CMD_BYPASS]
+    M.outputs(x, u, S.P[i], out, es[ES_MODEL:])
+    pr = S.P[i, M.P_PR]
+    raw = es[ES_RAW : ES_RAW + N_SENSORS]  # layout.SENSORS, by name
+    raw[L.S_TRAVEL], raw[L.S_TRAVEL_RATE] = out[M.O_TRAVEL], x[M.V_S] - x[M.V_US]
+    raw[L.S_BODY_VEL], raw[L.S_WHEEL_VEL], raw[L.S_BODY_ACC] = x[M.V_S], x[M.V_US], out[M.O_ACC]
+    raw[L.S_PA], raw[L.S_PB], raw[L.S_PM], raw[L.S_PAC] = out[M.O_PA] - pr, out[M.O_PB] - pr, out[M.O_PM] - pr, out[M.O_PAC] - pr
+    raw[L.S_OMEGA], raw[L.S_CURRENT] = x[M.OMEGA], x[M.CURRENT]
+    obs = S.OBS[i]
     n, clip = ICFG[IC_NSENS], CFG[CF_CLIP]
     for k in range(n):
         obs[k] = raw[ICFG[IC_SENS + k]] / CFG[CF_SCALE + k]
     na = ICFG[IC_NACT]
     for j in range(na):
-        obs[n + j] = LAST[i, j]
+        obs[n + j] = S.LAST[i, j]
     obs[n + na] = speed / CFG[CF_SPEED_SCALE]
     npv = ICFG[IC_NPREV]
     if npv > 0:
@@ -121,14 +148,15 @@ def observe(i, X, CMD, LAST, SC, P, knots, z, dz, CFG, ICFG, OBS, ES):
 
 
 @njit(cache=True, error_model="numpy")
-def _ledger(i, X, LQ, L0, SC, P, knots, z, dz, INFO, ES):
+def _ledger(i, S, knots, z, dz):
     """The episode's energy ledger at its end: road work, regenerated, and the residual of road work =
     regenerated + losses + change of stored energy, also over the episode's energy scale (the largest of
     |road work|, regenerated plus losses, and the stored energy's swing: in a long episode the road work,
     in one an impact cut short the car's energy may have swung more than the road did net work)."""
+    SC, LQ, L0 = S.SC, S.LQ, S.L0
     w = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], SC[i, SC_SPEED])[0]
-    stored = ES[i, ES_STORED : ES_STORED + M.N_STORED]
-    M.stored_energy(X[i], w, P[i], stored)
+    stored = S.ES[i, ES_STORED : ES_STORED + M.N_STORED]
+    M.stored_energy(S.X[i], w, S.P[i], stored)
     road = LQ[i, M.E_ROAD]
     out = 0.0
     for r in range(1, M.N_POWER):
@@ -140,18 +168,20 @@ def _ledger(i, X, LQ, L0, SC, P, knots, z, dz, INFO, ES):
         swing += abs(stored[j] - L0[i, j])
     residual = road - out - ds
     scale = max(abs(road), out, swing)
-    INFO[i, I_LED_ROAD], INFO[i, I_LED_REGEN], INFO[i, I_LED_RES] = road, LQ[i, M.E_REGEN], residual
-    INFO[i, I_LED_REL] = residual / scale if scale > 0.0 else 0.0
+    row = S.INFO[i]
+    row[L.I_LED_ROAD], row[L.I_LED_REGEN], row[L.I_LED_RES] = road, LQ[i, M.E_REGEN], residual
+    row[L.I_LED_REL] = residual / scale if scale > 0.0 else 0.0
 
 
 @njit(cache=True, error_model="numpy")
-def finish(i, failed, X, Q, LQ, L0, CMD, LAST, SC, ST, P, knots, z, dz, CFG, ICFG, OBS, INFO, ES):
+def finish(i, failed, S, knots, z, dz):
     """After car i's interval: observation, reward terms and reward, termination, truncation, ledger, info."""
-    observe(i, X, CMD, LAST, SC, P, knots, z, dz, CFG, ICFG, OBS, ES)
-    out = ES[i, ES_OUT : ES_OUT + M.N_OUT]
+    observe(i, S, knots, z, dz)
+    CFG, ICFG, SC, ST, CMD, Q = S.CFG, S.ICFG, S.SC, S.ST, S.CMD, S.Q
+    out = S.ES[i, ES_OUT : ES_OUT + M.N_OUT]
     dt = CFG[CF_DT]
-    valve = CMD[i, 1] if ICFG[IC_VALVE_ACT] else 0.0
-    bypass = CMD[i, 2] if ICFG[IC_BYPASS_ACT] else 0.0
+    valve = CMD[i, CMD_VALVE] if ICFG[IC_VALVE_ACT] else 0.0
+    bypass = CMD[i, CMD_BYPASS] if ICFG[IC_BYPASS_ACT] else 0.0
     power = Q[i, M.E_REGEN] / dt - CFG[CF_ACT_POWER] * (valve + bypass)
     accel_ms = Q[i, M.Q_ACC2] / dt
     accel_ms = accel_ms if accel_ms > 0.0 else 0.0
@@ -162,72 +192,82 @@ def finish(i, failed, X, Q, LQ, L0, CMD, LAST, SC, ST, P, knots, z, dz, CFG, ICF
         code = T_SOLVER
     else:
         for k in range(NS):
-            if not math.isfinite(X[i, k]):
+            if not math.isfinite(S.X[i, k]):
                 code = T_NONFINITE
         if code == T_NONE and max(out[M.O_PA], out[M.O_PB], out[M.O_PM]) > CFG[CF_PMAX]:
             code = T_PRESSURE
-        elif code == T_NONE and pen > P[i, M.P_HARD]:
+        elif code == T_NONE and pen > S.P[i, M.P_HARD]:
             code = T_IMPACT
     spec = CFG[CF_SPEC : CF_SPEC + N_SPEC]
-    terms = ES[i, ES_TERMS : ES_TERMS + 4]
+    terms = S.ES[i, ES_TERMS : ES_TERMS + N_TERMS]
     terms_kernel(power, accel_ms, out[M.O_TRAVEL], code == T_IMPACT, SC[i, SC_PROAD], SC[i, SC_APASS], spec[S_PEN],
                  terms)
     reward, excess = combine_kernel(terms, spec)
     x_pos = SC[i, SC_XSTART] + SC[i, SC_SPEED] * SC[i, SC_T]
     trunc = code == T_NONE and x_pos >= SC[i, SC_XEND] - 1e-9
     for r in range(NQ):
-        LQ[i, r] += Q[i, r]
-    row = INFO[i]
-    row[I_REWARD], row[I_T_POWER], row[I_T_COMFORT], row[I_T_TRAVEL] = reward, terms[0], terms[1], terms[2]
-    row[I_T_END], row[I_EXCESS], row[I_POWER], row[I_REGEN] = terms[3], -excess, power, Q[i, M.E_REGEN] / dt
-    row[I_ACC_RMS], row[I_FORCE], row[I_TYRE], row[I_TRAVEL] = math.sqrt(accel_ms), out[M.O_FORCE], out[M.O_TYRE], out[M.O_TRAVEL]
-    row[I_PEN], row[I_LOAD], row[I_VALVE], row[I_BYPASS] = pen, CMD[i, 0], CMD[i, 1], CMD[i, 2]
-    row[I_PROAD], row[I_APASS], row[I_SPEED], row[I_XPOS] = SC[i, SC_PROAD], SC[i, SC_APASS], SC[i, SC_SPEED], x_pos
-    row[I_TIME], row[I_CODE], row[I_TRUNC], row[I_ACC] = SC[i, SC_T], code, 1.0 if trunc else 0.0, out[M.O_ACC]
+        S.LQ[i, r] += Q[i, r]
+    row = S.INFO[i]
+    row[L.I_REWARD], row[L.I_T_POWER], row[L.I_T_COMFORT] = reward, terms[T_POWER], terms[T_COMFORT]
+    row[L.I_T_TRAVEL], row[L.I_T_END], row[L.I_EXCESS] = terms[T_TRAVEL], terms[T_END], -excess
+    row[L.I_POWER], row[L.I_REGEN], row[L.I_ACC_RMS] = power, Q[i, M.E_REGEN] / dt, math.sqrt(accel_ms)
+    row[L.I_FORCE], row[L.I_TYRE], row[L.I_TRAVEL] = out[M.O_FORCE], out[M.O_TYRE], out[M.O_TRAVEL]
+    row[L.I_PEN], row[L.I_LOAD], row[L.I_VALVE], row[L.I_BYPASS] = pen, CMD[i, CMD_LOAD], CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS]
+    row[L.I_PROAD], row[L.I_APASS], row[L.I_SPEED], row[L.I_XPOS] = SC[i, SC_PROAD], SC[i, SC_APASS], SC[i, SC_SPEED], x_pos
+    row[L.I_TIME], row[L.I_CODE], row[L.I_TRUNC], row[L.I_ACC] = SC[i, SC_T], code, 1.0 if trunc else 0.0, out[M.O_ACC]
     if code != T_NONE or trunc:
-        _ledger(i, X, LQ, L0, SC, P, knots, z, dz, INFO, ES)
+        _ledger(i, S, knots, z, dz)
         SC[i, SC_DONE] = 1.0
 
 
 @njit(cache=True, error_model="numpy")
-def car_step(i, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, A, OBS, INFO, WS, PIV, ES):
-    """One control step of car i: the action, the interval, then ``finish``."""
-    apply_action(i, A, CMD, LAST, CFG, ICFG)
-    t0 = SC[i, SC_T]
-    t1 = t0 + CFG[CF_DT]
-    for r in range(NQ):
-        Q[i, r] = 0.0
-    a, b = off[i], off[i + 1]
-    h = F.interval(X[i], Q[i], US[i], P[i], knots[a:b], z[a:b], dz[a:b], SC[i, SC_XSTART], SC[i, SC_SPEED], t0, t1,
-                   SC[i, SC_H], CMD[i, 0], CMD[i, 1], CMD[i, 2], CFG[CF_RTOL], ST[i], CFG[CF_HMAX], WS[i], PIV[i],
-                   CFG[CF_SETTLE] > 0.5)
-    if h >= 0.0:
-        SC[i, SC_H] = h
-    SC[i, SC_T] = t1
-    finish(i, h < 0.0, X, Q, LQ, L0, CMD, LAST, SC, ST, P, knots[a:b], z[a:b], dz[a:b], CFG, ICFG, OBS, INFO, ES)
+def _interval(i, S, t0, t1, knots, z, dz):
+    """Car i's fast solver from ``t0`` to ``t1`` [s] at its held commands; the next step size, < 0 on failure."""
+    CFG, SC, CMD = S.CFG, S.SC, S.CMD
+    return F.interval(S.X[i], S.Q[i], S.US[i], S.P[i], knots, z, dz, SC[i, SC_XSTART], SC[i, SC_SPEED], t0, t1,
+                      SC[i, SC_H], CMD[i, CMD_LOAD], CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS], CFG[CF_RTOL], S.ST[i],
+                      CFG[CF_HMAX], S.WS[i], S.PIV[i], CFG[CF_SETTLE] > 0.5)
 
 
 @njit(cache=True, error_model="numpy")
-def car_start(i, n_w, t_w, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, OBS, WS, PIV, ES):
+def car_step(i, S, A):
+    """One control step of car i: the action, the interval, then ``finish``."""
+    apply_action(i, A, S)
+    SC = S.SC
+    t0 = SC[i, SC_T]
+    t1 = t0 + S.CFG[CF_DT]
+    for r in range(NQ):
+        S.Q[i, r] = 0.0
+    a, b = S.off[i], S.off[i + 1]
+    knots, z, dz = S.knots[a:b], S.z[a:b], S.dz[a:b]
+    h = _interval(i, S, t0, t1, knots, z, dz)
+    if h >= 0.0:
+        SC[i, SC_H] = h
+    SC[i, SC_T] = t1
+    finish(i, h < 0.0, S, knots, z, dz)
+
+
+@njit(cache=True, error_model="numpy")
+def car_start(i, n_w, t_w, S):
     """Car i's warm-up: ``n_w`` intervals of ``t_w / n_w`` [s] at the held commands from its rest state,
     then the episode's ledger starts and the first observation is built. False if the solver failed."""
-    a, b = off[i], off[i + 1]
+    SC = S.SC
+    a, b = S.off[i], S.off[i + 1]
+    knots, z, dz = S.knots[a:b], S.z[a:b], S.dz[a:b]
     for k in range(n_w):
         t1 = (k + 1) * t_w / n_w
-        h = F.interval(X[i], Q[i], US[i], P[i], knots[a:b], z[a:b], dz[a:b], SC[i, SC_XSTART], SC[i, SC_SPEED],
-                       SC[i, SC_T], t1, SC[i, SC_H], CMD[i, 0], CMD[i, 1], CMD[i, 2], CFG[CF_RTOL], ST[i],
-                       CFG[CF_HMAX], WS[i], PIV[i], CFG[CF_SETTLE] > 0.5)
+        h = _interval(i, S, SC[i, SC_T], t1, knots, z, dz)
         if h < 0.0:
             return False
         SC[i, SC_H] = h
         SC[i, SC_T] = t1
     for r in range(NQ):
-        Q[i, r] = 0.0
-        LQ[i, r] = 0.0
-    ST[i, F.ST_MAXPEN] = 0.0
-    w = road_inputs(SC[i, SC_T], knots[a:b], z[a:b], dz[a:b], SC[i, SC_XSTART], SC[i, SC_SPEED])[0]
-    M.stored_energy(X[i], w, P[i], L0[i])
-    observe(i, X, CMD, LAST, SC, P, knots[a:b], z[a:b], dz[a:b], CFG, ICFG, OBS, ES)
+        S.Q[i, r] = 0.0
+        S.LQ[i, r] = 0.0
+    S.ST[i, F.ST_MAXPEN] = 0.0
+    w = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], SC[i, SC_SPEED])[0]
+    M.stored_energy(S.X[i], w, S.P[i], S.L0[i])
+    observe(i, S, knots, z, dz)
     SC[i, SC_DONE] = 0.0
     return True
 
@@ -236,54 +276,110 @@ def car_start(i, n_w, t_w, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz,
 # separate functions, not one function compiled twice: numba's cache keys an entry by the function, so two
 # dispatchers of one function would load each other's compiled code (a parallel loop would run serially).
 @njit(cache=True, error_model="numpy", parallel=True)
-def step_cars(cars, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, A, OBS, INFO, WS, PIV, ES):
+def step_cars(cars, S, A):
     for k in prange(cars.size):
-        car_step(cars[k], X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, A, OBS, INFO, WS, PIV, ES)
+        car_step(cars[k], S, A)
 
 
 @njit(cache=True, error_model="numpy")
-def step_cars_serial(cars, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, A, OBS, INFO, WS, PIV,
-                     ES):
+def step_cars_serial(cars, S, A):
     for k in range(cars.size):
-        car_step(cars[k], X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, A, OBS, INFO, WS, PIV, ES)
+        car_step(cars[k], S, A)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def start_cars(cars, n_w, t_w, ok, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, OBS, WS, PIV,
-               ES):
+def start_cars(cars, n_w, t_w, ok, S):
     for k in prange(cars.size):
-        ok[k] = car_start(cars[k], n_w[k], t_w[k], X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG,
-                          OBS, WS, PIV, ES)
+        ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
 
 
 @njit(cache=True, error_model="numpy")
-def start_cars_serial(cars, n_w, t_w, ok, X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG, OBS, WS,
-                      PIV, ES):
+def start_cars_serial(cars, n_w, t_w, ok, S):
     for k in range(cars.size):
-        ok[k] = car_start(cars[k], n_w[k], t_w[k], X, Q, LQ, L0, CMD, LAST, US, SC, ST, P, knots, z, dz, off, CFG, ICFG,
-                          OBS, WS, PIV, ES)
+        ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
+
+
+@dataclass(frozen=True)
+class CarConfig:
+    """The settings every car of a batch shares, by name (``arrays`` packs them as the kernels read them).
+
+    ``action_inputs`` and ``sensors`` are names of ``layout.ACTIONS`` and ``layout.SENSORS``, in the order of
+    the action's and the observation's entries; ``sensor_scales`` their scales (the value that maps to 1);
+    ``reward`` the reward spec's vector (``rewards.RewardSpec.as_vector``)."""
+
+    dt: float = 0.01  # [s] control interval
+    rtol: float = 1e-3  # [-] the fast solver's relative tolerance
+    hmax: float = 2e-3  # [s] the fast solver's largest step
+    load_range: tuple = (2.0, 500.0)  # [ohm] the action's load range
+    actuation_power: float = 0.0  # [W] per valve at full opening
+    p_max: float = 400e5  # [Pa] above this the episode ends (the Boes law would be extrapolated)
+    obs_clip: float = L.OBS_CLIP  # [scale units]
+    speed_scale: float = L.SPEED_SCALE  # [m/s]
+    reward: tuple = (1.0, 0.02, 0.0, 10.0, 0.0, 1.0, 1.0)  # rewards.RewardSpec().as_vector()
+    action_inputs: tuple = ("load",)
+    sensors: tuple = L.SENSOR_FIELDS.names
+    sensor_scales: tuple = tuple(s for _, s, _ in L.FULL_SENSORS)
+    preview: tuple = (0.0, 0)  # ([m] distance, points)
+    preview_scale: float = L.PREVIEW_SCALE  # [m]
+    opening_exponent: float = 1.0  # [-]
+    settle: bool = True  # a load jump's electrical transient as a closed-form layer (fast.settle_current)
+    _checked: bool = field(default=False, repr=False, compare=False)
+
+    def __post_init__(self):
+        unknown = [a for a in self.action_inputs if a not in L.ACTION_INPUTS]
+        unknown += [s for s in self.sensors if s not in L.SENSOR_FIELDS.names]
+        if unknown or len(self.sensor_scales) != len(self.sensors) or len(self.reward) != N_SPEC:
+            raise ValueError(f"CarConfig: unknown inputs or sensors {unknown}, or {len(self.sensor_scales)} scales "
+                             f"for {len(self.sensors)} sensors, or a reward vector of {len(self.reward)} slots "
+                             f"(needs {N_SPEC})")
+
+    @property
+    def n_obs(self) -> int:
+        """Entries of the observation: the sensors, the last action, the speed, the preview."""
+        return len(self.sensors) + len(self.action_inputs) + 1 + int(self.preview[1])
+
+    def arrays(self) -> tuple[np.ndarray, np.ndarray]:
+        """The settings as the kernels read them: ``CFG`` (layout.CONFIG_FLOATS) and ``ICFG`` (CONFIG_INTS)."""
+        cfg = np.zeros(L.N_CFG)
+        cfg[CF_DT], cfg[CF_RTOL], cfg[CF_HMAX] = self.dt, self.rtol, self.hmax
+        cfg[CF_LO], cfg[CF_HI] = self.load_range
+        cfg[CF_ACT_POWER], cfg[CF_PMAX], cfg[CF_CLIP] = self.actuation_power, self.p_max, self.obs_clip
+        cfg[CF_SPEED_SCALE] = self.speed_scale
+        cfg[CF_SPEC : CF_SPEC + N_SPEC] = self.reward
+        icfg = np.zeros(L.N_ICFG, dtype=np.int64)
+        icfg[IC_NACT], icfg[IC_NSENS] = len(self.action_inputs), len(self.sensors)
+        icfg[IC_VALVE_ACT], icfg[IC_BYPASS_ACT] = "valve" in self.action_inputs, "bypass" in self.action_inputs
+        for j, name in enumerate(self.action_inputs):
+            icfg[IC_ACT + j] = L.ACTIONS.index(name)
+        for k, (name, scale) in enumerate(zip(self.sensors, self.sensor_scales)):
+            icfg[IC_SENS + k] = L.SENSOR_FIELDS.index(name)
+            cfg[CF_SCALE + k] = scale
+        cfg[CF_PREV_DIST], cfg[CF_PREV_SCALE], icfg[IC_NPREV] = self.preview[0], self.preview_scale, self.preview[1]
+        cfg[CF_OPEN_EXP] = self.opening_exponent
+        cfg[CF_SETTLE] = 1.0 if self.settle else 0.0
+        return cfg, icfg
 
 
 class Cars:
-    """The state of ``n`` cars and their roads, and the calls that start and step them.
+    """The state of ``n`` cars and their roads (``arrays``, a ``CarArrays``), and the calls that start and step
+    them. Made by ``make_cars``.
 
     The roads' tables are kept concatenated (``knots``, ``z``, ``dz``, car i's in ``off[i]:off[i + 1]``),
     rebuilt only when a car's new road has another table size."""
 
-    def __init__(self, n: int, n_act: int, n_obs: int, cfg: np.ndarray, icfg: np.ndarray, p_row: np.ndarray,
-                 parallel: bool):
-        self.n = n
-        self.X, self.Q, self.LQ = np.zeros((n, NS)), np.zeros((n, NQ)), np.zeros((n, NQ))
-        self.L0, self.CMD, self.LAST = np.zeros((n, M.N_STORED)), np.zeros((n, 3)), np.zeros((n, max(n_act, 1)))
-        self.US, self.SC, self.ST = np.zeros((n, M.N_INPUT)), np.zeros((n, N_SC)), np.zeros((n, F.N_STATS))
-        self.P = np.repeat(np.asarray(p_row, dtype=float)[None, :], n, axis=0)
-        self.OBS, self.INFO = np.zeros((n, n_obs)), np.zeros((n, N_INFO))
-        self.WS, self.PIV = F.workspace(n)
-        self.ES = np.zeros((n, N_ES))
-        self.CFG, self.ICFG = np.ascontiguousarray(cfg, dtype=float), np.ascontiguousarray(icfg, dtype=np.int64)
+    def __init__(self, n: int, config: CarConfig, p_row: np.ndarray, parallel: bool):
+        cfg, icfg = config.arrays()
+        self.n, self.config = n, config
+        ws, piv = F.workspace(n)
+        self.arrays = CarArrays(
+            X=np.zeros((n, NS)), Q=np.zeros((n, NQ)), LQ=np.zeros((n, NQ)), L0=np.zeros((n, M.N_STORED)),
+            CMD=np.zeros((n, len(L.ACTIONS))), LAST=np.zeros((n, max(len(config.action_inputs), 1))),
+            US=np.zeros((n, M.N_INPUT)), SC=np.zeros((n, N_SC)), ST=np.zeros((n, F.N_STATS)),
+            P=np.repeat(np.asarray(p_row, dtype=float)[None, :], n, axis=0),
+            knots=np.zeros(0), z=np.zeros(0), dz=np.zeros(0), off=np.zeros(n + 1, dtype=np.int64),
+            CFG=cfg, ICFG=icfg, OBS=np.zeros((n, config.n_obs)), INFO=np.zeros((n, L.N_INFO)), WS=ws, PIV=piv,
+            ES=np.zeros((n, N_ES)))
         self.roads = [None] * n
-        self.knots = self.z = self.dz = np.zeros(0)
-        self.off = np.zeros(n + 1, dtype=np.int64)
         self.all_cars = np.arange(n, dtype=np.int64)
         self._step = step_cars if parallel else step_cars_serial
         self._start = start_cars if parallel else start_cars_serial
@@ -292,43 +388,49 @@ class Cars:
         """Car i drives ``road`` (a ``Road``) from now on."""
         old = self.roads[i]
         self.roads[i] = road
-        a, b = self.off[i], self.off[i + 1]
+        S = self.arrays
+        a, b = S.off[i], S.off[i + 1]
         if old is not None and road.knots.size == b - a:
-            self.knots[a:b], self.z[a:b], self.dz[a:b] = road.knots, road.z, road.dz
+            S.knots[a:b], S.z[a:b], S.dz[a:b] = road.knots, road.z, road.dz
             return
-        self.off[1:] = np.cumsum([0 if r is None else r.knots.size for r in self.roads])
-        self.knots = np.concatenate([r.knots for r in self.roads if r is not None])
-        self.z = np.concatenate([r.z for r in self.roads if r is not None])
-        self.dz = np.concatenate([r.dz for r in self.roads if r is not None])
+        S.off[1:] = np.cumsum([0 if r is None else r.knots.size for r in self.roads])
+        roads = [r for r in self.roads if r is not None]
+        self.arrays = S._replace(knots=np.concatenate([r.knots for r in roads]),
+                                 z=np.concatenate([r.z for r in roads]), dz=np.concatenate([r.dz for r in roads]))
 
     def road_arrays(self, i: int):
-        a, b = self.off[i], self.off[i + 1]
-        return self.knots[a:b], self.z[a:b], self.dz[a:b]
+        """Car i's road table: knots [m], heights [m] and slopes [-]."""
+        S = self.arrays
+        a, b = S.off[i], S.off[i + 1]
+        return S.knots[a:b], S.z[a:b], S.dz[a:b]
+
+    def set_interval(self, dt: float) -> None:
+        """The control interval [s] of the next steps (a replay's sub-steps)."""
+        self.arrays.CFG[CF_DT] = dt
 
     def place(self, i: int, x0, speed: float, x_end: float, norm, cmd, last, params_row=None) -> None:
         """Put car i at rest at the start of its road (``set_road`` first): state, speed [m/s], end of the
-        episode [m], reward normalisers, held commands and the action they are."""
-        road = self.roads[i]
+        episode [m], reward normalisers (``rewards.Normalisers``), held commands (layout.ACTIONS) and the action
+        they are."""
+        S, road = self.arrays, self.roads[i]
         if params_row is not None:
-            self.P[i] = params_row
-        self.X[i] = x0
-        self.Q[i] = self.LQ[i] = 0.0
-        self.CMD[i] = cmd
-        self.LAST[i, : len(last)] = last
-        self.US[i] = 0.0
-        self.ST[i] = 0.0
-        self.ST[i, F.ST_HMIN] = np.inf
-        self.SC[i] = 0.0
-        self.SC[i, SC_H] = F.H_START
-        self.SC[i, SC_SPEED], self.SC[i, SC_XSTART], self.SC[i, SC_XEND] = speed, road.x_start, x_end
-        self.SC[i, SC_PROAD], self.SC[i, SC_APASS] = norm.road_power, norm.passive_accel
+            S.P[i] = params_row
+        S.X[i] = x0
+        S.Q[i] = S.LQ[i] = 0.0
+        S.CMD[i] = cmd
+        S.LAST[i, : len(last)] = last
+        S.US[i] = 0.0
+        S.ST[i] = 0.0
+        S.ST[i, F.ST_HMIN] = np.inf
+        S.SC[i] = 0.0
+        S.SC[i, SC_H] = F.H_START
+        S.SC[i, SC_SPEED], S.SC[i, SC_XSTART], S.SC[i, SC_XEND] = speed, road.x_start, x_end
+        S.SC[i, SC_PROAD], S.SC[i, SC_APASS] = norm.road_power, norm.passive_accel
 
     def start(self, cars: np.ndarray, n_w: np.ndarray, t_w: np.ndarray) -> np.ndarray:
         """Warm the given cars up (in one compiled call); True where the solver got through."""
         ok = np.zeros(cars.size, dtype=np.bool_)
-        self._start(cars, n_w, t_w, ok, self.X, self.Q, self.LQ, self.L0, self.CMD, self.LAST, self.US, self.SC,
-                    self.ST, self.P, self.knots, self.z, self.dz, self.off, self.CFG, self.ICFG, self.OBS, self.WS,
-                    self.PIV, self.ES)
+        self._start(cars, n_w, t_w, ok, self.arrays)
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
@@ -338,9 +440,19 @@ class Cars:
         if actions.shape[0] != self.n:
             raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
                              "(car i's in row i, whichever cars step)")
-        self._step(cars, self.X, self.Q, self.LQ, self.L0, self.CMD, self.LAST, self.US, self.SC, self.ST, self.P,
-                   self.knots, self.z, self.dz, self.off, self.CFG, self.ICFG, actions, self.OBS, self.INFO, self.WS,
-                   self.PIV, self.ES)
+        self._step(cars, self.arrays, actions)
+
+
+for _name in CarArrays._fields:  # each array read by name: cars.X is cars.arrays.X (read-only)
+    setattr(Cars, _name, property(lambda self, _n=_name: getattr(self.arrays, _n), doc=f"``arrays.{_name}``"))
+del _name
+
+
+def make_cars(config: CarConfig, n: int, params_row: np.ndarray, parallel: bool = True) -> Cars:
+    """A batch of ``n`` cars of one configuration (``CarConfig``) and packed parameters (``model.pack``), each
+    at rest on no road yet (``Cars.set_road`` and ``Cars.place`` put it on one). ``parallel``: its steps run on
+    the machine's cores (a batch) or serially (one car: no thread start per step)."""
+    return Cars(int(n), config, params_row, parallel)
 
 
 _WARM = {"done": False, "busy": False}
@@ -348,34 +460,51 @@ _WARM = {"done": False, "busy": False}
 
 def warm_up() -> None:
     """Compile (or load from numba's cache) every kernel the envs and ``simulate`` call, once per process and
-    under ``_jitcache.compile_lock``, so that processes starting together never compile the cache at once."""
+    under ``_jitcache.compile_lock``, so that processes starting together never compile the cache at once. It
+    drives a car of its own on a flat road (no env, no ``simulate``)."""
     if _WARM["done"] or _WARM["busy"]:
         return
     from ._jitcache import compile_lock
-    from .env import Episode, RHESEnv
     from .params import RHESParams
     from .rewards import Normalisers
     from .road import Road
-    from .simulate import simulate
 
     _WARM["busy"] = True
     try:
         with compile_lock():
-            env = RHESEnv()
-            cfg, icfg = env.engine_config()
+            p = M.pack(RHESParams(), "rhes")
             road = Road.flat(2.0)
+            x0 = M.rest_state(p, 0.0)
+            config = CarConfig()
             for parallel in (False, True):
-                cars = Cars(1, 1, len(env.observation_names), cfg, icfg, env._p, parallel)
-                env.place_car(cars, 0, Episode(10.0, road, "flat", Normalisers(1.0, 1.0, "warm-up"), 1.5))
+                cars = make_cars(config, 1, p, parallel)
+                cars.set_road(0, road)
+                cars.place(0, x0, 10.0, 1.5, Normalisers(1.0, 1.0, "warm-up"), (20.0, 1.0, 0.0), (0.0,))
                 cars.start(cars.all_cars, np.array([1]), np.array([0.01]))
                 cars.step(cars.all_cars, np.zeros((1, 1)))
-            apply_action(0, np.zeros((1, 1)), cars.CMD, cars.LAST, cars.CFG, cars.ICFG)
-            finish(0, False, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.SC, cars.ST, cars.P,
-                   cars.knots, cars.z, cars.dz, cars.CFG, cars.ICFG, cars.OBS, cars.INFO, cars.ES)
-            car_start(0, 0, 0.0, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.US, cars.SC, cars.ST,
-                      cars.P, cars.knots, cars.z, cars.dz, cars.off, cars.CFG, cars.ICFG, cars.OBS, cars.WS, cars.PIV,
-                      cars.ES)
-            simulate(RHESParams(), Road.flat(1.0), 10.0, 20.0, duration=0.01, solver="fast")
+            S, track = cars.arrays, cars.road_arrays(0)
+            apply_action(0, np.zeros((1, 1)), S)  # the reference solver's path calls these three itself
+            finish(0, False, S, *track)
+            car_start(0, 0, 0.0, S)
+            # what simulate and the solvers call from Python
+            sol = F.FastSolver(p, road, 10.0)
+            sol.reset(x0)
+            sol.advance_many(np.array([0.001, 0.002]), 20.0, 1.0, 0.0)
+            u, out, scratch, stored = np.zeros(M.N_INPUT), np.empty(M.N_OUT), np.empty(M.OUTPUTS_SCRATCH), np.empty(M.N_STORED)
+            u[:] = road_inputs(0.0, *track, road.x_start, 10.0) + (20.0, 1.0, 0.0)
+            M.outputs(sol.x, u, p, out, scratch)
+            M.stored_energy(sol.x, 0.0, p, stored)
         _WARM["done"] = True
     finally:
         _WARM["busy"] = False
+
+
+def __getattr__(name):
+    """The column constants (I_*, SC_*, CF_*, IC_*, T_*, N_*) lived here before rhes-gym 0.6.0: read from
+    ``rhes_gym.layout`` with a deprecation warning, for one release."""
+    if hasattr(L, name) and name.split("_")[0] in ("I", "SC", "CF", "IC", "T", "N"):
+        import warnings
+
+        warnings.warn(f"rhes_gym.engine.{name} moved to rhes_gym.layout.{name}", DeprecationWarning, stacklevel=2)
+        return getattr(L, name)
+    raise AttributeError(f"module 'rhes_gym.engine' has no attribute {name!r}")

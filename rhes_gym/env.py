@@ -1,10 +1,13 @@
 """RHESEnv: the Gymnasium environment. Maps the action, advances the solver, computes the reward terms and
 builds the observation, in that order; the physics lives in ``model``, the integrators in ``solvers`` and the
-reward's terms and their combination in ``rewards``."""
+reward's terms and their combination in ``rewards``.
+
+Why one long file: a third of it is the env's manual (the class docstring in Gymnasium's sections), the rest the
+kwargs' checks and the episode draws that the batched env shares.
+"""
 
 from __future__ import annotations
 
-import collections
 import math
 from typing import NamedTuple
 
@@ -13,32 +16,22 @@ import numpy as np
 from gymnasium import spaces
 
 from . import engine as E
+from . import layout as L
 from . import model as M
 from . import validation as V
+from .layout import (ACTION_INPUTS, CAR_SENSORS, FULL_SENSORS, INFO_KEYS, LEDGER_KEYS, OBS_CLIP,  # noqa: F401
+                     PREVIEW_SCALE, SENSOR_SCALE, SPEED_SCALE, TERM_KEYS, TERMINATIONS)  # (their old home)
 from .params import BAR, Accumulator, RHESParams, check_field
-from .rewards import N_SPEC, Normalisers, NoNormaliser, RewardSpec
-from .road import DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
+from .readout import Readout, step_info
+from .rewards import Normalisers, NoNormaliser, RewardSpec
+from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
 from .solvers import fast as F
 from .solvers import load_jump_of, make_solver, solver_name, solver_rtol
 
-ACTION_INPUTS = ("load", "valve", "bypass")
-
-# Observation entries: name, scale (the value that maps to 1), unit
-FULL_SENSORS = (
-    ("travel", 0.05, "m"), ("travel_rate", 0.5, "m/s"), ("body_velocity", 0.5, "m/s"),
-    ("wheel_velocity", 1.0, "m/s"), ("body_accel", 5.0, "m/s^2"), ("p_a", 20 * BAR, "Pa gauge"),
-    ("p_b", 20 * BAR, "Pa gauge"), ("p_m", 20 * BAR, "Pa gauge"), ("p_ac", 20 * BAR, "Pa gauge"),
-    ("shaft_speed", 300.0, "rad/s"), ("current", 5.0, "A"),
-)
-SENSOR_SCALE = {name: scale for name, scale, _ in FULL_SENSORS}
-CAR_SENSORS = ("travel", "travel_rate", "body_accel", "p_m", "current")
-SPEED_SCALE = 20.0  # [m/s] the observation's last entry is the speed over this
-OBS_CLIP = 10.0  # observations saturate at +-10 scale units (far outside any valid state)
 P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
 HMAX = 2e-3  # [s] the fast solver's largest step (solvers.fast.FastSolver's default)
-F_ST_MAXPEN = F.ST_MAXPEN
 SPEED_RANGE = (1.0, 60.0)  # [m/s]
-MIXED_CLASSES = "ABCD"  # classes of a mixed road's segments when road_classes names no ISO class
+MIXED_CLASSES = COMMON_CLASSES  # classes of a mixed road's segments when road_classes names no ISO class
 MIXED_BLEND = 2.0  # [m] mixed-road segments cross-fade over this, or MIXED_BLEND_SHARE of a segment if shorter
 MIXED_BLEND_SHARE = 0.2
 RESET_OPTIONS = ("road_class", "speed", "road", "normalisers")
@@ -176,7 +169,7 @@ class RHESEnv(gym.Env):
         load: float = 20.0,
         valve: float = 1.0,
         bypass: float = 0.0,
-        road_classes="ABCD",
+        road_classes=COMMON_CLASSES,
         speed=10.0,
         episode_length: float = 100.0,
         warmup_distance: float = 10.0,
@@ -242,9 +235,10 @@ class RHESEnv(gym.Env):
         if render_mode is not None:
             V.choice("render_mode", render_mode, self.metadata["render_modes"])
         self.render_mode = render_mode
-        self._p = M.pack(self.params, damper)
+        self.params_row = M.pack(self.params, damper)  # the packed parameters every car starts from
         self._init_spaces()
         self._engine = None
+        self._readout = Readout(1, len(self.sensor_names), self.obs_noise, self.obs_delay)
         self._solver = None  # the reference solver, on that path
         E.warm_up()  # every kernel compiled (or loaded) once per process, under a lock across processes
         self._started = False
@@ -267,43 +261,31 @@ class RHESEnv(gym.Env):
         return table_points(self._road_work()[0])
 
     def _init_spaces(self):
-        names = [n for n, _, _ in FULL_SENSORS] if self.sensors == "full" else list(CAR_SENSORS)
-        self.observation_names = names + [f"last_{a}" for a in self.action_inputs] + ["speed"]
-        dist, n_prev = self.preview
-        self.observation_names += [f"preview_{dist * (k + 1) / n_prev:g}m" for k in range(n_prev)]
+        self.observation_names = L.observation_names(self.sensors, self.action_inputs, self.preview)
+        self.sensor_names = tuple(L.SENSOR_SETS[self.sensors])  # the observation's first entries
         n_act = len(self.action_inputs)
         self.action_space = spaces.Box(-1.0, 1.0, (n_act,), dtype=np.float32)
         n_obs = len(self.observation_names)
         self.observation_space = spaces.Box(-OBS_CLIP, OBS_CLIP, (n_obs,), dtype=np.float32)
-        self._sensor_names = names
 
-    def engine_config(self) -> tuple[np.ndarray, np.ndarray]:
-        """The shared settings of the compiled engine (``engine.CFG``, ``engine.ICFG``) for these kwargs."""
-        cfg = np.zeros(E.N_CFG)
-        cfg[E.CF_DT], cfg[E.CF_RTOL], cfg[E.CF_HMAX] = self.dt, solver_rtol("fast", self.rtol), HMAX
-        cfg[E.CF_LO], cfg[E.CF_HI] = self.load_range
-        cfg[E.CF_ACT_POWER], cfg[E.CF_PMAX], cfg[E.CF_CLIP] = self.actuation_power, P_MAX_VALID, OBS_CLIP
-        cfg[E.CF_SPEED_SCALE] = SPEED_SCALE
-        cfg[E.CF_SPEC : E.CF_SPEC + N_SPEC] = self.reward_spec.as_vector()
-        icfg = np.zeros(E.N_ICFG, dtype=np.int64)
-        icfg[E.IC_NACT], icfg[E.IC_NSENS] = len(self.action_inputs), len(self._sensor_names)
-        icfg[E.IC_VALVE_ACT], icfg[E.IC_BYPASS_ACT] = "valve" in self.action_inputs, "bypass" in self.action_inputs
-        full = [n for n, _, _ in FULL_SENSORS]
-        for j, name in enumerate(self.action_inputs):
-            icfg[E.IC_ACT + j] = ACTION_INPUTS.index(name)
-        for k, name in enumerate(self._sensor_names):
-            icfg[E.IC_SENS + k] = full.index(name)
-            cfg[E.CF_SCALE + k] = SENSOR_SCALE[name]
-        cfg[E.CF_PREV_DIST], cfg[E.CF_PREV_SCALE], icfg[E.IC_NPREV] = self.preview[0], PREVIEW_SCALE, self.preview[1]
-        cfg[E.CF_OPEN_EXP] = self.opening_exponent
-        cfg[E.CF_SETTLE] = 1.0 if self.load_jump == "settle" else 0.0
-        return cfg, icfg
+    def engine_config(self) -> E.CarConfig:
+        """The shared settings of the compiled engine for these kwargs (``engine.make_cars`` takes them)."""
+        return E.CarConfig(
+            dt=self.dt, rtol=solver_rtol("fast", self.rtol), hmax=HMAX, load_range=self.load_range,
+            actuation_power=self.actuation_power, p_max=P_MAX_VALID, obs_clip=OBS_CLIP, speed_scale=SPEED_SCALE,
+            reward=tuple(self.reward_spec.as_vector().tolist()), action_inputs=self.action_inputs,
+            sensors=self.sensor_names, sensor_scales=tuple(SENSOR_SCALE[s] for s in self.sensor_names),
+            preview=self.preview, preview_scale=PREVIEW_SCALE, opening_exponent=self.opening_exponent,
+            settle=self.load_jump == "settle")
+
+    def make_cars(self, n: int, parallel: bool = True, config: E.CarConfig | None = None) -> E.Cars:
+        """A batch of ``n`` cars of these kwargs (``config``: another engine configuration, such as a replay's),
+        for ``place_car`` to put on their episodes' roads."""
+        return E.make_cars(self.engine_config() if config is None else config, n, self.params_row, parallel)
 
     def _cars(self) -> E.Cars:
         if self._engine is None:
-            cfg, icfg = self.engine_config()
-            self._engine = E.Cars(1, len(self.action_inputs), len(self.observation_names), cfg, icfg, self._p,
-                                  parallel=False)
+            self._engine = self.make_cars(1, parallel=False)
         return self._engine
 
     # ------------------------------------------------------------------------------------------- episodes
@@ -385,7 +367,7 @@ class RHESEnv(gym.Env):
         r = ep.road
         if params_row is None and ep.params is not None:  # a randomised car: its own parameter row
             params_row = M.pack(ep.params, self.damper)
-        p = self._p if params_row is None else params_row
+        p = self.params_row if params_row is None else params_row
         w0 = road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
         x0 = M.rest_state(p, w0, valve=self.valve, bypass=self.bypass)
         cars.place(i, x0, ep.speed, ep.x_end, ep.norm, (self.load, self.valve, self.bypass),
@@ -409,7 +391,7 @@ class RHESEnv(gym.Env):
         if self.solver_name == "fast":
             ok = cars.start(cars.all_cars, np.array([n_w]), np.array([t_w]))[0]
             if not ok:
-                raise self.unstartable(f"fast solver: step size collapsed at t = {cars.SC[0, E.SC_T]:.6f} s")
+                raise self.unstartable(f"fast solver: step size collapsed at t = {cars.SC[0, L.SC_T]:.6f} s")
         else:
             self._start_reference(cars, n_w, t_w)
         self._started = True
@@ -430,26 +412,23 @@ class RHESEnv(gym.Env):
                 self._solver.advance((k + 1) * t_w / n_w, *cars.CMD[0])
         except FloatingPointError as exc:
             raise self.unstartable(str(exc)) from None
-        cars.X[0], cars.SC[0, E.SC_T] = self._solver.x, self._solver.t
+        cars.X[0], cars.SC[0, L.SC_T] = self._solver.x, self._solver.t
         self._solver.max_penetration()
         # the engine's own start with no interval left: zero integrals, the ledger's start, the observation
-        E.car_start(0, 0, 0.0, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.US, cars.SC, cars.ST,
-                    cars.P, cars.knots, cars.z, cars.dz, cars.off, cars.CFG, cars.ICFG, cars.OBS, cars.WS, cars.PIV,
-                    cars.ES)
+        E.car_start(0, 0, 0.0, cars.arrays)
 
     def _step_reference(self, cars, a):
-        E.apply_action(0, a, cars.CMD, cars.LAST, cars.CFG, cars.ICFG)
-        t1 = cars.SC[0, E.SC_T] + self.dt
+        E.apply_action(0, a, cars.arrays)
+        t1 = cars.SC[0, L.SC_T] + self.dt
         self._solver.q[:] = 0.0
         failed = False
         try:
             self._solver.advance(t1, *cars.CMD[0])
         except FloatingPointError:
             failed = True
-        cars.X[0], cars.Q[0], cars.SC[0, E.SC_T] = self._solver.x, self._solver.q, t1
-        cars.ST[0, F_ST_MAXPEN] = self._solver.max_penetration()
-        E.finish(0, failed, cars.X, cars.Q, cars.LQ, cars.L0, cars.CMD, cars.LAST, cars.SC, cars.ST, cars.P,
-                 cars.knots, cars.z, cars.dz, cars.CFG, cars.ICFG, cars.OBS, cars.INFO, cars.ES)
+        cars.X[0], cars.Q[0], cars.SC[0, L.SC_T] = self._solver.x, self._solver.q, t1
+        cars.ST[0, F.ST_MAXPEN] = self._solver.max_penetration()
+        E.finish(0, failed, cars.arrays, *cars.road_arrays(0))
 
     # ----------------------------------------------------------------------------------------------- step
     def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:
@@ -469,12 +448,18 @@ class RHESEnv(gym.Env):
     def check_actions(self, actions, n: int) -> np.ndarray:
         """``n`` actions as an (n, entries) float64 array, refused whole before any of it takes effect: a
         wrong shape, or NaN or inf in car k's action."""
-        a = np.asarray(actions, dtype=np.float64)
+        raw = np.asarray(actions)
         na = len(self.action_inputs)
-        if a.size != n * na:
-            raise ValueError(f"action has {a.size} entries; action_mode {self.action_mode!r} takes {na} in [-1, 1]"
+        if raw.size != n * na:
+            raise ValueError(f"action has {raw.size} entries; action_mode {self.action_mode!r} takes {na} in [-1, 1]"
                              + (f" per car, {n * na} for {n} cars" if n > 1 else ""))
-        a = a.reshape(n, na)
+        if np.iscomplexobj(raw):  # numpy would cast it to its real part with only a warning
+            c = raw.reshape(n, na)
+            k = int(np.argmax((c.imag != 0).any(axis=1)))
+            where = f"car {k}'s action" if n > 1 else "action"
+            shown = "[" + ", ".join(f"{v:.6g}" for v in c[k].tolist()) + "]"
+            raise ValueError(f"{where} = {shown} is complex; valid range is [-1, 1] (real numbers)")
+        a = np.asarray(raw, dtype=np.float64).reshape(n, na)
         # a few entries are checked faster by math than by two ufuncs and a reduction (0.3 against 2.2 us)
         if not (all(map(math.isfinite, a.ravel().tolist())) if a.size <= 16 else np.isfinite(a).all()):
             bad = ~np.isfinite(a)
@@ -488,7 +473,7 @@ class RHESEnv(gym.Env):
         if not getattr(self, "_started", False):
             raise RuntimeError("call reset() before step()")
         cars = self._engine
-        if cars.SC[0, E.SC_DONE]:
+        if cars.SC[0, L.SC_DONE]:
             raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
         a = self.check_actions(action, 1)
         if self.solver_name == "fast":
@@ -496,38 +481,25 @@ class RHESEnv(gym.Env):
         else:
             self._step_reference(cars, a)
         row = cars.INFO[0]
-        terminated, truncated = row[E.I_CODE] != E.T_NONE, row[E.I_TRUNC] > 0.0
-        info = info_of(row, self.reward_spec.mode, self.road, self.road_class)
+        terminated, truncated = row[L.I_CODE] != L.T_NONE, row[L.I_TRUNC] > 0.0
+        info = step_info(row, self.reward_spec.mode, self.road, self.road_class)
         if self._history is not None:
-            self._history["t"].append(row[E.I_TIME])
+            self._history["t"].append(row[L.I_TIME])
             self._history["power"].append(info["power_w"])
-            self._history["accel"].append(float(row[E.I_ACC]))
+            self._history["accel"].append(float(row[L.I_ACC]))
             if self.render_mode == "human":
                 self.render()
-        return self._observation(cars), float(row[E.I_REWARD]), bool(terminated), bool(truncated), info
+        return self._observation(cars), float(row[L.I_REWARD]), bool(terminated), bool(truncated), info
 
     def _observation(self, cars, fresh: bool = False) -> np.ndarray:
-        """The observation: the engine's row, the sensors with their noise and ``obs_delay`` steps late (the
-        first ones after a reset repeat the reset's reading)."""
-        obs = cars.OBS[0]
-        n = len(self._sensor_names)
-        if self.obs_noise > 0:
-            obs = obs.copy()
-            obs[:n] += self.obs_noise * self.np_random.standard_normal(n)
-            np.clip(obs, -OBS_CLIP, OBS_CLIP, out=obs)
-        if self.obs_delay:
-            obs = obs.copy()
-            if fresh:
-                self._past = collections.deque([obs[:n].copy()] * (self.obs_delay + 1), maxlen=self.obs_delay + 1)
-            else:
-                self._past.append(obs[:n].copy())
-            obs[:n] = self._past[0]
-        return obs.astype(np.float32)
+        """The observation (``readout.Readout``): the engine's row, the sensors with their noise and
+        ``obs_delay`` steps late (the first ones after a reset repeat the reset's reading)."""
+        return self._readout.observe(cars.OBS, _FIRST, (self.np_random,), fresh)[0]
 
     @property
     def state(self) -> np.ndarray:
         """The model state of the car (model.STATE_NAMES) and its time [s]: ``(x, t)``."""
-        return self._engine.X[0], float(self._engine.SC[0, E.SC_T])
+        return self._engine.X[0], float(self._engine.SC[0, L.SC_T])
 
     # ------------------------------------------------------------------------------------------- rendering
     def render(self):
@@ -575,8 +547,8 @@ class Episode(NamedTuple):
     drawn: dict | None = None
 
 
+_FIRST = slice(0, 1)  # the single env's car, as a batch of one
 MAX_OBS_DELAY = 100  # control steps
-PREVIEW_SCALE = 0.01  # [m] the preview's heights are observed in centimetres
 MAX_PREVIEW = (20.0, 64)  # [m], points
 
 
@@ -614,31 +586,9 @@ def check_randomize(params: RHESParams, randomize) -> dict:
     return out
 
 
-TERMINATIONS = {E.T_SOLVER: "solver failure: fast solver: step size collapsed",
-                E.T_NONFINITE: "non-finite state",
-                E.T_PRESSURE: "pressure above 400 bar (outside the model's validity)",
-                E.T_IMPACT: "hard end-stop impact"}
-INFO_KEYS = (("power_w", E.I_POWER), ("regenerated_power_w", E.I_REGEN), ("body_accel_rms_mps2", E.I_ACC_RMS),
-             ("damping_force_n", E.I_FORCE), ("dynamic_tyre_load_n", E.I_TYRE), ("travel_m", E.I_TRAVEL),
-             ("penetration_m", E.I_PEN), ("load_ohm", E.I_LOAD), ("valve", E.I_VALVE), ("bypass", E.I_BYPASS),
-             ("road_power_w", E.I_PROAD), ("passive_accel_rms_mps2", E.I_APASS), ("speed_mps", E.I_SPEED))
-LEDGER_KEYS = (("ledger_road_work_j", E.I_LED_ROAD), ("ledger_regenerated_j", E.I_LED_REGEN),
-               ("ledger_residual_j", E.I_LED_RES), ("ledger_residual_rel", E.I_LED_REL))
-TERM_KEYS = (("power", E.I_T_POWER), ("comfort", E.I_T_COMFORT), ("travel", E.I_T_TRAVEL), ("end_stop", E.I_T_END))
-
-
 def info_of(row: np.ndarray, mode: str, road: Road, road_class: str) -> dict:
-    """The info dict of one car's step from its INFO row (the single env's, and each car's of the batch)."""
-    values = row.tolist()
-    rewards = {k: values[c] for k, c in TERM_KEYS}
-    if mode == "constrained":
-        rewards["comfort_excess"] = values[E.I_EXCESS]
-    info = {"rewards": rewards, **{k: values[c] for k, c in INFO_KEYS}}
-    info["road_class"] = road.class_at(values[E.I_XPOS]) if road.kind == "mixed" else road_class
-    code = int(values[E.I_CODE])
-    if code != E.T_NONE:
-        text = TERMINATIONS[code]
-        info["termination"] = text + (f" at t = {values[E.I_TIME]:.6f} s" if code == E.T_SOLVER else "")
-    if code != E.T_NONE or values[E.I_TRUNC] > 0.0:
-        info.update({k: values[c] for k, c in LEDGER_KEYS})
-    return info
+    """Deprecated: ``rhes_gym.readout.step_info``."""
+    import warnings
+
+    warnings.warn("rhes_gym.env.info_of moved to rhes_gym.readout.step_info", DeprecationWarning, stacklevel=2)
+    return step_info(row, mode, road, road_class)

@@ -15,6 +15,9 @@ mass is conserved (docs/MODEL.md, "Cavitation").
 
 The compiled kernel ``evaluate`` returns the derivatives, the power flows of the energy ledger and, on
 request, their analytic Jacobians, which both solvers use.
+
+Why one long file: the whole of Section 3's model (state, right-hand side, analytic Jacobian, outputs, energy
+terms) is read against the paper line by line, and the Jacobian must change with the equation beside it.
 """
 
 from __future__ import annotations

@@ -22,6 +22,7 @@ from numba import njit
 from . import validation as V
 
 ISO_CLASSES = "ABCDEFGH"
+COMMON_CLASSES = "ABCD"  # the ISO classes of ordinary roads: the env's default and a mixed road's segments
 OMEGA_0 = 1.0  # [rad/m] reference angular spatial frequency (eq. 1)
 OMEGA_MIN = 0.02 * math.pi  # [rad/m] lower band limit (Section 3.1)
 OMEGA_MAX = 6.0 * math.pi  # [rad/m] upper band limit (Section 3.1)

@@ -19,12 +19,10 @@ from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
 
-from . import engine as E
+from . import layout as L
 from . import validation as V
-from .env import INFO_KEYS as _INFO_KEYS
-from .env import LEDGER_KEYS as _LEDGER_KEYS
-from .env import MAX_EPISODE_STEPS, RHESEnv, info_of
-from .env import TERM_KEYS as _TERM_KEYS
+from .env import MAX_EPISODE_STEPS, RHESEnv
+from .readout import Readout, batch_step_info
 
 MAX_BATCH_BYTES = 8 * 2**30  # the work limit of a batch: its cars' states and road tables (8 GiB)
 STATE_BYTES = 4096  # a car's state, inputs, integrals and results, in bytes (its road table comes on top)
@@ -75,14 +73,12 @@ class RHESVectorEnv(VectorEnv):
         self.single_action_space = self.proto.action_space
         self.observation_space = batch_space(self.single_observation_space, n)
         self.action_space = batch_space(self.single_action_space, n)
-        cfg, icfg = self.proto.engine_config()
-        self.cars = E.Cars(n, len(self.proto.action_inputs), len(self.proto.observation_names), cfg, icfg,
-                           self.proto._p, parallel=True)
+        self.cars = self.proto.make_cars(n, parallel=True)
         self._rngs = [None] * n
         self._episodes = [None] * n
         self._pending = np.zeros(n, dtype=bool)  # done at the last step: reset at this one (next-step mode)
         self._steps = np.zeros(n, dtype=np.int64)
-        self._past = np.zeros((n, self.proto.obs_delay + 1, len(self.proto._sensor_names)))  # obs_delay's line
+        self._readout = Readout(n, len(self.proto.sensor_names), self.proto.obs_noise, self.proto.obs_delay)
         self._started = False
         self._obs = np.zeros(self.observation_space.shape, dtype=np.float32)  # the last observations returned
 
@@ -159,7 +155,7 @@ class RHESVectorEnv(VectorEnv):
         if not ok.all():
             i = int(cars[np.argmin(ok)])
             raise self.proto.unstartable(f"car {i}: fast solver: step size collapsed at t = "
-                                         f"{self.cars.SC[i, E.SC_T]:.6f} s")
+                                         f"{self.cars.SC[i, L.SC_T]:.6f} s")
 
     def _reset_infos(self, cars) -> dict:
         eps = [self._episodes[i] for i in range(self.num_envs)]
@@ -196,9 +192,9 @@ class RHESVectorEnv(VectorEnv):
         self.cars.step(moving, a)
         self._steps[moving] += 1
         info = self.cars.INFO
-        rewards = info[:, E.I_REWARD].copy()
-        terminated = info[:, E.I_CODE] != E.T_NONE
-        truncated = (info[:, E.I_TRUNC] > 0.0) & ~terminated
+        rewards = info[:, L.I_REWARD].copy()
+        terminated = info[:, L.I_CODE] != L.T_NONE
+        truncated = (info[:, L.I_TRUNC] > 0.0) & ~terminated
         if self.max_episode_steps is not None:  # the registered TimeLimit, a safety cap only
             truncated |= (self._steps >= self.max_episode_steps) & ~terminated
         rewards[pending] = 0.0
@@ -225,35 +221,9 @@ class RHESVectorEnv(VectorEnv):
         return obs, rewards, terminated, truncated, infos
 
     def _step_infos(self, moving: np.ndarray, pending: np.ndarray) -> dict:
-        """The infos of a step as Gymnasium's vector envs give them: each key an array over the cars, with a
-        ``_key`` mask of the cars it holds for (the cars that were reset at this step hold their reset info)."""
-        info = self.cars.INFO
-        stepped = np.zeros(self.num_envs, dtype=bool)
-        stepped[moving] = True
-        out = {}
-        for key, col in _INFO_KEYS:
-            out[key], out["_" + key] = info[:, col].copy(), stepped.copy()
-        rewards = {k: info[:, c].copy() for k, c in _TERM_KEYS}
-        if self.proto.reward_spec.mode == "constrained":
-            rewards["comfort_excess"] = info[:, E.I_EXCESS].copy()
-        for k in list(rewards):
-            rewards["_" + k] = stepped.copy()
-        out["rewards"], out["_rewards"] = rewards, stepped.copy()
-        classes = np.array([ep.road_class for ep in self._episodes], dtype=object)
-        for i in moving:  # a mixed road's class where the car is
-            road = self._episodes[i].road
-            if road.kind == "mixed":
-                classes[i] = road.class_at(info[i, E.I_XPOS])
-        out["road_class"], out["_road_class"] = classes, stepped.copy()
-        ended = stepped & ((info[:, E.I_CODE] != E.T_NONE) | (info[:, E.I_TRUNC] > 0.0))
-        term = stepped & (info[:, E.I_CODE] != E.T_NONE)
-        if term.any():
-            out["termination"] = np.array([info_of(info[i], "weighted", self._episodes[i].road, "").get("termination")
-                                           if term[i] else None for i in range(self.num_envs)], dtype=object)
-            out["_termination"] = term
-        if ended.any():
-            for key, col in _LEDGER_KEYS:
-                out[key], out["_" + key] = info[:, col].copy(), ended.copy()
+        """The infos of a step as Gymnasium's vector envs give them (``readout.batch_step_info``); the cars that
+        were reset at this step hold their reset info."""
+        out = batch_step_info(self.cars.INFO, moving, self.proto.reward_spec.mode, self._episodes)
         if pending.size:  # the cars reset at this step report their reset info, as the single env's reset does
             for i in pending:
                 ep = self._episodes[i]
@@ -269,26 +239,9 @@ class RHESVectorEnv(VectorEnv):
         return out
 
     def _observations(self, cars, fresh) -> np.ndarray:
-        """The given cars' observations as the single env builds them: the engine's rows, the sensors with each
-        car's own noise and ``obs_delay`` steps late. ``fresh``: True, or a mask over all cars, for the cars
-        whose episode starts here (their delay line fills with this reading)."""
-        obs = self.cars.OBS[cars]
-        n = len(self.proto._sensor_names)
-        noise = self.proto.obs_noise
-        if noise > 0:  # each car's own generator, as the single env draws it
-            for k, i in enumerate(cars):
-                obs[k, :n] += noise * self._rngs[i].standard_normal(n)
-            np.clip(obs, -self.proto.observation_space.high[0], self.proto.observation_space.high[0], out=obs)
-        d = self.proto.obs_delay
-        if d:
-            new = np.ones(len(cars), dtype=bool) if fresh is True else np.asarray(fresh)[cars]
-            past = self._past  # (cars, d + 1, sensors), oldest first
-            old = cars[~new]
-            past[old, :-1] = past[old, 1:]
-            past[old, -1] = obs[~new, :n]
-            past[cars[new]] = obs[new, None, :n]
-            obs[:, :n] = past[cars, 0]
-        return obs.astype(np.float32)
+        """The given cars' observations as the single env builds them (``readout.Readout``, each car's own
+        noise generator). ``fresh``: True, or a mask over all cars, for the cars whose episode starts here."""
+        return self._readout.observe(self.cars.OBS, cars, self._rngs, fresh)
 
     def _set_threads(self) -> None:
         import numba
@@ -306,7 +259,7 @@ class RHESVectorEnv(VectorEnv):
 
         i = self.render_car
         ep = self._episodes[i]
-        frame, self._fig = car_frame(self.cars.X[i], float(self.cars.SC[i, E.SC_T]), ep.road, ep.speed,
+        frame, self._fig = car_frame(self.cars.X[i], float(self.cars.SC[i, L.SC_T]), ep.road, ep.speed,
                                      ep.road_class, None, getattr(self, "_fig", None))
         return frame
 

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from rhes_gym.engine import T_IMPACT, T_NONE
+from rhes_gym.layout import T_IMPACT, T_NONE
 
 from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case, run_cases_engine
 

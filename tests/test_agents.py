@@ -253,7 +253,7 @@ def test_evaluate_names_a_missing_model(tmp_path):
 
 
 def test_the_authority_study_on_a_tiny_set(tmp_path):
-    proc = run("-m", "agents.authority", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
+    proc = run("-m", "studies.authority.study", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
                "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--confirm-seeds",
                "2", "--out", str(tmp_path), "--no-progress")
     assert proc.returncode == 0, proc.stderr[-3000:]
@@ -285,8 +285,8 @@ def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
 
     models = shipped_models(env_id)
     assert {m.algo for m in models} == {"ppo", "sac"}
-    if env_id == "RHESSemiActive-v0":  # and the SAC trained on randomised cars (agents.robustness)
-        from agents.robustness import ROBUST_DIR
+    if env_id == "RHESSemiActive-v0":  # and the SAC trained on randomised cars (studies.robustness.study)
+        from studies.robustness.study import ROBUST_DIR
 
         models += shipped_models(env_id, ROBUST_DIR)
         assert len(models) == 3
@@ -376,14 +376,14 @@ FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "ag
 
 
 def test_the_shipped_front_has_every_ride_limit():
-    from agents.front import LIMITS
+    from studies.front.study import LIMITS
 
     assert {f"ride_{x:.2f}" for x in LIMITS} <= set(FRONT_POINTS), FRONT_POINTS
 
 
 @pytest.mark.parametrize("point", FRONT_POINTS)  # one test a point: the pool of workers shares them
 def test_the_shipped_front_reproduces_its_records(point):
-    from agents.front import FRONT_ENV_KWARGS, SHIPPED_FRONT
+    from studies.front.study import FRONT_ENV_KWARGS, SHIPPED_FRONT
     from agents.models import shipped_models
 
     models = shipped_models("RHESSemiActive-v0", SHIPPED_FRONT / point)

@@ -1,6 +1,7 @@
 """The speed benchmark's comparison against an earlier revision (benchmarks/env_speed.py): the revision is the
 committed tree, and each worker times the tree it was given, not the installed package. The learning curves
-(benchmarks/learning_curves.py) keep the committed curves they have no run for."""
+(benchmarks/learning_curves.py) keep the committed curves they have no run for. The front study's probe
+records still render."""
 
 import subprocess
 import sys
@@ -56,68 +57,13 @@ def test_learning_curves_keep_the_committed_curves_they_have_no_run_for(tmp_path
     assert learning_curves.setups_of("ppo", ["new", "old", "scratch"]) == ["new", "old"]  # no PPO recipe from scratch
 
 
-def test_the_ride_noise_benchmark_measures_the_spread_it_reports(tmp_path, capsys):
-    """benchmarks/ride_noise.py on a tiny budget: its figures are the arrays' own statistics, and bad input is
-    refused by name."""
-    import json
+def test_the_front_reports_probe_sections_render_from_their_committed_records():
+    """The ride-noise and ride-by-segment probes' scripts are gone (their findings are in docs/FRONT.md's method);
+    their records stay as data, and the report still renders their sections from them (none without them)."""
+    from studies.front.report import ride_by_segment_section, ride_noise_section
 
-    import numpy as np
-    import ride_noise
-
-    base, other = np.array([1.0, 1.1, 0.9, 1.2]), np.array([1.05, 1.12, 0.97, 1.22])
-    f = ride_noise.dispersion(base, other)
-    d = other ** 2 - base ** 2
-    assert f["ride2_sd"] == pytest.approx(np.std(base ** 2, ddof=1)) and f["difference_mean"] == pytest.approx(d.mean())
-    assert f["episodes_paired"] == pytest.approx(4 * np.var(d, ddof=1) / d.mean() ** 2)
-    out = tmp_path / "noise.json"
-    assert ride_noise.main(["--classes", "C", "--roads", "3", "--cpus", "1", "--no-progress", "--json", str(out)]) == 0
-    c = json.loads(out.read_text())["classes"]["C"]
-    assert c["roads"] == 3 and 0.5 < c["ride"] < 2.0 and np.isfinite(c["episodes_unpaired"])
-    assert "| C |" in capsys.readouterr().out
-    from agents.reports.front import ride_noise_section
-
-    section = ride_noise_section(out)  # docs/FRONT.md's section from it; none without the JSON
-    assert section[1] == "## How noisy the ride a policy trains on is"
-    assert any(r.startswith("| C | 3 |") for r in section)
-    assert ride_noise_section(tmp_path / "none.json") == []
-    mixed = ride_noise.measure(["mixed"], 3, 0.1, 1, False)  # on mixed roads also over the segments' normalisers
-    assert mixed["mixed per segment"]["roads"] == 3 and 0.5 < mixed["mixed per segment"]["ride"] < 2.0
-    assert mixed["mixed per segment"]["ride2_mean"] != pytest.approx(mixed["mixed"]["ride2_mean"])
-    for argv, msg in ((["--roads", "2"], "--roads 2 is outside its valid range"),
-                      (["--classes", "Q"], "--classes: 'Q' is not one of"),
-                      (["--neighbour-hard", "0.25"], "--neighbour-hard 0.25 is outside its valid range")):
-        with pytest.raises(SystemExit):
-            ride_noise.main(argv)
-        assert msg in capsys.readouterr().err
-
-
-def test_the_ride_by_segment_benchmark_splits_a_mixed_roads_ride_by_class(tmp_path, capsys):
-    """benchmarks/ride_by_segment.py on one road: the passive damper over itself rides 1 on every class, the
-    shares add up to 1, the JSON renders as FRONT.md's subsection; bad input is refused by name."""
-    import json
-
-    import ride_by_segment as rbs
-
-    from agents.controllers import ControllerSpec
-    from agents.harness import build
-    from agents.reports.front import ride_by_segment_section
-
-    passive = rbs.accel_by_class(lambda env: build(ControllerSpec.passive(), env), 1, passive=True)
-    own = rbs.rides(passive, passive)
-    assert own["pooled"] == pytest.approx(1.0)
-    assert all(v["ride"] == pytest.approx(1.0) for v in own["by_class"].values())
-    assert sum(v["share"] for v in own["by_class"].values()) == pytest.approx(1.0)
-    out = tmp_path / "seg.json"
-    assert rbs.main(["--roads", "1", "--json", str(out)]) == 0
-    d = json.loads(out.read_text())
-    (name, rule), = d["controllers"].items()
-    assert name.startswith("skyhook rule") and 0.5 < rule["pooled"] < 2.0
-    section = ride_by_segment_section(out)
-    assert section[1] == "### Where on a mixed road the units ride rough" and "none played" in section[-1]
-    assert ride_by_segment_section(tmp_path / "none.json") == []
-    capsys.readouterr()
-    for argv, msg in ((["--roads", "0"], "--roads 0 is outside its valid range"),
-                      (["--models", str(tmp_path / "none.zip")], "none.zip' does not exist")):
-        with pytest.raises(SystemExit):
-            rbs.main(argv)
-        assert msg in capsys.readouterr().err
+    noise = ride_noise_section(ROOT / "docs" / "front" / "ride_noise.json")
+    segments = ride_by_segment_section(ROOT / "docs" / "front" / "ride_by_segment.json")
+    assert noise and any("|" in line for line in noise)
+    assert segments and any("|" in line for line in segments)
+    assert ride_noise_section(ROOT / "none.json") == [] and ride_by_segment_section(ROOT / "none.json") == []

@@ -261,10 +261,9 @@ def test_rgb_array_render():
 
 
 def test_default_weights_make_a_real_trade_off():
-    """Fixed-load sweep (benchmarks/reward_tradeoff.py): the best load is inside the range on class C, and
+    """Fixed-load sweep (studies/reward_weights/study.py): the best load is inside the range on class C, and
     differs between classes B and D."""
-    sys.path.insert(0, str(__import__("pathlib").Path(__file__).resolve().parents[1] / "benchmarks"))
-    from reward_tradeoff import sweep
+    from studies.reward_weights.study import sweep
 
     loads = np.geomspace(2.0, 500.0, 13)
     w = gym.make("RHES-v0").unwrapped.reward_spec.comfort_weight

@@ -1,4 +1,4 @@
-"""The learned-front study (``python -m agents.front``) on its tiny budget through Ray Tune, the same files a
+"""The learned-front study (``python -m studies.front.study``) on its tiny budget through Ray Tune, the same files a
 full run writes, resuming without retraining; and its pieces: the ride constraint's multiplier, the
 relabelling replay buffer, the power-at-equal-ride picks and the two-level bootstrap.
 
@@ -22,7 +22,7 @@ ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
 def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     pytest.importorskip("ray.tune", reason="the [ray] extra is not installed: pip install -e '.[ray]'")
     out = tmp_path / "front"
-    cmd = [sys.executable, "-m", "agents.front", "--points", "2", "--seeds", "1", "--timesteps", "2000",
+    cmd = [sys.executable, "-m", "studies.front.study", "--points", "2", "--seeds", "1", "--timesteps", "2000",
            "--episodes", "2", "--out", str(out), "--no-progress"]
     proc = subprocess.run(cmd, cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=900)
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-5000:]
@@ -57,7 +57,7 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
     assert "Power at equal ride" in text and "class C, ride 1.0" in text and "## Per controller" in text
     assert "](front_power_ride.png)" in text
     # resumable: every trial's run folder is complete, so a second run trains nothing (no Ray is started)
-    from agents.front import choose_limits, run_trials, trial_done, trials_of
+    from studies.front.study import choose_limits, run_trials, trial_done, trials_of
 
     trials = trials_of(["sac", "ppo"], choose_limits(2), 1, 2000, 2, True, residual_points=4)
     assert len(trials) == 8 and all(trial_done(t, out / "runs") for t in trials)
@@ -72,7 +72,7 @@ def test_the_tiny_front_run_writes_the_full_runs_files_and_resumes(tmp_path):
 
 def test_front_without_ray_says_which_extra(tmp_path):
     code = ("import sys; sys.modules['ray'] = None\n"
-            "from agents.front import run_trials, Trial\n"
+            "from studies.front.study import run_trials, Trial\n"
             "from pathlib import Path\n"
             "run_trials([Trial('sac', 1.0, 0, 10)], Path(sys.argv[1]), 1, None, False)\n")
     proc = subprocess.run([sys.executable, "-c", code, str(tmp_path)], cwd=ROOT, env=ENV, capture_output=True,
@@ -87,7 +87,7 @@ def test_front_refuses_bad_flags_by_name():
                        (["--classes", "A,Z"], "'Z' is not one of"),
                        (["--seeds", "0"], "--seeds 0 is outside its valid range"),
                        (["--opening-exponent", "9"], "--opening-exponent 9.0 is outside its valid range [1, 5]")):
-        proc = subprocess.run([sys.executable, "-m", "agents.front", *args], cwd=ROOT, env=ENV, capture_output=True,
+        proc = subprocess.run([sys.executable, "-m", "studies.front.study", *args], cwd=ROOT, env=ENV, capture_output=True,
                               text=True, timeout=120)
         assert proc.returncode == 2 and text in proc.stderr, (args, proc.stderr[-500:])
 
@@ -143,7 +143,7 @@ def test_the_constraint_reward_is_the_lagrangian_over_one_plus_lambda():
 
 
 def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_roads():
-    from agents.reports.front import paired_interval, pick
+    from studies.front.report import paired_interval, pick
 
     sel = {"fixed a": {"family": "fixed", "accel_vs_passive": 0.98, "mean_power_w": 0.5},
            "fixed b": {"family": "fixed", "accel_vs_passive": 1.2, "mean_power_w": 20.0},
@@ -164,7 +164,7 @@ def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_ro
 
 
 def test_the_hindsight_figure_takes_each_roads_best_within_the_ride():
-    from agents.reports.front import hindsight
+    from studies.front.report import hindsight
 
     def unit(power, accel):
         return {"seeds": {0: {"power": power, "accel": accel, "road_power": [40.0, 50.0]}}}
@@ -182,7 +182,7 @@ def test_the_hindsight_figure_takes_each_roads_best_within_the_ride():
 def test_the_evaluation_reuses_only_what_is_still_valid(tmp_path):
     """An earlier evaluation's episodes are reused only if this version wrote them, a policy's only if its
     model file is older than them."""
-    from agents.front import reusable
+    from studies.front.study import reusable
     from rhes_gym import __version__
 
     model = tmp_path / "ppo" / "ride_1.00_s0" / "best_model.zip"
@@ -201,7 +201,7 @@ def test_the_evaluation_reuses_only_what_is_still_valid(tmp_path):
 
 
 def test_the_ride_one_check_compares_only_the_families_that_ride_that_soft():
-    from agents.reports.front import checks
+    from studies.front.report import checks
 
     def rows(vs_fixed, vs_heuristic):
         return [{"road_class": "B", "level": 1.0, "family": "RL", "unit": "residual PPO ride<=1.00", "power_w": 1.0,
@@ -280,7 +280,7 @@ def test_the_per_class_constraint_weighs_each_car_with_its_class_multiplier():
 
 
 def test_the_per_class_hooks_rank_by_the_roughest_class():
-    from agents.front import ClassConstraintHooks, Trial
+    from studies.front.study import ClassConstraintHooks, Trial
 
     hooks = ClassConstraintHooks("ppo", 1.3, 1.0)
     assert hooks.multiplier.by_class["A"].window == 32_768 // 4
@@ -293,7 +293,7 @@ def test_the_per_class_hooks_rank_by_the_roughest_class():
 def test_the_studys_plain_sac_learns_from_scratch_whatever_the_shipped_recipe():
     """sac.yml's RHESSemiActive-v0 entry makes SAC a residual on the skyhook rule; the study's plain SAC trials
     take the env's own action with SB3's entropy target, its residual trials their own base."""
-    from agents.front import Trial
+    from studies.front.study import Trial
     from agents.training import check_hyperparams, env_wrappers, load_hyperparams
 
     base = load_hyperparams("sac", "RHESSemiActive-v0")
@@ -311,7 +311,7 @@ def test_the_benchmark_sections_are_rendered_again_from_their_jsons_alone(tmp_pa
     on the committed files it changes nothing; without the per-class JSONs their section goes, the rest stays."""
     import shutil
 
-    from agents.front import main
+    from studies.front.study import main
 
     out = tmp_path / "front"
     out.mkdir()
@@ -336,7 +336,7 @@ def test_the_multiplier_can_follow_the_evaluated_ride_instead_of_the_training_st
     """dual = "evaluation": no dual step from the training steps; one from each periodic evaluation's ride (the
     deterministic policy's, which is what is scored), up above the limit and down below it; train() calls
     the hooks with every evaluation before scoring it."""
-    from agents.front import ENV_ID, ConstraintHooks, Trial, trial_hooks
+    from studies.front.study import ENV_ID, ConstraintHooks, Trial, trial_hooks
     from agents.lagrangian import Multiplier
     from agents.training import train
 
@@ -382,7 +382,7 @@ def test_a_class_specialised_trial_can_be_held_to_the_ride_over_the_passive_runs
     """ride = "passive": each periodic evaluation's ride is its mean RMS acceleration over the passive damper's
     own runs on its checkpoint roads (the study's measure), not the env normaliser's; the multiplier follows it
     and the best checkpoint is scored by it. The passive runs are the evaluation's roads, reset as it resets them."""
-    from agents.front import ConstraintHooks, Trial, checkpoint_roads, passive_accel_on, trial_hooks
+    from studies.front.study import ConstraintHooks, Trial, checkpoint_roads, passive_accel_on, trial_hooks
     from agents.harness import TRAIN_SEED
 
     t = Trial("ppo", 0.98, 0, 1000, residual=True, train_class="mixed", dual="evaluation", ride="passive")
@@ -409,7 +409,7 @@ def test_a_class_specialised_trial_can_be_held_to_the_ride_over_the_passive_runs
 
 
 def test_the_equal_ride_table_holds_a_pick_against_the_passive_damper_only_where_nothing_else_rides():
-    from agents.reports.front import equal_ride
+    from studies.front.report import equal_ride
 
     def s(family, power, ride):
         return {"family": family, "mean_power_w": power, "ci95_power_w": 0.1, "accel_vs_passive": ride,
@@ -434,7 +434,7 @@ def test_the_constraint_can_hold_every_road_to_one_reference_acceleration():
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from agents.front import Trial, trial_hooks
+    from studies.front.study import Trial, trial_hooks
     from agents.lagrangian import Multiplier, RideConstraint
 
     m = Multiplier(1.0, initial=2.0)
@@ -465,7 +465,7 @@ def test_the_constraint_can_hold_each_step_to_its_segments_class():
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from agents.front import FRONT_ENV_KWARGS, Trial, segment_normalisers, trial_hooks
+    from studies.front.study import FRONT_ENV_KWARGS, Trial, segment_normalisers, trial_hooks
     from agents.lagrangian import Multiplier, RideConstraint
 
     refs = segment_normalisers(FRONT_ENV_KWARGS)
@@ -499,7 +499,7 @@ def test_the_constraint_can_hold_each_step_to_its_segments_class():
 
 
 def test_a_run_folder_of_another_length_is_refused_not_taken_as_done(tmp_path):
-    from agents.front import ENV_ID, Trial, trial_done
+    from studies.front.study import ENV_ID, Trial, trial_done
 
     t = Trial("ppo", 0.96, 0, 3_000_000, residual=True, train_class="D", multiplier_start=10.0)
     cfg = t.run_dir(tmp_path) / ENV_ID / "run.yml"

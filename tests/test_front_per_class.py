@@ -1,4 +1,4 @@
-"""The per-class ride-limit study (benchmarks/front_per_class.py): its picks and paired comparisons against
+"""The per-class ride-limit study (studies/front/per_class.py): its picks and paired comparisons against
 the front study's records, and the report section built from its JSON. Training itself is the front study's
 trial code (tests/test_front.py covers the per-class multipliers and hooks)."""
 
@@ -10,9 +10,8 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
 
-import front_per_class as fpc  # noqa: E402
+from studies.front import per_class as fpc  # noqa: E402
 
 FAM = "residual PPO class-specialised"
 
@@ -66,10 +65,10 @@ def test_records_on_other_roads_are_refused():
 
 
 def test_the_report_section_shows_every_level_and_the_command(tmp_path):
-    from agents.reports.front import per_class_section
+    from studies.front.report import per_class_section
 
     cmp = fpc.compare(fpc.study_units(_records()), ["C"], [FAM])
-    d = {"command": "python benchmarks/front_per_class.py --seeds 2", "families": [FAM], "points": ["C:1.3"],
+    d = {"command": "python -m studies.front.per_class --seeds 2", "families": [FAM], "points": ["C:1.3"],
          "algo": "ppo", "timesteps": 1000, "seeds": 2, "train_s": 1.0, "eval_s": 2.0, "cpus": 2,
          "trials": [{"trial": {"seed": 0, "limit": 1.3, "train_class": "C"}, "power_w": 21.0,
                      "ride_vs_passive": 1.25}],
@@ -92,7 +91,7 @@ def test_the_report_section_shows_every_level_and_the_command(tmp_path):
     assert "Played beside the study's heuristics" not in text  # a JSON from before the rule was played
     d["rule_hz"] = [1.5, 2.5]
     path.write_text(json.dumps(d))
-    assert ("the mixed skyhook-ADD rule (`agents.baselines.SkyhookADDRule`) at crossovers 1.5, 2.5 Hz, each with "
+    assert ("the mixed skyhook-ADD rule (`rhes_gym.baselines.SkyhookADDRule`) at crossovers 1.5, 2.5 Hz, each with "
             "the skyhook grid's hard / soft openings.") in "\n".join(per_class_section([path]))
     for rows in d["comparison"].values():  # a JSON from before the heuristic pick: no heuristic column
         for row in rows:
@@ -122,7 +121,7 @@ def test_points_name_a_class_with_a_base_or_all():
 
 
 def test_a_class_specialised_trial_can_start_from_the_skyhook_add_rule():
-    from agents.front import SHADD_BASES, Trial
+    from studies.front.study import SHADD_BASES, Trial
 
     t = Trial("ppo", 0.97, 1, None, residual=True, train_class="mixed", multiplier_start=10.0, dual="evaluation",
               ride="passive", base="skyhook-ADD")
@@ -151,7 +150,7 @@ def test_a_class_specialised_trial_can_start_from_the_skyhook_add_rule():
 
 
 def test_a_residual_ppo_trial_can_start_with_less_action_noise():
-    from agents.front import Trial
+    from studies.front.study import Trial
     from agents.training import load_hyperparams
 
     t = Trial("ppo", 1.0, 1, None, residual=True, train_class="C", log_std_init=-3.0)
@@ -167,7 +166,7 @@ def test_a_residual_ppo_trial_can_start_with_less_action_noise():
 
 
 def test_a_residual_ppo_trial_can_take_its_own_learning_rate_and_a_critic_warm_up():
-    from agents.front import Trial
+    from studies.front.study import Trial
 
     t = Trial("ppo", 0.96, 0, None, residual=True, train_class="mixed", base="skyhook-ADD", learning_rate=1e-4,
               critic_warmup=100_000)
@@ -188,7 +187,7 @@ def test_a_residual_ppo_trial_can_take_its_own_learning_rate_and_a_critic_warm_u
 
 
 def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
-    from agents.front import Trial
+    from studies.front.study import Trial
 
     t = Trial("ppo", 1.1, 2, None, residual=True, train_class="D")
     assert t.train_env_kwargs["road_classes"] == "D" and "road_classes" not in t.env_kwargs  # evaluated on every class
@@ -199,7 +198,7 @@ def test_a_class_specialised_trial_trains_on_its_class_from_its_fixed_pick():
     with pytest.raises(ValueError, match="only a residual policy"):
         Trial("ppo", 1.1, 0, 1000, train_class="D")
     # started at another multiplier: its own folder and unit, and the multiplier starts there
-    from agents.front import DUAL, trial_hooks
+    from studies.front.study import DUAL, trial_hooks
 
     t1 = Trial("ppo", 1.08, 2, None, residual=True, train_class="D", multiplier_start=1.0)
     assert t1.folder == "residual_ride_1.08_on_D_lam1" and fpc.unit_of(t1).endswith("ride<=1.08 from lambda 1")
@@ -250,7 +249,7 @@ def test_the_script_refuses_bad_input_before_training(tmp_path, capsys):
 
 
 def _run_json(path, records, families=(FAM,), points=("C:0.99",), **top):
-    path.write_text(json.dumps({"command": f"python benchmarks/front_per_class.py --json {path.name}",
+    path.write_text(json.dumps({"command": f"python -m studies.front.per_class --json {path.name}",
                                 "families": list(families), "points": list(points), "records": records, **top}))
     return path
 
@@ -296,12 +295,12 @@ def test_every_runs_units_are_pooled_with_the_studys_into_one_front(tmp_path):
     assert {r["unit"] for r in recs if r["family"] == FAM} == {f"{FAM} on C ride<=0.98 3 M steps", unit}
     assert {r["controller"] for r in recs if "3 M" in r["unit"]} == {f"{FAM} on C ride<=0.98 3 M steps s0"}
     (tmp_path / "bad.json").write_text("{}")
-    with pytest.raises(ValueError, match="not a JSON of benchmarks/front_per_class.py"):
+    with pytest.raises(ValueError, match="not a JSON of studies/front/per_class.py"):
         fpc.pooled_records([tmp_path / "bad.json"])
 
 
 def test_the_ride_1_item_names_the_heuristic_pick_it_is_held_against():
-    from agents.reports.front import per_class_checks
+    from studies.front.report import per_class_checks
 
     rule = "skyhook-ADD 2.5 Hz bypass 0/0.5 load 200"
     cell = {"unit": f"{FAM} on C ride<=0.99", "power_w": 4.97, "ride": 0.996, "seeds": 3,
@@ -313,12 +312,12 @@ def test_the_ride_1_item_names_the_heuristic_pick_it_is_held_against():
 
 
 def test_the_pooled_section_gives_the_acceptance_items_and_the_target(tmp_path):
-    from agents.reports.front import every_unit_section
+    from studies.front.report import every_unit_section
 
     assert every_unit_section(tmp_path / "every_unit.json") == []
     unit = f"{FAM} on C ride<=0.99"
     a = _run_json(tmp_path / "a.json", _soft_unit(unit, 0, [4.4] * 3) + _soft_unit(unit, 1, [5.6] * 3))
-    d = {"command": "python benchmarks/front_per_class.py --combine a.json", "records": "records.json",
+    d = {"command": "python -m studies.front.per_class --combine a.json", "records": "records.json",
          **fpc.combine([a], _records(), ["C"])}
     (tmp_path / "every_unit.json").write_text(json.dumps(d))
     text = "\n".join(every_unit_section(tmp_path / "every_unit.json"))

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import rhes_gym  # noqa: F401
-from rhes_gym import engine as E
+from rhes_gym import layout as E
 from rhes_gym import model as M
 from rhes_gym.params import RHESParams
 from rhes_gym.solvers import fast as F

@@ -12,8 +12,9 @@ def test_one_version_everywhere():
     version = rhes_gym.__version__
     assert re.fullmatch(r"\d+\.\d+\.\d+", version)
     assert f'version: "{version}"' in (ROOT / "CITATION.cff").read_text()
-    first = next(ln for ln in (ROOT / "CHANGELOG.md").read_text().splitlines() if ln.startswith("## "))
-    assert first.startswith(f"## {version} ")
+    heads = [ln for ln in (ROOT / "CHANGELOG.md").read_text().splitlines() if ln.startswith("## ")]
+    released = [h for h in heads if h != "## Unreleased"]
+    assert heads[0] in ("## Unreleased", released[0]) and released[0].startswith(f"## {version} ")
     assert 'dynamic = ["version"]' in (ROOT / "pyproject.toml").read_text()  # read from rhes_gym, not repeated
 
 

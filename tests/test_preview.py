@@ -1,4 +1,4 @@
-"""The clairvoyant preview reference (benchmarks/preview_search.py): its episodes are real env episodes.
+"""The clairvoyant preview reference (studies/front/preview_search.py): its episodes are real env episodes.
 
 The search copies a car's whole state into the cars of a batched env; if any part of the state were missed
 (solver step size, ledger, held commands), its episode would not be one the env can play. These tests replay
@@ -14,16 +14,15 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / "benchmarks"))
 
-import preview_search as pb  # noqa: E402
+from studies.front import preview_search as pb  # noqa: E402
 
 STEPS = 150  # a 1.5 s prefix of a held-out class C road: enough for valve switching and the ledger
 
 
 def _short(ctrl, steps=STEPS):
     """Truncate the batched env's cars' episodes after ``steps`` control steps (their end position)."""
-    from rhes_gym import engine as E
+    from rhes_gym import layout as E
 
     cars = ctrl.env.cars
     orig = cars.step
@@ -90,7 +89,7 @@ def test_the_multiplier_and_the_credit_are_checked_before_the_episode_starts():
 def _run_json(horizon, lam, power, ride):
     point = {"lam": lam, "mean_power_w": power, "ci95_power_w": 0.1, "accel_vs_passive": ride, "harvest_share": 0.1,
              "internal_drawdown_w_by_road": [2.0, 3.0]}
-    return {"command": f"python benchmarks/preview_search.py --horizon {horizon}", "horizon_steps": horizon,
+    return {"command": f"python -m studies.front.preview_search --horizon {horizon}", "horizon_steps": horizon,
             "base_load_ohm": 200.0, "credit": 0.0,
             "candidates": [[50.0, 0.0, "sky:0.25/1"], [200.0, 1.0, "sky:0.25/1"]],
             "classes": {"C": {"road_seeds": [1, 2], "points": [point],
@@ -102,7 +101,7 @@ def _run_json(horizon, lam, power, ride):
 
 
 def test_the_front_report_gives_each_search_run_longest_horizon_first_and_nothing_without_one(tmp_path):
-    from agents.reports.front import preview_section
+    from studies.front.report import preview_section
 
     assert preview_section([]) == []
     paths = []

@@ -78,7 +78,7 @@ def test_preview_is_the_road_ahead_exactly():
 def test_obs_delay_delays_the_sensors_only():
     d = 3
     plain, late = gym.make("RHESSemiActive-v0"), gym.make("RHESSemiActive-v0", obs_delay=d)
-    n = len(plain.unwrapped._sensor_names)
+    n = len(plain.unwrapped.sensor_names)
     o0, _ = plain.reset(seed=2)
     l0, _ = late.reset(seed=2)
     np.testing.assert_array_equal(o0, l0)

@@ -13,7 +13,7 @@ KW = {"opening_exponent": 3.0, "road_classes": ["C"]}
 
 
 def test_a_zero_correction_is_the_skyhook_rule_over_a_whole_episode():
-    from agents.baselines import SkyhookRule
+    from rhes_gym.baselines import SkyhookRule
     from agents.harness import play
     from agents.residual import ResidualRule
 
@@ -54,7 +54,7 @@ def test_the_composition_adds_clips_and_refuses_bad_input_by_name():
         r.compose(obs, [0.0, 0.0, 0.0])
     with pytest.raises(RuntimeError, match="needs a policy"):
         r.predict(obs)
-    from agents.baselines import action_for
+    from rhes_gym.baselines import action_for
 
     fixed = Residual(env, rule="FixedSetting", load=200.0, bypass=0.0)  # the base of the limits 1.2 and 1.3
     np.testing.assert_array_equal(fixed.compose(obs, [0.0, 0.0]), action_for(env, 200.0, None, 0.0))
@@ -145,7 +145,7 @@ def test_the_periodic_evaluation_plays_its_roads_together_as_one_by_one(residual
 
 
 def test_the_conditioned_controller_appends_its_feature_to_each_row_of_a_batch():
-    from agents.front import _Conditioned, condition_feature
+    from studies.front.study import _Conditioned, condition_feature
 
     class Echo:
         def predict(self, obs, **kw):

@@ -1,13 +1,13 @@
-"""The shadow cars' control variate (agents.shadow): a training car's reward less its shadow's on the same road."""
+"""The shadow cars' control variate (studies.front.shadow): a training car's reward less its shadow's on the same road."""
 
 import gymnasium as gym
 import numpy as np
 import pytest
 
 import rhes_gym  # noqa: F401
-from agents.front import ENV_ID, SHADD_BASES, Trial, trial_hooks
+from studies.front.study import ENV_ID, SHADD_BASES, Trial, trial_hooks
 from agents.lagrangian import Multiplier, RideConstraint
-from agents.shadow import ShadowCars, rule_of, vector_env_of
+from studies.front.shadow import ShadowCars, rule_of, vector_env_of
 from agents.training import env_wrappers, make_training_env
 
 KW = {"load_jump": "resolve", "opening_exponent": 3.0, "road_classes": "mixed", "episode_length": 20.0}  # 200 steps

@@ -165,6 +165,18 @@ def test_the_single_env_refuses_a_bad_action_whole():
         env.step(np.array([0.9, np.nan], dtype=np.float32))
     np.testing.assert_array_equal(env._engine.CMD, before[0])  # the load entry was not applied either
     np.testing.assert_array_equal(env._engine.X, before[1])
+    # a complex action is refused as a NaN is (numpy alone would take its real part with a warning)
+    with pytest.raises(ValueError, match=r"action = \[0\.5\+1j, 0\+0j\] is complex; valid range is \[-1, 1\]"):
+        env.step(np.array([0.5 + 1j, 0.0]))
+    np.testing.assert_array_equal(env._engine.CMD, before[0])
+    np.testing.assert_array_equal(env._engine.X, before[1])
+    envs = RHESVectorEnv(num_envs=3, action_mode="load+bypass")
+    envs.reset(seed=0)
+    x0, bad = envs.cars.X.copy(), np.zeros((3, 2), dtype=complex)
+    bad[1, 0] = 0.2 - 0.3j
+    with pytest.raises(ValueError, match=r"car 1's action = \[0\.2-0\.3j, 0\+0j\] is complex"):
+        envs.step(bad)
+    np.testing.assert_array_equal(envs.cars.X, x0)
 
 
 def test_one_thread_and_two_give_the_same_numbers():

@@ -1,1 +1,1 @@
-"""Reports of the studies: markdown and figures, written from the studies' results."""
+"""The report of docs/evaluation (evaluate.py): markdown and figures, written from the evaluation's results."""

@@ -12,6 +12,10 @@ their own analytic Jacobian rows, so they keep the method's order. Their error i
 after a load change slip through).
 
 Coefficients: Hairer & Wanner, Solving ODEs II, RODAS (METH = 1), in the form of their ``rodas.f``.
+
+Why one long file: the RODAS4 step, its error and ledger control, the LU and the load-jump layer are one
+compiled unit whose parts numba inlines into each other; split, they would be read apart from the step
+that needs them.
 """
 
 from __future__ import annotations

@@ -1,6 +1,6 @@
 """The trade-off the default reward weights make on RHES-v0: a sweep of fixed loads on classes B, C and D.
 
-    python benchmarks/reward_tradeoff.py [--seeds 4] [--loads 13] [--weights 0.01 0.02 0.05]
+    python -m studies.reward_weights.study [--seeds 4] [--loads 13] [--weights 0.01 0.02 0.05]
 
 For each class and fixed load, runs the env (10 m/s, 100 m after a 10 m warm-up) on held-out seeds and
 prints the mean episode power and comfort terms, the episode reward at the default comfort weight (and at

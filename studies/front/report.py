@@ -1,4 +1,4 @@
-"""The report of the learned-front study (``python -m agents.front``): ``FRONT.md``, one power/ride figure,
+"""The report of the learned-front study (``python -m studies.front.study``): ``FRONT.md``, one power/ride figure,
 ``records.json`` (a row per controller and class, with the per-road values) and ``trials.json``.
 
 Units of comparison: a fixed setting, a rule or the passive damper is one controller; an RL *point* (an
@@ -7,6 +7,8 @@ road. At each ride level the unit of each family with the most power among those
 *selection* roads is at or below the level is picked there and scored on the *held-out* roads. Differences
 are paired road by road; an RL point's interval comes from a two-level bootstrap (training seeds, then roads,
 resampled with replacement), which covers both sources of variation.
+
+Why one long file: every section of docs/FRONT.md, each rendered from the records of one round of the study.
 """
 
 from __future__ import annotations
@@ -17,9 +19,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..stats import ci95, pareto_front
+from agents.stats import ci95, pareto_front
 
-LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)
+LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table (the study's limits too)
 FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC", "passive")
 STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:orange", "P"), "PPO": ("tab:blue", "o"),
          "residual SAC": ("tab:green", "X"), "residual PPO": ("tab:cyan", "v"),
@@ -27,7 +29,7 @@ STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:ora
 BOOTSTRAP = 2000
 # the first line of *Acceptance, in words*: its verdicts are the study's units' alone
 POOLED_POINTER = ("These verdicts are over the study's own units. *Acceptance with every unit*, where "
-                  "`benchmarks/front_per_class.py --combine` has run, pools the per-class benchmark's units with them.")
+                  "`studies/front/per_class.py --combine` has run, pools the per-class benchmark's units with them.")
 # the learned families; a residual policy (agents.residual) is learned on top of the skyhook rule
 RL_FAMILIES = ("SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC")
 
@@ -298,8 +300,13 @@ def figure(test_sum, classes, path: Path) -> Path:
     return path
 
 
+def family_name(algo: str, residual: bool = False) -> str:
+    """A trained policy's family in the report: ``SAC``, ``PPO``, ``residual SAC``, ``residual PPO``."""
+    return ("residual " if residual else "") + algo.upper()
+
+
 def _fixed_bases(bases: dict) -> str:
-    """The residual policies' fixed-setting bases in words (``agents.front.RESIDUAL_BASES``)."""
+    """The residual policies' fixed-setting bases in words (the study's ``RESIDUAL_BASES``)."""
     if not bases:
         return ""
     kw = {lim: next(iter(w.values())) for lim, w in sorted(bases.items())}
@@ -309,12 +316,12 @@ def _fixed_bases(bases: dict) -> str:
 
 
 def method(meta, trials) -> list[str]:
-    """The study's training choices, from the study's own constants, and the probes that led to them."""
-    from .. import front as F
-
+    """The study's training choices, from the constants the study ran with (``meta["method"]``: its dual
+    ascent, the residual's scale and hyperparameters, the fixed bases), and the probes that led to them."""
+    M = meta["method"]
     by_algo: dict = {}
     for t in trials:
-        fam = F.family_name(t["trial"]["algo"], t["trial"].get("residual", False))
+        fam = family_name(t["trial"]["algo"], t["trial"].get("residual", False))
         by_algo.setdefault(fam, []).append(t)
     steps = "; ".join(f"{a}: {len(ts)} trials of {ts[0]['trial']['timesteps']:,} steps, "
                       f"{np.mean([t['wall_time_s'] or 0 for t in ts]):.0f} s each on one core"
@@ -327,8 +334,8 @@ def method(meta, trials) -> list[str]:
         "damper's, by an adapted Lagrange multiplier (`agents/lagrangian.py`): the env's per-step "
         "`reward_mode=\"constrained\"` penalises each 10 ms step's ride and made the policy timid "
         "(0.37 W at limit 1.0 in the issue's probe).",
-        f"- **The multiplier starts small** ({F.DUAL['initial']:g}; dual ascent on log lambda with rate "
-        f"{F.DUAL['rate']:g} per window of {F.DUAL['window']['sac']:,} SAC / {F.DUAL['window']['ppo']:,} PPO "
+        f"- **The multiplier starts small** ({M['dual']['initial']:g}; dual ascent on log lambda with rate "
+        f"{M['dual']['rate']:g} per window of {M['dual']['window']['sac']:,} SAC / {M['dual']['window']['ppo']:,} PPO "
         "transitions): power first, so the policy finds the harvesting regime before the constraint bites. "
         "Started at 1 (the env's weight), SAC at limit 1.0 stayed in the soft regime (0.40 W at ride 0.999 on "
         "the 8 evaluation roads); started at 0.05, 6.62 W at ride 0.999 after 20 k steps (one seed each, "
@@ -345,18 +352,18 @@ def method(meta, trials) -> list[str]:
         "mixed) with the most power at or below its limit (`ConstraintHooks.score`), never the one with the "
         "best episode reward.",
         "- **Residual policies start at the rule** (`agents/residual.py`): the env's action is "
-        f"`clip(skyhook(obs) + {next(iter(F.RESIDUAL_WRAPPER.values()))['scale']:g} * a, -1, 1)`, the rule the "
+        f"`clip(skyhook(obs) + {M['residual_scale']:g} * a, -1, 1)`, the rule the "
         "best on/off skyhook at ride 1.0 (200 ohm, bypass 25 % open when hard; 500 ohm, fully open when soft), "
         "so a policy whose deterministic action is 0 is the rule, and the constraint holds from the start. "
-        + _fixed_bases(getattr(F, "RESIDUAL_BASES", {})) +
+        + _fixed_bases(M.get("residual_bases", {})) +
         "From scratch, every SAC seed at limits 0.95 and 1.0 settled in the soft regime (0.48-1.26 W on the "
         "evaluation roads, where the rule harvests 2.78 W at ride 0.964), PPO at 1.0 near the rule there "
         "(2.80-3.24 W) and below it on the held-out roads. "
-        f"Residual SAC trains with target entropy {F.RESIDUAL_HYPERPARAMS['sac']['target_entropy']:g} (SB3's "
+        f"Residual SAC trains with target entropy {M['residual_hyperparams']['sac']['target_entropy']:g} (SB3's "
         "default -2 for two actions): the multiplier constrains the noisy policy's ride, the deterministic "
         "policy is what is scored, and less noise narrows that gap; its periodic evaluations (the checkpoints "
-        f"the best model is chosen from) come every {F.RESIDUAL_HYPERPARAMS['sac']['eval_freq']:,} steps "
-        f"(PPO {F.RESIDUAL_HYPERPARAMS['ppo']['eval_freq']:,}). Probes at limit 1.0, seed 0, on those 8 "
+        f"the best model is chosen from) come every {M['residual_hyperparams']['sac']['eval_freq']:,} steps "
+        f"(PPO {M['residual_hyperparams']['ppo']['eval_freq']:,}). Probes at limit 1.0, seed 0, on those 8 "
         "roads: default entropy 2.99, 2.16, 1.48 W at "
         "10, 20, 30 k steps (rides 0.96, 0.93, 0.92); entropy -6 2.61, 3.02, 3.47, 1.88, 7.86, 2.10 W every 5 k "
         "steps (rides 0.93-0.99): the checkpoints swing, which is why they are scored again on the held-out "
@@ -378,7 +385,7 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
              "body acceleration, trained with an episode-level Lagrangian constraint (`agents/lagrangian.py`), "
              "residual policies (the action a learned correction added to a base controller's, the skyhook rule's "
              "or a fixed setting's, `agents/residual.py`) at some of them, and one weight-conditioned SAC. How units are picked and compared: "
-             "`agents/reports/front.py`.", "",
+             "`studies/front/report.py`.", "",
              f"![power against ride]({fig_name})", "", "## Acceptance, in words", "", POOLED_POINTER, ""]
     lines += checks(rows, test_sum, classes, test_units)
     lines += ["", "## How the points were trained, and what mattered", ""] + method(meta, trials)
@@ -444,10 +451,8 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
                          f"{pm(t['end_stop_hits'], t['ci95_end_stop_hits'], '.2f')} |")
     lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
               "|---|---|---|---|---|---|---|---|"]
-    from .. import front as F
-
     for t in trials:
-        fam = F.family_name(t["trial"]["algo"], t["trial"].get("residual", False))
+        fam = family_name(t["trial"]["algo"], t["trial"].get("residual", False))
         lines.append(f"| {fam} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
                      f"{t['wall_time_s']} | {t['power_w']:.2f} | {t['ride_vs_passive']:.3f} | {t['score']:.2f} |")
     if meta.get("shipped"):
@@ -457,13 +462,13 @@ def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -
 
 
 def preview_section(paths) -> list[str]:
-    """The section on ``benchmarks/preview_search.py``'s clairvoyant search: one part per JSON it wrote (the
+    """The section on ``studies/front/preview_search.py``'s clairvoyant search: one part per JSON it wrote (the
     longest horizon first), nothing when there is none (a run into another folder, such as the tiny one)."""
     runs = sorted((json.loads(Path(p).read_text()) for p in paths), key=lambda d: -d["horizon_steps"])
     if not runs:
         return []
     lines = ["", "## A clairvoyant reference: a search that knows the road", "",
-             "`benchmarks/preview_search.py`: at every 10 ms step the car's whole state is copied into one car of a "
+             "`studies/front/preview_search.py`: at every 10 ms step the car's whole state is copied into one car of a "
              "batched env per candidate; each candidate plays its first step at one setting and the rest of its "
              "horizon under a base rule, on the true road, and the first step of the candidate with the most "
              "`dt * sum(P_k - lam a_k^2)` is applied (`lam` is the Lagrange multiplier of an episode-level ride "
@@ -579,7 +584,7 @@ def _count(n: int, word: str) -> str:
 
 
 def every_unit_section(path: Path) -> list[str]:
-    """The section on ``benchmarks/front_per_class.py --combine``'s JSON: the learned front with every unit of
+    """The section on ``studies/front/per_class.py --combine``'s JSON: the learned front with every unit of
     the per-class runs among the study's, its acceptance items and the target (nothing without that JSON)."""
     if not Path(path).is_file():
         return []
@@ -609,7 +614,7 @@ def every_unit_section(path: Path) -> list[str]:
 
 
 def per_class_section(paths) -> list[str]:
-    """The section on ``benchmarks/front_per_class.py``: one table per JSON it wrote, nothing when there is
+    """The section on ``studies/front/per_class.py``: one table per JSON it wrote, nothing when there is
     none (a run into another folder, such as the tiny one)."""
     lines = []
     for path in paths:
@@ -621,19 +626,19 @@ def per_class_section(paths) -> list[str]:
                       "report reads the front per class. A fixed setting's ride differs by class (200 ohm with the "
                       "bypass closed, the fixed front's pick at 1.3 on classes C, D and mixed roads, rides 1.25-1.28 "
                       "times passive there and 1.82 on class A, 1.53 on B), so a pooled limit softens a policy on "
-                      "every class. `benchmarks/front_per_class.py` trains the study's residual policy two more "
+                      "every class. `studies/front/per_class.py` trains the study's residual policy two more "
                       "ways: with one Lagrange multiplier per road class (*per-class limit*, "
                       "`agents.lagrangian.ClassMultipliers`; its best checkpoint is the one with the most power "
                       "whose roughest class rides within the limit), and on one class alone from the fixed pick of "
                       "that class (*class-specialised*: like a fixed setting picked for a class, a controller for "
                       "roads of that class; its base is that class's fixed pick at the limit, or the study's rule at "
                       "ride 1.0; *from skyhook-ADD*: the mixed skyhook-ADD rule of its class, "
-                      "`agents.front.SHADD_BASES`; *less a shadow's reward*: trained on its reward less that of a "
-                      "shadow car driven by its base on the same road, a control variate, `agents/shadow.py`). "
+                      "`studies.front.study.SHADD_BASES`; *less a shadow's reward*: trained on its reward less that of a "
+                      "shadow car driven by its base on the same road, a control variate, `studies/front/shadow.py`). "
                       "`D:1.08` is a limit inside a level (1.1: the D units at 1.1 rode 1.105 on the "
                       "selection roads and were not picked there), `@1` a multiplier started at 1 instead of 0.05, "
                       "and a limit on mixed roads is in the env's ride, about 1.07-1.085 times the ride over the "
-                      "passive damper's own runs there (`agents.front.CLASS_BASES`). Picks are made on the selection "
+                      "passive damper's own runs there (`studies.front.study.CLASS_BASES`). Picks are made on the selection "
                       "roads as above; differences against "
                       "the fixed pick are paired on the held-out roads (95 % interval over training seeds and "
                       "roads; the first against the study's grid, the second against a finer grid of fixed settings "
@@ -659,7 +664,7 @@ def per_class_section(paths) -> list[str]:
                   + ", ".join(f"{x:g}" for x in grid.get("loads_ohm", [])) + " ohm x bypass "
                   + ", ".join(f"{x:g}" for x in grid.get("bypass", [])) + ", with the study's grid."
                   + (" Played beside the study's heuristics (its records predate them): the mixed skyhook-ADD rule "
-                     "(`agents.baselines.SkyhookADDRule`) at crossovers " + ", ".join(f"{x:g}" for x in d["rule_hz"])
+                     "(`rhes_gym.baselines.SkyhookADDRule`) at crossovers " + ", ".join(f"{x:g}" for x in d["rule_hz"])
                      + " Hz, each with the skyhook grid's hard / soft openings."
                      if d.get("rule_hz") else "")
                   + (" Each cell: held-out power [W] (ride), then its paired differences against the fixed pick, "
@@ -768,8 +773,8 @@ EXTRA_HEADINGS = ("## Acceptance with every unit", "## A clairvoyant reference: 
 
 
 def extra_sections(out: Path) -> list[str]:
-    """The report's sections from the JSONs in ``out`` of ``benchmarks/preview_search.py``,
-    ``benchmarks/front_per_class.py``, ``benchmarks/ride_noise.py`` and ``benchmarks/ride_by_segment.py``."""
+    """The report's sections from the JSONs in ``out`` of ``studies/front/preview_search.py``,
+    ``studies/front/per_class.py``, ``benchmarks/ride_noise.py`` and ``benchmarks/ride_by_segment.py``."""
     return (every_unit_section(out / "every_unit.json") + preview_section(sorted(out.glob("preview_search*.json")))
             + per_class_section(sorted(out.glob("per_class*.json"))) + ride_noise_section(out / "ride_noise.json")
             + ride_by_segment_section(out / "ride_by_segment.json"))

@@ -2,14 +2,14 @@
 on classes C, D and mixed roads in docs/FRONT.md), is it the pooled ride limit, and what does learning add
 over the fixed pick of a class?
 
-    python benchmarks/front_per_class.py [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
+    python -m studies.front.per_class [--points all:1.3 C:1.3 D:1.08@1 ...] [--algo ppo] [--seeds 3]
                                          [--timesteps 1000000] [--opening-exponent 3] [--episodes 20]
                                          [--cpus 2] [--runs runs/front_per_class]
                                          [--dual training|evaluation] [--ride env|passive|pooled|segment]
                                          [--json docs/front/per_class.json]
-    python benchmarks/front_per_class.py --combine docs/front/per_class*.json   # docs/front/every_unit.json
+    python -m studies.front.per_class --combine docs/front/per_class*.json   # docs/front/every_unit.json
 
-The front study (``python -m agents.front``) trains each point with one Lagrange multiplier on the ride of every
+The front study (``python -m studies.front.study``) trains each point with one Lagrange multiplier on the ride of every
 training step pooled over classes A-D; its report reads the front per class. The two disagree where a fixed
 setting's ride differs by class: the fixed front's pick at ride 1.3 on classes C, D and mixed roads (200 ohm,
 bypass closed: 1.25-1.28 times passive there) rides 1.82 times passive on class A and 1.53 on B, so its
@@ -19,39 +19,42 @@ every class.
 Two kinds of unit, each trained as the study's residual PPO (``agents.residual``) through the study's trial code
 on Ray Tune (the ``[ray]`` extra):
 - ``all:L`` (*per-class limit*): one policy on the study's training classes with one multiplier per class
-  (``agents.lagrangian.ClassMultipliers``, ``agents.front.ClassConstraintHooks``), from the study's base at
+  (``agents.lagrangian.ClassMultipliers``, ``studies.front.study.ClassConstraintHooks``), from the study's base at
   ``L``; its best model is the periodic evaluation with the most power whose roughest class rides within ``L``.
 - ``C:L`` (*class-specialised*): one policy trained on class C alone, from its base at ``L``
-  (``agents.front.CLASS_BASES``: the fixed front's pick of class C there, or the study's rule at ride 1.0),
+  (``studies.front.study.CLASS_BASES``: the fixed front's pick of class C there, or the study's rule at ride 1.0),
   its checkpoints chosen on class C roads. Like a fixed setting picked for a class, it is a controller for
   roads of that class: a car would have to know or estimate the class. On mixed roads ``L`` is in the env's
   ride, about 1.07-1.085 times the ride over the passive damper's own runs there (``CLASS_BASES``).
 - ``...@LAMBDA``: either, with the ride multiplier started at ``LAMBDA`` instead of the study's 0.05.
 - ``...~LOGSTD``: either (after any ``@LAMBDA``), with PPO's action noise started at log std ``LOGSTD`` instead of
-  ppo.yml's -1 (``agents.front.Trial.log_std_init``).
+  ppo.yml's -1 (``studies.front.study.Trial.log_std_init``).
 - ``--dual evaluation``: the multiplier takes one dual step per periodic evaluation, from the deterministic
-  policy's ride on its checkpoint roads, instead of from the training steps' (``agents.front.Trial.dual``);
+  policy's ride on its checkpoint roads, instead of from the training steps' (``studies.front.study.Trial.dual``);
   ``--ride passive``: that ride, and the one its best checkpoint is scored by, is over the passive damper's own
-  runs on those roads, as the study measures ride, instead of the env normaliser's (``agents.front.Trial.ride``;
+  runs on those roads, as the study measures ride, instead of the env normaliser's (``studies.front.study.Trial.ride``;
   it matters on mixed roads, where the normaliser is an analytic pair from the segments' mean roughness);
   ``--ride pooled``: that, and the training steps' constrained ride over the same passive mean, one reference for
   every road (``agents.lagrangian.RideConstraint``'s ``reference_accel``); ``--ride segment``: the checkpoints as
   ``passive``, and each training step's ride over the env's normaliser of its own segment's class
-  (``agents.front.segment_normalisers``; ``benchmarks/ride_noise.py`` measures how it spreads).
+  (``studies.front.study.segment_normalisers``; ``benchmarks/ride_noise.py`` measures how it spreads).
 
 ``--combine`` trains and plays nothing: it pools the units of earlier runs' JSONs with the study's records into
 one learned front (``combine``) and writes the acceptance items over all of them, the 10 % target on class C
 included (``target``), to ``docs/front/every_unit.json``, from which docs/FRONT.md's *Acceptance with every unit*
-is rendered (``python -m agents.front --sections-only``).
+is rendered (``python -m studies.front.study --sections-only``).
 
 Every trial is played on the study's selection and held-out roads and compared with the study's picks from
 ``docs/front/records.json``, made as the study makes them: per class and ride level, each family's unit with the
 most power among those riding at or below the level on the selection roads (the fixed settings, the finer
 grid of fixed settings this script plays, the heuristic rules, the RL families). The comparisons are paired road
 by road on the held-out roads, as the report's are: the mean difference of the seed means, with a two-level
-bootstrap interval over training seeds and roads (``agents.reports.front.paired_interval``). The JSON keeps
+bootstrap interval over training seeds and roads (``studies.front.report.paired_interval``). The JSON keeps
 every road's values; the front report appends a section from each such JSON
-(``agents.reports.front.per_class_section``).
+(``studies.front.report.per_class_section``).
+
+Why one long file: the per-class rounds' trial grid, picks and paired comparisons, which made the records in
+docs/front/per_class*.json and the shipped per-class units.
 """
 
 from __future__ import annotations
@@ -64,12 +67,11 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+ROOT = Path(__file__).resolve().parents[2]  # the repository (run as python -m studies.front.<name> from it)
 
-from agents.baselines import CROSSOVER_RANGE  # noqa: E402
+from rhes_gym.baselines import CROSSOVER_RANGE  # noqa: E402
 from agents.controllers import ControllerSpec  # noqa: E402
-from agents.front import (  # noqa: E402
+from studies.front.study import (  # noqa: E402
     BASES,
     CLASS_BASES,
     CLASSES,
@@ -91,10 +93,10 @@ from agents.front import (  # noqa: E402
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
-from agents.reports.front import BOOTSTRAP, RL_FAMILIES, paired_interval, seed_weights  # noqa: E402
+from studies.front.report import BOOTSTRAP, RL_FAMILIES, paired_interval, seed_weights  # noqa: E402
 
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
-# one policy per class, trained on that class alone from the fixed pick of its class (agents.front.CLASS_BASES)
+# one policy per class, trained on that class alone from the fixed pick of its class (studies.front.study.CLASS_BASES)
 PER_CLASS, SPECIALISED = "per-class limit", "class-specialised"
 # The study's fixed grid is 50, 200, 500 ohm: a policy that lowers the load a little rides just rougher and
 # harvests more than the grid's pick without being better than a fixed load between. So every comparison is
@@ -105,7 +107,7 @@ FINER = "fixed finer"
 # (D at 1.28 and 1.08: the D units at 1.3 and 1.1 rode 1.305 and 1.105 on the selection roads, just out of their
 # level), D at 1.08 and 1.09 with the multiplier started at 1 (the fixed front's trade-off there, 0.9-1.7 in
 # reward per ride^2), mixed roads at 1.39 and 1.38 in the env's ride (about 1.29 over the passive damper's runs,
-# agents.front.CLASS_BASES), and at ride 1.0 on class B and mixed roads (0.98; 1.06 and 1.03 in the env's ride)
+# studies.front.study.CLASS_BASES), and at ride 1.0 on class B and mixed roads (0.98; 1.06 and 1.03 in the env's ride)
 # from the study's rule
 DEFAULT_POINTS = ("all:1.3", "C:1.3", "D:1.1", "D:1.3", "D:1.28", "D:1.08", "D:1.08@1", "D:1.09@1", "mixed:1.39",
                   "mixed:1.38", "B:0.98", "mixed:1.06", "mixed:1.03")
@@ -168,9 +170,9 @@ def _named(r: dict, steps: str = "") -> dict:
 
 def parse_point(text: str, base: str = "class") -> tuple[str | None, float, float | None, float | None]:
     """``all:1.3`` (one policy, a multiplier per class) or ``C:1.3`` (trained on class C alone), either with
-    ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``agents.front.DUAL``), and then
+    ``@LAMBDA`` appended: the ride multiplier's start (default: the study's, ``studies.front.study.DUAL``), and then
     ``~LOGSTD``: PPO's initial log std of its action noise (default: ppo.yml's). With ``base`` "class" a class's
-    limit needs an entry of ``agents.front.CLASS_BASES``; the skyhook-ADD base takes any."""
+    limit needs an entry of ``studies.front.study.CLASS_BASES``; the skyhook-ADD base takes any."""
     rest, tilde, std = text.partition("~")
     point, at, lam = rest.partition("@")
     cls, sep, lim = point.partition(":")
@@ -190,7 +192,7 @@ def parse_point(text: str, base: str = "class") -> tuple[str | None, float, floa
     if not sep or (cls != "all" and cls not in CLASSES):
         raise ValueError(f"--points {text!r}: the class must be all or one of {', '.join(CLASSES)}")
     if cls != "all" and base == "class" and (cls, limit) not in CLASS_BASES:
-        raise ValueError(f"--points {text!r}: no base for class {cls} at {limit:g} in agents.front.CLASS_BASES "
+        raise ValueError(f"--points {text!r}: no base for class {cls} at {limit:g} in studies.front.study.CLASS_BASES "
                          f"(it has {', '.join(f'{c}:{x:g}' for c, x in CLASS_BASES)})")
     if not 0.5 <= limit <= 3.0:
         raise ValueError(f"--points {text!r}: the limit {limit:g} is outside its valid range [0.5, 3]")
@@ -224,7 +226,7 @@ def ride_and_power(units: dict) -> dict:
 
 def pick(sel: dict, units: dict, families, level: float) -> str | None:
     """The unit of ``families`` with the most power on the selection roads among those riding at or below
-    ``level`` there (the study's ``agents.reports.front.pick``)."""
+    ``level`` there (the study's ``studies.front.report.pick``)."""
     ok = [n for n, (p, ride) in sel.items() if units[n]["family"] in families and ride <= level]
     return max(ok, key=lambda n: sel[n][0]) if ok else None
 
@@ -306,7 +308,7 @@ def pooled_records(paths) -> tuple[list[dict], list[dict]]:
     for path in paths:
         d = json.loads(Path(path).read_text())
         if "records" not in d or "families" not in d:
-            raise ValueError(f"{path} is not a JSON of benchmarks/front_per_class.py (no records or families)")
+            raise ValueError(f"{path} is not a JSON of studies/front/per_class.py (no records or families)")
         runs.append({"json": _shown(path), "command": d["command"], "families": d["families"],
                      "points": d["points"]})
         steps = _steps_tag(d.get("algo", "ppo"), d.get("timesteps"))
@@ -332,7 +334,7 @@ def _shown(path) -> str:
 
 def unit_figures(unit: dict, passive: dict, road_power_w: float, rng) -> dict:
     """A unit's held-out power, ride and share of the road's input (``road_power_w``, the class's analytic input
-    [W]) with 95 % intervals from the two-level bootstrap of ``agents.reports.front.paired_interval`` (training
+    [W]) with 95 % intervals from the two-level bootstrap of ``studies.front.report.paired_interval`` (training
     seeds, then roads, resampled with replacement; the ride over the passive damper's on the same resampled
     roads), and each seed's."""
     p = np.array([v["power"] for v in unit["seeds"].values()], float)  # seeds x roads
@@ -454,7 +456,7 @@ def main(argv=None) -> int:
     ap.add_argument("--points", nargs="+", default=list(DEFAULT_POINTS),
                     help="CLASS:LIMIT[@LAMBDA]: all (one policy, one multiplier per class of the study's training "
                          "classes) or a class (one policy trained on it alone, from its base in "
-                         "agents.front.CLASS_BASES), the multiplier started at LAMBDA (default: the study's "
+                         "studies.front.study.CLASS_BASES), the multiplier started at LAMBDA (default: the study's "
                          "0.05); default %(default)s")
     ap.add_argument("--algo", default="ppo", choices=("ppo", "sac"))
     ap.add_argument("--dual", default="training", choices=DUALS,
@@ -465,15 +467,15 @@ def main(argv=None) -> int:
                          "normaliser (default) or the passive damper's own runs on the checkpoint roads, as the "
                          "study scores ride; pooled: that, and the training steps' ride over the same passive mean; "
                          "segment: the passive runs, and each training step's ride over its segment class's "
-                         "normaliser (agents.front.RIDES)")
+                         "normaliser (studies.front.study.RIDES)")
     ap.add_argument("--base", default="class", choices=BASES,
-                    help="a class-specialised point's base: its entry of agents.front.CLASS_BASES (default) or the "
-                         "mixed skyhook-ADD rule of its class (agents.front.SHADD_BASES), at any limit")
+                    help="a class-specialised point's base: its entry of studies.front.study.CLASS_BASES (default) or the "
+                         "mixed skyhook-ADD rule of its class (studies.front.study.SHADD_BASES), at any limit")
     ap.add_argument("--base-hz", type=float, default=None,
-                    help="the skyhook-ADD base's crossover [Hz] (default: agents.front.SHADD_BASES', 2.5)")
+                    help="the skyhook-ADD base's crossover [Hz] (default: studies.front.study.SHADD_BASES', 2.5)")
     ap.add_argument("--shadow", action="store_true",
                     help="train on the reward less a shadow car's on the same road under the point's base rule, "
-                         "a control variate (agents.shadow; class-specialised residual PPO only)")
+                         "a control variate (studies.front.shadow; class-specialised residual PPO only)")
     ap.add_argument("--learning-rate", type=float, default=None,
                     help="PPO's learning rate for every point (default: agents/hyperparams/ppo.yml's)")
     ap.add_argument("--critic-warmup", type=int, default=0,
@@ -530,7 +532,7 @@ def main(argv=None) -> int:
         if c not in CLASSES:
             ap.error(f"--classes: {c!r} is not one of {', '.join(CLASSES)}")
     if not Path(args.records).is_file():
-        ap.error(f"--records {args.records} does not exist (the front study's records: python -m agents.front)")
+        ap.error(f"--records {args.records} does not exist (the front study's records: python -m studies.front.study)")
     records = json.loads(Path(args.records).read_text())
     study = study_units([r for r in records if r["road_class"] in classes])
     for set_name in ("selection", "held_out"):
@@ -588,7 +590,7 @@ def main(argv=None) -> int:
                                     f"{what}: {set_name} roads")
     t_eval = time.perf_counter() - t0 - t_train
     full = study_units([r for r in records + new if r["road_class"] in classes])
-    command = "python benchmarks/front_per_class.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    command = "python -m studies.front.per_class " + " ".join(argv if argv is not None else sys.argv[1:])
     out = {"command": command.strip(), "families": families, "points": args.points, "algo": args.algo,
            "opening_exponent": args.opening_exponent,
            "timesteps": steps, "seeds": args.seeds, "train_s": round(t_train, 1), "eval_s": round(t_eval, 1),
@@ -623,7 +625,7 @@ def main(argv=None) -> int:
 
 def write_combined(ap, args, argv, records: list[dict], classes) -> int:
     """``--combine``: ``combine`` over the named JSONs, written to ``--json``, its acceptance lines printed."""
-    from agents.reports.front import per_class_checks, target_lines
+    from studies.front.report import per_class_checks, target_lines
 
     path = Path(args.json or ROOT / "docs" / "front" / "every_unit.json")
     for src in args.combine:
@@ -635,7 +637,7 @@ def write_combined(ap, args, argv, records: list[dict], classes) -> int:
         out = combine(args.combine, records, classes)
     except ValueError as exc:
         ap.error(f"--combine: {exc}")
-    out = {"command": ("python benchmarks/front_per_class.py "
+    out = {"command": ("python -m studies.front.per_class "
                        + " ".join(argv if argv is not None else sys.argv[1:])).strip(),
            "records": _shown(args.records), **out}
     path.parent.mkdir(parents=True, exist_ok=True)

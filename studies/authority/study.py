@@ -1,4 +1,4 @@
-"""Where can feedback beat a fixed setting? The control-authority study: ``python -m agents.authority``.
+"""Where can feedback beat a fixed setting? The control-authority study: ``python -m studies.authority.study``.
 
 For each action mode (load, valve, bypass, load+valve, load+bypass) and each accumulator pre-charge (20 bar,
 the paper's; 3 bar), on ISO roads of classes B-D at 10 m/s:
@@ -13,11 +13,11 @@ the paper's; 3 bar), on ISO roads of classes B-D at 10 m/s:
 
 Fronts and margins use the same episodes: a grid point's power and comfort terms do not depend on w, so
 the reward at any w is a sum of recorded terms (``EpisodeRecord.reward_at``). Writes ``docs/CONTROL.md``
-(tables, by ``agents.reports.control``), ``docs/control_study.json`` (every number) and
+(tables, by ``studies.authority.report``), ``docs/control_study.json`` (every number) and
 ``docs/figures/control_front_*.png``.
 
-    python -m agents.authority                       # the full study, both cores (13 minutes here)
-    python -m agents.authority --train-seeds 1 --test-seeds 2 --modes load --classes C --out /tmp/study
+    python -m studies.authority.study                       # the full study, both cores (13 minutes here)
+    python -m studies.authority.study --train-seeds 1 --test-seeds 2 --modes load --classes C --out /tmp/study
 """
 
 from __future__ import annotations
@@ -32,20 +32,21 @@ import numpy as np
 
 from rhes_gym.rewards import RewardSpec
 
-from .controllers import ControllerSpec, fixed_grid, heuristic_grid
-from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes
-from .stats import front_accel_at, paired, pareto_front
+from agents.controllers import ControllerSpec, fixed_grid, heuristic_grid
+from agents.harness import Episode, env_kwargs, run_episodes
+from agents.seeds import HELD_OUT_SEED, TRAIN_SEED, offset
+from agents.stats import front_accel_at, paired, pareto_front
+
+from .report import _fmt, choose, config_name
 
 MODES = ("load", "valve", "bypass", "load+valve", "load+bypass")
 PRECHARGES = (20e5, 3e5)  # [Pa] absolute: the paper's Table 3 value, and a low one that keeps the accumulator active
 WEIGHTS = (0.02, 0.1, 0.2, 0.5, 1.0, 2.0)
 ENV_ID = "RHES-v0"  # every configuration is RHES-v0 with kwargs (precharge, action_mode, bypass closed)
 SPEED = 10.0  # [m/s]
-CONFIRM_SEED = HELD_OUT_SEED + 10_000  # the confirmation roads: disjoint from the screening's held-out roads
+CONFIRM_SEED = HELD_OUT_SEED + offset("authority_confirmation")  # the confirmation roads: disjoint from the screening's held-out roads
 
 
-def _fmt(v):
-    return f"{v:g}"
 
 
 def reward_at(rec, w: float) -> float:
@@ -59,8 +60,6 @@ def configurations(modes=MODES, precharges=PRECHARGES):
             yield {"precharge_pa": pre, "action_mode": mode}
 
 
-def config_name(cfg) -> str:
-    return f"{cfg['precharge_pa'] / 1e5:g} bar, {cfg['action_mode']}"
 
 
 def _config_of(rec) -> tuple:
@@ -186,28 +185,6 @@ def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B",
     return out
 
 
-def choose(study: dict, classes=("B", "C"), min_se: float = 5.0) -> list[dict]:
-    """Configurations and weights where the best heuristic beats the best fixed setting by >= min_se
-    standard errors on every one of ``classes``, best (smallest of the per-class z-scores) first: from the
-    confirmation stage where the study has one, else from the screening."""
-    out = []
-    if "confirmation" in study:
-        for c in study["confirmation"]:
-            zs = [(c["classes"].get(cls) or {}).get("margin_in_se") or -math.inf for cls in classes]
-            if min(zs) >= min_se:
-                out.append({k: c[k] for k in ("configuration", "precharge_pa", "action_mode", "comfort_weight")}
-                           | {"min_margin_in_se": min(zs)})
-        return sorted(out, key=lambda d: -d["min_margin_in_se"])
-    for cfg in study["configurations"]:
-        for w in study["weights"]:
-            zs = []
-            for cls in classes:
-                m = cfg["classes"].get(cls, {}).get("margins", {}).get(_fmt(w), {})
-                zs.append(m.get("margin_in_se") or -math.inf)
-            if zs and min(zs) >= min_se:
-                out.append({"configuration": config_name(cfg), "precharge_pa": cfg["precharge_pa"],
-                            "action_mode": cfg["action_mode"], "comfort_weight": w, "min_margin_in_se": min(zs)})
-    return sorted(out, key=lambda d: -d["min_margin_in_se"])
 
 
 def main(argv=None) -> int:
@@ -239,7 +216,7 @@ def main(argv=None) -> int:
     bad = [c for c in args.classes if c not in ISO_CLASSES]
     if bad:
         ap.error(f"--classes = {args.classes!r} has {bad}; use ISO classes A-H")
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]  # the repository
     out = Path(args.out) if args.out else root / "docs"
     (out / "figures").mkdir(parents=True, exist_ok=True)
     if args.from_json:
@@ -249,7 +226,7 @@ def main(argv=None) -> int:
                           args.test_seeds, args.weights, args.workers, not args.no_progress)
     if args.confirm_seeds >= 2:
         confirm(study, args.confirm_seeds, n_workers=args.workers, progress=not args.no_progress)
-    from .reports.control import markdown, plot_fronts
+    from .report import markdown, plot_fronts
 
     figs = plot_fronts(study, out / "figures")
     (out / "control_study.json").write_text(json.dumps(study, indent=1))

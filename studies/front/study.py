@@ -1,4 +1,4 @@
-"""The learned front: how much power learning buys at every level of ride comfort. ``python -m agents.front``.
+"""The learned front: how much power learning buys at every level of ride comfort. ``python -m studies.front.study``.
 
 On ``RHESSemiActive-v0``'s physical system (3 bar pre-charge, load + bypass) it trains RL controllers at
 several *ride limits* (the episode's RMS body acceleration at most L times the passive damper's) with an
@@ -7,15 +7,15 @@ several training seeds, plus one weight-conditioned SAC (the comfort weight draw
 observation), and residual policies whose action is a learned correction added to a base controller's (the
 skyhook rule up to limit 1.1, the fixed front's setting at 1.2 and 1.3: ``agents.residual``); then drives every
 trained policy, a fine grid of fixed settings, the heuristic families and
-the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``agents/reports/front.py``).
-``Trial`` also describes the trials of ``benchmarks/front_per_class.py``: a residual policy with one multiplier
+the passive damper on the same held-out roads and writes ``docs/FRONT.md`` (``studies/front/report.py``).
+``Trial`` also describes the trials of ``studies/front/per_class.py``: a residual policy with one multiplier
 per road class (``per_class``, ``ClassConstraintHooks``) or trained on one class from its fixed pick
 (``train_class``, ``CLASS_BASES``).
 
     pip install -e ".[ray]"
-    python -m agents.front --ship agents/pretrained/front        # the full study (hours; resumable)
-    python -m agents.front --points 2 --seeds 1 --timesteps 2000 --episodes 2 --out /tmp/front   # a tiny run
-    python -m agents.front --address auto                         # on a running Ray cluster
+    python -m studies.front.study --ship agents/pretrained/front        # the full study (hours; resumable)
+    python -m studies.front.study --points 2 --seeds 1 --timesteps 2000 --episodes 2 --out /tmp/front   # a tiny run
+    python -m studies.front.study --address auto                         # on a running Ray cluster
 
 Why ride limits, not comfort weights: a weight reaches only the points of the front's convex hull, and the
 fixed front is not convex in ride^2 (a policy that time-shares two fixed settings beats the partial openings
@@ -23,6 +23,10 @@ between them), so equal weight steps give unequal and road-dependent rides; and 
 weight. Training runs on Ray Tune (one CPU per trial; each trial a ``train.py`` run folder under ``--runs``);
 a trial whose run folder is complete is not trained again, so a study may span several sittings. Trials are
 ranked by their power at the ride limit on the periodic evaluation roads, never by episode reward.
+
+Why one long file: it is the trial code of every round of the front study, whose shipped units and records
+(docs/front) were made by it and replay through it; it keeps them reproducible until the ride-limit recipe of
+``train.py`` replaces it with a thin sweep.
 """
 
 from __future__ import annotations
@@ -39,11 +43,15 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .controllers import ControllerSpec
-from .harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes
-from .training import TrainingHooks
+from agents.controllers import ControllerSpec
+from agents.harness import Episode, env_kwargs, run_episodes
+from agents.seeds import HELD_OUT_SEED, TRAIN_SEED, offset
+from rhes_gym.road import COMMON_CLASSES
+from agents.training import TrainingHooks
 
-ROOT = Path(__file__).resolve().parents[1]
+from .report import LEVELS, family_name  # noqa: F401  (LEVELS: the table's ride levels, read here by per_class)
+
+ROOT = Path(__file__).resolve().parents[2]  # the repository
 ENV_ID = "RHESSemiActive-v0"
 SHIPPED_FRONT = ROOT / "agents" / "pretrained" / "front"  # --ship's destination for the study's own front
 LIMITS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride limits [times the passive damper's RMS body acceleration]
@@ -86,7 +94,7 @@ def _fixed_base(load: float, bypass: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": "FixedSetting", "scale": 1.0, "load": load, "bypass": bypass}}
 
 
-# ... or, with Trial.base "skyhook-ADD", the mixed skyhook-ADD rule (agents.baselines.SkyhookADDRule) whatever the
+# ... or, with Trial.base "skyhook-ADD", the mixed skyhook-ADD rule (rhes_gym.baselines.SkyhookADDRule) whatever the
 # limit: the causal rule that rides softest on mixed roads (on 10 mixed roads, seeds 910000+: 0.988 times passive
 # at 4.67 W with a 2.5 Hz crossover, 200 ohm closed when hard, 500 ohm fully open when soft, against the skyhook
 # rule's 1.027 at 4.86 W), and on classes B and C the same with the soft bypass half open (0.989 at 1.27 W on B,
@@ -171,7 +179,6 @@ RESIDUAL_HYPERPARAMS = {"sac": {"target_entropy": -6.0, "eval_freq": 5_000}, "pp
 # sac.yml's RHESSemiActive-v0 entry (the shipped recipe) makes SAC's action a correction to the skyhook rule's;
 # the study's plain policies learn the env's own action, as they did when their records were made
 SCRATCH_HYPERPARAMS = {"sac": {"env_wrapper": None, "target_entropy": "auto"}, "ppo": {}}
-LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table
 WEIGHT_RANGE = (0.01, 10.0)  # the conditioned policy's comfort weights, drawn log-uniform per episode
 CONDITIONED_EVAL_WEIGHTS = (0.01, 0.1, 0.3, 1.0, 10.0)
 WK_MIN_ROADS = 5  # the W_k replay (1 kHz, about twice an episode's cost) on held-out sets of this many roads a class
@@ -179,8 +186,8 @@ FRONT_LOADS = (50.0, 200.0, 500.0)  # [ohm] the fine fixed grid ...
 FRONT_OPENINGS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.5, 1.0)  # ... and bypass openings (the front bends < 0.25)
 HEURISTIC_HARD = (0.0, 0.1, 0.25)  # bypass opening when the rule says "hard"
 HEURISTIC_SOFT = (0.5, 1.0)  # ... and "soft"
-# ... and the mixed skyhook-ADD rule (agents.baselines.SkyhookADDRule) at these crossovers [Hz] with the same hard /
-# soft openings. It came after the study's records (docs/front/records.json hold none): benchmarks/front_per_class.py
+# ... and the mixed skyhook-ADD rule (rhes_gym.baselines.SkyhookADDRule) at these crossovers [Hz] with the same hard /
+# soft openings. It came after the study's records (docs/front/records.json hold none): studies/front/per_class.py
 # plays it beside them
 SHADD_HZ = (1.5, 2.5, 4.0)
 CLASSES = ("A", "B", "C", "D", "mixed")
@@ -201,16 +208,17 @@ FRONT_ENV_KWARGS = {"opening_exponent": 3.0, **STUDY_ENV_KWARGS}
 # Env steps per trial unless --timesteps: SAC's periodic evaluations (every 10 k steps) found the points
 # of the probes within 20-40 k steps; PPO's batched recipe takes more samples (64 cars)
 STUDY_TIMESTEPS = {"sac": 60_000, "ppo": 1_000_000}
-SEED_BASE = 50_000  # this study's held-out roads: HELD_OUT_SEED + SEED_BASE + k (selection: TRAIN_SEED + ...)
+SEED_BASE = offset("front")  # this study's held-out roads: HELD_OUT_SEED + SEED_BASE + k (selection: TRAIN_SEED + ...)
 
 
 def point_name(limit: float | None) -> str:
     return "conditioned" if limit is None else f"ride_{limit:.2f}"
 
 
-def family_name(algo: str, residual: bool = False) -> str:
-    """A trained policy's family in the report: ``SAC``, ``PPO``, ``residual SAC``, ``residual PPO``."""
-    return ("residual " if residual else "") + algo.upper()
+def method_constants() -> dict:
+    """The constants the study trains with that its report states (the report imports nothing of the study)."""
+    return {"dual": DUAL, "residual_scale": next(iter(RESIDUAL_WRAPPER.values()))["scale"],
+            "residual_hyperparams": RESIDUAL_HYPERPARAMS, "residual_bases": RESIDUAL_BASES}
 
 
 def choose_limits(n: int) -> list[float]:
@@ -236,7 +244,7 @@ class Trial:
     dual: str = "training"  # the ride the multiplier follows (DUALS)
     ride: str = "env"  # the ride its periodic evaluations are held to and scored by (RIDES)
     base: str = "class"  # a class-specialised trial's base (BASES)
-    shadow: bool = False  # its reward less a shadow car's under its base on the same road (agents.shadow)
+    shadow: bool = False  # its reward less a shadow car's under its base on the same road (studies.front.shadow)
     learning_rate: float | None = None  # a residual PPO's learning rate; None: ppo.yml's (1e-3)
     critic_warmup: int = 0  # env steps whose updates train a residual PPO's value function alone (the policy frozen)
     base_hz: float | None = None  # the skyhook-ADD base's crossover [Hz]; None: SHADD_BASES' (2.5)
@@ -250,7 +258,7 @@ class Trial:
         if self.base != "class" and self.train_class is None:
             raise ValueError(f"base = {self.base!r}: only a class-specialised trial (train_class) takes it")
         if self.base_hz is not None:
-            from .baselines import CROSSOVER_RANGE
+            from rhes_gym.baselines import CROSSOVER_RANGE
 
             if self.base != "skyhook-ADD":
                 raise ValueError(f"base_hz = {self.base_hz!r}: only the skyhook-ADD base has a crossover")
@@ -291,7 +299,7 @@ class Trial:
         if self.multiplier_start is not None:
             if self.limit is None:
                 raise ValueError("multiplier_start: only a policy at a ride limit has a multiplier")
-            from .lagrangian import LAMBDA_RANGE
+            from agents.lagrangian import LAMBDA_RANGE
 
             lo, hi = LAMBDA_RANGE
             if not lo <= self.multiplier_start <= hi:
@@ -328,7 +336,7 @@ class Trial:
         else:
             hp = {"env_wrapper": [residual_base(self.limit)], **RESIDUAL_HYPERPARAMS[self.algo]}
         if self.log_std_init is not None:  # the file's policy, with less (or more) action noise at the start
-            from .training import load_hyperparams
+            from agents.training import load_hyperparams
 
             policy = load_hyperparams(self.algo, ENV_ID).get("policy_kwargs", {})
             hp["policy_kwargs"] = {**policy, "log_std_init": float(self.log_std_init)}
@@ -392,7 +400,7 @@ class ConstraintHooks(TrainingHooks):
 
     def __init__(self, algo: str, limit: float, comfort_weight: float, initial: float = DUAL["initial"],
                  rate: float = DUAL["rate"], dual: str = "training"):
-        from .lagrangian import Multiplier
+        from agents.lagrangian import Multiplier
 
         self.algo, self.limit, self.w_env = algo, limit, comfort_weight
         self.dual = dual  # the ride the multiplier follows: the training steps' or the periodic evaluations'
@@ -417,7 +425,7 @@ class ConstraintHooks(TrainingHooks):
             self.multiplier.correct(self.ride_of(evaluation))
 
     def wrap_venv(self, venv, run_dir):
-        from .lagrangian import RideConstraint
+        from agents.lagrangian import RideConstraint
 
         shadow = None
         if self.shadow is not None:
@@ -429,12 +437,12 @@ class ConstraintHooks(TrainingHooks):
     def algo_kwargs(self, run_dir):
         if self.algo != "sac":
             return {}
-        from .lagrangian import RelabelledReplayBuffer
+        from agents.lagrangian import RelabelledReplayBuffer
 
         return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": self.multiplier}}
 
     def callbacks(self, run_dir):
-        from .lagrangian import MultiplierCallback
+        from agents.lagrangian import MultiplierCallback
 
         return [MultiplierCallback(self.multiplier, run_dir / "lagrange.csv")]
 
@@ -449,8 +457,8 @@ class ClassConstraintHooks(ConstraintHooks):
     the number of classes, so the multipliers move as often as one pooled multiplier would."""
 
     def __init__(self, algo: str, limit: float, comfort_weight: float, initial: float = DUAL["initial"],
-                 rate: float = DUAL["rate"], classes: str = "ABCD"):
-        from .lagrangian import ClassMultipliers
+                 rate: float = DUAL["rate"], classes: str = COMMON_CLASSES):
+        from agents.lagrangian import ClassMultipliers
 
         super().__init__(algo, limit, comfort_weight, initial, rate)
         self.multiplier = ClassMultipliers(limit, classes, initial=initial, rate=rate,
@@ -495,7 +503,7 @@ def WeightConditioned(venv, w_env: float, seed: int):  # noqa: N802 (a class bui
     import gymnasium as gym
     from stable_baselines3.common.vec_env import VecEnvWrapper
 
-    from .lagrangian import ride2_of
+    from agents.lagrangian import ride2_of
 
     class _WeightConditioned(VecEnvWrapper):
         def __init__(self):
@@ -561,7 +569,7 @@ def trial_hooks(trial: Trial, w_env: float) -> TrainingHooks:
     return hooks
 
 
-def segment_normalisers(kwargs: dict, classes: str = "ABCD") -> dict:
+def segment_normalisers(kwargs: dict, classes: str = COMMON_CLASSES) -> dict:
     """{class: the env's passive normaliser [m/s^2] of a road of that class} at the env's speed: analytic (from
     the class's roughness, the same for every road of it), what the env divides a single-class road's
     acceleration by (Trial.ride "segment", which divides each step of a mixed road by its segment class's)."""
@@ -581,7 +589,7 @@ def segment_normalisers(kwargs: dict, classes: str = "ABCD") -> dict:
 
 def checkpoint_roads(trial: Trial) -> list[tuple[str, int]]:
     """The roads of a class-specialised trial's periodic evaluations, as train() draws them (``eval_roads``)."""
-    from .training import eval_roads
+    from agents.training import eval_roads
 
     hp = trial.hyperparams
     return eval_roads(None, int(hp.get("eval_roads", 8)), hp["eval_classes"])
@@ -595,7 +603,7 @@ def passive_accel_on(roads, kwargs: dict) -> float:
 
 
 def _train_into(run: Path, trial: Trial, hooks, progress: bool) -> None:
-    from .training import train
+    from agents.training import train
 
     # train() writes <log_dir>/<algo>/<run_name>: the trial's folder is <runs>/<algo>/<point>_s<seed>
     train(ENV_ID, trial.algo, trial.timesteps, trial.seed, None, run.parent.parent, trial.train_env_kwargs,
@@ -661,7 +669,7 @@ def run_trials(trials: list[Trial], runs: Path, cpus: int, address: str | None, 
             import ray
             from ray import tune
         except ImportError:
-            raise SystemExit("agents.front: error: Ray Tune is not installed; pip install -e '.[ray]'") from None
+            raise SystemExit("studies.front.study: error: Ray Tune is not installed; pip install -e '.[ray]'") from None
         warm_cache()
         env_vars = {"NUMBA_NUM_THREADS": "1", "OMP_NUM_THREADS": "1", "PYTHONPATH": os.pathsep.join(
             [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]), "TUNE_DISABLE_STRICT_METRIC_CHECKING": "1"}
@@ -834,8 +842,8 @@ def _parser() -> argparse.ArgumentParser:
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report from the last evaluation's episodes (<runs>/episodes.json)")
     ap.add_argument("--sections-only", action="store_true",
-                    help="render the report's sections from benchmarks/preview_search.py's and "
-                         "benchmarks/front_per_class.py's JSONs in --out again, the study's own part kept as it is "
+                    help="render the report's sections from studies/front/preview_search.py's and "
+                         "studies/front/per_class.py's JSONs in --out again, the study's own part kept as it is "
                          "(no episodes needed)")
     ap.add_argument("--re-evaluate", action="store_true", help="play every episode again (default: reuse the last "
                     "evaluation's episodes of unchanged controllers, <runs>/episodes.json)")
@@ -846,7 +854,7 @@ def _parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     ap = _parser()
     args = ap.parse_args(argv)
-    command = "python -m agents.front " + " ".join(argv if argv is not None else sys.argv[1:])
+    command = "python -m studies.front.study " + " ".join(argv if argv is not None else sys.argv[1:])
     algos = [a.strip() for a in args.algo.split(",") if a.strip()]
     for a in algos:
         if a not in ("sac", "ppo"):
@@ -881,7 +889,7 @@ def main(argv=None) -> int:
                        args.opening_exponent, args.residual_points, args.ppo_residual_points)
     cache = runs / "episodes.json"
     if args.sections_only:
-        from .reports.front import rewrite_extra_sections
+        from .report import rewrite_extra_sections
 
         try:
             print(f"front: rewrote the benchmark sections of {rewrite_extra_sections(out, report)}")
@@ -895,7 +903,7 @@ def main(argv=None) -> int:
         records, sets, results, t_train, t_eval = (saved["records"], saved["sets"], saved["results"],
                                                     saved["train_s"], saved["eval_s"])
         # the command that trained and evaluated (a study run before it was saved: the study's defaults)
-        command = f"{saved.get('command', 'python -m agents.front')}; report: {command.strip()}"
+        command = f"{saved.get('command', 'python -m studies.front.study')}; report: {command.strip()}"
     else:
         try:
             results = run_trials(trials, runs, args.cpus, args.address, not args.no_progress)
@@ -910,7 +918,7 @@ def main(argv=None) -> int:
         saved = {"records": records, "sets": sets, "results": results, "train_s": t_train, "eval_s": t_eval,
                  "command": command.strip(), "version": __version__}
         cache.write_text(json.dumps(saved))
-    from .reports.front import write_report
+    from .report import write_report
 
     if args.ship:
         shipped = [str(p) for p in ship_front(trials, runs, Path(args.ship))]
@@ -921,7 +929,7 @@ def main(argv=None) -> int:
                                                         "eval_s": t_eval, "limits": limits, "classes": classes,
                                                         "shipped": shipped,
                                                         "opening_exponent": args.opening_exponent,
-                                                        "cpus": args.cpus}, report)
+                                                        "cpus": args.cpus, "method": method_constants()}, report)
     print(f"front: {len(trials)} trials, training {t_train:.0f} s, evaluation {t_eval:.0f} s; wrote "
           + ", ".join(str(p) for p in paths))
     return 0
@@ -929,7 +937,7 @@ def main(argv=None) -> int:
 
 def ship_front(trials, runs: Path, dest: Path) -> list[Path]:
     """The constrained policies in rl-zoo3's layout: ``<dest>/<point>/<algo>/RHESSemiActive-v0_<seed+1>/``."""
-    from .ship import ship
+    from agents.ship import ship
 
     return [ship(t.run_dir(runs), dest_root=t.ship_dir(dest), exp_id=t.seed + 1) for t in trials if t.limit is not None]
 

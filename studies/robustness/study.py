@@ -1,4 +1,4 @@
-"""Robustness to the car: ``python -m agents.robustness`` writes ``docs/evaluation/ROBUSTNESS.md``.
+"""Robustness to the car: ``python -m studies.robustness.study`` writes ``docs/evaluation/ROBUSTNESS.md``.
 
 The shipped SAC of ``RHESSemiActive-v0`` was trained on the nominal car. Is it still ahead of the fixed
 setting on cars it has not seen, and does a SAC trained with ``randomize=`` (a new car every episode) do
@@ -6,9 +6,9 @@ better there? Every controller drives the same held-out roads with the same rand
 draws the car from the env's generator after the road, so the reset seed fixes both, whatever the controller
 does. Differences are paired road by road (and car by car).
 
-    python -m agents.robustness                       # score the shipped SAC and the shipped robust SAC
-    python -m agents.robustness --train               # first train the robust SAC (train.py, ~4 min) and ship it
-    python -m agents.robustness --seeds 2 --classes C --out /tmp/rob   # a quick look
+    python -m studies.robustness.study                       # score the shipped SAC and the shipped robust SAC
+    python -m studies.robustness.study --train               # first train the robust SAC (train.py, ~4 min) and ship it
+    python -m studies.robustness.study --seeds 2 --classes C --out /tmp/rob   # a quick look
 
 The randomisation ranges (``RANGES``) are a passenger car's plausible spread: body mass from the driver alone
 to a full load, tyre stiffness over the inflation range, the generator constant and the motor displacement of
@@ -26,10 +26,11 @@ from pathlib import Path
 
 import numpy as np
 
-from .controllers import ControllerSpec
-from .harness import HELD_OUT_SEED, build, play
-from .models import PRETRAINED
-from .stats import ci95, paired
+from agents.controllers import ControllerSpec
+from agents.harness import build, play
+from agents.seeds import HELD_OUT_SEED, offset
+from agents.models import PRETRAINED
+from agents.stats import ci95, paired
 
 ENV_ID = "RHESSemiActive-v0"
 RANGES = {  # [unit]: the field's own unit in RHESParams
@@ -39,7 +40,7 @@ RANGES = {  # [unit]: the field's own unit in RHESParams
     "motor__displacement": (5.0e-6, 6.5e-6),  # [m^3/rev] motor displacement (nominal 5.7 cc)
 }
 ROBUST_DIR = PRETRAINED / "robust"  # the shipped robust SAC: robust/sac/RHESSemiActive-v0_1/
-SEED_OFFSET = 7_000  # held-out roads of this study: HELD_OUT_SEED + SEED_OFFSET + k (not docs/evaluation's)
+SEED_OFFSET = offset("robustness")  # held-out roads of this study: HELD_OUT_SEED + SEED_OFFSET + k (not docs/evaluation's)
 
 
 def controllers(robust_path: Path) -> list[ControllerSpec]:
@@ -142,8 +143,8 @@ def markdown(rows, classes, seeds, wall, command) -> str:
 
 
 def train_robust(timesteps: int | None, seed: int, log_dir: str, progress: bool = True) -> Path:
-    from .ship import ship
-    from .training import train
+    from agents.ship import ship
+    from agents.training import train
 
     run = train(ENV_ID, "sac", timesteps, seed, None, log_dir, {"randomize": {k: list(v) for k, v in RANGES.items()}},
                 progress=progress, run_name=f"robust_sac_s{seed}")
@@ -161,7 +162,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="docs/evaluation")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
-    command = "python -m agents.robustness " + " ".join(argv if argv is not None else sys.argv[1:])
+    command = "python -m studies.robustness.study " + " ".join(argv if argv is not None else sys.argv[1:])
     t0 = time.perf_counter()
     robust = Path(args.robust_model)
     if args.train:

@@ -30,7 +30,7 @@ from __future__ import annotations
 import gymnasium as gym
 import numpy as np
 
-from .residual import Residual
+from agents.residual import Residual
 
 
 def rule_of(wrapper: dict, env):

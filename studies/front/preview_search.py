@@ -1,7 +1,7 @@
 """A clairvoyant reference for the learned front: how much a controller that knows the road and the model
 ahead could harvest at the passive damper's ride.
 
-    python benchmarks/preview_search.py [--classes C] [--roads 20] [--horizon 30] [--lams 8 9 10]
+    python -m studies.front.preview_search [--classes C] [--roads 20] [--horizon 30] [--lams 8 9 10]
                                         [--loads 50 200 500] [--bypass 0 0.005 0.02 0.05 0.1 0.3 1]
                                         [--bases sky:0.25/1] [--base-load 200] [--credit 0] [--threads 2]
                                         [--check] [--json docs/front/preview_search.json]
@@ -45,10 +45,9 @@ from pathlib import Path
 
 import numpy as np
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+ROOT = Path(__file__).resolve().parents[2]  # the repository (run as python -m studies.front.<name> from it)
 
-from agents.front import STUDY_ENV_KWARGS  # noqa: E402
+from studies.front.study import STUDY_ENV_KWARGS  # noqa: E402
 from agents.stats import ci95, paired  # noqa: E402
 
 ENV_ID = "RHESSemiActive-v0"
@@ -66,7 +65,7 @@ class PreviewController:
         import gymnasium as gym
 
         import rhes_gym  # noqa: F401  (registers the ids)
-        from agents.baselines import SkyhookRule, action_for
+        from rhes_gym.baselines import SkyhookRule, action_for
 
         if horizon < 1:
             raise ValueError(f"horizon = {horizon!r} must be at least 1 control step")
@@ -134,7 +133,7 @@ class PreviewController:
         ``dt * sum(P_k - lam a_k^2)`` plus ``credit`` times the change of the internal energy over the horizon:
         without it a short horizon can reward draining the accumulator and the shaft (power now, paid for
         later). A rollout that ends the episode early (an impact, a solver failure) is never chosen."""
-        from rhes_gym import engine as E
+        from rhes_gym import layout as E
 
         if not (math.isfinite(lam) and lam >= 0.0):
             raise ValueError(f"lam = {lam!r} must be finite and >= 0 [W s^4/m^2] (the ride multiplier)")
@@ -274,7 +273,7 @@ def main(argv=None) -> int:
                     settings.append((args.base_load, bp))
     ctrl = PreviewController(settings, args.bases, args.horizon, args.threads, args.base_load)
     dt = ctrl.env.proto.dt
-    out = {"command": "python benchmarks/preview_search.py " + " ".join(sys.argv[1:] if argv is None else argv),
+    out = {"command": "python -m studies.front.preview_search " + " ".join(sys.argv[1:] if argv is None else argv),
            "env_id": ENV_ID, "env_kwargs": ENV_KWARGS, "horizon_steps": args.horizon, "base_load_ohm": args.base_load,
            "credit": args.credit,
            "candidates": [list(c) for c in ctrl.candidates], "classes": {}}

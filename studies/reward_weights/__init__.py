@@ -1,0 +1,1 @@
+"""The reward-weights study: the trade-off the default weights of RHES-v0 make over fixed loads."""
