@@ -204,25 +204,31 @@ def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
 
 
 def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[tuple[str, float, float, float]]:
-    """Taking turns: the single env of ``rev``, and this tree's single env and batched env (64 cars on
-    ``threads`` threads), each as it is and with ``load_jump='resolve'``. (what, median rate, median paired
-    ratio to ``rev``'s single env, median paired ratio to this tree's single env) for each."""
+    """Taking turns: the single env of ``rev`` (and its batched env, where ``rev`` has one), and this tree's
+    single env and batched env (64 cars on ``threads`` threads), each as it is and with ``load_jump='resolve'``.
+    (what, median rate, median paired ratio to ``rev``'s env of the same kind (single or batched; its single
+    env where it has no batched one), median paired ratio to this tree's single env) for each."""
     import statistics
 
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     batched = {"num_envs": 64, "num_threads": threads}
-    runs = [(f"{env_id} at {rev}, gym.make", {}), (f"{env_id}, gym.make", {}),
-            (f"{env_id}, gym.make, load_jump='resolve'", RESOLVE),
-            (f"{env_id}, batched, 64 cars, {threads} threads", batched),
-            (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='resolve'", {**batched, **RESOLVE})]
     with tempfile.TemporaryDirectory() as folder:
         old = export_revision(rev, folder)
-        rates = paired_rates([(old if k == 0 else here, env_id, kw) for k, (_, kw) in enumerate(runs)], rounds, 1.0)
+        old_batched = os.path.exists(os.path.join(old, "rhes_gym", "vector.py"))
+        runs = [(f"{env_id} at {rev}, gym.make", old, {}, 0), (f"{env_id}, gym.make", here, {}, 0),
+                (f"{env_id}, gym.make, load_jump='resolve'", here, RESOLVE, 0),
+                (f"{env_id}, batched, 64 cars, {threads} threads", here, batched, 5 if old_batched else 0),
+                (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='resolve'", here, {**batched, **RESOLVE},
+                 5 if old_batched else 0)]
+        if old_batched:
+            runs.append((f"{env_id} at {rev}, batched, 64 cars, {threads} threads", old, batched, 5))
+        rates = paired_rates([(tree, env_id, kw) for _, tree, kw, _ in runs], rounds, 1.0)
 
     def ratio(r, to):
         return statistics.median([a / b for a, b in zip(r, to)])
 
-    return [(what, statistics.median(r), ratio(r, rates[0]), ratio(r, rates[1])) for (what, _), r in zip(runs, rates)]
+    return [(what, statistics.median(r), ratio(r, rates[ref]), ratio(r, rates[1]))
+            for (what, _, _, ref), r in zip(runs, rates)]
 
 
 FIRST_STEP = (
@@ -329,9 +335,9 @@ def paired_section(args, threads: int):
           "cache first):")
     paired = against_baseline(args.baseline, args.env, args.rounds, threads)
     width = max(len(p[0]) for p in paired)
-    print(f"  {'':{width}s} {'steps/s':>10s} {'x ' + args.baseline:>14s} {'x single':>9s}")
+    print(f"  {'':{width}s} {'steps/s':>10s} {'x ' + args.baseline + ' (same kind)':>24s} {'x single':>9s}")
     for what, rate, to_rev, to_single in paired:
-        print(f"  {what:{width}s} {rate:10.0f} {to_rev:14.3f} {to_single:9.3f}")
+        print(f"  {what:{width}s} {rate:10.0f} {to_rev:24.3f} {to_single:9.3f}")
     return paired
 
 
@@ -349,7 +355,7 @@ def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None,
     if paired:
         lines += ["", f"Taking turns with {args.baseline} (issue 11's baseline tree), {args.rounds} rounds of 1 s "
                   "each (median rate; median of the rounds' paired ratios), random actions:", "",
-                  f"| env | steps/s | x single env at {args.baseline} | x single env |", "|---|---:|---:|---:|"]
+                  f"| env | steps/s | x the same kind of env at {args.baseline} | x single env |", "|---|---:|---:|---:|"]
         lines += [f"| {what} | {rate:,.0f} | {to_rev:.3f} | {to_single:.3f} |"
                   for what, rate, to_rev, to_single in paired]
     if startup:

@@ -87,35 +87,35 @@ class CarArrays(NamedTuple):
     ES: np.ndarray
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def apply_action(i, A, S):
     """Clip car i's action to [-1, 1] and map it onto its commands: the load on a log scale over
     [CF_LO, CF_HI] ohm, the openings as ((a + 1) / 2) ** CF_OPEN_EXP over [0, 1] (linear at 1)."""
-    CFG, ICFG = S.CFG, S.ICFG
+    CFG, ICFG, LAST, CMD = S.CFG, S.ICFG, S.LAST, S.CMD  # each field read once (not once per use in a loop)
     lo, hi = CFG[CF_LO], CFG[CF_HI]
     for j in range(ICFG[IC_NACT]):
         v = A[i, j]
         v = -1.0 if v < -1.0 else (1.0 if v > 1.0 else v)  # documented: out-of-range actions are clipped
-        S.LAST[i, j] = v
+        LAST[i, j] = v
         inp = ICFG[IC_ACT + j]
         if inp == CMD_LOAD:
-            S.CMD[i, CMD_LOAD] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
+            CMD[i, CMD_LOAD] = lo * (hi / lo) ** ((v + 1.0) / 2.0)
         else:
-            S.CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
+            CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def observe(i, S, knots, z, dz):
     """Car i's physical outputs (``model.outputs``, into its ES_OUT scratch) and its observation row: the chosen
     sensors over their scales, the last action, the speed, and the road preview (the heights of the road's
     own table at IC_NPREV points evenly up to CF_PREV_DIST ahead of the wheel, relative to the height under
     it, over CF_PREV_SCALE; held at the table's last height beyond its end); clipped to +-CF_CLIP (NaN, only
     outside the model's validity where the step terminates, maps to +CF_CLIP)."""
-    CFG, ICFG, SC, es = S.CFG, S.ICFG, S.SC, S.ES[i]
+    CFG, ICFG, SC, CMD, LAST, es = S.CFG, S.ICFG, S.SC, S.CMD, S.LAST, S.ES[i]
     x, speed = S.X[i], SC[i, SC_SPEED]
     u, out = es[ES_U : ES_U + M.N_INPUT], es[ES_OUT : ES_OUT + M.N_OUT]
     u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], speed)
-    u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = S.CMD[i, CMD_LOAD], S.CMD[i, CMD_VALVE], S.CMD[i, CMD_BYPASS]
+    u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = CMD[i, CMD_LOAD], CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS]
     M.outputs(x, u, S.P[i], out, es[ES_MODEL:])
     pr = S.P[i, M.P_PR]
     raw = es[ES_RAW : ES_RAW + N_SENSORS]  # layout.SENSORS, by name
@@ -129,7 +129,7 @@ def observe(i, S, knots, z, dz):
         obs[k] = raw[ICFG[IC_SENS + k]] / CFG[CF_SCALE + k]
     na = ICFG[IC_NACT]
     for j in range(na):
-        obs[n + j] = S.LAST[i, j]
+        obs[n + j] = LAST[i, j]
     obs[n + na] = speed / CFG[CF_SPEED_SCALE]
     npv = ICFG[IC_NPREV]
     if npv > 0:
@@ -147,7 +147,7 @@ def observe(i, S, knots, z, dz):
             obs[k] = -clip
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _ledger(i, S, knots, z, dz):
     """The episode's energy ledger at its end: road work, regenerated, and the residual of road work =
     regenerated + losses + change of stored energy, also over the episode's energy scale (the largest of
@@ -173,12 +173,13 @@ def _ledger(i, S, knots, z, dz):
     row[L.I_LED_REL] = residual / scale if scale > 0.0 else 0.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def finish(i, failed, S, knots, z, dz):
     """After car i's interval: observation, reward terms and reward, termination, truncation, ledger, info."""
     observe(i, S, knots, z, dz)
-    CFG, ICFG, SC, ST, CMD, Q = S.CFG, S.ICFG, S.SC, S.ST, S.CMD, S.Q
-    out = S.ES[i, ES_OUT : ES_OUT + M.N_OUT]
+    CFG, ICFG, SC, ST, CMD, Q, LQ, X = S.CFG, S.ICFG, S.SC, S.ST, S.CMD, S.Q, S.LQ, S.X
+    es = S.ES[i]
+    out = es[ES_OUT : ES_OUT + M.N_OUT]
     dt = CFG[CF_DT]
     valve = CMD[i, CMD_VALVE] if ICFG[IC_VALVE_ACT] else 0.0
     bypass = CMD[i, CMD_BYPASS] if ICFG[IC_BYPASS_ACT] else 0.0
@@ -192,21 +193,21 @@ def finish(i, failed, S, knots, z, dz):
         code = T_SOLVER
     else:
         for k in range(NS):
-            if not math.isfinite(S.X[i, k]):
+            if not math.isfinite(X[i, k]):
                 code = T_NONFINITE
         if code == T_NONE and max(out[M.O_PA], out[M.O_PB], out[M.O_PM]) > CFG[CF_PMAX]:
             code = T_PRESSURE
         elif code == T_NONE and pen > S.P[i, M.P_HARD]:
             code = T_IMPACT
     spec = CFG[CF_SPEC : CF_SPEC + N_SPEC]
-    terms = S.ES[i, ES_TERMS : ES_TERMS + N_TERMS]
+    terms = es[ES_TERMS : ES_TERMS + N_TERMS]
     terms_kernel(power, accel_ms, out[M.O_TRAVEL], code == T_IMPACT, SC[i, SC_PROAD], SC[i, SC_APASS], spec[S_PEN],
                  terms)
     reward, excess = combine_kernel(terms, spec)
     x_pos = SC[i, SC_XSTART] + SC[i, SC_SPEED] * SC[i, SC_T]
     trunc = code == T_NONE and x_pos >= SC[i, SC_XEND] - 1e-9
     for r in range(NQ):
-        S.LQ[i, r] += Q[i, r]
+        LQ[i, r] += Q[i, r]
     row = S.INFO[i]
     row[L.I_REWARD], row[L.I_T_POWER], row[L.I_T_COMFORT] = reward, terms[T_POWER], terms[T_COMFORT]
     row[L.I_T_TRAVEL], row[L.I_T_END], row[L.I_EXCESS] = terms[T_TRAVEL], terms[T_END], -excess
@@ -220,7 +221,7 @@ def finish(i, failed, S, knots, z, dz):
         SC[i, SC_DONE] = 1.0
 
 
-@njit(cache=True, error_model="numpy")
+@njit(cache=True, error_model="numpy", inline="always")
 def _interval(i, S, t0, t1, knots, z, dz):
     """Car i's fast solver from ``t0`` to ``t1`` [s] at its held commands; the next step size, < 0 on failure."""
     CFG, SC, CMD = S.CFG, S.SC, S.CMD
@@ -233,11 +234,11 @@ def _interval(i, S, t0, t1, knots, z, dz):
 def car_step(i, S, A):
     """One control step of car i: the action, the interval, then ``finish``."""
     apply_action(i, A, S)
-    SC = S.SC
+    SC, Q = S.SC, S.Q
     t0 = SC[i, SC_T]
     t1 = t0 + S.CFG[CF_DT]
     for r in range(NQ):
-        S.Q[i, r] = 0.0
+        Q[i, r] = 0.0
     a, b = S.off[i], S.off[i + 1]
     knots, z, dz = S.knots[a:b], S.z[a:b], S.dz[a:b]
     h = _interval(i, S, t0, t1, knots, z, dz)
@@ -261,9 +262,10 @@ def car_start(i, n_w, t_w, S):
             return False
         SC[i, SC_H] = h
         SC[i, SC_T] = t1
+    Q, LQ = S.Q, S.LQ
     for r in range(NQ):
-        S.Q[i, r] = 0.0
-        S.LQ[i, r] = 0.0
+        Q[i, r] = 0.0
+        LQ[i, r] = 0.0
     S.ST[i, F.ST_MAXPEN] = 0.0
     w = road_inputs(SC[i, SC_T], knots, z, dz, SC[i, SC_XSTART], SC[i, SC_SPEED])[0]
     M.stored_energy(S.X[i], w, S.P[i], S.L0[i])
@@ -275,26 +277,32 @@ def car_start(i, n_w, t_w, S):
 # Each loop twice, on the machine's cores (a batch) and serial (one car: no thread start per step). They are
 # separate functions, not one function compiled twice: numba's cache keys an entry by the function, so two
 # dispatchers of one function would load each other's compiled code (a parallel loop would run serially).
+# Python calls them with the bundle's arrays spread (``*cars.arrays``, in CarArrays' own order) and they bundle
+# them again: numba types a call's separate arrays in C, a named tuple in Python (1.3 us more per call).
 @njit(cache=True, error_model="numpy", parallel=True)
-def step_cars(cars, S, A):
+def step_cars(cars, A, *arrays):
+    S = CarArrays(*arrays)
     for k in prange(cars.size):
         car_step(cars[k], S, A)
 
 
 @njit(cache=True, error_model="numpy")
-def step_cars_serial(cars, S, A):
+def step_cars_serial(cars, A, *arrays):
+    S = CarArrays(*arrays)
     for k in range(cars.size):
         car_step(cars[k], S, A)
 
 
 @njit(cache=True, error_model="numpy", parallel=True)
-def start_cars(cars, n_w, t_w, ok, S):
+def start_cars(cars, n_w, t_w, ok, *arrays):
+    S = CarArrays(*arrays)
     for k in prange(cars.size):
         ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
 
 
 @njit(cache=True, error_model="numpy")
-def start_cars_serial(cars, n_w, t_w, ok, S):
+def start_cars_serial(cars, n_w, t_w, ok, *arrays):
+    S = CarArrays(*arrays)
     for k in range(cars.size):
         ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
 
@@ -430,7 +438,7 @@ class Cars:
     def start(self, cars: np.ndarray, n_w: np.ndarray, t_w: np.ndarray) -> np.ndarray:
         """Warm the given cars up (in one compiled call); True where the solver got through."""
         ok = np.zeros(cars.size, dtype=np.bool_)
-        self._start(cars, n_w, t_w, ok, self.arrays)
+        self._start(cars, n_w, t_w, ok, *self.arrays)
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
@@ -440,7 +448,7 @@ class Cars:
         if actions.shape[0] != self.n:
             raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
                              "(car i's in row i, whichever cars step)")
-        self._step(cars, self.arrays, actions)
+        self._step(cars, actions, *self.arrays)
 
 
 for _name in CarArrays._fields:  # each array read by name: cars.X is cars.arrays.X (read-only)

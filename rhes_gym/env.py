@@ -453,7 +453,7 @@ class RHESEnv(gym.Env):
         if raw.size != n * na:
             raise ValueError(f"action has {raw.size} entries; action_mode {self.action_mode!r} takes {na} in [-1, 1]"
                              + (f" per car, {n * na} for {n} cars" if n > 1 else ""))
-        if np.iscomplexobj(raw):  # numpy would cast it to its real part with only a warning
+        if raw.dtype.kind == "c":  # numpy would cast it to its real part with only a warning
             c = raw.reshape(n, na)
             k = int(np.argmax((c.imag != 0).any(axis=1)))
             where = f"car {k}'s action" if n > 1 else "action"
@@ -473,14 +473,15 @@ class RHESEnv(gym.Env):
         if not getattr(self, "_started", False):
             raise RuntimeError("call reset() before step()")
         cars = self._engine
-        if cars.SC[0, L.SC_DONE]:
+        S = cars.arrays
+        if S.SC[0, L.SC_DONE]:
             raise RuntimeError("the episode has ended (terminated or truncated): call reset() before step()")
         a = self.check_actions(action, 1)
         if self.solver_name == "fast":
             cars.step(cars.all_cars, a)
         else:
             self._step_reference(cars, a)
-        row = cars.INFO[0]
+        row = S.INFO[0]
         terminated, truncated = row[L.I_CODE] != L.T_NONE, row[L.I_TRUNC] > 0.0
         info = step_info(row, self.reward_spec.mode, self.road, self.road_class)
         if self._history is not None:
@@ -494,7 +495,7 @@ class RHESEnv(gym.Env):
     def _observation(self, cars, fresh: bool = False) -> np.ndarray:
         """The observation (``readout.Readout``): the engine's row, the sensors with their noise and
         ``obs_delay`` steps late (the first ones after a reset repeat the reset's reading)."""
-        return self._readout.observe(cars.OBS, _FIRST, (self.np_random,), fresh)[0]
+        return self._readout.observe(cars.OBS, 0, (self.np_random,), fresh)
 
     @property
     def state(self) -> np.ndarray:
@@ -547,7 +548,6 @@ class Episode(NamedTuple):
     drawn: dict | None = None
 
 
-_FIRST = slice(0, 1)  # the single env's car, as a batch of one
 MAX_OBS_DELAY = 100  # control steps
 MAX_PREVIEW = (20.0, 64)  # [m], points
 

@@ -31,13 +31,15 @@ class Readout:
 
     def observe(self, OBS: np.ndarray, cars, rngs, fresh) -> np.ndarray:
         """The observations (float32, a row per car of ``cars``) from the engine's ``OBS`` rows: each car's
-        sensors with its own noise (``rngs[i]``, car i's generator) and delay. ``cars``: indices, or a slice;
+        sensors with its own noise (``rngs[i]``, car i's generator) and delay. ``cars``: indices (a row each), or
+        one car's index (its observation alone, as the single env returns it);
         ``fresh``: a bool for every car of ``cars``, or a bool mask over all cars, for the cars whose episode starts here (their delay line
         fills with this reading)."""
         if not (self.obs_noise > 0 or self.obs_delay):
             return OBS[cars].astype(np.float32)
-        obs = np.array(OBS[cars])  # a copy: the engine's rows stay as it wrote them
-        idx = np.arange(OBS.shape[0])[cars]
+        one = np.ndim(cars) == 0
+        idx = np.atleast_1d(np.arange(OBS.shape[0])[cars])
+        obs = OBS[idx]  # a copy (fancy index): the engine's rows stay as it wrote them
         n = self.n_sensors
         if self.obs_noise > 0:  # each car's own generator, drawn in car order
             for k, i in enumerate(idx):
@@ -51,7 +53,8 @@ class Readout:
             past[old, -1] = obs[~new, :n]
             past[idx[new]] = obs[new, None, :n]
             obs[:, :n] = past[idx, 0]
-        return obs.astype(np.float32)
+        obs = obs.astype(np.float32)
+        return obs[0] if one else obs
 
 
 def termination_text(code: int, time_s: float) -> str:
