@@ -216,6 +216,7 @@ def finish(i, failed, S, knots, z, dz):
     row[L.I_PEN], row[L.I_LOAD], row[L.I_VALVE], row[L.I_BYPASS] = pen, CMD[i, CMD_LOAD], CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS]
     row[L.I_PROAD], row[L.I_APASS], row[L.I_SPEED], row[L.I_XPOS] = SC[i, SC_PROAD], SC[i, SC_APASS], SC[i, SC_SPEED], x_pos
     row[L.I_TIME], row[L.I_CODE], row[L.I_TRUNC], row[L.I_ACC] = SC[i, SC_T], code, 1.0 if trunc else 0.0, out[M.O_ACC]
+    row[L.I_COST] = accel_ms / (SC[i, SC_APASS] * SC[i, SC_APASS])  # ride^2 = the episode mean of this, exactly
     if code != T_NONE or trunc:
         _ledger(i, S, knots, z, dz)
         SC[i, SC_DONE] = 1.0

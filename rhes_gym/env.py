@@ -74,9 +74,11 @@ class RHESEnv(gym.Env):
     ## Description
     A quarter car drives a random ISO 8608 road. Its suspension is a hydraulic cylinder whose two chambers are
     rectified by check valves into a motor line with a gas accumulator; a hydraulic motor turns a DC generator
-    feeding an electrical load. The agent sets the load (the paper's control input), and optionally the
-    opening of a valve at the accumulator port and of a bypass valve from the motor line to the return (an
-    extension beyond the paper). The reward trades the regenerated power against ride comfort. The model is
+    feeding an electrical load. The action drives the inputs ``action_mode`` names, and only those: the load
+    (``"load"``, the paper's control input), the opening of a valve at the accumulator port (``"valve"``) or of
+    a bypass valve from the motor line to the return (``"bypass"``, an extension beyond the paper), or several
+    joined with ``+``; an input it does not name is held at its kwarg (``action_mode="valve"`` drives the valve
+    and holds the load at ``load``). The reward trades the regenerated power against ride comfort. The model is
     ``docs/MODEL.md``; the env integrates it with the compiled RODAS4 solver (``solver="fast"``) within a
     stated accuracy of the scipy Radau reference (``solver="reference"``).
 
@@ -108,6 +110,13 @@ class RHESEnv(gym.Env):
     max(0, (a_rms / a_passive)^2 - comfort_limit^2)``: harvest as much as possible while the ride stays
     within ``comfort_limit`` times the passive damper's RMS acceleration. Each term is in
     ``info["rewards"]``.
+
+    ## Cost
+    Every step's ``info["cost"]`` is the step's ride cost ``(a_rms / a_passive)^2`` (unclipped; the comfort
+    term is minus it, clipped at -1e4), so an episode's mean cost is exactly its ride squared, the ride being
+    its RMS body acceleration over the passive damper's: "ride at most L" is "mean cost at most L^2".
+    Safety-Gymnasium's convention: the cost is reported beside the reward, not in it, for a constrained
+    learner (a Lagrangian, for instance) to hold to a limit.
 
     ## Starting State
     At rest on a new road drawn from ``self.np_random`` (class from ``road_classes``; ``"mixed"`` is a road of
@@ -155,7 +164,10 @@ class RHESEnv(gym.Env):
       episodes of v0 unchanged); in 0.5.0 the fast solver's default became "settle": the episodes of
       docs/evaluation moved by up to 0.10 % in mean power at 10 m/s and 0.62 % at 20 m/s (a learned policy on
       class A, 1.4 W), by at most 0.08 of their reward's 95 % half-width (the passive damper and the reference
-      solver are unchanged bitwise); ``load_jump="resolve"`` plays every earlier episode bitwise.
+      solver are unchanged bitwise); ``load_jump="resolve"`` plays every earlier episode bitwise. In the
+      release after 0.5.0 the step's info gained ``cost`` (the episodes are unchanged bitwise).
+    - The rule from now on (Gymnasium's): a change that moves an id's episodes beyond the accuracy budget
+      (``rhes_gym.accuracy.BUDGET``) gets a new id version (``RHES-v1``), and this history says what it changed.
     """
 
     metadata = {"render_modes": ["human", "rgb_array"], "render_fps": 100}  # per instance: 1 / control_interval

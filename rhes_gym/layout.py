@@ -160,13 +160,15 @@ STEP_RESULTS = Fields(
     ("led_res", "J", "ledger: residual of road work = regenerated + losses + stored", 1, "ledger_residual_j"),
     ("led_rel", "-", "ledger: residual over the episode's energy scale", 1, "ledger_residual_rel"),
     ("acc", "m/s^2", "body acceleration at the step's end"),
+    ("cost", "-", "the ride cost (a_rms / a_passive)^2, unclipped: its episode mean is the episode's ride squared "
+     "(Safety-Gymnasium's cost)", 1, "cost"),
 )
 (I_REWARD, I_T_POWER, I_T_COMFORT, I_T_TRAVEL, I_T_END, I_EXCESS, I_POWER, I_REGEN, I_ACC_RMS, I_FORCE, I_TYRE,
  I_TRAVEL, I_PEN, I_LOAD, I_VALVE, I_BYPASS, I_PROAD, I_APASS, I_SPEED, I_XPOS, I_TIME, I_CODE, I_TRUNC,
- I_LED_ROAD, I_LED_REGEN, I_LED_RES, I_LED_REL, I_ACC) = STEP_RESULTS.unpack(
+ I_LED_ROAD, I_LED_REGEN, I_LED_RES, I_LED_REL, I_ACC, I_COST) = STEP_RESULTS.unpack(
     "reward", "t_power", "t_comfort", "t_travel", "t_end", "excess", "power", "regen", "acc_rms", "force", "tyre",
     "travel", "pen", "load", "valve", "bypass", "road_power", "passive_accel", "speed", "x_pos", "time", "code",
-    "trunc", "led_road", "led_regen", "led_res", "led_rel", "acc")
+    "trunc", "led_road", "led_regen", "led_res", "led_rel", "acc", "cost")
 N_INFO = STEP_RESULTS.size
 _TERM_COLUMNS = ("t_power", "t_comfort", "t_travel", "t_end")
 _LEDGER_COLUMNS = ("led_road", "led_regen", "led_res", "led_rel")

@@ -81,3 +81,33 @@ def test_the_road_seed_blocks_never_overlap():
         seeds.road_seed("tuning", 0)
     spans = sorted(seeds.OFFSETS.values())
     assert all(a + n <= b for (a, n), (b, _) in zip(spans, spans[1:]))
+
+
+def test_the_episode_mean_cost_is_the_ride_squared_in_both_envs():
+    """info["cost"]: the step's (a_rms / a_passive)^2, so its episode mean is the episode's ride squared (the RMS
+    body acceleration over the passive damper's), as Safety-Gymnasium's cost; the batched env reports the same."""
+    import math
+
+    from rhes_gym.vector import RHESVectorEnv
+
+    env = gym.make("RHESSemiActive-v0", episode_length=20.0).unwrapped
+    env.reset(seed=11, options={"road_class": "C"})
+    rng = np.random.default_rng(0)
+    costs, acc2, actions = [], [], []
+    done = False
+    while not done:
+        a = rng.uniform(-1, 1, 2).astype(np.float32)
+        actions.append(a)
+        _, _, term, trunc, info = env.step(a)
+        costs.append(info["cost"])
+        acc2.append(info["body_accel_rms_mps2"] ** 2)
+        assert info["cost"] == pytest.approx(-info["rewards"]["comfort"], rel=1e-12)  # unclipped here
+        done = term or trunc
+    ride = math.sqrt(np.mean(acc2)) / info["passive_accel_rms_mps2"]
+    assert np.mean(costs) == pytest.approx(ride**2, rel=1e-12)
+    venv = RHESVectorEnv(num_envs=2, precharge=3.0e5, action_mode="load+bypass", comfort_weight=1.0,
+                         episode_length=20.0)
+    venv.reset(seed=11, options={"road_class": "C"})
+    for k, a in enumerate(actions):
+        _, _, _, _, infos = venv.step(np.stack([a, a]))
+        assert infos["cost"][0] == costs[k]
