@@ -479,6 +479,7 @@ def warm_up() -> None:
     from .road import Road
 
     _WARM["busy"] = True
+    notice = _CompileNotice()
     try:
         with compile_lock():
             p = M.pack(RHESParams(), "rhes")
@@ -506,6 +507,38 @@ def warm_up() -> None:
         _WARM["done"] = True
     finally:
         _WARM["busy"] = False
+        notice.close()
+
+
+class _CompileNotice:
+    """A line on stderr when the warm-up takes long (a fresh install or a changed source compiles every kernel,
+    a cached one loads in about a second), and one when it is done, so a first ``gym.make`` never sits silent."""
+
+    AFTER = 3.0  # [s] of warm-up before the notice shows
+
+    def __init__(self):
+        import threading
+        import time
+
+        self._t0, self._shown = time.perf_counter(), False
+        self._timer = threading.Timer(self.AFTER, self._show)
+        self._timer.daemon = True
+        self._timer.start()
+
+    def _show(self):
+        import sys
+
+        self._shown = True
+        print("rhes_gym: compiling the solver and the engine (numba; once per install, then cached) ...",
+              file=sys.stderr, flush=True)
+
+    def close(self):
+        import sys
+        import time
+
+        self._timer.cancel()
+        if self._shown:
+            print(f"rhes_gym: compiled in {time.perf_counter() - self._t0:.0f} s", file=sys.stderr, flush=True)
 
 
 def __getattr__(name):

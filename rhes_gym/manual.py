@@ -198,3 +198,27 @@ def main(argv=None) -> int:
 
 if __name__ == "__main__":
     raise SystemExit(main())
+
+
+def ids_table() -> str:
+    """The README's table of the ids: action, observation size, reward, episode and registered settings."""
+    defaults = _defaults()
+    lines = ["| id | action | observation | reward | episode | registered settings |", "|---|---|---|---|---|---|"]
+    for env_id in IDS:
+        kwargs, _ = _registered(env_id)
+        v = {**defaults, **kwargs}
+        inputs = parse_inputs(v["action_mode"])
+        n_obs = len(L.observation_names(v["sensors"], inputs, (0.0, 0)))
+        reward = (f"power share + {v['comfort_weight']:g} x comfort" if v["power_weight"] == 1 else
+                  f"{v['power_weight']:g} x power share + {v['comfort_weight']:g} x comfort")
+        lines.append(f"| [`{env_id}`](docs/envs/{env_id}.md) | {' + '.join(inputs)} in [-1, 1] | {n_obs} entries | "
+                     f"{reward} | {v['episode_length']:g} m at {v['speed']:g} m/s, {1e3 * v['control_interval']:g} ms "
+                     f"steps | " + (", ".join(f"`{k}={val!r}`" for k, val in sorted(kwargs.items())) or "the paper's "
+                                    "system (every default)") + " |")
+    return "\n".join(lines)
+
+
+def parse_inputs(action_mode: str) -> tuple:
+    from .env import parse_action_mode
+
+    return parse_action_mode(action_mode)

@@ -110,7 +110,7 @@ def check_table_work(name: str, value, unit: str, length: float, dx: float, copi
 
 @dataclass(frozen=True, eq=False)
 class Road:
-    """A road profile over [x_start, x_start + length] [m].
+    """A road profile from ``x_start`` to ``x_start + length`` [m].
 
     Build one with ``Road.iso8608``, ``Road.from_profile``, ``Road.flat`` or ``Road.mixed``. ``knots``,
     ``z`` and ``dz`` are the cubic Hermite table (positions [m], heights [m], slopes [-]) the simulator uses.

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -224,12 +225,12 @@ def simulate(
     params: RHESParams | None = None,
     road: Road | None = None,
     speed: float = 10.0,
-    load=20.0,
+    load: float | Callable[[float], float] = 20.0,
     duration: float | None = None,
     damper: str = "rhes",
     solver: str = "fast",
-    valve=1.0,
-    bypass=0.0,
+    valve: float | Callable[[float], float] = 1.0,
+    bypass: float | Callable[[float], float] = 0.0,
     control_interval: float = 0.01,
     sample_interval: float = 0.001,
     rtol: float | None = None,

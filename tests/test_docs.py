@@ -26,3 +26,27 @@ def test_an_env_page_carries_every_observation_name_and_registered_setting():
     for key, value in gym.spec("RHESSemiActive-v0").kwargs.items():
         assert f"`{key}={value!r}`" in page
     assert "`Box(-10, 10, (14,), float32)`" in page and "`Box(-10, 10, (13,), float32)`" in manual.env_page("RHES-v0")
+
+
+def test_the_readme_is_short_and_its_tables_are_the_records():
+    """The README's ids table (from the code) and results table (from the front study's records), and
+    docs/RESULTS.md, are what ``python -m studies.front.results`` renders now; the README stays short."""
+    from studies.front import results
+
+    page, readme = results.render()
+    committed = (ROOT / "README.md").read_text()
+    assert committed == readme, "README.md's tables are out of date: run `python -m studies.front.results`"
+    assert (ROOT / "docs" / "RESULTS.md").read_text() == page, "docs/RESULTS.md is out of date: run the same"
+    assert len(committed.splitlines()) <= 170
+    for word in ("sitting", "this machine", "this 2-core"):
+        assert word not in committed.lower()
+
+
+def test_the_citation_cites_the_software_and_lists_the_paper():
+    import yaml
+
+    import rhes_gym
+
+    cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
+    assert cff["type"] == "software" and cff["version"] == rhes_gym.__version__ and "preferred-citation" not in cff
+    assert [r["doi"] for r in cff["references"]] == ["10.3934/mbe.2019314"]

@@ -229,7 +229,9 @@ def main(argv=None) -> int:
     from .report import markdown, plot_fronts
 
     figs = plot_fronts(study, out / "figures")
-    (out / "control_study.json").write_text(json.dumps(study, indent=1))
+    from rhes_gym import __version__
+
+    (out / "control_study.json").write_text(json.dumps({"rhes_gym_version": __version__, **study}, indent=1))
     (out / "CONTROL.md").write_text(markdown(study, figs, out))
     print(f"wrote {out / 'CONTROL.md'}, {out / 'control_study.json'} and {len(figs)} figures "
           f"({study['episodes']} episodes in {study['wall_time_s']:.0f} s)")

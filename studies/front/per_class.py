@@ -600,7 +600,9 @@ def main(argv=None) -> int:
            "trials": results, "records": new, "comparison": compare(full, classes, families),
            "at_own_ride": at_own_ride(full, classes, families)}
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
-    Path(args.json).write_text(json.dumps(out, indent=1))
+    from rhes_gym import __version__
+
+    Path(args.json).write_text(json.dumps({"rhes_gym_version": __version__, **out}, indent=1))
     for cls, rows in out["comparison"].items():
         for row in rows:
             cells = []
@@ -641,7 +643,9 @@ def write_combined(ap, args, argv, records: list[dict], classes) -> int:
                        + " ".join(argv if argv is not None else sys.argv[1:])).strip(),
            "records": _shown(args.records), **out}
     path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(out, indent=1))
+    from rhes_gym import __version__
+
+    path.write_text(json.dumps({"rhes_gym_version": __version__, **out}, indent=1))
     for line in per_class_checks(out["comparison"]) + target_lines(out["target"]):
         print(line)
     print(f"per class, combined: {out['units']} units ({out['trials']} trials) of {len(out['runs'])} runs with the "
