@@ -23,7 +23,7 @@ a batch belong together: a kernel and the bundle it reads change together.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
@@ -36,12 +36,14 @@ from .layout import (CF_ACT_POWER, CF_CLIP, CF_DT, CF_HI, CF_HMAX, CF_LO, CF_OPE
                      CMD_VALVE, IC_ACT, IC_BYPASS_ACT, IC_NACT, IC_NPREV, IC_NSENS, IC_SENS, IC_VALVE_ACT, N_SC,
                      N_SENSORS, SC_APASS, SC_DONE, SC_H, SC_PROAD, SC_SPEED, SC_T, SC_XEND, SC_XSTART, T_IMPACT,
                      T_NONE, T_NONFINITE, T_PRESSURE, T_SOLVER)
+from .params import BAR
 from .rewards import N_SPEC, REWARD_TERMS, S_PEN, T_COMFORT, T_END, T_POWER, T_TRAVEL, combine_kernel, terms_kernel
 from .road import hermite, road_inputs
 from .solvers import fast as F
 
 NS, NQ = M.N_STATE, M.N_QUAD
 N_TERMS = len(REWARD_TERMS)
+P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law (eq. 11) is extrapolated: the episode ends
 
 # Per-car scratch (columns of ES): inputs, outputs, reward terms, stored energies, the raw sensors,
 # model.outputs' scratch
@@ -121,7 +123,8 @@ def observe(i, S, knots, z, dz):
     raw = es[ES_RAW : ES_RAW + N_SENSORS]  # layout.SENSORS, by name
     raw[L.S_TRAVEL], raw[L.S_TRAVEL_RATE] = out[M.O_TRAVEL], x[M.V_S] - x[M.V_US]
     raw[L.S_BODY_VEL], raw[L.S_WHEEL_VEL], raw[L.S_BODY_ACC] = x[M.V_S], x[M.V_US], out[M.O_ACC]
-    raw[L.S_PA], raw[L.S_PB], raw[L.S_PM], raw[L.S_PAC] = out[M.O_PA] - pr, out[M.O_PB] - pr, out[M.O_PM] - pr, out[M.O_PAC] - pr
+    raw[L.S_PA], raw[L.S_PB] = out[M.O_PA] - pr, out[M.O_PB] - pr  # gauge pressures
+    raw[L.S_PM], raw[L.S_PAC] = out[M.O_PM] - pr, out[M.O_PAC] - pr
     raw[L.S_OMEGA], raw[L.S_CURRENT] = x[M.OMEGA], x[M.CURRENT]
     obs = S.OBS[i]
     n, clip = ICFG[IC_NSENS], CFG[CF_CLIP]
@@ -213,8 +216,10 @@ def finish(i, failed, S, knots, z, dz):
     row[L.I_T_TRAVEL], row[L.I_T_END], row[L.I_EXCESS] = terms[T_TRAVEL], terms[T_END], -excess
     row[L.I_POWER], row[L.I_REGEN], row[L.I_ACC_RMS] = power, Q[i, M.E_REGEN] / dt, math.sqrt(accel_ms)
     row[L.I_FORCE], row[L.I_TYRE], row[L.I_TRAVEL] = out[M.O_FORCE], out[M.O_TYRE], out[M.O_TRAVEL]
-    row[L.I_PEN], row[L.I_LOAD], row[L.I_VALVE], row[L.I_BYPASS] = pen, CMD[i, CMD_LOAD], CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS]
-    row[L.I_PROAD], row[L.I_APASS], row[L.I_SPEED], row[L.I_XPOS] = SC[i, SC_PROAD], SC[i, SC_APASS], SC[i, SC_SPEED], x_pos
+    row[L.I_PEN], row[L.I_LOAD] = pen, CMD[i, CMD_LOAD]
+    row[L.I_VALVE], row[L.I_BYPASS] = CMD[i, CMD_VALVE], CMD[i, CMD_BYPASS]
+    row[L.I_PROAD], row[L.I_APASS] = SC[i, SC_PROAD], SC[i, SC_APASS]
+    row[L.I_SPEED], row[L.I_XPOS] = SC[i, SC_SPEED], x_pos
     row[L.I_TIME], row[L.I_CODE], row[L.I_TRUNC], row[L.I_ACC] = SC[i, SC_T], code, 1.0 if trunc else 0.0, out[M.O_ACC]
     row[L.I_COST] = accel_ms / (SC[i, SC_APASS] * SC[i, SC_APASS])  # ride^2 = the episode mean of this, exactly
     if code != T_NONE or trunc:
@@ -316,23 +321,22 @@ class CarConfig:
     the action's and the observation's entries; ``sensor_scales`` their scales (the value that maps to 1);
     ``reward`` the reward spec's vector (``rewards.RewardSpec.as_vector``)."""
 
-    dt: float = 0.01  # [s] control interval
-    rtol: float = 1e-3  # [-] the fast solver's relative tolerance
-    hmax: float = 2e-3  # [s] the fast solver's largest step
-    load_range: tuple = (2.0, 500.0)  # [ohm] the action's load range
-    actuation_power: float = 0.0  # [W] per valve at full opening
-    p_max: float = 400e5  # [Pa] above this the episode ends (the Boes law would be extrapolated)
+    dt: float  # [s] control interval
+    rtol: float  # [-] the fast solver's relative tolerance
+    load_range: tuple  # [ohm] the action's load range
+    actuation_power: float  # [W] per valve at full opening
+    reward: tuple  # rewards.RewardSpec.as_vector()
+    action_inputs: tuple
+    sensors: tuple
+    sensor_scales: tuple
+    preview: tuple  # ([m] distance, points)
+    opening_exponent: float  # [-]
+    settle: bool  # a load jump's electrical transient as a closed-form layer (fast.settle_current)
+    hmax: float = F.HMAX  # [s] the fast solver's largest step
+    p_max: float = P_MAX_VALID  # [Pa]
     obs_clip: float = L.OBS_CLIP  # [scale units]
     speed_scale: float = L.SPEED_SCALE  # [m/s]
-    reward: tuple = (1.0, 0.02, 0.0, 10.0, 0.0, 1.0, 1.0)  # rewards.RewardSpec().as_vector()
-    action_inputs: tuple = ("load",)
-    sensors: tuple = L.SENSOR_FIELDS.names
-    sensor_scales: tuple = tuple(s for _, s, _ in L.FULL_SENSORS)
-    preview: tuple = (0.0, 0)  # ([m] distance, points)
     preview_scale: float = L.PREVIEW_SCALE  # [m]
-    opening_exponent: float = 1.0  # [-]
-    settle: bool = True  # a load jump's electrical transient as a closed-form layer (fast.settle_current)
-    _checked: bool = field(default=False, repr=False, compare=False)
 
     def __post_init__(self):
         unknown = [a for a in self.action_inputs if a not in L.ACTION_INPUTS]
@@ -475,7 +479,7 @@ def warm_up() -> None:
         return
     from ._jitcache import compile_lock
     from .params import RHESParams
-    from .rewards import Normalisers
+    from .rewards import Normalisers, RewardSpec
     from .road import Road
 
     _WARM["busy"] = True
@@ -485,7 +489,11 @@ def warm_up() -> None:
             p = M.pack(RHESParams(), "rhes")
             road = Road.flat(2.0)
             x0 = M.rest_state(p, 0.0)
-            config = CarConfig()
+            # any valid settings compile the same kernels; these drive one car on the load alone
+            config = CarConfig(dt=0.01, rtol=1e-3, load_range=(2.0, 500.0), actuation_power=0.0,
+                               reward=tuple(RewardSpec().as_vector().tolist()), action_inputs=("load",),
+                               sensors=L.SENSOR_FIELDS.names, sensor_scales=tuple(s for _, s, _ in L.FULL_SENSORS),
+                               preview=(0.0, 0), opening_exponent=1.0, settle=True)
             for parallel in (False, True):
                 cars = make_cars(config, 1, p, parallel)
                 cars.set_road(0, road)
@@ -500,7 +508,8 @@ def warm_up() -> None:
             sol = F.FastSolver(p, road, 10.0)
             sol.reset(x0)
             sol.advance_many(np.array([0.001, 0.002]), 20.0, 1.0, 0.0)
-            u, out, scratch, stored = np.zeros(M.N_INPUT), np.empty(M.N_OUT), np.empty(M.OUTPUTS_SCRATCH), np.empty(M.N_STORED)
+            u, out = np.zeros(M.N_INPUT), np.empty(M.N_OUT)
+            scratch, stored = np.empty(M.OUTPUTS_SCRATCH), np.empty(M.N_STORED)
             u[:] = road_inputs(0.0, *track, road.x_start, 10.0) + (20.0, 1.0, 0.0)
             M.outputs(sol.x, u, p, out, scratch)
             M.stored_energy(sol.x, 0.0, p, stored)

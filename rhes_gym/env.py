@@ -21,15 +21,14 @@ from . import model as M
 from . import validation as V
 from .layout import (ACTION_INPUTS, CAR_SENSORS, FULL_SENSORS, INFO_KEYS, LEDGER_KEYS, OBS_CLIP,  # noqa: F401
                      PREVIEW_SCALE, SENSOR_SCALE, SPEED_SCALE, TERM_KEYS, TERMINATIONS)  # (their old home)
-from .params import BAR, Accumulator, RHESParams, check_field
+from .params import Accumulator, RHESParams, check_field
 from .readout import Readout, step_info
 from .rewards import Normalisers, NoNormaliser, RewardSpec
 from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
 from .solvers import fast as F
 from .solvers import load_jump_of, make_solver, solver_name, solver_rtol
 
-P_MAX_VALID = 400 * BAR  # [Pa] above this the Boes law is extrapolated: the episode ends
-HMAX = 2e-3  # [s] the fast solver's largest step (solvers.fast.FastSolver's default)
+P_MAX_VALID = E.P_MAX_VALID  # [Pa] (its old home) above this the Boes law is extrapolated: the episode ends
 SPEED_RANGE = (1.0, 60.0)  # [m/s]
 MIXED_CLASSES = COMMON_CLASSES  # classes of a mixed road's segments when road_classes names no ISO class
 MIXED_BLEND = 2.0  # [m] mixed-road segments cross-fade over this, or MIXED_BLEND_SHARE of a segment if shorter
@@ -283,11 +282,11 @@ class RHESEnv(gym.Env):
     def engine_config(self) -> E.CarConfig:
         """The shared settings of the compiled engine for these kwargs (``engine.make_cars`` takes them)."""
         return E.CarConfig(
-            dt=self.dt, rtol=solver_rtol("fast", self.rtol), hmax=HMAX, load_range=self.load_range,
-            actuation_power=self.actuation_power, p_max=P_MAX_VALID, obs_clip=OBS_CLIP, speed_scale=SPEED_SCALE,
-            reward=tuple(self.reward_spec.as_vector().tolist()), action_inputs=self.action_inputs,
-            sensors=self.sensor_names, sensor_scales=tuple(SENSOR_SCALE[s] for s in self.sensor_names),
-            preview=self.preview, preview_scale=PREVIEW_SCALE, opening_exponent=self.opening_exponent,
+            dt=self.dt, rtol=solver_rtol("fast", self.rtol), load_range=self.load_range,
+            actuation_power=self.actuation_power, reward=tuple(self.reward_spec.as_vector().tolist()),
+            action_inputs=self.action_inputs, sensors=self.sensor_names,
+            sensor_scales=tuple(SENSOR_SCALE[s] for s in self.sensor_names),
+            preview=self.preview, opening_exponent=self.opening_exponent,
             settle=self.load_jump == "settle")
 
     def make_cars(self, n: int, parallel: bool = True, config: E.CarConfig | None = None) -> E.Cars:

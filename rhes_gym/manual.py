@@ -107,8 +107,8 @@ def env_page(env_id: str) -> str:
              f"| Make | `gym.make(\"{env_id}\")`, `gym.make_vec(\"{env_id}\", num_envs=64)` (the batched engine) |",
              f"| Action space | `Box(-1.0, 1.0, ({len(inputs)},), float32)`: {', '.join(inputs)} |",
              f"| Observation space | `Box(-{L.OBS_CLIP:g}, {L.OBS_CLIP:g}, ({len(names)},), float32)` |",
-             "| Registered settings | " + (", ".join(f"`{k}={v!r}`" for k, v in sorted(kwargs.items())) or "none: every "
-                                          "argument at its default") + " |",
+             "| Registered settings | " + (", ".join(f"`{k}={v!r}`" for k, v in sorted(kwargs.items()))
+                                          or "none: every argument at its default") + " |",
              f"| Episode | {length:g} m of road after a {warm:g} m warm-up, steps of {1e3 * dt:g} ms "
              f"({length / value['speed'] / dt:,.0f} steps at the default {value['speed']:g} m/s); "
              f"`max_episode_steps={max_steps}` is a safety cap only |",

@@ -33,8 +33,8 @@ class Readout:
         """The observations (float32, a row per car of ``cars``) from the engine's ``OBS`` rows: each car's
         sensors with its own noise (``rngs[i]``, car i's generator) and delay. ``cars``: indices (a row each), or
         one car's index (its observation alone, as the single env returns it);
-        ``fresh``: a bool for every car of ``cars``, or a bool mask over all cars, for the cars whose episode starts here (their delay line
-        fills with this reading)."""
+        ``fresh``: a bool for every car of ``cars``, or a bool mask over all cars, for the cars whose episode
+        starts here (their delay line fills with this reading)."""
         if not (self.obs_noise > 0 or self.obs_delay):
             return OBS[cars].astype(np.float32)
         one = np.ndim(cars) == 0

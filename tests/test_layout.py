@@ -64,10 +64,14 @@ def test_a_table_refuses_constants_that_are_not_its_rows_in_order():
 
 
 def test_an_engine_configuration_refuses_unknown_names():
+    import dataclasses
+
+    base = gym.make("RHES-v0").unwrapped.engine_config()
+    assert isinstance(base, CarConfig) and base.n_obs == 13
     with pytest.raises(ValueError, match="unknown inputs or sensors"):
-        CarConfig(sensors=("travel", "spring_force"), sensor_scales=(1.0, 1.0))
+        dataclasses.replace(base, sensors=("travel", "spring_force"), sensor_scales=(1.0, 1.0))
     with pytest.raises(ValueError, match="2 scales for 1 sensors"):
-        CarConfig(sensors=("travel",), sensor_scales=(1.0, 2.0))
+        dataclasses.replace(base, sensors=("travel",), sensor_scales=(1.0, 2.0))
 
 
 def test_the_road_seed_blocks_never_overlap():

@@ -80,6 +80,7 @@ H_JUMP_FACTOR = 1.0  # first step after a load jump, in electrical time constant
 MAX_GROWTH = 10.0  # largest step-size increase per accepted step
 LEDGER_STEP_TOL = 0.1  # each step's energy balance is held to this times rtol of the energy it moves
 LEDGER_FLOOR = 1e-4  # [J] times rtol: the smallest energy imbalance of a step that is worth a smaller step
+HMAX = 2e-3  # [s] the largest step (the env's and simulate's)
 H_START = 1e-5  # [s] first step after a reset (the step control finds its own size within a few steps)
 
 
@@ -557,7 +558,7 @@ class FastSolver:
 
     name = "fast"
 
-    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = 2e-3, load_jump: str = "settle"):
+    def __init__(self, params_vec, road, speed, rtol: float = 1e-3, hmax: float = HMAX, load_jump: str = "settle"):
         self.p = np.ascontiguousarray(params_vec, dtype=float)
         self.knots, self.z, self.dz = road.knots, road.z, road.dz
         self.x_start = road.x_start

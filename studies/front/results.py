@@ -98,9 +98,10 @@ def rows(pooled: dict) -> list[dict]:
 
 def readme_table(pooled: dict, passive: dict) -> str:
     lines = [BEGIN, "",
-             f"Power [W] (ride) on the held-out roads at {passive['C']['speed']:g} m/s, `RHESSemiActive-v0`; each family's best unit riding "
-             "at or below the level on the selection roads; learned - best rule: paired, 95 % interval over roads "
-             f"and training seeds. Records of rhes-gym {RECORDS_VERSION}; all of it in [docs/RESULTS.md](docs/RESULTS.md).",
+             f"Power [W] (ride) on the held-out roads at {passive['C']['speed']:g} m/s, `RHESSemiActive-v0`; each "
+             "family's best unit riding at or below the level on the selection roads; learned - best rule: paired, "
+             f"95 % interval over roads and training seeds. Records of rhes-gym {RECORDS_VERSION}; all of it in "
+             "[docs/RESULTS.md](docs/RESULTS.md).",
              "", "| class | ride <= | passive | best fixed | best rule | best learned | learned - best rule | verdict |",
              "|---|---|---|---|---|---|---|---|"]
     for r in rows(pooled):
