@@ -143,8 +143,9 @@ def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool
             ep = Episode(speed, road, road.road_class, Normalisers(1.0, 1.0, "accuracy"),
                          road.x_start + speed * (durations[k] - 0.5 * CONTROL_INTERVAL))  # truncates at the last step
             proto.place_car(cars, i, ep, p)
-            cmd = (load(0.0), 1.0, bypass(0.0))  # at rest on the road, the valves where first commanded (simulate's)
-            cars.X[i] = M.rest_state(p, float(road.in_time(0.0, speed)[0]), valve=cmd[1], bypass=cmd[2])
+            cmd = L.commands(load(0.0), 1.0, bypass(0.0))  # at rest, the valves where first commanded (simulate's)
+            cars.X[i] = M.rest_state(p, float(road.in_time(0.0, speed)[0]), valve=cmd[L.CMD_VALVE],
+                                     bypass=cmd[L.CMD_BYPASS])
             cars.CMD[i] = cmd
         t0 = time.perf_counter()
         cars.start(cars.all_cars, np.zeros(len(group), dtype=np.int64), np.zeros(len(group)))

@@ -284,7 +284,8 @@ def car_start(i, n_w, t_w, S):
 # separate functions, not one function compiled twice: numba's cache keys an entry by the function, so two
 # dispatchers of one function would load each other's compiled code (a parallel loop would run serially).
 # Python calls them with the bundle's arrays spread (``*cars.arrays``, in CarArrays' own order) and they bundle
-# them again: numba types a call's separate arrays in C, a named tuple in Python (1.3 us more per call).
+# them again: numba types a call's separate arrays in C but a named tuple in Python, which costs the single
+# env a measurable share of its step; spread, the bundle runs at the speed of separate arrays.
 @njit(cache=True, error_model="numpy", parallel=True)
 def step_cars(cars, A, *arrays):
     S = CarArrays(*arrays)

@@ -381,7 +381,7 @@ class RHESEnv(gym.Env):
         p = self.params_row if params_row is None else params_row
         w0 = road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
         x0 = M.rest_state(p, w0, valve=self.valve, bypass=self.bypass)
-        cars.place(i, x0, ep.speed, ep.x_end, ep.norm, (self.load, self.valve, self.bypass),
+        cars.place(i, x0, ep.speed, ep.x_end, ep.norm, L.commands(self.load, self.valve, self.bypass),
                    self.action_of(self.load, self.valve, self.bypass), params_row)
 
     def unstartable(self, exc_text: str, params: RHESParams | None = None) -> ValueError:
@@ -471,7 +471,7 @@ class RHESEnv(gym.Env):
             shown = "[" + ", ".join(f"{v:.6g}" for v in c[k].tolist()) + "]"
             raise ValueError(f"{where} = {shown} is complex; valid range is [-1, 1] (real numbers)")
         a = np.asarray(raw, dtype=np.float64).reshape(n, na)
-        # a few entries are checked faster by math than by two ufuncs and a reduction (0.3 against 2.2 us)
+        # a few entries are checked faster by math than by two ufuncs and a reduction
         if not (all(map(math.isfinite, a.ravel().tolist())) if a.size <= 16 else np.isfinite(a).all()):
             bad = ~np.isfinite(a)
             k = int(np.argmax(bad.any(axis=1)))

@@ -75,6 +75,13 @@ ACTIONS = Fields(
 CMD_LOAD, CMD_VALVE, CMD_BYPASS = ACTIONS.unpack("load", "valve", "bypass")
 ACTION_INPUTS = ACTIONS.names
 
+
+def commands(load: float, valve: float, bypass: float) -> tuple:
+    """The held commands, load [ohm] and openings [0-1], in the CMD columns' order."""
+    cmd = [0.0] * ACTIONS.size
+    cmd[CMD_LOAD], cmd[CMD_VALVE], cmd[CMD_BYPASS] = load, valve, bypass
+    return tuple(cmd)
+
 # ------------------------------------------------------------------------------------------------ sensors
 # Observation entries: the sensors (value / scale, clipped to +-OBS_CLIP), then the last action, the speed and
 # the road preview. ``scale`` is the value that maps to 1. The unit of the pressures is Pa gauge.
