@@ -50,3 +50,22 @@ def test_the_citation_cites_the_software_and_lists_the_paper():
     cff = yaml.safe_load((ROOT / "CITATION.cff").read_text())
     assert cff["type"] == "software" and cff["version"] == rhes_gym.__version__ and "preferred-citation" not in cff
     assert [r["doi"] for r in cff["references"]] == ["10.3934/mbe.2019314"]
+
+
+def test_the_robustness_report_renders_its_committed_page_from_its_records_alone():
+    """studies/robustness/report.py is a function of the study's records: from docs/evaluation/robustness.json it
+    writes the committed ROBUSTNESS.md again (but the dated line under its title)."""
+    import json
+
+    from studies.robustness.report import markdown
+    from studies.robustness.study import ENV_ID, RANGES
+
+    d = json.loads((ROOT / "docs" / "evaluation" / "robustness.json").read_text())
+    classes = sorted({r["road_class"] for r in d["summary"]})
+    text = markdown(d["summary"], classes, 20, 51, "python -m studies.robustness.study --no-progress", ENV_ID, RANGES)
+    committed = (ROOT / "docs" / "evaluation" / "ROBUSTNESS.md").read_text()
+
+    def body(t):
+        return [line for line in t.splitlines() if not line.startswith("*A dated study report")]
+
+    assert body(text) == body(committed)
