@@ -103,7 +103,7 @@ def env_page(env_id: str) -> str:
     lo, hi = value["load_range"]
     dt, length, warm = value["control_interval"], value["episode_length"], value["warmup_distance"]
     lines = [f"# {env_id}", "", SUMMARY[env_id], "",
-             "| | |", "|---|---|",
+             "| property | value |", "|---|---|",
              f"| Make | `gym.make(\"{env_id}\")`, `gym.make_vec(\"{env_id}\", num_envs=64)` (the batched engine) |",
              f"| Action space | `Box(-1.0, 1.0, ({len(inputs)},), float32)`: {', '.join(inputs)} |",
              f"| Observation space | `Box(-{L.OBS_CLIP:g}, {L.OBS_CLIP:g}, ({len(names)},), float32)` |",

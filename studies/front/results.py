@@ -107,7 +107,7 @@ def readme_table(pooled: dict, passive: dict) -> str:
     for r in rows(pooled):
         rl = r.get("RL with these")
         p = passive[r["class"]]
-        lines.append(f"| {r['class']} | {r['level']:g} | {p['mean_power_w']:.2f} W ({p['accel_vs_passive']:.2f}) | "
+        lines.append(f"| {r['class']} | {r['level']:.1f} | {p['mean_power_w']:.2f} W ({p['accel_vs_passive']:.2f}) | "
                      f"{_cell(r.get('fixed'))} | {_cell(r.get('heuristic'))} | {_cell(rl)} | "
                      f"{_diff(rl.get('vs_heuristic')) if rl else ''} | {verdict(r)} |")
     return "\n".join(lines + ["", END])
@@ -147,7 +147,7 @@ def results_page(pooled: dict, passive: dict, records: list) -> str:
     for r in rows(pooled):
         rl = r.get("RL with these")
         seeds = f" ({rl['seeds']})" if rl else ""
-        lines.append(f"| {r['class']} | {r['level']:g} | {_cell(r.get('fixed'))} | {_cell(r.get('heuristic'))} | "
+        lines.append(f"| {r['class']} | {r['level']:.1f} | {_cell(r.get('fixed'))} | {_cell(r.get('heuristic'))} | "
                      f"{_cell(rl)}{seeds} | {_diff(rl.get('vs_fixed')) if rl else ''} | "
                      f"{_diff(rl.get('vs_heuristic')) if rl else ''} | {verdict(r)} |")
     lines += ["", "The passive damper harvests nothing (it has no generator) and rides 1 by definition. Where no "
@@ -162,7 +162,7 @@ def results_page(pooled: dict, passive: dict, records: list) -> str:
             shipped = f"`agents/pretrained/{ship}`" if ship and (ROOT / "agents" / "pretrained" / ship).is_dir() else (
                 "not shipped" if fam == "RL with these" else "")
             name = {"heuristic": "best rule", "RL with these": "best learned"}.get(fam, "best fixed")
-            lines.append(f"| {r['class']} | {r['level']:g} | {name} | {u['unit']} | {shipped} |")
+            lines.append(f"| {r['class']} | {r['level']:.1f} | {name} | {u['unit']} | {shipped} |")
     lines += ["", "## Configuration, version and commands", "",
               f"- Records: `docs/front/every_unit.json` ({pooled['units']} learned units of {pooled['trials']} "
               "trials pooled with the study's own) and `docs/front/records.json`, made with rhes-gym "
