@@ -90,7 +90,7 @@ def _defaults() -> dict:
 
 def env_page(env_id: str) -> str:
     """The Markdown page of ``env_id``."""
-    from .env import MAX_OBS_DELAY, parse_action_mode  # noqa: F401
+    from .env import parse_action_mode
 
     kwargs, max_steps = _registered(env_id)
     defaults = _defaults()
@@ -202,12 +202,14 @@ if __name__ == "__main__":
 
 def ids_table() -> str:
     """The README's table of the ids: action, observation size, reward, episode and registered settings."""
+    from .env import parse_action_mode
+
     defaults = _defaults()
     lines = ["| id | action | observation | reward | episode | registered settings |", "|---|---|---|---|---|---|"]
     for env_id in IDS:
         kwargs, _ = _registered(env_id)
         v = {**defaults, **kwargs}
-        inputs = parse_inputs(v["action_mode"])
+        inputs = parse_action_mode(v["action_mode"])
         n_obs = len(L.observation_names(v["sensors"], inputs, (0.0, 0)))
         reward = (f"power share + {v['comfort_weight']:g} x comfort" if v["power_weight"] == 1 else
                   f"{v['power_weight']:g} x power share + {v['comfort_weight']:g} x comfort")
@@ -216,9 +218,3 @@ def ids_table() -> str:
                      f"steps | " + (", ".join(f"`{k}={val!r}`" for k, val in sorted(kwargs.items())) or "the paper's "
                                     "system (every default)") + " |")
     return "\n".join(lines)
-
-
-def parse_inputs(action_mode: str) -> tuple:
-    from .env import parse_action_mode
-
-    return parse_action_mode(action_mode)
