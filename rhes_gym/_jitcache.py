@@ -15,7 +15,8 @@ import os
 import tempfile
 from pathlib import Path
 
-_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "rewards.py", "layout.py", "engine.py")  # layout: frozen into the kernels as constants
+# layout.py is among them: its index constants are frozen into the kernels when they compile
+_JIT_SOURCES = ("model.py", "road.py", "solvers/fast.py", "rewards.py", "layout.py", "engine.py")
 _STAMP = "rhes_gym_jit.sha256"
 
 

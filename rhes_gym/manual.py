@@ -15,6 +15,7 @@ import inspect
 import re
 import sys
 from pathlib import Path
+from typing import NamedTuple
 
 from . import layout as L
 from .rewards import REWARD_TERMS, TRAVEL_SCALE
@@ -88,97 +89,130 @@ def _defaults() -> dict:
     return {n: p.default for n, p in inspect.signature(RHESEnv.__init__).parameters.items() if n != "self"}
 
 
-def env_page(env_id: str) -> str:
-    """The Markdown page of ``env_id``."""
+class _Id(NamedTuple):
+    """An id's registration read for its pages: registered kwargs, its TimeLimit, every argument's value (the
+    registered ones over the defaults), the action's inputs and the observation's names."""
+
+    env_id: str
+    kwargs: dict
+    max_steps: int | None
+    value: dict
+    inputs: tuple
+    names: list
+
+
+def _settings(env_id: str) -> _Id:
     from .env import parse_action_mode
 
     kwargs, max_steps = _registered(env_id)
-    defaults = _defaults()
-    value = {**defaults, **kwargs}
+    value = {**_defaults(), **kwargs}
     inputs = parse_action_mode(value["action_mode"])
-    names = L.observation_names(value["sensors"], inputs, (0.0, 0))
-    sections = _docstring_sections()
-    units = {f.name: f.unit for f in L.SENSOR_FIELDS}
-    docs = {f.name: f.doc for f in L.SENSOR_FIELDS}
-    lo, hi = value["load_range"]
-    dt, length, warm = value["control_interval"], value["episode_length"], value["warmup_distance"]
-    lines = [f"# {env_id}", "", SUMMARY[env_id], "",
-             "| property | value |", "|---|---|",
-             f"| Make | `gym.make(\"{env_id}\")`, `gym.make_vec(\"{env_id}\", num_envs=64)` (the batched engine) |",
-             f"| Action space | `Box(-1.0, 1.0, ({len(inputs)},), float32)`: {', '.join(inputs)} |",
-             f"| Observation space | `Box(-{L.OBS_CLIP:g}, {L.OBS_CLIP:g}, ({len(names)},), float32)` |",
-             "| Registered settings | " + (", ".join(f"`{k}={v!r}`" for k, v in sorted(kwargs.items()))
-                                          or "none: every argument at its default") + " |",
-             f"| Episode | {length:g} m of road after a {warm:g} m warm-up, steps of {1e3 * dt:g} ms "
-             f"({length / value['speed'] / dt:,.0f} steps at the default {value['speed']:g} m/s); "
-             f"`max_episode_steps={max_steps}` is a safety cap only |",
-             "", "## Description", "", _md(sections["Description"]), "",
-             "## Action", "", f"`{value['action_mode']}`: one entry per input, in [-1, 1] (clipped outside it; NaN, "
+    return _Id(env_id, kwargs, max_steps, value, inputs, L.observation_names(value["sensors"], inputs, (0.0, 0)))
+
+
+def _head(s: _Id) -> list[str]:
+    v, dt, length = s.value, s.value["control_interval"], s.value["episode_length"]
+    return [f"# {s.env_id}", "", SUMMARY[s.env_id], "",
+            "| property | value |", "|---|---|",
+            f"| Make | `gym.make(\"{s.env_id}\")`, `gym.make_vec(\"{s.env_id}\", num_envs=64)` (the batched engine) |",
+            f"| Action space | `Box(-1.0, 1.0, ({len(s.inputs)},), float32)`: {', '.join(s.inputs)} |",
+            f"| Observation space | `Box(-{L.OBS_CLIP:g}, {L.OBS_CLIP:g}, ({len(s.names)},), float32)` |",
+            "| Registered settings | " + (", ".join(f"`{k}={x!r}`" for k, x in sorted(s.kwargs.items()))
+                                         or "none: every argument at its default") + " |",
+            f"| Episode | {length:g} m of road after a {v['warmup_distance']:g} m warm-up, steps of {1e3 * dt:g} ms "
+            f"({length / v['speed'] / dt:,.0f} steps at the default {v['speed']:g} m/s); "
+            f"`max_episode_steps={s.max_steps}` is a safety cap only |"]
+
+
+def _action(s: _Id) -> list[str]:
+    v = s.value
+    lo, hi = v["load_range"]
+    lines = ["## Action", "", f"`{v['action_mode']}`: one entry per input, in [-1, 1] (clipped outside it; NaN, "
              "inf and complex values are refused with a `ValueError`). The inputs it does not name are held at "
-             f"their arguments (`load={value['load']:g}` ohm, `valve={value['valve']:g}`, "
-             f"`bypass={value['bypass']:g}`).", "",
+             f"their arguments (`load={v['load']:g}` ohm, `valve={v['valve']:g}`, `bypass={v['bypass']:g}`).", "",
              "| index | input | maps to | unit |", "|---|---|---|---|"]
     acts = {f.name: f for f in L.ACTIONS}
-    for k, name in enumerate(inputs):
+    for k, name in enumerate(s.inputs):
         extra = f" ({lo:g}-{hi:g} ohm)" if name == "load" else ""
         lines.append(f"| {k} | {name} | {ACTION_MAP[name]}{extra} | {acts[name].unit} |")
-    lines += ["", "## Observation", "",
-              f"Each entry is a physical value over its scale (the value that maps to 1), clipped to "
-              f"+-{L.OBS_CLIP:g}; `sensors=\"car\"` keeps what a car can measure ({', '.join(L.CAR_SENSORS)}), "
-              "`preview`, `obs_noise` and `obs_delay` (below) add to it.", "",
-              "| index | name | scale | unit | what |", "|---|---|---|---|---|"]
-    for k, name in enumerate(names):
+    return lines
+
+
+def _observation(s: _Id) -> list[str]:
+    fields = {f.name: f for f in L.SENSOR_FIELDS}
+    lines = ["## Observation", "",
+             f"Each entry is a physical value over its scale (the value that maps to 1), clipped to "
+             f"+-{L.OBS_CLIP:g}; `sensors=\"car\"` keeps what a car can measure ({', '.join(L.CAR_SENSORS)}), "
+             "`preview`, `obs_noise` and `obs_delay` (below) add to it.", "",
+             "| index | name | scale | unit | what |", "|---|---|---|---|---|"]
+    for k, name in enumerate(s.names):
         if name in L.SENSOR_SCALE:
-            scale = L.SENSOR_SCALE[name]
-            shown = f"{scale / 1e5:g} bar" if units[name] == "Pa gauge" else f"{scale:g}"
-            lines.append(f"| {k} | `{name}` | {shown} | {units[name]} | {docs[name]} |")
+            scale, unit = L.SENSOR_SCALE[name], fields[name].unit
+            shown = f"{scale / 1e5:g} bar" if unit == "Pa gauge" else f"{scale:g}"
+            lines.append(f"| {k} | `{name}` | {shown} | {unit} | {fields[name].doc} |")
         elif name.startswith("last_"):
             lines.append(f"| {k} | `{name}` | 1 | - | the last action's {name[5:]} entry, as clipped |")
         else:
             lines.append(f"| {k} | `{name}` | {L.SPEED_SCALE:g} | m/s | driving speed |")
-    weights = {"power": value["power_weight"], "comfort": value["comfort_weight"],
-               "travel": value["travel_weight"], "end_stop": 1.0}
-    lines += ["", "## Rewards", "",
-              "`r = power_weight * power + comfort_weight * comfort + travel_weight * travel + end_stop` per step, "
-              "each term in `info[\"rewards\"]`, so users can weigh them anew. `reward_mode=\"constrained\"` "
-              "rewards power less a penalty on each step's ride beyond `comfort_limit`; it makes a policy timid "
-              "(each 10 ms step is held to the limit, not the episode): a ride limit is better held with the cost "
-              "below and an episode-level multiplier.", "",
-              "| term | definition | magnitude | weight here |", "|---|---|---|---|"]
-    for t in REWARD_TERMS:
-        text, size = TERM_TEXT[t]
-        w = f"{weights[t]:g}" if t != "end_stop" else f"penalty {value['end_stop_penalty']:g}"
-        lines.append(f"| `{t}` | {text} | {size} | {w} |")
-    lines += ["", "## Cost", "", _md(sections["Cost"]), "",
-              "## Starting state", "", _md(sections["Starting State"]), "",
-              "## Episode end", "", _md(sections["Episode End"]), "",
-              "| code | `info[\"termination\"]` |", "|---|---|"]
-    lines += [f"| {code} | {text} |" for code, text in sorted(L.TERMINATIONS.items())]
-    lines += ["", "## Info", "",
-              "Every step, in both the single and the batched env (there as arrays over the cars, with `_key` "
-              "masks):", "", "| key | unit | what |", "|---|---|---|",
-              "| `rewards` | - | the reward terms above (and `comfort_excess` in the constrained mode) |"]
+    return lines
+
+
+def _rewards(s: _Id) -> list[str]:
+    v = s.value
+    weights = {"power": f"{v['power_weight']:g}", "comfort": f"{v['comfort_weight']:g}",
+               "travel": f"{v['travel_weight']:g}", "end_stop": f"penalty {v['end_stop_penalty']:g}"}
+    lines = ["## Rewards", "",
+             "`r = power_weight * power + comfort_weight * comfort + travel_weight * travel + end_stop` per step, "
+             "each term in `info[\"rewards\"]`, so users can weigh them anew. `reward_mode=\"constrained\"` "
+             "rewards power less a penalty on each step's ride beyond `comfort_limit`; it makes a policy timid "
+             "(each 10 ms step is held to the limit, not the episode): a ride limit is better held with the cost "
+             "below and an episode-level multiplier.", "",
+             "| term | definition | magnitude | weight here |", "|---|---|---|---|"]
+    lines += [f"| `{t}` | {TERM_TEXT[t][0]} | {TERM_TEXT[t][1]} | {weights[t]} |" for t in REWARD_TERMS]
+    return lines
+
+
+def _info() -> list[str]:
+    from .env import RESET_OPTIONS
+
     fields = {f.key: f for f in L.STEP_RESULTS if f.key}
-    for key, _ in L.INFO_KEYS:
-        lines.append(f"| `{key}` | {fields[key].unit} | {fields[key].doc} |")
+    lines = ["## Info", "",
+             "Every step, in both the single and the batched env (there as arrays over the cars, with `_key` "
+             "masks):", "", "| key | unit | what |", "|---|---|---|",
+             "| `rewards` | - | the reward terms above (and `comfort_excess` in the constrained mode) |"]
+    lines += [f"| `{key}` | {fields[key].unit} | {fields[key].doc} |" for key, _ in L.INFO_KEYS]
     lines += ["| `road_class` | - | the class of the road where the car is (a mixed road's segment) |",
               "| `termination` | - | at a terminating step: what ended the episode (table above) |"]
-    for key, _ in L.LEDGER_KEYS:
-        lines.append(f"| `{key}` | {fields[key].unit} | at the episode's last step: {fields[key].doc[8:]} |")
+    lines += [f"| `{key}` | {fields[key].unit} | at the episode's last step: {fields[key].doc[8:]} |"
+              for key, _ in L.LEDGER_KEYS]
     lines += ["", "At reset: `road_class`, `speed_mps`, `road_length_m`, and with `randomize` the drawn "
               "parameters under `randomized`.", "",
               "## Reset options", "", "`env.reset(seed=..., options={...})`; an unknown key is refused.", "",
               "| option | what |", "|---|---|"]
-    from .env import RESET_OPTIONS
+    return lines + [f"| `{k}` | {RESET_TEXT[k]} |" for k in RESET_OPTIONS]
 
-    lines += [f"| `{k}` | {RESET_TEXT[k]} |" for k in RESET_OPTIONS]
-    lines += ["", "## Research features", "", _md(sections["Research features (each off by default)"]), "",
-              "## Arguments", "", "Every argument is a keyword of `gym.make`; a value outside its range is refused "
-              "with an error that names it.", "", "| argument | default | here |", "|---|---|---|"]
-    for name, default in defaults.items():
-        here = f"`{kwargs[name]!r}`" if name in kwargs else ""
+
+def _arguments(s: _Id) -> list[str]:
+    lines = ["## Arguments", "", "Every argument is a keyword of `gym.make`; a value outside its range is refused "
+             "with an error that names it.", "", "| argument | default | here |", "|---|---|---|"]
+    for name, default in _defaults().items():
+        here = f"`{s.kwargs[name]!r}`" if name in s.kwargs else ""
         lines.append(f"| `{name}` | `{default!r}` | {here} |")
-    lines += ["", _md(sections["Arguments"]), "", "## Version history", "", _md(sections["Version History"]), ""]
+    return lines
+
+
+def env_page(env_id: str) -> str:
+    """The Markdown page of ``env_id``: its table of properties, then Gymnasium's sections, each table from the
+    code and each text from ``RHESEnv``'s docstring."""
+    s, doc = _settings(env_id), _docstring_sections()
+    lines = (_head(s) + ["", "## Description", "", _md(doc["Description"]), ""] + _action(s) + [""]
+             + _observation(s) + [""] + _rewards(s)
+             + ["", "## Cost", "", _md(doc["Cost"]), "", "## Starting state", "", _md(doc["Starting State"]), "",
+                "## Episode end", "", _md(doc["Episode End"]), "", "| code | `info[\"termination\"]` |", "|---|---|"]
+             + [f"| {code} | {text} |" for code, text in sorted(L.TERMINATIONS.items())] + [""] + _info()
+             + ["", "## Research features", "", _md(doc["Research features (each off by default)"]), ""]
+             + _arguments(s)
+             + ["", _md(doc["Arguments"]), "", "## Version history", "", _md(doc["Version History"]), ""])
     return "\n".join(lines)
 
 
@@ -202,19 +236,15 @@ if __name__ == "__main__":
 
 def ids_table() -> str:
     """The README's table of the ids: action, observation size, reward, episode and registered settings."""
-    from .env import parse_action_mode
-
-    defaults = _defaults()
     lines = ["| id | action | observation | reward | episode | registered settings |", "|---|---|---|---|---|---|"]
     for env_id in IDS:
-        kwargs, _ = _registered(env_id)
-        v = {**defaults, **kwargs}
-        inputs = parse_action_mode(v["action_mode"])
-        n_obs = len(L.observation_names(v["sensors"], inputs, (0.0, 0)))
+        s = _settings(env_id)
+        v = s.value
         reward = (f"power share + {v['comfort_weight']:g} x comfort" if v["power_weight"] == 1 else
                   f"{v['power_weight']:g} x power share + {v['comfort_weight']:g} x comfort")
-        lines.append(f"| [`{env_id}`](docs/envs/{env_id}.md) | {' + '.join(inputs)} in [-1, 1] | {n_obs} entries | "
-                     f"{reward} | {v['episode_length']:g} m at {v['speed']:g} m/s, {1e3 * v['control_interval']:g} ms "
-                     f"steps | " + (", ".join(f"`{k}={val!r}`" for k, val in sorted(kwargs.items())) or "the paper's "
-                                    "system (every default)") + " |")
+        lines.append(f"| [`{env_id}`](docs/envs/{env_id}.md) | {' + '.join(s.inputs)} in [-1, 1] | {len(s.names)} "
+                     f"entries | {reward} | {v['episode_length']:g} m at {v['speed']:g} m/s, "
+                     f"{1e3 * v['control_interval']:g} ms steps | "
+                     + (", ".join(f"`{k}={x!r}`" for k, x in sorted(s.kwargs.items()))
+                        or "the paper's system (every default)") + " |")
     return "\n".join(lines)
