@@ -29,6 +29,11 @@ register(
     max_episode_steps=MAX_EPISODE_STEPS,
     kwargs=dict(SEMI_ACTIVE_KWARGS),
 )
+# The multi-objective forms (MO-Gymnasium's convention: an "mo-" id, a vector reward and a reward_space):
+# rhes_gym.multi_objective
+register(id="mo-RHES-v0", entry_point="rhes_gym.multi_objective:MORHESEnv", max_episode_steps=MAX_EPISODE_STEPS)
+register(id="mo-RHESSemiActive-v0", entry_point="rhes_gym.multi_objective:MORHESEnv",
+         max_episode_steps=MAX_EPISODE_STEPS, kwargs=dict(SEMI_ACTIVE_KWARGS))
 
 __all__ = [
     "Accumulator", "Cylinder", "Generator", "Motor", "QuarterCar", "RHESParams", "Valves",
