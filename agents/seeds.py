@@ -16,6 +16,7 @@ TRAIN_SEED = 2_000_000
 OFFSETS = {
     "evaluation": (0, 500),  # docs/evaluation (evaluate.py) and the authority study's screening
     "training_eval": (500, 500),  # training's periodic evaluation roads (TRAIN_SEED side)
+    "ride_limit_base": (1_000, 1_000),  # the roads train.py --ride-limit picks its base rule on (TRAIN_SEED side)
     "robustness": (7_000, 3_000),  # the robustness study's held-out roads
     "authority_confirmation": (10_000, 10_000),  # the authority study's confirmation roads
     "front": (50_000, 50_000),  # the front study's held-out and selection roads

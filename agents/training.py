@@ -38,9 +38,10 @@ import numpy as np
 HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 from .controllers import ALGOS
 from .policies import Composed, env_wrappers, wrap_env
+from .hooks import TrainingHooks  # noqa: F401  (train()'s hooks; studies subclass it)
 from .seeds import TRAIN_SEED, offset
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
-PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup")
+PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup", "ride_limit")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
 META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "env_wrapper") + PROJECT_KEYS
 
@@ -184,32 +185,6 @@ def save_model(model, norm, path: Path) -> None:
             pickle.dump(norm, f)
 
 
-class TrainingHooks:
-    """What a study may change in ``train`` (the defaults change nothing): wrap the vector env before
-    VecNormalize, add algorithm arguments that are not written to the run's files (objects such as a replay
-    buffer class), add callbacks, and score the periodic evaluations (which one is kept as the best model)."""
-
-    def wrap_venv(self, venv, run_dir: Path):
-        return venv
-
-    def algo_kwargs(self, run_dir: Path) -> dict:
-        return {}
-
-    def callbacks(self, run_dir: Path) -> list:
-        return []
-
-    def on_evaluation(self, evaluation: dict) -> None:
-        """Called with each periodic evaluation (``evaluate_on_roads``'s result) before it is scored."""
-
-    def score(self, evaluation: dict) -> float:
-        """The figure the best model maximises; ``evaluation`` is ``evaluate_on_roads``'s result."""
-        return evaluation["mean_reward"]
-
-    def controller(self, ctrl):
-        """The controller the periodic evaluation drives (``ctrl``: the model behind its normaliser)."""
-        return ctrl
-
-
 def critic_warmup_callback(steps: int):
     """A PPO callback that freezes the policy (its actor network, action head and log std) for the updates of
     the first ``steps`` env steps, so they train the value function alone; the burn-in of residual policy
@@ -324,21 +299,37 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
           hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None,
-          conf_file=None, max_minutes: float | None = None, hooks=None) -> Path:
+          conf_file=None, max_minutes: float | None = None, hooks=None, ride_limit: float | None = None) -> Path:
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring). Env kwargs given here
     override the hyperparameter file's ``env_kwargs``; ``max_minutes`` stops training after that much wall
-    time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies such as
-    ``studies.front.study``) is a ``TrainingHooks``."""
+    time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies) is a
+    ``TrainingHooks``. ``ride_limit`` L trains with the ride-limit recipe (``agents.ride_limit``): its
+    hyperparameter file ``hyperparams/ride_limit/<algo>.yml`` unless ``conf_file``, a residual on the best
+    skyhook-ADD rule at L, the PID Lagrangian, the best model the most power within L."""
     import gymnasium as gym
     import torch
     from stable_baselines3.common.vec_env import VecNormalize
 
     import rhes_gym
 
+    if ride_limit is not None:
+        from .ride_limit import check_limit
+
+        check_limit(ride_limit)
+        if hooks is not None:
+            raise ValueError("ride_limit and hooks: the ride-limit recipe is its own hooks; give one of them")
+        conf_file = conf_file or HYPERPARAMS_DIR / "ride_limit" / f"{algo}.yml"
     hp = _resolved_hyperparams(env_id, algo, conf_file, hyperparams, n_envs, timesteps, seed, max_minutes)
     n_envs, timesteps = hp["n_envs"], hp["n_timesteps"]
     env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
-    gym.make(env_id, **env_kwargs).close()  # bad env kwargs fail here, before anything is written
+    probe = gym.make(env_id, **env_kwargs)  # bad env kwargs fail here, before anything is written
+    classes = list(hp.get("eval_classes") or probe.unwrapped.road_classes)
+    roads = eval_roads(probe, int(hp.get("eval_roads", 8)), classes)
+    ride_record = None
+    if ride_limit is not None:
+        hooks, ride_record = _ride_limit_hooks(env_id, algo, float(ride_limit), env_kwargs, hp, classes, roads,
+                                               probe.unwrapped, progress)
+    probe.close()
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
@@ -355,7 +346,6 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
 
     eval_env = wrap_env(gym.make(env_id, **env_kwargs), wrappers)
-    roads = eval_roads(eval_env, int(hp.get("eval_roads", 8)), hp.get("eval_classes"))
     eval_freq = int(hp.get("eval_freq", max(timesteps // 10, 1)))
     args = {"algo": algo, "env": env_id, "env_kwargs": env_kwargs, "seed": seed, "n_timesteps": timesteps,
             "gym_packages": ["rhes_gym"], "log_folder": str(Path(log_dir)), "trained_by": "train.py"}
@@ -363,6 +353,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         "env_id": env_id, "algo": algo, "seed": seed, "conf_file": str(conf_file) if conf_file else None, "timesteps": timesteps, "n_envs": n_envs,
         "env_kwargs": env_kwargs, "hyperparams": hp, "eval_roads": [list(r) for r in roads],
         "eval_freq": eval_freq,
+        **({"ride_limit": ride_record} if ride_record is not None else {}),
         "versions": {"rhes_gym": rhes_gym.__version__, "python": platform.python_version(),
                      "torch": str(torch.__version__), "stable_baselines3": _version("stable_baselines3")},
     }
@@ -392,6 +383,34 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     if batched is not None:
         batched[0].close()
     return run_dir
+
+
+def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, progress):
+    """The ride-limit recipe's hooks, with the base rule it picks written into ``hp`` as the env_wrapper (unless
+    the hyperparameters name one), and the record of the choice for run.yml."""
+    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accel_on
+
+    settings = dict(hp.get("ride_limit") or {})
+    for key in ("kp", "ki", "kd"):
+        if key not in settings:
+            raise ValueError(f"ride_limit needs {key} in the hyperparameter file's train_py ride_limit entry "
+                             f"(it has {sorted(settings)})")
+    if env.reward_spec.mode != "weighted":
+        raise ValueError(f"reward_mode = {env.reward_spec.mode!r}: the ride limit replaces the env's comfort weight "
+                         "in its weighted reward; use reward_mode='weighted'")
+    record = {"limit": limit, "settings": settings}
+    if not hp.get("env_wrapper"):
+        spec, table = choose_base(env_id, env_kwargs, classes, limit, int(settings.get("base_roads", 12)),
+                                  env.action_inputs, workers=None, progress=progress)
+        hp["env_wrapper"] = [base_wrapper(spec, float(settings.get("scale", 1.0)))]
+        record.update(base=spec.name, base_candidates=table)
+        if progress:
+            chosen = next(t for t in table if t["rule"] == spec.name)
+            print(f"ride limit {limit:g}: base {spec.name} ({chosen['power_w']:.2f} W at ride {chosen['ride']:.3f} "
+                  f"on {settings.get('base_roads', 16)} base roads of {', '.join(classes)})")
+    passive = passive_accel_on(env_id, env_kwargs, roads)
+    record["passive_accel_mps2"] = passive
+    return RideLimitHooks(algo, limit, env.reward_spec.comfort_weight, passive, settings), record
 
 
 def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,

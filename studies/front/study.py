@@ -47,7 +47,7 @@ from agents.controllers import ControllerSpec
 from agents.harness import Episode, env_kwargs, run_episodes
 from agents.seeds import HELD_OUT_SEED, TRAIN_SEED, offset
 from rhes_gym.road import COMMON_CLASSES
-from agents.training import TrainingHooks
+from agents.hooks import TrainingHooks
 
 from .report import LEVELS, family_name  # noqa: F401  (LEVELS: the table's ride levels, read here by per_class)
 

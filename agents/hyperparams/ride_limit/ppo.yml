@@ -1,0 +1,42 @@
+# The ride-limit recipe for PPO (python train.py --ride-limit L; agents/ride_limit.py says what each step does),
+# in rl-baselines3-zoo's format. One recipe for every road class and limit: nothing here is tuned per class or
+# per limit. train.py adds the base rule it picks at the limit as the env_wrapper (a residual on skyhook-ADD),
+# written to the run's config.yml, so rl_zoo3.enjoy plays the unit; the zoo alone trains the residual without
+# the ride constraint.
+default: &default
+  policy: MlpPolicy
+  n_envs: 64               # the batched engine: 64 cars in one compiled call
+  n_timesteps: 1000000     # about 5 minutes on 2 cores
+  normalize: {norm_obs: true, norm_reward: false}
+  n_steps: 64              # 64 x 64 = 4096 steps per update
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.995
+  gae_lambda: 0.95
+  # the front study: at 1e-3 and 3e-4 the residual left its base within 200 k steps and ended below it in
+  # power and ride; at 1e-4 it left after about 500 k steps and beat the rule (docs/front/per_class_shadd_lr*.json)
+  learning_rate: 1.0e-4
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
+  # the bypass opening ((a + 1) / 2)^3: half of the action range covers openings 0-12.5 %, where the
+  # power/ride trade-off bends (docs/FRONT.md)
+  env_kwargs: {opening_exponent: 3.0}
+
+RHESSemiActive-v0:
+  <<: *default
+
+RHES-v0:
+  <<: *default
+
+# train.py only (see ../ppo.yml): the periodic evaluation on 8 fixed roads of the training classes every
+# 20 k steps (the checkpoints the best model is picked from) and the recipe's own settings: the PID gains of
+# the multiplier (agents.ride_limit.PIDLagrangian: on e = ride^2 / L^2 - 1 of each evaluation), its start, the
+# base roads the rule is picked on and the residual's reach (agents.residual.Residual's scale)
+train_py:
+  default: &train_py
+    vec_env: batched
+    eval_freq: 20000
+    eval_roads: 8
+    critic_warmup: 0
+    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, scale: 1.0}

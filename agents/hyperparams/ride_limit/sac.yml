@@ -1,0 +1,33 @@
+# The ride-limit recipe for SAC (python train.py --algo sac --ride-limit L; agents/ride_limit.py), in
+# rl-baselines3-zoo's format: see ppo.yml beside this file. SAC's replay buffer re-weights each stored reward
+# with the multiplier of the moment it is sampled (agents.lagrangian.RelabelledReplayBuffer).
+default: &default
+  policy: MlpPolicy
+  n_envs: 8
+  n_timesteps: 60000
+  normalize: {norm_obs: true, norm_reward: false}
+  learning_rate: 1.0e-3
+  buffer_size: 200000
+  batch_size: 256
+  learning_starts: 5000
+  train_freq: 1
+  gradient_steps: 2
+  gamma: 0.95
+  tau: 0.01
+  target_entropy: -6.0     # less exploration noise around the rule than SAC's default (-2 for two actions)
+  policy_kwargs: {net_arch: [64, 64]}
+  env_kwargs: {opening_exponent: 3.0}
+
+RHESSemiActive-v0:
+  <<: *default
+
+RHES-v0:
+  <<: *default
+
+train_py:
+  default: &train_py
+    vec_env: batched
+    eval_freq: 5000
+    eval_roads: 8
+    critic_warmup: 0
+    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, scale: 1.0}

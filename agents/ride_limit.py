@@ -1,0 +1,247 @@
+"""Train for the ride you accept: the recipe behind ``python train.py --ride-limit L``.
+
+A user states a ride limit ``L``: the controller's RMS body acceleration at most ``L`` times the passive
+damper's on the same roads (``info["cost"]``'s episode mean is the ride squared, so it is "mean cost <= L^2" in
+Safety-Gymnasium's terms). The recipe is what the front study found to work (docs/FRONT.md), as one rule with
+no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_limit/{ppo,sac}.yml``:
+
+1. **Start at the best baseline.** Before training, every controller of ``base_grid`` (the mixed skyhook-ADD
+   rule of Savaresi & Spelta 2007, on/off skyhook and groundhook, fixed settings) drives the *base roads*
+   (training-side roads of the training classes, ``agents.seeds`` block ``ride_limit_base``) beside the passive
+   damper. The base is the one with the most power riding at or below ``L`` there, or, where none does, the
+   softest (``choose_base``). At the passive damper's ride it is a skyhook-ADD rule on classes B and C; at
+   looser limits a fixed setting or an on/off rule may lead.
+2. **Learn a correction to it.** The policy's action is added to the base's (``agents.residual``), so a policy
+   whose action is 0 is the base: learning starts on its point of the power/comfort plane.
+3. **Hold the ride with a PID Lagrangian.** The reward is the env's with the comfort weight replaced by a
+   multiplier ``lambda`` (``agents.lagrangian.RideConstraint``: ``(power - lambda ride^2 + ...) / (1 + lambda)``),
+   and ``lambda`` is set by ``PIDLagrangian`` (Stooke, Achiam & Abbeel, "Responsive safety in reinforcement
+   learning by PID Lagrangian methods", ICML 2020, Algorithm 2) from the ride of the *deterministic* policy on
+   the periodic evaluation roads, the ride that is scored (the training steps' action noise rides rougher).
+4. **Keep the best checkpoint within the limit.** The periodic evaluation's ride is the mean RMS body
+   acceleration over the passive damper's own runs on those roads; the best model is the evaluation with the
+   most power whose ride is at most ``L`` (none within: the least excess).
+
+``RideLimitHooks`` is the recipe as ``agents.training.TrainingHooks``; ``train(..., ride_limit=L)`` uses it.
+One ride holds over the pooled roads of the training classes (the ratio of mean RMS accelerations, which the
+roughest class dominates): train one unit per class for a limit on each.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from pathlib import Path
+
+import numpy as np
+
+from .controllers import ControllerSpec
+from .seeds import road_seed
+from .hooks import TrainingHooks
+
+LIMIT_RANGE = (0.5, 3.0)  # [-] ride limits train.py accepts, times the passive damper's RMS body acceleration
+GAIN_RANGE = (0.0, 1e3)  # [-] each PID gain
+INITIAL_RANGE = (0.0, 1e3)  # [-] the multiplier's start
+
+# The base's candidates: the rules a residual can start from (on/off skyhook and groundhook over
+# agents.controllers.heuristic_grid's hard and soft settings, the mixed skyhook-ADD rule of
+# rhes_gym.baselines.SkyhookADDRule at these crossovers [Hz] and bypass openings [-], 200 ohm hard and 500 ohm
+# soft) and the fixed settings of these loads [ohm] and bypass openings [-] (the front study's grids)
+BASE_CROSSOVERS_HZ = (1.5, 2.5, 4.0)
+BASE_HARD_BYPASS = (0.0, 0.1, 0.25)
+BASE_SOFT_BYPASS = (0.5, 1.0)
+BASE_LOADS = (200.0, 500.0)  # [ohm] hard, soft
+BASE_HARD_LOADS = (5.0, 20.0, 50.0)  # [ohm] an env without a bypass (RHES-v0): the hard load instead, 500 soft
+FIXED_LOADS = (50.0, 200.0, 500.0)  # [ohm]
+FIXED_OPENINGS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.5, 1.0)  # [-] (the trade-off bends below 0.25)
+FIXED_LOADS_1D = (2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0)  # [ohm] an env without a bypass
+
+
+def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
+    """The controllers ``choose_base`` picks from, for an env of these action inputs (the residual's bases:
+    ``agents.residual.RULES``)."""
+    from .controllers import heuristic_grid
+
+    hard_load, soft_load = BASE_LOADS
+    if "bypass" not in action_inputs:
+        shadd = [ControllerSpec.rule("SkyhookADDRule", crossover_hz=hz, hard_load=hl, soft_load=soft_load,
+                                     hard_bypass=None, soft_bypass=None)
+                 for hz in BASE_CROSSOVERS_HZ for hl in BASE_HARD_LOADS]
+        fixed = [ControllerSpec.fixed(load=load) for load in FIXED_LOADS_1D]
+        mode = "load"
+    else:
+        shadd = [ControllerSpec.rule("SkyhookADDRule", crossover_hz=hz, hard_load=hard_load, soft_load=soft_load,
+                                     hard_bypass=hb, soft_bypass=sb)
+                 for hz in BASE_CROSSOVERS_HZ for hb in BASE_HARD_BYPASS for sb in BASE_SOFT_BYPASS]
+        fixed = [ControllerSpec.fixed(load=load, bypass=o) for load in FIXED_LOADS for o in FIXED_OPENINGS]
+        mode = "load+bypass"
+    on_off = [s for s in heuristic_grid(mode) if s.factory in ("SkyhookRule", "GroundhookRule")]
+    return [*shadd, *on_off, *fixed]
+
+
+def check_limit(limit) -> float:
+    lo, hi = LIMIT_RANGE
+    if isinstance(limit, bool) or not isinstance(limit, (int, float)) or not (math.isfinite(limit) and lo <= limit <= hi):
+        raise ValueError(f"ride_limit = {limit!r} is outside its valid range [{lo:g}, {hi:g}] (times the passive "
+                         "damper's RMS body acceleration)")
+    return float(limit)
+
+
+class PIDLagrangian:
+    """The ride constraint's multiplier by the PID Lagrangian method (Stooke et al. 2020, Algorithm 2).
+
+    Each ``correct(ride)`` is one update from a measured ride (RMS over passive) with the violation
+    ``e = ride^2 / L^2 - 1`` (the mean cost over its limit, less 1):
+
+        I      <- max(0, I + e)
+        lambda <- max(0, K_P e + K_I I + K_D max(0, ride^2 - ride_prev^2) / L^2)
+
+    Plain dual ascent is the ``K_P = K_D = 0`` case, whose multiplier lags the ride and oscillates across the
+    limit; the proportional term answers a violation at once and the derivative one a rising ride. ``initial``
+    sets the integral so that the first multiplier is ``initial``. ``observe`` (the training steps' ride, which
+    ``RideConstraint`` reports) only counts steps: the multiplier follows the evaluated ride alone."""
+
+    def __init__(self, limit: float, kp: float, ki: float, kd: float, initial: float = 1.0):
+        self.limit = check_limit(limit)
+        for name, v in (("kp", kp), ("ki", ki), ("kd", kd)):
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not GAIN_RANGE[0] <= v <= GAIN_RANGE[1]:
+                raise ValueError(f"{name} = {v!r} is outside its valid range [{GAIN_RANGE[0]:g}, {GAIN_RANGE[1]:g}]")
+        if isinstance(initial, bool) or not isinstance(initial, (int, float)) or not INITIAL_RANGE[0] <= initial <= INITIAL_RANGE[1]:
+            raise ValueError(f"initial = {initial!r} is outside its valid range [{INITIAL_RANGE[0]:g}, {INITIAL_RANGE[1]:g}]")
+        if initial > 0 and ki == 0:
+            raise ValueError(f"initial = {initial!r} needs ki > 0 (the start is held in the integral term)")
+        self.kp, self.ki, self.kd = float(kp), float(ki), float(kd)
+        self.integral = float(initial) / self.ki if self.ki > 0 else 0.0
+        self.value = float(initial)
+        self.last_ride = math.nan
+        self._prev_cost: float | None = None
+        self.steps = 0
+        self.history: list[tuple[int, float, float]] = []  # (training steps seen, lambda, evaluated ride)
+
+    def observe(self, ride2) -> None:
+        self.steps += int(np.size(ride2))
+
+    def correct(self, ride: float) -> None:
+        if not (isinstance(ride, (int, float)) and math.isfinite(ride) and ride >= 0.0):
+            raise ValueError(f"ride = {ride!r} must be finite and >= 0 (times the passive RMS)")
+        cost = float(ride) ** 2 / self.limit**2
+        e = cost - 1.0
+        self.integral = max(0.0, self.integral + e)
+        rise = 0.0 if self._prev_cost is None else max(0.0, cost - self._prev_cost)
+        self._prev_cost = cost
+        self.value = max(0.0, self.kp * e + self.ki * self.integral + self.kd * rise)
+        self.last_ride = float(ride)
+        self.history.append((self.steps, self.value, self.last_ride))
+
+
+def _road_list(classes, n: int, use: str) -> list[tuple[str, int]]:
+    """``n`` training-side roads of ``use``'s block, cycling over ``classes``."""
+    return [(classes[k % len(classes)], road_seed(use, k, held_out=False)) for k in range(n)]
+
+
+def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int, action_inputs=("load", "bypass"),
+                workers: int | None = 1, progress: bool = False) -> tuple[ControllerSpec, list[dict]]:
+    """The base rule of a residual at ``limit`` (module docstring, step 1) and every candidate's figures on the
+    base roads: ``{"rule", "power_w", "ride"}``, ride the mean RMS body acceleration over the passive damper's."""
+    from .harness import Episode, env_kwargs as kw_tuple, run_episodes
+
+    kw = kw_tuple(**env_kwargs)
+    road_list = _road_list(list(classes), roads, "ride_limit_base")
+    specs = [ControllerSpec.passive(), *base_grid(action_inputs)]
+    eps = [Episode(env_id, s, c, None, seed, kw) for s in specs for c, seed in road_list]
+    recs = run_episodes(eps, workers, progress, desc="ride limit: bases")
+    n = len(road_list)
+    by = [recs[k * n:(k + 1) * n] for k in range(len(specs))]
+    passive = float(np.mean([r.rms_body_accel_mps2 for r in by[0]]))
+    table = [{"rule": s.name, "spec": s, "power_w": float(np.mean([r.mean_power_w for r in rs])),
+              "ride": float(np.mean([r.rms_body_accel_mps2 for r in rs]) / passive)} for s, rs in zip(specs[1:], by[1:])]
+    within = [t for t in table if t["ride"] <= limit]
+    best = max(within, key=lambda t: t["power_w"]) if within else min(table, key=lambda t: t["ride"])
+    return best["spec"], [{k: v for k, v in t.items() if k != "spec"} for t in table]
+
+
+def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
+    """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a residual on ``spec`` (a rule or a fixed setting)."""
+    return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
+
+
+def passive_accel_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> float:
+    """The passive damper's mean RMS body acceleration [m/s^2] on ``roads`` ((class, seed) pairs), each reset as
+    a periodic evaluation resets it (the env's own speed draw)."""
+    from .harness import Episode, env_kwargs as kw_tuple, run_episodes
+
+    kw = kw_tuple(**env_kwargs)
+    recs = run_episodes([Episode(env_id, ControllerSpec.passive(), c, None, s, kw) for c, s in roads], workers,
+                        progress=False)
+    return float(np.mean([r.rms_body_accel_mps2 for r in recs]))
+
+
+def power_at_limit(power_w: float, ride: float, limit: float) -> float:
+    """The checkpoint score: the power [W] if the ride is within the limit, else minus the excess."""
+    return float(power_w) if ride <= limit else -float(ride - limit)
+
+
+class RideLimitHooks(TrainingHooks):
+    """The recipe (module docstring) as ``train()``'s hooks, for PPO or SAC. ``settings``: the hyperparameter
+    file's ``ride_limit`` entry (``kp``, ``ki``, ``kd``, ``initial``); ``passive_accel`` [m/s^2]: the passive
+    damper's mean RMS on the periodic evaluation roads; ``comfort_weight``: the env's."""
+
+    def __init__(self, algo: str, limit: float, comfort_weight: float, passive_accel: float, settings: dict):
+        unknown = set(settings) - {"kp", "ki", "kd", "initial", "base_roads", "scale"}
+        if unknown:
+            raise ValueError(f"ride_limit settings {sorted(unknown)} are not known; valid: kp, ki, kd, initial, "
+                             "base_roads, scale")
+        self.algo, self.limit, self.w_env = algo, check_limit(limit), float(comfort_weight)
+        if not (math.isfinite(passive_accel) and passive_accel > 0):
+            raise ValueError(f"passive_accel = {passive_accel!r} m/s^2 must be finite and above 0")
+        self.passive_accel = float(passive_accel)
+        self.multiplier = PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"],
+                                        settings.get("initial", 1.0))
+
+    def on_evaluation(self, evaluation):
+        ride = float(evaluation["rms_body_accel_mps2"] / self.passive_accel)
+        evaluation["ride_vs_passive_runs"] = ride
+        evaluation["ride_lambda"] = self.multiplier.value  # the multiplier the evaluated policy was trained under
+        self.multiplier.correct(ride)
+
+    def score(self, evaluation):
+        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_vs_passive_runs"], self.limit)
+
+    def wrap_venv(self, venv, run_dir):
+        from .lagrangian import RideConstraint
+
+        return RideConstraint(venv, self.multiplier, self.w_env)
+
+    def algo_kwargs(self, run_dir):
+        if self.algo != "sac":
+            return {}
+        from .lagrangian import RelabelledReplayBuffer
+
+        return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": self.multiplier}}
+
+    def callbacks(self, run_dir):
+        return [_MultiplierLog(self.multiplier, run_dir / "lagrange.csv")]
+
+
+def _MultiplierLog(multiplier: PIDLagrangian, path: Path):  # noqa: N802 (SB3 imported here)
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    class MultiplierLog(BaseCallback):
+        """Logs lambda and the evaluated ride to TensorBoard; writes ``lagrange.csv`` as training goes."""
+
+        def __init__(self):
+            super().__init__()
+            self._logged = 0
+
+        def _on_step(self) -> bool:
+            if len(multiplier.history) > self._logged:
+                self._logged = len(multiplier.history)
+                self.logger.record("constraint/lambda", multiplier.value)
+                self.logger.record("constraint/ride_vs_passive", multiplier.last_ride)
+                with open(path, "w", newline="") as f:
+                    w = csv.writer(f)
+                    w.writerow(["timesteps", "lambda", "ride_vs_passive"])
+                    w.writerows(multiplier.history)
+            return True
+
+    return MultiplierLog()
