@@ -3,6 +3,13 @@
     python evaluate.py                                # the shipped controllers, on both env ids
     python evaluate.py --env RHESSemiActive-v0 --model runs/ppo/RHESSemiActive-v0_1    # a run: its best model
     python evaluate.py --json results.json --out figures/
+    python evaluate.py --at-ride 1.0 --model runs/ride_limit/ppo/C_1.0_s0 runs/ride_limit/ppo/C_1.0_s1 --road-classes C
+
+``--at-ride L`` compares at equal ride instead (``agents/at_ride.py``): per class, each baseline family's
+(fixed settings, skyhook, groundhook, skyhook-ADD, pressure rule) best member riding at or below L on selection
+roads, scored with every model on held-out roads, and each model's paired power difference to each pick with
+its 95 % interval; each ``--model`` flag is one unit, its paths its training seeds (a zoo log folder counts
+every run in it). Writes ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
 40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
@@ -23,8 +30,16 @@ def main(argv=None) -> int:
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--env", nargs="+", default=list(E.ENV_IDS), help="env ids (default: both)")
-    ap.add_argument("--model", nargs="+", default=None, metavar="PATH",
-                    help="SB3 models (.zip) or run folders of train.py or rl-zoo3 (default: the shipped ones, agents/pretrained/)")
+    ap.add_argument("--model", nargs="+", action="append", default=None, metavar="PATH",
+                    help="SB3 models (.zip) or run folders of train.py or rl-zoo3 (default: the shipped ones, "
+                    "agents/pretrained/); with --at-ride, each --model flag is one unit of one or more runs")
+    ap.add_argument("--at-ride", type=float, default=None, metavar="L",
+                    help="compare at equal ride: each baseline family's best at a ride of at most L times the passive "
+                    "damper's, against the models, per road class (--road-classes)")
+    ap.add_argument("--road-classes", default="B,C,D,mixed",
+                    help="with --at-ride: the classes, as BCD, mixed or a comma list (default B,C,D,mixed)")
+    ap.add_argument("--selection-seeds", type=int, default=8,
+                    help="with --at-ride: selection roads per class that pick each family's member (default 8)")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every record here")
     ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
     ap.add_argument("--seeds", type=int, default=20, help="held-out roads per class at 10 m/s (default 20)")
@@ -46,6 +61,10 @@ def main(argv=None) -> int:
         if not sep or not key:
             ap.error(f"--env-kwarg {item!r} must be KEY=VALUE")
         overrides[key] = yaml.safe_load(value)
+    if args.at_ride is not None:
+        return _at_ride(ap, args, argv, overrides)
+    if args.model is not None:
+        args.model = [p for group in args.model for p in group]
     for name in ("seeds", "fast_seeds", "mixed_seeds", "train_seeds"):
         v = getattr(args, name)
         lo = 1 if name in ("seeds", "train_seeds") else 0
@@ -67,6 +86,26 @@ def main(argv=None) -> int:
     print("\n".join(R.checks(result["records"])))
     command = "python evaluate.py " + " ".join(argv if argv is not None else sys.argv[1:])
     paths = R.write_outputs(result, Path(args.out), Path(args.json) if args.json else None, command.strip())
+    print("\nwrote " + ", ".join(str(p) for p in paths))
+    return 0
+
+
+def _at_ride(ap, args, argv, overrides) -> int:
+    from agents import at_ride as A
+    from agents.reports import at_ride as R
+
+    env_id = args.env[0] if len(args.env) == 1 else A.ENV_ID
+    rc = args.road_classes
+    classes = rc.split(",") if "," in rc else [rc] if rc == "mixed" else list(rc)
+    try:
+        result = A.run(args.at_ride, args.model or [], env_id, classes, args.selection_seeds, args.seeds,
+                       overrides or None, args.workers, not args.no_progress)
+    except (ValueError, TypeError, FileNotFoundError) as exc:
+        print(f"evaluate.py: error: {exc}", file=sys.stderr)
+        return 2
+    print(R.markdown(result))
+    command = "python evaluate.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    paths = R.write(result, Path(args.out), Path(args.json) if args.json else None, command.strip())
     print("\nwrote " + ", ".join(str(p) for p in paths))
     return 0
 

@@ -76,3 +76,42 @@ def front_accel_at(points: dict, front: list[str], power: float) -> float:
     if power <= pw.min():
         return float(ac[0])
     return float(np.interp(power, pw, ac))
+
+
+# ------------------------------------------------------------------- units of several training seeds
+BOOTSTRAP = 2000  # draws of the two-level bootstrap
+
+
+def seed_weights(n_seeds: int, rng, draws: int = BOOTSTRAP) -> np.ndarray:
+    """The first level of the two-level bootstrap: (draws, n_seeds) weights, each row one draw of the training
+    seeds with replacement (``weights @ per_seed_values`` is that draw's seed mean, road by road)."""
+    picks = rng.integers(0, n_seeds, (draws, n_seeds))
+    return np.stack([np.bincount(d, minlength=n_seeds) for d in picks]) / n_seeds
+
+
+def two_level_difference(a, b, rng, draws: int = BOOTSTRAP) -> tuple[float, float, float]:
+    """The mean paired difference of two units on the same roads and its 95 % interval: ``a`` and ``b`` are
+    (seeds x roads) arrays (a baseline: one row), the difference of their seed means road by road, bootstrapped
+    over each unit's training seeds and then over the roads. Returns (mean, low, high)."""
+    a, b = np.atleast_2d(np.asarray(a, float)), np.atleast_2d(np.asarray(b, float))
+    if a.shape[1] != b.shape[1]:
+        raise ValueError(f"paired units must share their roads: {a.shape[1]} against {b.shape[1]}")
+    diff = a.mean(0) - b.mean(0)
+    n = diff.size
+    d = seed_weights(a.shape[0], rng, draws) @ a - seed_weights(b.shape[0], rng, draws) @ b  # (draws, roads)
+    stats = np.take_along_axis(d, rng.integers(0, n, (draws, n)), axis=1).mean(1)
+    lo, hi = np.percentile(stats, [2.5, 97.5])
+    return float(diff.mean()), float(lo), float(hi)
+
+
+def two_level_ratio(a, reference, rng, draws: int = BOOTSTRAP) -> tuple[float, float, float]:
+    """A unit's mean over a reference's mean on the same roads (a ride: mean RMS acceleration over the passive
+    damper's) and its 95 % interval, bootstrapped over the unit's seeds and then the roads (both means on the
+    same resampled roads). ``a``: (seeds x roads); ``reference``: (roads,). Returns (ratio, low, high)."""
+    a, ref = np.atleast_2d(np.asarray(a, float)), np.asarray(reference, float)
+    n = ref.size
+    w = seed_weights(a.shape[0], rng, draws) @ a  # (draws, roads)
+    idx = rng.integers(0, n, (draws, n))
+    stats = np.take_along_axis(w, idx, axis=1).mean(1) / ref[idx].mean(1)
+    lo, hi = np.percentile(stats, [2.5, 97.5])
+    return float(a.mean(0).mean() / ref.mean()), float(lo), float(hi)

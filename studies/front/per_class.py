@@ -93,7 +93,8 @@ from studies.front.study import (  # noqa: E402
 )
 from agents.harness import HELD_OUT_SEED, TRAIN_SEED, Episode, env_kwargs, run_episodes  # noqa: E402
 from agents.lagrangian import LAMBDA_RANGE  # noqa: E402
-from studies.front.report import BOOTSTRAP, RL_FAMILIES, paired_interval, seed_weights  # noqa: E402
+from agents.stats import BOOTSTRAP, seed_weights  # noqa: E402
+from studies.front.report import RL_FAMILIES, paired_interval  # noqa: E402
 
 # this study's two kinds of unit, beside the report's families: one policy with one multiplier per class, and
 # one policy per class, trained on that class alone from the fixed pick of its class (studies.front.study.CLASS_BASES)

@@ -19,14 +19,13 @@ from pathlib import Path
 
 import numpy as np
 
-from agents.stats import ci95, pareto_front
+from agents.stats import BOOTSTRAP, ci95, pareto_front, two_level_difference
 
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table (the study's limits too)
 FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC", "passive")
 STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:orange", "P"), "PPO": ("tab:blue", "o"),
          "residual SAC": ("tab:green", "X"), "residual PPO": ("tab:cyan", "v"),
          "conditioned SAC": ("tab:purple", "D"), "passive": ("black", "*")}
-BOOTSTRAP = 2000
 # the first line of *Acceptance, in words*: its verdicts are the study's units' alone
 POOLED_POINTER = ("These verdicts are over the study's own units. *Acceptance with every unit*, where "
                   "`studies/front/per_class.py --combine` has run, pools the per-class benchmark's units with them.")
@@ -107,24 +106,11 @@ def pick(sel: dict, family: str, level: float) -> str | None:
     return max(ok, key=lambda n: sel[n]["mean_power_w"]) if ok else None
 
 
-def seed_weights(n_seeds: int, rng) -> np.ndarray:
-    """The first level of the two-level bootstrap: (BOOTSTRAP, n_seeds) weights, each row one draw of the
-    training seeds with replacement (``weights @ per_seed_values`` is that draw's seed mean, road by road)."""
-    draws = rng.integers(0, n_seeds, (BOOTSTRAP, n_seeds))
-    return np.stack([np.bincount(d, minlength=n_seeds) for d in draws]) / n_seeds
-
-
 def paired_interval(a_unit: dict, b_unit: dict, rng) -> tuple[float, float, float]:
     """Mean paired power difference a - b [W] (seed means, road by road) and its 95 % interval: a two-level
-    bootstrap over a's (and b's) training seeds and the roads."""
-    a = np.array([v["power"] for v in a_unit["seeds"].values()], float)  # seeds x roads
-    b = np.array([v["power"] for v in b_unit["seeds"].values()], float)
-    diff = a.mean(0) - b.mean(0)
-    n = diff.size
-    d = seed_weights(a.shape[0], rng) @ a - seed_weights(b.shape[0], rng) @ b  # (BOOTSTRAP, roads)
-    stats = np.take_along_axis(d, rng.integers(0, n, (BOOTSTRAP, n)), axis=1).mean(1)  # ... and resampled roads
-    lo, hi = np.percentile(stats, [2.5, 97.5])
-    return float(diff.mean()), float(lo), float(hi)
+    bootstrap over a's (and b's) training seeds and the roads (``agents.stats.two_level_difference``)."""
+    return two_level_difference([v["power"] for v in a_unit["seeds"].values()],
+                                [v["power"] for v in b_unit["seeds"].values()], rng)
 
 
 def equal_ride(sel_units, test_units, sel_sum, test_sum, classes, seed=0) -> list[dict]:

@@ -1,0 +1,260 @@
+"""Score a controller at equal ride: the logic behind ``python evaluate.py --at-ride L``.
+
+A controller that rides rougher harvests more, so power alone ranks nothing: this compares a model with what
+each baseline family gives *at the same ride*. Per road class:
+
+1. Every baseline (the fixed settings, the on/off skyhook and groundhook rules, the mixed skyhook-ADD rule,
+   the pressure rule; ``agents.ride_limit.base_grid`` and the pressure rules of ``agents.controllers``) and the
+   passive damper drive the *selection roads*; each family's pick is its member with the most power whose
+   ride (mean RMS body acceleration over the passive damper's on those roads) is at most ``L``, or, where no
+   member rides so softly, the one nearest above ``L`` (the table says so).
+2. The picks, the passive damper and every model drive the *held-out roads*. A model given as several runs
+   (its training seeds) is one unit: its figures are seed means, road by road.
+3. Per pick, the paired power difference model - pick on the held-out roads with its 95 % interval (two-level
+   bootstrap over the unit's seeds and the roads, ``agents.stats.two_level_difference``), and the model's ride
+   with its interval (``two_level_ratio``).
+
+The roads are the front study's (``agents.seeds`` block ``front``: selection ``TRAIN_SEED + 50,000 + k``,
+held-out ``HELD_OUT_SEED + 50,000 + k``), so the README's table and this command's are on the same roads. The
+report (table, figure) is ``agents.reports.at_ride``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from .controllers import ControllerSpec
+from .seeds import road_seed
+
+ENV_ID = "RHESSemiActive-v0"
+CLASSES = ("B", "C", "D", "mixed")
+FAMILY_OF = {"FixedSetting": "fixed", "SkyhookRule": "skyhook", "GroundhookRule": "groundhook",
+             "SkyhookADDRule": "skyhook-ADD", "PressureRule": "pressure"}
+FAMILIES = ("fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure")
+RULE_FAMILIES = FAMILIES[1:]
+SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out side)
+HELD_OUT_ROADS = 20
+SPEED = 10.0  # [m/s]
+
+
+def baselines(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
+    """Every baseline the comparison picks from: the ride-limit recipe's bases and the pressure rules."""
+    from .controllers import heuristic_grid
+    from .ride_limit import base_grid
+
+    mode = "+".join(action_inputs)
+    return [*base_grid(action_inputs), *[s for s in heuristic_grid(mode) if s.factory == "PressureRule"]]
+
+
+def roads(cls: str, n: int, held_out: bool) -> list[int]:
+    """The seeds of ``n`` roads of class ``cls`` (mixed: ``2 n``) on the held-out or the selection side."""
+    return [road_seed("front", k, held_out) for k in range(2 * n if cls == "mixed" else n)]
+
+
+def model_runs(path) -> list[Path]:
+    """The runs of one unit: ``path`` itself if it is a model or a run folder, or every run under it if it is a
+    log folder in rl-baselines3-zoo's layout (``<path>/<algo>/<env_id>_<n>/``: its training seeds)."""
+    p = Path(path)
+    if not p.exists():
+        raise FileNotFoundError(f"model path = {str(path)!r} does not exist")
+    if p.is_file() or any(p.glob("*.zip")):
+        return [p]
+    runs = sorted(d for d in p.glob("*/*") if d.is_dir() and any(d.glob("*.zip")))
+    if not runs:
+        raise FileNotFoundError(f"model path = {str(path)!r} holds no model (.zip), run folder or zoo log folder")
+    return runs
+
+
+def unit_name(paths) -> str:
+    """A unit's display name: the folder given (one path), or the folder its runs share, with their count."""
+    import os
+
+    if len(paths) == 1:
+        return Path(paths[0]).resolve().name
+    common = Path(os.path.commonpath([str(Path(p).resolve()) for p in paths]))
+    if common.name in ("ppo", "sac"):
+        common = common.parent
+    return f"{common.name} ({len(paths)} runs)"
+
+
+def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, selection_roads: int = SELECTION_ROADS,
+        held_out_roads: int = HELD_OUT_ROADS, env_kwargs: dict | None = None, workers: int | None = None,
+        progress: bool = True, seed: int = 0) -> dict:
+    """The comparison at ride ``limit`` (module docstring). ``units``: one list of model paths per unit (each a
+    model, a run folder or a zoo log folder). Returns ``{"limit", "env_id", "env_kwargs", "classes", "rows",
+    "points"}``: per class, ``rows`` (one per model and family pick, with the paired differences) and ``points``
+    (every controller's held-out or selection figures, for the figure)."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    from .evaluation import honoured_kwargs
+    from .harness import Episode, env_kwargs as kw_tuple, run_episodes
+    from .models import check_model
+    from .ride_limit import check_limit
+
+    limit = check_limit(limit)
+    for name, v in (("selection_roads", selection_roads), ("held_out_roads", held_out_roads)):
+        if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
+            raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
+    runs = [[r for p in unit for r in model_runs(p)] for unit in units]
+    # the models' own env settings (the bypass curve, the reward), the same for every controller; they must agree
+    kwargs = dict(env_kwargs or {})
+    found = {}
+    probe = gym.make(env_id, **kwargs)
+    specs = []
+    for given, unit in zip(units, runs):
+        seeds = []
+        for r in unit:
+            files = check_model(r, probe)
+            seeds.append(files.spec(label=str(r)))
+            found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
+        specs.append((unit_name(given), seeds))
+    names = [n for n, _ in specs]
+    if len(set(names)) < len(names):
+        raise ValueError(f"two units share a name ({names}); give each unit's runs from its own folder")
+    if len(found) > 1:
+        listing = "; ".join(f"{dict(k) or 'the defaults'}: {', '.join(v)}" for k, v in found.items())
+        raise ValueError(f"the models were trained with different env settings ({listing}); score them separately")
+    if found:  # the models' settings, with the caller's over them
+        kwargs = {**dict(next(iter(found))), **kwargs}
+    probe.close()
+    probe = gym.make(env_id, **kwargs)
+    action_inputs = probe.unwrapped.action_inputs
+    if classes is None:
+        classes = CLASSES
+    classes = list(classes)
+    for c in classes:
+        if c not in ("A", "B", "C", "D", "E", "F", "G", "H", "mixed"):
+            raise ValueError(f"road class = {c!r} is not an ISO 8608 class A-H or 'mixed'")
+    kw = kw_tuple(**kwargs)
+    base = [ControllerSpec.passive(), *baselines(action_inputs)]
+
+    def episodes(spec_list, held_out, n):
+        return [Episode(env_id, s, c, SPEED, seed, kw) for s in spec_list for c in classes
+                for seed in roads(c, n, held_out)]
+
+    # 1. every baseline on the selection roads
+    sel_eps = episodes(base, False, selection_roads)
+    sel = _tables(sel_eps, run_episodes(sel_eps, workers, progress, desc="at ride: selection roads"))
+    picks = {c: _picks(sel[c], limit) for c in classes}
+    # 2. the picks, the passive damper and the models on the held-out roads
+    bases = {name: b for name, seeds in specs if (b := base_of(seeds[0])) is not None}
+    chosen = {ControllerSpec.passive(), *bases.values()} | {p["spec"] for c in classes for p in picks[c].values()}
+    model_specs = [s for _, seeds in specs for s in seeds]
+    held_eps = [e for e in episodes([*sorted(chosen, key=lambda s: s.name), *model_specs], True, held_out_roads)
+                if e.controller in model_specs or e.controller == ControllerSpec.passive()
+                or e.controller in bases.values()
+                or any(p["spec"] == e.controller for p in picks[e.road_class].values())]
+    held = _tables(held_eps, run_episodes(held_eps, workers, progress, desc="at ride: held-out roads"))
+    rng = np.random.default_rng(seed)
+    out_rows, points = [], {}
+    from .stats import two_level_difference, two_level_ratio
+
+    for c in classes:
+        h = held[c]
+        passive = h[ControllerSpec.passive().name]["accel"][0]
+        points[c] = {"selection": {n: _figures(v, sel[c][ControllerSpec.passive().name]["accel"][0])
+                                   for n, v in sel[c].items()},
+                     "held_out": {}}
+        for fam, p in picks[c].items():
+            if fam == "best rule":  # one of the rule families' rows
+                continue
+            v = h[p["spec"].name]
+            ride, lo, hi = two_level_ratio(v["accel"], passive, rng)
+            out_rows.append({"road_class": c, "kind": "baseline", "family": fam, "unit": p["spec"].name,
+                             "within_limit_on_selection": p["within"], "selection_ride": p["ride"],
+                             "power_w": float(np.mean(v["power"])), "ride": ride, "ride_lo": lo, "ride_hi": hi,
+                             "seeds": 1})
+            points[c]["held_out"][p["spec"].name] = {"family": fam, "power_w": float(np.mean(v["power"])), "ride": ride}
+        for name, seeds in specs:
+            base = bases.get(name)
+            if base is not None:
+                v = h[base.name]
+                b_ride, b_lo, b_hi = two_level_ratio(v["accel"], passive, rng)
+                out_rows.append({"road_class": c, "kind": "base", "family": f"base of {name}", "unit": base.name,
+                                 "within_limit_on_selection": True, "power_w": float(np.mean(v["power"])),
+                                 "ride": b_ride, "ride_lo": b_lo, "ride_hi": b_hi, "seeds": 1})
+                points[c]["held_out"][base.name] = {"family": FAMILY_OF[base.factory], "power_w": float(np.mean(v["power"])),
+                                                    "ride": b_ride}
+            acc = np.array([h[s.name]["accel"][0] for s in seeds])
+            pw = np.array([h[s.name]["power"][0] for s in seeds])
+            road_input = np.array([h[s.name]["road_power"][0] for s in seeds])
+            ride, lo, hi = two_level_ratio(acc, passive, rng)
+            row = {"road_class": c, "kind": "model", "family": "model", "unit": name, "seeds": len(seeds),
+                   "power_w": float(pw.mean()), "ride": ride, "ride_lo": lo, "ride_hi": hi,
+                   "harvest_share": float(pw.mean() / road_input.mean()),
+                   "per_seed": [{"run": s.label, "power_w": float(p_.mean()), "ride": float(a_.mean() / passive.mean())}
+                                for s, p_, a_ in zip(seeds, pw, acc)], "vs": {}}
+            against = dict(picks[c])
+            if base is not None:
+                against["its base"] = {"spec": base, "within": True}
+            for fam, p in against.items():
+                m, dlo, dhi = two_level_difference(pw, h[p["spec"].name]["power"], rng)
+                row["vs"][fam] = {"against": p["spec"].name, "within_limit_on_selection": p["within"],
+                                  "mean": m, "lo": dlo, "hi": dhi}
+            out_rows.append(row)
+            points[c]["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride,
+                                           "ride_lo": lo, "ride_hi": hi}
+        points[c]["held_out"]["passive damper"] = {"family": "passive", "power_w": 0.0, "ride": 1.0}
+    probe.close()
+    return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
+            "selection_roads": selection_roads, "held_out_roads": held_out_roads, "rows": out_rows, "points": points}
+
+
+def base_of(spec: ControllerSpec) -> ControllerSpec | None:
+    """The baseline a residual model corrects (its ``config.yml``'s ``agents.residual.ResidualRule`` wrapper), or
+    None for a model that acts alone."""
+    from .models import model_files
+    from .policies import env_wrappers
+
+    for cls, kw in env_wrappers(model_files(spec.kwargs()["path"]).hyperparams):
+        if cls.__name__ == "ResidualRule":
+            kw = dict(kw)
+            rule = kw.pop("rule", "SkyhookRule")
+            kw.pop("scale", None)
+            return ControllerSpec.fixed(**kw) if rule == "FixedSetting" else ControllerSpec.rule(rule, **kw)
+    return None
+
+
+def _tables(eps, recs) -> dict:
+    """{class: {controller name: {"spec", "power", "accel", "road_power": (1 x roads) arrays}}} in road order."""
+    out: dict = {}
+    for e, r in zip(eps, recs):
+        d = out.setdefault(e.road_class, {}).setdefault(e.controller.name, {"spec": e.controller, "power": [], "accel": [],
+                                                                            "road_power": []})
+        d["power"].append(r.mean_power_w)
+        d["accel"].append(r.rms_body_accel_mps2)
+        d["road_power"].append(r.road_power_w)
+    for cls in out.values():
+        for d in cls.values():
+            for k in ("power", "accel", "road_power"):
+                d[k] = np.array([d[k]])
+    return out
+
+
+def _figures(v: dict, passive_accel) -> dict:
+    return {"family": FAMILY_OF.get(v["spec"].factory, "passive"), "power_w": float(v["power"].mean()),
+            "ride": float(v["accel"].mean() / np.mean(passive_accel))}
+
+
+def _picks(sel: dict, limit: float) -> dict:
+    """Each family's pick on the selection roads: {family: {"spec", "ride", "power_w", "within"}}."""
+    passive = sel[ControllerSpec.passive().name]["accel"][0]
+    out = {}
+    for fam in FAMILIES:
+        members = [v for v in sel.values() if FAMILY_OF.get(v["spec"].factory) == fam]
+        if not members:
+            continue
+        fig = [(v, float(v["accel"].mean() / passive.mean()), float(v["power"].mean())) for v in members]
+        within = [f for f in fig if f[1] <= limit]
+        v, ride, power = (max(within, key=lambda f: f[2]) if within
+                          else min((f for f in fig), key=lambda f: f[1]))
+        out[fam] = {"spec": v["spec"], "ride": ride, "power_w": power, "within": bool(within)}
+    rules = [out[f] for f in RULE_FAMILIES if f in out]
+    if rules:  # the best of the rules' picks, by the same choice
+        within = [p for p in rules if p["within"]]
+        out["best rule"] = max(within, key=lambda p: p["power_w"]) if within else min(rules, key=lambda p: p["ride"])
+    return out

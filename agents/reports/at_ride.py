@@ -1,0 +1,132 @@
+"""The report of ``python evaluate.py --at-ride L``: the table per class and the power-against-ride figure, from
+the result of ``agents.at_ride.run``."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+FAMILY_STYLE = {"fixed": ("0.45", "s"), "skyhook": ("tab:red", "^"), "groundhook": ("tab:orange", "v"),
+                "skyhook-ADD": ("tab:purple", "D"), "pressure": ("tab:brown", "x"), "model": ("tab:blue", "o"),
+                "passive": ("black", "*")}
+
+
+def _diff(d: dict) -> str:
+    return f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}]"
+
+
+def verdict(row: dict, limit: float) -> str:
+    """A model row in words: does it ride within the limit, and does it harvest more than each family's pick."""
+    rides = (f"rides {row['ride']:.3f} [{row['ride_lo']:.3f}, {row['ride_hi']:.3f}]: "
+             + ("within the limit" if row["ride_hi"] <= limit + 0.01 else
+                "at the limit within its interval" if row["ride"] <= limit else "above the limit"))
+    # the verdict is against the best fixed setting, the best rule and its base; the table has every family
+    vs = {k: row["vs"][k] for k in ("fixed", "best rule", "its base") if k in row["vs"]}
+    above = [f for f, d in vs.items() if d["lo"] > 0]
+    below = [f for f, d in vs.items() if d["hi"] < 0]
+    parts = [rides]
+    if above:
+        parts.append("more power than " + ", ".join(above))
+    if below:
+        parts.append("less than " + ", ".join(below))
+    level = [f for f in vs if f not in above and f not in below]
+    soft = [f for f, d in vs.items() if not d["within_limit_on_selection"]]
+    if soft:
+        parts.append(f"({', '.join(soft)}: none rides at or below the limit; the softest is compared)")
+    if level:
+        parts.append("level with " + ", ".join(level))
+    return "; ".join(parts)
+
+
+def markdown(result: dict) -> str:
+    """Per class: each family's pick and each model, with the paired differences model - pick."""
+    limit = result["limit"]
+    lines = [f"Power at a ride of at most {limit:g} times the passive damper's ({result['env_id']}, "
+             f"{result['env_kwargs'] or 'default settings'}; picks on {result['selection_roads']} selection roads a "
+             f"class, scores on {result['held_out_roads']} held-out roads a class, mixed roads twice as many). "
+             "A pick marked * has no member riding at or below the limit on the selection roads: the softest is shown.",
+             "",
+             "| class | controller | family | seeds | power [W] | ride [95 %] | model - it [95 %] |",
+             "|---|---|---|---|---|---|---|"]
+    for cls in result["classes"]:
+        rows = [r for r in result["rows"] if r["road_class"] == cls]
+        models = [r for r in rows if r["kind"] == "model"]
+        for r in sorted(rows, key=lambda r: (r["kind"] != "model", -r["power_w"])):
+            star = "" if r["kind"] == "model" or r["within_limit_on_selection"] else "*"
+            diffs = ""
+            key = "its base" if r["kind"] == "base" else r["family"]
+            mine = [m for m in models if key in m["vs"] and m["vs"][key]["against"] == r["unit"]]
+            if r["kind"] != "model" and mine:
+                diffs = "; ".join(f"{m['unit']}: {_diff(m['vs'][key])}" for m in mine) if len(models) > 1 \
+                    else _diff(mine[0]["vs"][key])
+            lines.append(f"| {cls} | {r['unit']}{star} | {r['family']} | {r['seeds']} | {r['power_w']:.2f} | "
+                         f"{r['ride']:.3f} [{r['ride_lo']:.3f}, {r['ride_hi']:.3f}] | {diffs} |")
+    verdicts = [f"- **{r['road_class']}, {r['unit']}**: {verdict(r, limit)}." for r in result["rows"] if r["kind"] == "model"]
+    if verdicts:
+        lines += ["", *verdicts]
+    return "\n".join(lines)
+
+
+def per_seed(result: dict) -> str:
+    lines = ["| class | unit | run | power [W] | ride |", "|---|---|---|---|---|"]
+    for r in result["rows"]:
+        for s in r.get("per_seed", []):
+            lines.append(f"| {r['road_class']} | {r['unit']} | {s['run']} | {s['power_w']:.2f} | {s['ride']:.3f} |")
+    return "\n".join(lines)
+
+
+def figure(result: dict, path: Path) -> Path:
+    """Power against ride per class: every baseline on the selection roads (small), the picks and the models on
+    the held-out roads (large, the models with their ride interval), the limit as a line."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    classes = result["classes"]
+    fig, axes = plt.subplots(1, len(classes), figsize=(4.2 * len(classes), 3.8), squeeze=False)
+    for ax, cls in zip(axes[0], classes):
+        pts = result["points"][cls]
+        for fam, (color, marker) in FAMILY_STYLE.items():
+            sel = [p for p in pts["selection"].values() if p["family"] == fam]
+            if sel and fam != "passive":
+                ax.scatter([p["ride"] for p in sel], [p["power_w"] for p in sel], s=10, color=color, marker=marker,
+                           alpha=0.35)
+            held = [(n, p) for n, p in pts["held_out"].items() if p["family"] == fam]
+            for n, p in held:
+                if fam == "model":
+                    ax.errorbar(p["ride"], p["power_w"], xerr=[[p["ride"] - p["ride_lo"]], [p["ride_hi"] - p["ride"]]],
+                                color=color, marker=marker, ms=7, capsize=3)
+                    ax.annotate(n, (p["ride"], p["power_w"]), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                else:
+                    ax.scatter([p["ride"]], [p["power_w"]], s=60, color=color, marker=marker,
+                               **({} if marker == "x" else {"edgecolors": "k"}), label=fam)
+        ax.axvline(result["limit"], color="k", ls="--", lw=0.8)
+        ax.set_title(f"class {cls}" if cls != "mixed" else "mixed roads")
+        ax.set_xlabel("ride: RMS body accel. / passive [-]")
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("mean regenerated power [W]")
+    handles, labels = axes[0][-1].get_legend_handles_labels()
+    if handles:
+        axes[0][-1].legend(fontsize=7, loc="upper left")
+    fig.suptitle(f"Power at ride <= {result['limit']:g}: picks and models on held-out roads, every baseline on "
+                 "selection roads (faint)", fontsize=9)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
+
+
+def write(result: dict, out: Path, json_path: Path | None, command: str) -> list[Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    tag = f"at_ride_{result['limit']:.2f}"
+    paths = [figure(result, out / f"{tag}.png")]
+    md = out / f"{tag}.md"
+    md.write_text(f"# {tag}\n\n{markdown(result)}\n\n## Each run\n\n{per_seed(result)}\n\n```bash\n{command}\n```\n")
+    paths.append(md)
+    if json_path is not None:
+        json_path.parent.mkdir(parents=True, exist_ok=True)
+        json_path.write_text(json.dumps({**result, "command": command}, indent=1, default=str))
+        paths.append(json_path)
+    return paths

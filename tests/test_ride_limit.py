@@ -1,0 +1,199 @@
+"""Harvest at a chosen ride: the PID Lagrangian, the base the recipe starts from, ``train.py --ride-limit`` and
+``evaluate.py --at-ride`` on tiny sets (short episodes), and the multi-objective form of the envs."""
+
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import yaml
+
+import rhes_gym  # noqa: F401
+from agents import at_ride
+from agents.ride_limit import PIDLagrangian, base_grid, choose_base, power_at_limit
+
+ROOT = Path(__file__).resolve().parent.parent
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+SHORT = {"episode_length": 10.0, "warmup_distance": 2.0}  # 100 scored steps at 10 m/s
+
+
+def run(*args, timeout=900):
+    return subprocess.run([sys.executable, *args], cwd=ROOT, env=ENV, capture_output=True, text=True, timeout=timeout)
+
+
+# ------------------------------------------------------------------------------------------ the multiplier
+def test_the_pid_lagrangian_is_stookes_update_and_plain_ascent_its_integral_case():
+    m = PIDLagrangian(1.0, kp=2.0, ki=1.0, kd=3.0, initial=1.0)
+    assert m.value == 1.0 and m.integral == 1.0
+    m.correct(1.1)  # e = 0.21, I = 1.21, first update: no rise yet
+    assert math.isclose(m.value, 2.0 * 0.21 + 1.21, rel_tol=1e-12)
+    m.correct(1.2)  # e = 0.44, I = 1.65, rise 1.44 - 1.21
+    assert math.isclose(m.value, 2.0 * 0.44 + 1.65 + 3.0 * (1.44 - 1.21), rel_tol=1e-12)
+    m.correct(0.5)  # a fall adds no derivative term; the integral is clipped at 0, lambda too
+    assert m.integral == pytest.approx(1.65 - 0.75) and m.value == pytest.approx(max(0.0, 2.0 * -0.75 + 0.9))
+    plain = PIDLagrangian(1.0, kp=0.0, ki=0.5, kd=0.0, initial=1.0)
+    for ride in (1.1, 0.9, 1.3):
+        plain.correct(ride)
+    assert plain.value == pytest.approx(1.0 + 0.5 * (0.21 - 0.19 + 0.69))
+    assert [h[1] for h in plain.history][-1] == plain.value
+
+
+@pytest.mark.parametrize("kwargs, text", [({"limit": 0.1}, "ride_limit = 0.1"), ({"kp": -1.0}, "kp = -1.0"),
+                                          ({"ki": 0.0, "initial": 1.0}, "needs ki > 0"),
+                                          ({"initial": float("nan")}, "initial = nan")])
+def test_the_pid_lagrangian_refuses_bad_settings_by_name(kwargs, text):
+    args = {"limit": 1.0, "kp": 1.0, "ki": 1.0, "kd": 1.0, "initial": 1.0, **kwargs}
+    with pytest.raises(ValueError, match=text.replace("(", r"\(")):
+        PIDLagrangian(**args)
+    with pytest.raises(ValueError, match="ride = inf"):
+        PIDLagrangian(1.0, 1.0, 1.0, 1.0).correct(math.inf)
+
+
+def test_the_checkpoint_score_is_power_within_the_limit_else_minus_the_excess():
+    assert power_at_limit(5.0, 0.99, 1.0) == 5.0
+    assert power_at_limit(9.0, 1.02, 1.0) == pytest.approx(-0.02)
+
+
+# ------------------------------------------------------------------------------------------- the base
+def test_the_base_is_the_most_power_within_the_limit_or_the_softest():
+    # RHES-v0 (20 bar pre-charge, the load alone) rides 2.3-4.2 times the passive damper on these short roads
+    env_id, kw = "RHES-v0", dict(SHORT)
+    spec, table = choose_base(env_id, kw, ["C"], 2.65, 2, ("load",))
+    assert len(table) == len(base_grid(("load",)))
+    within = [t for t in table if t["ride"] <= 2.65]
+    assert 0 < len(within) < len(table) and spec.name == max(within, key=lambda t: t["power_w"])["rule"]
+    assert spec.name != max(table, key=lambda t: t["power_w"])["rule"]  # the most power of all rides rougher
+    soft, table = choose_base(env_id, kw, ["C"], 1.0, 2, ("load",))
+    assert all(t["ride"] > 1.0 for t in table) and soft.name == min(table, key=lambda t: t["ride"])["rule"]
+
+
+# ------------------------------------------------------------------------- train.py --ride-limit, evaluate
+@pytest.fixture(scope="module")
+def unit(tmp_path_factory):
+    """Two tiny ride-limit runs (seeds 0 and 1) of PPO on class C, short episodes."""
+    out = tmp_path_factory.mktemp("ride_limit")
+    for seed in (0, 1):
+        proc = run("train.py", "--ride-limit", "1.0", "--road-classes", "C", "--timesteps", "1024", "--n-envs", "4",
+                   "--seed", str(seed), "--log-dir", str(out), "--run-name", f"C_s{seed}", "--no-progress",
+                   "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+                   "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}",
+                   "--hyperparams", "n_steps=128", "batch_size=128", "n_epochs=1", "eval_freq=256", "eval_roads=2",
+                   "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 2, scale: 1.0}")
+        assert proc.returncode == 0, proc.stderr[-3000:]
+    return out / "ppo"
+
+
+def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the_limit(unit):
+    run_dir = unit / "C_s0"
+    rec = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    within = [t for t in rec["base_candidates"] if t["ride"] <= 1.0]
+    assert rec["limit"] == 1.0 and rec["base"] == max(within, key=lambda t: t["power_w"])["rule"]
+    config = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "config.yml").read_text())
+    wrapper = config["env_wrapper"][0]["agents.residual.ResidualRule"]
+    assert config["learning_rate"] == 1e-4 and config["env_kwargs"]["opening_exponent"] == 3.0
+    spec = at_ride.base_of(at_ride.ControllerSpec.sb3(str(run_dir / "best_model.zip"), "ppo"))
+    assert spec.name == rec["base"] and wrapper["scale"] == 1.0
+    with open(run_dir / "evaluations.csv") as f:
+        evals = list(csv.DictReader(f))
+    with open(run_dir / "lagrange.csv") as f:
+        lam = list(csv.DictReader(f))
+    assert len(lam) == len(evals) >= 4  # one multiplier update per periodic evaluation
+    for e, row in zip(evals, lam):  # the multiplier follows the evaluated ride over the passive runs
+        assert float(row["ride_vs_passive"]) == pytest.approx(float(e["ride_vs_passive_runs"]))
+        assert float(e["ride_vs_passive_runs"]) == pytest.approx(float(e["rms_body_accel_mps2"])
+                                                                 / rec["passive_accel_mps2"])
+    scores = [float(e["score"]) for e in evals]
+    best = max(range(len(evals)), key=lambda k: scores[k])
+    ok = [e for e in evals if float(e["ride_vs_passive_runs"]) <= 1.0]
+    if ok:
+        assert scores[best] == max(float(e["mean_power_w"]) for e in ok)
+
+
+def test_ride_limit_refusals_name_the_setting(tmp_path):
+    proc = run("train.py", "--ride-limit", "0.2", "--log-dir", str(tmp_path), "--no-progress")
+    assert proc.returncode == 2 and "ride_limit = 0.2" in proc.stderr
+    proc = run("train.py", "--ride-limit", "1.0", "--reward-mode", "constrained", "--log-dir", str(tmp_path),
+               "--no-progress")
+    assert proc.returncode == 2 and "reward_mode = 'constrained'" in proc.stderr
+    assert not (tmp_path / "ppo").exists()
+
+
+def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path):
+    out = tmp_path / "out"
+    proc = run("evaluate.py", "--at-ride", "1.0", "--model", str(unit / "C_s0"), str(unit / "C_s1"),
+               "--road-classes", "C", "--seeds", "2", "--selection-seeds", "2", "--out", str(out),
+               "--json", str(tmp_path / "r.json"), "--workers", "1", "--no-progress",
+               "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+               "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    res = json.loads((tmp_path / "r.json").read_text())
+    assert res["env_kwargs"] == {"opening_exponent": 3.0, **SHORT}  # the units' own, with the caller's over them
+    model = next(r for r in res["rows"] if r["kind"] == "model")
+    assert model["seeds"] == 2 and model["unit"] == f"{unit.parent.name} (2 runs)"  # the folder the runs share
+    assert np.mean([s["power_w"] for s in model["per_seed"]]) == pytest.approx(model["power_w"])
+    assert model["ride_lo"] <= model["ride"] <= model["ride_hi"]
+    assert {"fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure", "best rule", "its base"} <= set(model["vs"])
+    sel = res["points"]["C"]["selection"]
+    for fam, d in model["vs"].items():  # each pick: the most power within the limit on the selection roads
+        if fam in ("its base", "best rule") or not d["within_limit_on_selection"]:
+            continue
+        members = [p for p in sel.values() if p["family"] == fam and p["ride"] <= 1.0]
+        assert sel[d["against"]]["power_w"] == max(p["power_w"] for p in members)
+        assert d["lo"] <= d["mean"] <= d["hi"]
+    assert (out / "at_ride_1.00.png").stat().st_size > 20_000
+    assert f"| C | {unit.parent.name} (2 runs) | model | 2 |" in (out / "at_ride_1.00.md").read_text()
+
+
+def test_at_ride_refuses_a_bad_limit_and_a_missing_model(tmp_path):
+    proc = run("evaluate.py", "--at-ride", "9", "--out", str(tmp_path), "--no-progress")
+    assert proc.returncode == 2 and "ride_limit = 9.0" in proc.stderr
+    proc = run("evaluate.py", "--at-ride", "1.0", "--model", str(tmp_path / "nothing"), "--no-progress")
+    assert proc.returncode == 2 and "does not exist" in proc.stderr
+
+
+# -------------------------------------------------------------------------------- the multi-objective form
+@pytest.mark.parametrize("env_id", ["RHES-v0", "RHESSemiActive-v0"])
+def test_the_vector_reward_at_the_envs_weights_is_its_scalar_reward_also_at_an_impact(env_id):
+    kw = {"road_classes": "H", "speed": 28.0, "travel_weight": 0.5}
+    mo_env, env = gym.make(f"mo-{env_id}", disable_env_checker=True, **kw), gym.make(env_id, **kw)
+    w = mo_env.unwrapped.reward_weights
+    assert mo_env.unwrapped.reward_space.shape == w.shape == (3,)
+    mo_env.reset(seed=5), env.reset(seed=5)
+    rng, hits, done = np.random.default_rng(0), 0, False
+    while not done:
+        a = rng.uniform(-1, 1, env.action_space.shape).astype(np.float32)
+        o1, vec, *_ = mo_env.step(a)
+        o2, r, term, trunc, info = env.step(a)
+        assert np.array_equal(o1, o2) and abs(float(vec @ w) - r) <= 1e-12
+        assert vec[1] == pytest.approx(-info["cost"], rel=1e-12)
+        assert mo_env.unwrapped.reward_space.contains(vec)
+        hits += info["rewards"]["end_stop"] != 0.0
+        done = term or trunc
+    assert hits >= 1  # the episode met the end stop: the penalty entry is what keeps the identity there
+
+
+def test_the_multi_objective_form_refuses_the_constrained_reward():
+    with pytest.raises(ValueError, match="reward_mode = 'constrained'"):
+        gym.make("mo-RHESSemiActive-v0", disable_env_checker=True, reward_mode="constrained")
+
+
+@pytest.mark.mo
+@pytest.mark.parametrize("env_id", ["RHES-v0", "RHESSemiActive-v0"])
+def test_mo_gymnasiums_linear_reward_gives_back_the_scalar_env(env_id):
+    mo_gym = pytest.importorskip("mo_gymnasium")
+    from mo_gymnasium.wrappers import LinearReward
+
+    mo_env = mo_gym.make(f"mo-{env_id}")
+    scalar, env = LinearReward(mo_env, weight=mo_env.unwrapped.reward_weights), gym.make(env_id)
+    scalar.reset(seed=11), env.reset(seed=11)
+    for k in range(300):
+        a = env.action_space.sample()
+        _, r1, *_, info = scalar.step(a)
+        _, r2, *_ = env.step(a)
+        assert abs(r1 - r2) <= 1e-12 and info["vector_reward"].shape == (3,)
