@@ -37,6 +37,8 @@ RULE_FAMILIES = FAMILIES[1:]
 SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out side)
 HELD_OUT_ROADS = 20
 SPEED = 10.0  # [m/s]
+_PLAYED: dict = {}  # the baselines' episodes played in this process (an Episode names its env, road and controller)
+_PLAYED_NOW: dict = {}
 
 
 def baselines(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
@@ -136,9 +138,19 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
         return [Episode(env_id, s, c, SPEED, seed, kw) for s in spec_list for c in classes
                 for seed in roads(c, n, held_out)]
 
+    def play(eps, desc):  # a baseline's episode is played once a process (a sweep scores several limits)
+        todo = [e for e in eps if e not in _PLAYED]
+        for e, r in zip(todo, run_episodes(todo, workers, progress, desc=desc) if todo else []):
+            if e.controller.family != "rl":
+                _PLAYED[e] = r
+            else:
+                _PLAYED_NOW[e] = r
+        out = [_PLAYED[e] if e in _PLAYED else _PLAYED_NOW.pop(e) for e in eps]
+        return out
+
     # 1. every baseline on the selection roads
     sel_eps = episodes(base, False, selection_roads)
-    sel = _tables(sel_eps, run_episodes(sel_eps, workers, progress, desc="at ride: selection roads"))
+    sel = _tables(sel_eps, play(sel_eps, "at ride: selection roads"))
     picks = {c: _picks(sel[c], limit) for c in classes}
     # 2. the picks, the passive damper and the models on the held-out roads
     bases = {name: b for name, seeds in specs if (b := base_of(seeds[0])) is not None}
@@ -148,7 +160,7 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
                 if e.controller in model_specs or e.controller == ControllerSpec.passive()
                 or e.controller in bases.values()
                 or any(p["spec"] == e.controller for p in picks[e.road_class].values())]
-    held = _tables(held_eps, run_episodes(held_eps, workers, progress, desc="at ride: held-out roads"))
+    held = _tables(held_eps, play(held_eps, "at ride: held-out roads"))
     rng = np.random.default_rng(seed)
     out_rows, points = [], {}
     from .stats import two_level_difference, two_level_ratio

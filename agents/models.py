@@ -196,7 +196,7 @@ class SB3Controller:
 
         from .policies import env_wrappers
 
-        self.condition = condition  # a weight-conditioned policy's comfort weight (studies.front.study), else None
+        self.condition = condition  # a weight-conditioned policy's comfort weight (the front study's, docs/FRONT.md), else None
         files = model_files(path)
         self.files = files
         self._compose = []  # innermost first: the agent's action passes the outermost wrapper first

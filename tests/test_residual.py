@@ -144,20 +144,6 @@ def test_the_periodic_evaluation_plays_its_roads_together_as_one_by_one(residual
     assert batched_eval_env(ENV_ID, {**kw, "solver": "reference"}, wrappers, 3) is None  # one by one there
 
 
-def test_the_conditioned_controller_appends_its_feature_to_each_row_of_a_batch():
-    from studies.front.study import _Conditioned, condition_feature
-
-    class Echo:
-        def predict(self, obs, **kw):
-            return obs, None
-
-    ctrl = _Conditioned(Echo(), 0.3)
-    batch = np.arange(6, dtype=np.float32).reshape(2, 3)
-    out, _ = ctrl.predict(batch)
-    assert out.shape == (2, 4) and np.all(out[:, -1] == np.float32(condition_feature(0.3)))
-    assert np.array_equal(ctrl.predict(batch[1])[0], out[1])  # one observation: the same row
-
-
 def test_a_critic_warm_up_trains_the_value_function_alone_and_then_the_policy(tmp_path):
     """train()'s critic_warmup: the policy (actor, action head, log std) takes no update while the value function
     does; past the warm-up both learn. SAC refuses it, by name."""

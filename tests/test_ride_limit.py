@@ -16,7 +16,8 @@ import yaml
 
 import rhes_gym  # noqa: F401
 from agents import at_ride
-from agents.ride_limit import PIDLagrangian, base_grid, choose_base, power_at_limit
+from agents.lagrangian import PIDLagrangian
+from agents.ride_limit import base_grid, choose_base, power_at_limit
 
 ROOT = Path(__file__).resolve().parent.parent
 ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}

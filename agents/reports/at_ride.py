@@ -84,7 +84,7 @@ def figure(result: dict, path: Path) -> Path:
     import matplotlib.pyplot as plt
 
     classes = result["classes"]
-    fig, axes = plt.subplots(1, len(classes), figsize=(4.2 * len(classes), 3.8), squeeze=False)
+    fig, axes = plt.subplots(1, len(classes), figsize=(max(6.0, 4.2 * len(classes)), 4.0), squeeze=False)
     for ax, cls in zip(axes[0], classes):
         pts = result["points"][cls]
         for fam, (color, marker) in FAMILY_STYLE.items():
@@ -102,6 +102,13 @@ def figure(result: dict, path: Path) -> Path:
                     ax.scatter([p["ride"]], [p["power_w"]], s=60, color=color, marker=marker,
                                **({} if marker == "x" else {"edgecolors": "k"}), label=fam)
         ax.axvline(result["limit"], color="k", ls="--", lw=0.8)
+        # the neighbourhood of the limit, where the comparison is made: the picks, the models and the limit
+        held = list(pts["held_out"].values())
+        lo = min([result["limit"], *(p.get("ride_lo", p["ride"]) for p in held)]) - 0.05
+        hi = max(result["limit"] + 0.25, max(p["ride"] for p in held) + 0.05)
+        inside = [p["power_w"] for p in [*held, *pts["selection"].values()] if lo <= p["ride"] <= hi]
+        ax.set_xlim(lo, hi)
+        ax.set_ylim(min(0.0, *inside) - 0.5, max(inside) * 1.1 + 0.5)
         ax.set_title(f"class {cls}" if cls != "mixed" else "mixed roads")
         ax.set_xlabel("ride: RMS body accel. / passive [-]")
         ax.grid(alpha=0.3)
@@ -109,8 +116,8 @@ def figure(result: dict, path: Path) -> Path:
     handles, labels = axes[0][-1].get_legend_handles_labels()
     if handles:
         axes[0][-1].legend(fontsize=7, loc="upper left")
-    fig.suptitle(f"Power at ride <= {result['limit']:g}: picks and models on held-out roads, every baseline on "
-                 "selection roads (faint)", fontsize=9)
+    fig.suptitle(f"Power at ride <= {result['limit']:g}: each family's pick and the models on held-out roads "
+                 "(large),\nevery baseline on the selection roads (faint)", fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)

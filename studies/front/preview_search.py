@@ -47,11 +47,13 @@ import numpy as np
 
 ROOT = Path(__file__).resolve().parents[2]  # the repository (run as python -m studies.front.<name> from it)
 
-from studies.front.study import STUDY_ENV_KWARGS  # noqa: E402
+
 from agents.stats import ci95, paired  # noqa: E402
 
 ENV_ID = "RHESSemiActive-v0"
-ENV_KWARGS = dict(STUDY_ENV_KWARGS)  # the front study's env, whose records this search is held against
+# the front study's env, whose records this search is held against: every episode integrated a load jump's
+# electrical transient (load_jump="resolve"), as rhes-gym did by default before 0.5.0
+ENV_KWARGS = {"load_jump": "resolve"}
 RECORDS = ROOT / "docs" / "front" / "records.json"
 ROW_ARRAYS = ("X", "Q", "LQ", "L0", "CMD", "LAST", "US", "SC", "ST", "ES", "OBS", "INFO")
 

@@ -860,3 +860,27 @@ def rewrite_extra_sections(out: Path, report: Path) -> Path:
     body = text[:cut].rstrip("\n") + "\n"
     report.write_text(body + "".join(line + "\n" for line in extra_sections(Path(out))))
     return report
+
+
+def main(argv=None) -> int:
+    """``python -m studies.front.report``: render docs/FRONT.md's appended sections again from the records in
+    docs/front (the study's own part kept as it is). The study's trial code is gone (its finding is the recipe of
+    ``train.py --ride-limit``); its records are data, and this page renders from them alone."""
+    import argparse
+
+    root = Path(__file__).resolve().parents[2]
+    ap = argparse.ArgumentParser(description=main.__doc__)
+    ap.add_argument("--out", default=str(root / "docs" / "front"), help="the records' folder (default docs/front)")
+    ap.add_argument("--report", default=str(root / "docs" / "FRONT.md"), help="the page (default docs/FRONT.md)")
+    args = ap.parse_args(argv)
+    try:
+        print(f"front: rewrote the appended sections of {rewrite_extra_sections(Path(args.out), Path(args.report))}")
+    except FileNotFoundError as exc:
+        ap.error(str(exc))
+    return 0
+
+
+if __name__ == "__main__":
+    import sys
+
+    sys.exit(main())
