@@ -53,15 +53,12 @@ def parse_args(argv=None):
 
 
 def _pairs(items, flag) -> dict:
-    import yaml
+    from agents.training import key_values
 
-    out = {}
-    for item in items:
-        key, sep, value = item.partition("=")
-        if not sep or not key:
-            raise SystemExit(f"{flag} {item!r} must be KEY=VALUE")
-        out[key] = yaml.safe_load(value)
-    return out
+    try:
+        return key_values(items, flag)
+    except ValueError as exc:
+        raise SystemExit(str(exc)) from None
 
 
 def env_kwargs_from(args) -> dict:

@@ -385,6 +385,20 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     return run_dir
 
 
+def key_values(items, flag: str) -> dict:
+    """``["KEY=VALUE", ...]`` of a command-line flag as a dict, each VALUE parsed as YAML; a clear error naming
+    ``flag`` for an item without ``=``."""
+    import yaml
+
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ValueError(f"{flag} {item!r} must be KEY=VALUE")
+        out[key] = yaml.safe_load(value)
+    return out
+
+
 def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, progress):
     """The ride-limit recipe's hooks, with the base rule it picks written into ``hp`` as the env_wrapper (unless
     the hyperparameters name one), and the record of the choice for run.yml."""
