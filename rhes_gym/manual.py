@@ -172,6 +172,19 @@ def _rewards(s: _Id) -> list[str]:
     return lines
 
 
+def _multi_objective(s: _Id) -> list[str]:
+    from .multi_objective import OBJECTIVES
+
+    v = s.value
+    return ["## Multi-objective form", "",
+            f"`mo-{s.env_id}` is this env with MO-Gymnasium's vector reward (`mo_gymnasium.make(\"mo-{s.env_id}\")`, "
+            "the `[mo]` extra; `rhes_gym.multi_objective`): `reward_space` a `Box` of the objectives "
+            f"{', '.join(f'`{o}`' for o in OBJECTIVES)}: the power term, minus the ride cost (`-info[\"cost\"]`) and "
+            "the travel and end-stop penalty as this env weighs them. `LinearReward` at `env.unwrapped.reward_weights` "
+            f"= ({v['power_weight']:g}, {v['comfort_weight']:g}, 1) gives back this env's reward on every step, an "
+            "end-stop impact's too. Only the weighted reward has this form."]
+
+
 def _info() -> list[str]:
     from .env import RESET_OPTIONS
 
@@ -207,7 +220,7 @@ def env_page(env_id: str) -> str:
     s, doc = _settings(env_id), _docstring_sections()
     lines = (_head(s) + ["", "## Description", "", _md(doc["Description"]), ""] + _action(s) + [""]
              + _observation(s) + [""] + _rewards(s)
-             + ["", "## Cost", "", _md(doc["Cost"]), "", "## Starting state", "", _md(doc["Starting State"]), "",
+             + ["", "## Cost", "", _md(doc["Cost"]), ""] + _multi_objective(s) + ["", "## Starting state", "", _md(doc["Starting State"]), "",
                 "## Episode end", "", _md(doc["Episode End"]), "", "| code | `info[\"termination\"]` |", "|---|---|"]
              + [f"| {code} | {text} |" for code, text in sorted(L.TERMINATIONS.items())] + [""] + _info()
              + ["", "## Research features", "", _md(doc["Research features (each off by default)"]), ""]
