@@ -3,8 +3,8 @@
 
     python benchmarks/eval_speed.py [--roads 20] [--model PATH]
 
-For a fixed setting, the skyhook rule and (given ``--model``, default: the shipped front's PPO at ride
-1.0, seed 1) an SB3 policy, each on ``--roads`` class C roads at 10 m/s of ``RHESSemiActive-v0`` (1000 steps
+For a fixed setting, the skyhook rule and (given ``--model``, default: the shipped ride-limit unit of class C
+at ride 1.0, seed 1, a residual PPO) an SB3 policy, each on ``--roads`` class C roads at 10 m/s of ``RHESSemiActive-v0`` (1000 steps
 each), without and with the W_k replay: seconds per episode both ways and their ratio. The batch runs on
 one thread, as each of the evaluation's worker processes does. Every studies' ``run_episodes`` (evaluate.py,
 the authority and front studies) plays its episodes in such batches.
@@ -28,7 +28,7 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--roads", type=int, default=20, help="class C roads per case (default 20)")
-    default = ROOT / "agents" / "pretrained" / "front" / "ride_1.00" / "ppo" / "RHESSemiActive-v0_1"
+    default = ROOT / "agents" / "pretrained" / "ride_limit" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
     ap.add_argument("--model", default=str(default / "RHESSemiActive-v0.zip"), help="an SB3 model (zip)")
     args = ap.parse_args(argv)
     if args.roads < 1:

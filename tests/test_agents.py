@@ -92,17 +92,20 @@ def test_train_takes_env_kwargs_from_the_file_and_stops_at_its_wall_time_limit(t
 def test_hyperparams_are_the_zoos_entries_with_train_pys_own_beside_them():
     from agents.training import PROJECT_KEYS, PROJECT_SECTION, load_hyperparams
 
-    for algo in ("ppo", "sac"):
-        table = yaml.safe_load((ROOT / "agents" / "hyperparams" / f"{algo}.yml").read_text())
+    for algo, folder in (("ppo", ""), ("sac", ""), ("ppo", "ride_limit/"), ("sac", "ride_limit/")):
+        path = ROOT / "agents" / "hyperparams" / f"{folder}{algo}.yml"
+        table = yaml.safe_load(path.read_text())
         assert "default" in table and "RHES-v0" in table and "RHESSemiActive-v0" in table
         for env_id in ("RHES-v0", "RHESSemiActive-v0"):  # what the zoo reads: the entry itself, merged
             assert table[env_id]["policy"] == "MlpPolicy" and "n_timesteps" in table[env_id]
             assert not set(table[env_id]) & set(PROJECT_KEYS)
-        hp = load_hyperparams(algo, "RHESSemiActive-v0")
+        hp = load_hyperparams(algo, "RHESSemiActive-v0", path)
         assert hp["policy"] == "MlpPolicy" and hp["normalize"]["norm_obs"] is True
-        assert set(PROJECT_KEYS) <= set(hp)
+        # train.py's own keys: every one in the recipe's files, all but its ride_limit entry in the others
+        assert set(PROJECT_KEYS) - ({"ride_limit"} if not folder else set()) <= set(hp)
+        assert ("ride_limit" in hp) == bool(folder)
         project = table[PROJECT_SECTION]["default"]
-        assert load_hyperparams(algo, "SomeOther-v0") == {**table["default"], **project}
+        assert load_hyperparams(algo, "SomeOther-v0", path) == {**table["default"], **project}
     with pytest.raises(ValueError, match="algo = 'a2c' is not valid"):
         load_hyperparams("a2c", "RHES-v0")
 
@@ -371,26 +374,26 @@ def test_remake_writes_a_record_anew_from_this_simulator(tmp_path):
         main(["--remake", str(tmp_path), "--re-record", str(tmp_path)])
 
 
-FRONT_POINTS = sorted(p.name for p in (Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "front").iterdir()
-                      if p.is_dir())
+RIDE_LIMIT_UNITS = Path(__file__).resolve().parents[1] / "agents" / "pretrained" / "ride_limit"
+CELLS = sorted(p.name for p in RIDE_LIMIT_UNITS.iterdir() if p.is_dir()) if RIDE_LIMIT_UNITS.is_dir() else []
 
 
-def test_the_shipped_front_has_every_ride_limit():
-    from studies.front.study import LIMITS
-
-    assert {f"ride_{x:.2f}" for x in LIMITS} <= set(FRONT_POINTS), FRONT_POINTS
+def test_the_shipped_ride_limit_units_cover_the_issues_cells():
+    assert {"B_1.00", "C_1.00", "C_1.10", "C_1.20", "mixed_1.00", "mixed_1.10", "mixed_1.20"} <= set(CELLS), CELLS
 
 
-@pytest.mark.parametrize("point", FRONT_POINTS)  # one test a point: the pool of workers shares them
-def test_the_shipped_front_reproduces_its_records(point):
-    from studies.front.study import FRONT_ENV_KWARGS, SHIPPED_FRONT
+@pytest.mark.parametrize("cell", CELLS)  # one test a cell: the pool of workers shares them
+def test_the_shipped_ride_limit_units_reproduce_their_records(cell):
     from agents.models import shipped_models
 
-    models = shipped_models("RHESSemiActive-v0", SHIPPED_FRONT / point)
-    assert len(models) >= 3, point  # every training seed of the point
-    assert all(m.env_kwargs["opening_exponent"] == FRONT_ENV_KWARGS["opening_exponent"] for m in models)
-    # trained and scored integrating each load jump's transient, as the study pins: played so, they replay it
-    assert all(m.env_kwargs["load_jump"] == FRONT_ENV_KWARGS["load_jump"] == "resolve" for m in models)
+    models = shipped_models("RHESSemiActive-v0", RIDE_LIMIT_UNITS / cell)
+    assert len(models) >= 3, cell  # every training seed of the cell
+    road_class, limit = cell.rsplit("_", 1)
+    for m in models:  # trained by train.py --ride-limit on the cell's class, with the recipe's bypass curve
+        run = m.config
+        assert run["ride_limit"]["limit"] == float(limit) and run["env_kwargs"]["road_classes"] == road_class
+        assert m.env_kwargs["opening_exponent"] == 3.0
+        assert next(iter(m.hyperparams["env_wrapper"][0])) == "agents.residual.ResidualRule"
     assert_records_reproduced(models)
 
 

@@ -116,6 +116,20 @@ def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the
         assert scores[best] == max(float(e["mean_power_w"]) for e in ok)
 
 
+def test_sac_trains_for_a_ride_limit_through_the_relabelling_replay_buffer(tmp_path):
+    proc = run("train.py", "--algo", "sac", "--ride-limit", "1.0", "--road-classes", "C", "--timesteps", "400",
+               "--log-dir", str(tmp_path), "--no-progress", "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+               "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}",
+               "--hyperparams", "learning_starts=100", "batch_size=32", "eval_freq=200", "eval_roads=2",
+               "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 2}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    run_dir = tmp_path / "sac" / "RHESSemiActive-v0_1"
+    config = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "config.yml").read_text())
+    assert config["target_entropy"] == -6.0 and "agents.residual.ResidualRule" in config["env_wrapper"][0]
+    with open(run_dir / "lagrange.csv") as f:
+        assert len(list(csv.DictReader(f))) == 2
+
+
 def test_ride_limit_refusals_name_the_setting(tmp_path):
     proc = run("train.py", "--ride-limit", "0.2", "--log-dir", str(tmp_path), "--no-progress")
     assert proc.returncode == 2 and "ride_limit = 0.2" in proc.stderr

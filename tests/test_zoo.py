@@ -49,14 +49,13 @@ def test_the_zoo_plays_each_shipped_model(algo, env_id, tmp_path):
     assert "Episode Length 1000" in out and "Mean reward" in out, out[-2000:]  # a whole episode played
 
 
-# the last: a residual on the skyhook-ADD rule, which the zoo composes through the env_wrapper of its config.yml
-@pytest.mark.parametrize("point,algo", [("ride_1.00", "sac"), ("ride_1.00", "ppo"),
-                                        ("residual_ride_1.00_on_C_lam1_evaldual_passiveride_shadd_lr0.0001", "ppo")])
-def test_the_zoo_plays_a_shipped_front_point_with_its_env_kwargs(point, algo, tmp_path):
-    folder = ROOT / "agents" / "pretrained" / "front" / point
-    out = zoo("rl_zoo3.enjoy", "--algo", algo, "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
+# residuals on a rule or a fixed setting, which the zoo composes through the env_wrapper of their config.yml
+@pytest.mark.parametrize("cell", ["C_1.00", "mixed_1.00"])
+def test_the_zoo_plays_a_shipped_ride_limit_unit_with_its_env_kwargs(cell, tmp_path):
+    folder = ROOT / "agents" / "pretrained" / "ride_limit" / cell
+    out = zoo("rl_zoo3.enjoy", "--algo", "ppo", "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
               str(folder), "--exp-id", "2", "--no-render", "-n", "1100", cwd=tmp_path)
-    assert f"{point}/{algo}/RHESSemiActive-v0_2/RHESSemiActive-v0.zip" in out, out[-2000:]
+    assert f"{cell}/ppo/RHESSemiActive-v0_2/RHESSemiActive-v0.zip" in out, out[-2000:]
     assert "Episode Length 1000" in out, out[-2000:]  # a whole episode, played with the opening curve of args.yml
 
 
@@ -77,10 +76,10 @@ def _episode_reward(folder, wrapped: bool) -> float:
     if wrapped:
         env = wrap_env(env, env_wrappers(files.hyperparams))
         assert isinstance(env, ResidualRule)
-    from stable_baselines3 import SAC
+    from stable_baselines3 import PPO, SAC
 
     with open(files.normaliser, "rb") as f:
-        ctrl = _Normalised(SAC.load(str(files.zip), device="cpu"), pickle.load(f))
+        ctrl = _Normalised({"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu"), pickle.load(f))
     obs, _ = env.reset(seed=0)
     total, done = 0.0, False
     while not done:
@@ -95,8 +94,8 @@ def test_the_zoo_plays_a_residual_policy_through_its_wrapper(tmp_path):
     episode is the wrapped env's (and far from what the raw policy does on the bare env)."""
     import re
 
-    folder = ROOT / "agents" / "pretrained" / "front" / "residual_ride_1.00" / "sac" / "RHESSemiActive-v0_1"
-    out = zoo("rl_zoo3.enjoy", "--algo", "sac", "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
+    folder = ROOT / "agents" / "pretrained" / "ride_limit" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
+    out = zoo("rl_zoo3.enjoy", "--algo", "ppo", "--env", "RHESSemiActive-v0", "--gym-packages", "rhes_gym", "-f",
               str(folder.parents[1]), "--exp-id", "1", "--no-render", "-n", "1001", cwd=tmp_path)
     played = float(re.search(r"Episode Reward: (-?[\d.]+)", out).group(1))
     wrapped, bare = _episode_reward(folder, True), _episode_reward(folder, False)

@@ -139,6 +139,8 @@ def main(argv=None) -> int:
     ap.add_argument("--selection", type=int, default=8, help="selection roads a class (mixed: twice; default 8)")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every cell's comparison here")
     ap.add_argument("--ship", default=None, metavar="DEST", help="ship the units under DEST (zoo layout)")
+    ap.add_argument("--no-evaluation", action="store_true",
+                    help="train what is missing (and ship with --ship) without scoring the cells")
     ap.add_argument("--ray", action="store_true", help="train on Ray Tune (the [ray] extra)")
     ap.add_argument("--env-kwarg", action="append", default=[], metavar="KEY=VALUE",
                     help="an env kwarg for training and scoring (VALUE parsed as YAML; repeatable)")
@@ -156,8 +158,8 @@ def main(argv=None) -> int:
             raise ValueError(f"seeds = {args.seeds!r} is outside its valid range [1, 20]")
         runs = Path(args.runs)
         train_all(cells, args.seeds, runs, args.timesteps, not args.no_progress, args.ray, env_kwargs, hyperparams)
-        results = evaluate_cells(cells, args.seeds, runs, args.held_out, args.selection, not args.no_progress,
-                                 env_kwargs or None)
+        results = [] if args.no_evaluation else evaluate_cells(cells, args.seeds, runs, args.held_out,
+                                                                args.selection, not args.no_progress, env_kwargs or None)
     except (ValueError, FileNotFoundError) as exc:
         print(f"sweep: error: {exc}", file=sys.stderr)
         return 2
@@ -165,7 +167,7 @@ def main(argv=None) -> int:
 
     for res in results:
         print(R.markdown(res), "\n")
-    if args.json:
+    if args.json and results:
         command = "python -m studies.front.sweep " + " ".join(argv if argv is not None else sys.argv[1:])
         path = Path(args.json)
         path.parent.mkdir(parents=True, exist_ok=True)
