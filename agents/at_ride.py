@@ -70,20 +70,23 @@ def model_runs(path) -> list[Path]:
 
 
 def unit_name(paths) -> str:
-    """A unit's display name: the folder given (one path), or the folder its runs share, with their count."""
+    """A unit's display name: the folder given (one path), or what the names of its runs share (``C_1.00`` of
+    ``C_1.00_s0`` and ``C_1.00_s1``; else the folder they share), with their count."""
     import os
+    import re
 
     if len(paths) == 1:
         return Path(paths[0]).resolve().name
-    common = Path(os.path.commonpath([str(Path(p).resolve()) for p in paths]))
-    if common.name in ("ppo", "sac"):
-        common = common.parent
-    return f"{common.name} ({len(paths)} runs)"
+    shared = re.sub(r"(_s|_)$", "", os.path.commonprefix([Path(p).resolve().name for p in paths]))
+    if not shared:
+        common = Path(os.path.commonpath([str(Path(p).resolve()) for p in paths]))
+        shared = common.parent.name if common.name in ("ppo", "sac") else common.name
+    return f"{shared} ({len(paths)} runs)"
 
 
 def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, selection_roads: int = SELECTION_ROADS,
         held_out_roads: int = HELD_OUT_ROADS, env_kwargs: dict | None = None, workers: int | None = None,
-        progress: bool = True, seed: int = 0) -> dict:
+        progress: bool = True, seed: int = 0, names: list[str] | None = None) -> dict:
     """The comparison at ride ``limit`` (module docstring). ``units``: one list of model paths per unit (each a
     model, a run folder or a zoo log folder). Returns ``{"limit", "env_id", "env_kwargs", "classes", "rows",
     "points"}``: per class, ``rows`` (one per model and family pick, with the paired differences) and ``points``
@@ -102,6 +105,8 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
         if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
             raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
     runs = [[r for p in unit for r in model_runs(p)] for unit in units]
+    if names is not None and len(names) != len(units):
+        raise ValueError(f"names = {names!r}: one a unit ({len(units)} units)")
     # the models' own env settings (the bypass curve, the reward), the same for every controller; they must agree
     kwargs = dict(env_kwargs or {})
     found = {}
@@ -113,7 +118,7 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
             files = check_model(r, probe)
             seeds.append(files.spec(label=str(r)))
             found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
-        specs.append((unit_name(given), seeds))
+        specs.append((names[len(specs)] if names else unit_name(given), seeds))
     names = [n for n, _ in specs]
     if len(set(names)) < len(names):
         raise ValueError(f"two units share a name ({names}); give each unit's runs from its own folder")

@@ -175,7 +175,7 @@ def test_the_sweep_trains_each_cell_with_the_recipe_scores_it_and_ships_it(tmp_p
     cell = json.loads((tmp_path / "cells.json").read_text())["cells"][0]
     assert cell["limit"] == 1.0 and cell["classes"] == ["C"] and cell["train_s"][0] > 0
     model = next(r for r in cell["rows"] if r["kind"] == "model")
-    assert model["unit"] == "C_1.00_s0" and "its base" in model["vs"]
+    assert model["unit"] == "C_1.00" and "its base" in model["vs"]
     shipped = tmp_path / "ship" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
     assert (shipped / "RHESSemiActive-v0.zip").is_file() and (shipped / "RHESSemiActive-v0" / "record.yml").is_file()
     stamp = (tmp_path / "runs" / "ppo" / "C_1.00_s0" / "RHESSemiActive-v0.zip").stat().st_mtime_ns
@@ -197,6 +197,6 @@ def test_the_sweep_trains_on_ray_tune_and_ships_the_unit(tmp_path):
     proc = _sweep(tmp_path, "--ray", "--ship", str(tmp_path / "ship"))
     assert proc.returncode == 0, proc.stderr[-3000:]
     model = next(r for r in json.loads((tmp_path / "cells.json").read_text())["cells"][0]["rows"] if r["kind"] == "model")
-    assert model["unit"] == "C_1.00_s0" and model["seeds"] == 1
+    assert model["unit"] == "C_1.00" and model["seeds"] == 1
     shipped = tmp_path / "ship" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
     assert (shipped / "RHESSemiActive-v0.zip").is_file() and (shipped / "RHESSemiActive-v0" / "record.yml").is_file()

@@ -150,7 +150,7 @@ def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path)
     res = json.loads((tmp_path / "r.json").read_text())
     assert res["env_kwargs"] == {"opening_exponent": 3.0, **SHORT}  # the units' own, with the caller's over them
     model = next(r for r in res["rows"] if r["kind"] == "model")
-    assert model["seeds"] == 2 and model["unit"] == f"{unit.parent.name} (2 runs)"  # the folder the runs share
+    assert model["seeds"] == 2 and model["unit"] == "C (2 runs)"  # what the runs' names share
     assert np.mean([s["power_w"] for s in model["per_seed"]]) == pytest.approx(model["power_w"])
     assert model["ride_lo"] <= model["ride"] <= model["ride_hi"]
     assert {"fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure", "best rule", "its base"} <= set(model["vs"])
@@ -162,7 +162,7 @@ def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path)
         assert sel[d["against"]]["power_w"] == max(p["power_w"] for p in members)
         assert d["lo"] <= d["mean"] <= d["hi"]
     assert (out / "at_ride_1.00.png").stat().st_size > 20_000
-    assert f"| C | {unit.parent.name} (2 runs) | model | 2 |" in (out / "at_ride_1.00.md").read_text()
+    assert "| C | C (2 runs) | model | 2 |" in (out / "at_ride_1.00.md").read_text()
 
 
 def test_at_ride_refuses_a_bad_limit_and_a_missing_model(tmp_path):

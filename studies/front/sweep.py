@@ -105,7 +105,8 @@ def evaluate_cells(cells, seeds: int, runs: Path, held_out: int, selection: int,
     for cls, limit in cells:
         unit = [runs / ALGO / run_name(cls, limit, s) for s in range(seeds)]
         t0 = time.time()
-        res = at_ride.run(limit, [unit], ENV_ID, [cls], selection, held_out, env_kwargs, progress=progress)
+        res = at_ride.run(limit, [unit], ENV_ID, [cls], selection, held_out, env_kwargs, progress=progress,
+                          names=[unit_folder(cls, limit)])
         res["eval_s"] = round(time.time() - t0, 1)
         res["train_s"] = [_wall(r) for r in unit]
         out.append(res)
