@@ -51,6 +51,7 @@ nav:
       - Simulator: reference/simulator.md
       - Baselines: reference/baselines.md
       - Engine and layout: reference/engine.md
+      - Ride limit: reference/ride-limit.md
   - Study reports (dated):
       - Control authority: CONTROL.md
       - Evaluation of the shipped controllers: evaluation/EVALUATION.md

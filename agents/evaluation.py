@@ -97,7 +97,9 @@ def rl_controller(path, env=None) -> ControllerSpec:
     checked against ``env`` (a gym env) when given."""
     files = model_files(path) if env is None else check_model(path, env)
     name = files.algo.upper()
-    shipped = PRETRAINED.resolve() in files.zip.resolve().parents and "front" not in files.zip.parts
+    # the shipped controllers of evaluate.py's default set are agents/pretrained/<algo>/...; a ride-limit unit
+    # under agents/pretrained/ride_limit/ is named by its file like any other model
+    shipped = files.zip.resolve().parent.parent.parent == PRETRAINED.resolve()
     if not shipped:  # say which file it is
         name = f"{name} ({files.zip.parent.name}/{files.zip.name})"
     return files.spec(label=name)
