@@ -1,10 +1,10 @@
-"""The results page (docs/RESULTS.md) and the README's results table, rendered from the front study's pooled
-records alone (docs/front/every_unit.json, which pools every round's units, and docs/front/records.json), so
-the two pages cannot disagree with the records or with each other.
+"""The results page (docs/RESULTS.md), its figure and the README's tables, rendered from the records of the
+sweep of ``train.py --ride-limit`` (the JSONs in docs/ride_limit/, each written by one ``python -m
+studies.front.sweep`` command) alone, so the pages cannot disagree with the records or with each other.
 
-    python -m studies.front.results            # rewrites docs/RESULTS.md and the README's table
+    python -m studies.front.results            # rewrites docs/RESULTS.md, its figure and the README's tables
 
-Every number here is read from those files; ``tests/test_docs.py`` fails when a page differs from what this
+Every number here is read from that file; ``tests/test_docs.py`` fails when a page differs from what this
 renders.
 """
 
@@ -15,201 +15,222 @@ import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-POOLED = ROOT / "docs" / "front" / "every_unit.json"
-RECORDS = ROOT / "docs" / "front" / "records.json"
+RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
 README = ROOT / "README.md"
+SHIPPED = ROOT / "agents" / "pretrained" / "ride_limit"
 BEGIN, END = "<!-- results table: python -m studies.front.results -->", "<!-- end of results table -->"
 IDS_BEGIN, IDS_END = "<!-- ids table: python -m studies.front.results -->", "<!-- end of ids table -->"
-CLASSES = ("B", "C", "D", "mixed")
-LEVELS = (1.0, 1.2)
-# the records predate version stamps: the release whose changelog reports them (docs/front's last round)
-RECORDS_VERSION = "0.5.0"
-# learned units whose models ship (rl-zoo3 layout, every training seed): unit -> folder under agents/pretrained
-SHIPPED = {
-    "residual PPO class-specialised on C ride<=1.00 over the passive runs from lambda 1 dual on evaluations from "
-    "skyhook-ADD lr 0.0001": "front/residual_ride_1.00_on_C_lam1_evaldual_passiveride_shadd_lr0.0001",
-    "residual PPO class-specialised on mixed ride<=0.97 over the passive runs from lambda 1 dual on evaluations "
-    "from skyhook-ADD 4 Hz lr 0.0001": "front/residual_ride_0.97_on_mixed_lam1_evaldual_passiveride_shadd4hz_lr0.0001",
-    "residual PPO ride<=1.00": "front/residual_ride_1.00",
-    "PPO ride<=1.20": "front/ride_1.20",
-    "SAC ride<=1.20": "front/ride_1.20",
-    "PPO ride<=1.30": "front/ride_1.30",
-    "SAC ride<=1.30": "front/ride_1.30",
-}
+TOLERANCE = 0.01  # [-] the acceptance's margin on the unit's upper ride interval over the limit
+CLASS_ORDER = ("A", "B", "C", "D", "E", "F", "G", "H", "mixed")
 
 
-def _cell(p: dict | None) -> str:
-    return "none rides so softly" if p is None else f"{p['power_w']:.2f} W ({p['ride']:.3f})"
+def load(folder: Path = RECORDS) -> dict:
+    """Every sweep JSON in ``folder``: their commands, versions and cells (a cell given twice is refused)."""
+    files = sorted(Path(folder).glob("*.json"))
+    if not files:
+        raise FileNotFoundError(f"{folder} holds no sweep records (*.json): run python -m studies.front.sweep --json")
+    out = {"commands": [], "versions": [], "cells": [], "files": [f.relative_to(ROOT).as_posix() if f.is_relative_to(ROOT) else str(f) for f in files]}
+    seen = set()
+    for f in files:
+        d = json.loads(f.read_text())
+        out["commands"].append(d["command"])
+        out["versions"].append(d.get("version", "unknown"))
+        for c in d["cells"]:
+            key = (tuple(c["classes"]), c["limit"])
+            if key in seen:
+                raise ValueError(f"{f}: the cell {key} is in another record too")
+            seen.add(key)
+            out["cells"].append(c)
+    return out
+
+
+def cells(data: dict) -> list[dict]:
+    """One row a cell: its class and limit, the unit's row and the baseline rows, sorted by class and limit."""
+    out = []
+    for res in data["cells"]:
+        (cls,) = res["classes"]
+        model = next(r for r in res["rows"] if r["kind"] == "model")
+        base = {r["family"]: r for r in res["rows"] if r["kind"] != "model"}
+        out.append({"class": cls, "limit": res["limit"], "unit": model, "baselines": base, "result": res})
+    return sorted(out, key=lambda c: (CLASS_ORDER.index(c["class"]), c["limit"]))
+
+
+def _lim(limit: float) -> str:
+    """A limit as the tables show it: 1.0, 1.1, 1.25."""
+    text = f"{limit:g}"
+    return text if "." in text else text + ".0"
+
+
+def _fmt(power: float, ride: float) -> str:
+    return f"{power:.2f} W ({ride:.3f})"
 
 
 def _diff(d: dict | None) -> str:
     return "" if d is None else f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}]"
 
 
-def verdict(row: dict) -> str:
-    """One verdict of a class and ride level: the best learned unit against the best fixed setting and the best
-    rule riding at or below the level (paired on the held-out roads, 95 % interval over roads and seeds):
-    above, level with (the interval holds 0) or below each."""
-    rl = row.get("RL with these")
-    against = [(name, key) for name, key, fam in (("fixed", "vs_fixed", "fixed"), ("rule", "vs_heuristic", "heuristic"))
-               if row.get(fam) is not None]
-    if rl is None:
-        return "no learned unit rides so softly" if against else "nothing but the passive damper rides so softly"
-    if not against:
-        return "nothing but the passive damper rides so softly"
-    words = []
-    for name, key in against:
-        d = rl[key]
-        words.append(("above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with") + f" the best {name}")
-    text = ", ".join(words)
-    if rl["ride"] > row["level"]:
-        text += f"; rides {rl['ride']:.3f} held out, above the level"
-    return text
+def pick_cell(cell: dict, key: str) -> str:
+    """The figures of the pick the unit is compared with under ``key`` (``fixed``, ``best rule``, ``its base``)."""
+    d = cell["unit"]["vs"].get(key)
+    if d is None:
+        return ""
+    row = next((r for r in cell["baselines"].values() if r["unit"] == d["against"]), None)
+    text = _fmt(row["power_w"], row["ride"]) if row else d["against"]
+    return text + ("" if d["within_limit_on_selection"] else " *")
 
 
-def load() -> tuple[dict, dict, list]:
-    pooled = json.loads(POOLED.read_text())
-    records = json.loads(RECORDS.read_text())
-    passive = {r["road_class"]: r for r in records if r["family"] == "passive" and r["set"] == "held_out"}
-    return pooled, passive, records
+def verdict(cell: dict) -> str:
+    """The acceptance in words: the unit rides within the limit (seed mean, and its upper interval within
+    ``TOLERANCE`` of it) and harvests more than the best fixed setting and the best rule riding at or below it
+    (paired interval above 0); a pick with no member at or below the limit is the softest (marked *), and the
+    comparison says so."""
+    u, limit = cell["unit"], cell["limit"]
+    ride_ok = u["ride"] <= limit and u["ride_hi"] <= limit + TOLERANCE
+    words = [("rides within" if ride_ok else "rides above") + f" {_lim(limit)}"]
+    for key, name in (("fixed", "best fixed"), ("best rule", "best rule")):
+        d = u["vs"].get(key)
+        if d is None:
+            continue
+        word = "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
+        soft = "" if d["within_limit_on_selection"] else " (none rides so softly: its softest)"
+        words.append(f"{word} the {name}{soft}")
+    return ", ".join(words)
 
 
-def _roads(records: list) -> dict:
-    """Per road set: its first seed and the roads a class (from the passive damper's records)."""
-    out = {}
-    for r in records:
-        if r["family"] == "passive":
-            d = out.setdefault(r["set"], {"first": min(r["road_seeds"]), "roads": {}})
-            d["first"] = min(d["first"], min(r["road_seeds"]))
-            d["roads"][r["road_class"]] = len(r["road_seeds"])
-    return out
+def met(cell: dict) -> bool:
+    u, limit = cell["unit"], cell["limit"]
+    ride_ok = u["ride"] <= limit and u["ride_hi"] <= limit + TOLERANCE
+    return ride_ok and all(u["vs"][k]["lo"] > 0 for k in ("fixed", "best rule") if k in u["vs"])
 
 
-def rows(pooled: dict) -> list[dict]:
-    out = []
-    for cls in CLASSES:
-        for row in pooled["comparison"][cls]:
-            if row["level"] in LEVELS:
-                out.append({"class": cls, **row})
-    return out
-
-
-def readme_table(pooled: dict, passive: dict) -> str:
+def readme_table(data: dict) -> str:
+    rows = cells(data)
     lines = [BEGIN, "",
-             f"Power [W] (ride) on the held-out roads at {passive['C']['speed']:g} m/s, `RHESSemiActive-v0`; each "
-             "family's best unit riding at or below the level on the selection roads; learned - best rule: paired, "
-             f"95 % interval over roads and training seeds. Records of rhes-gym {RECORDS_VERSION}; all of it in "
-             "[docs/RESULTS.md](docs/RESULTS.md).",
-             "", "| class | ride <= | passive | best fixed | best rule | best learned | learned - best rule | verdict |",
+             "`python train.py --ride-limit L --road-classes K`, 3 training seeds a cell, scored by `python evaluate.py "
+             "--at-ride L` on held-out roads at 10 m/s (`RHESSemiActive-v0`): the unit's seed-mean power (ride, 95 % "
+             "interval), the best fixed setting and the best rule riding at or below L on the selection roads (* none "
+             "does: the softest), and the unit's paired power difference to each (95 % interval over roads and "
+             "seeds). All of it, every seed, in [docs/RESULTS.md](docs/RESULTS.md).", "",
+             "| class | ride <= | unit | best fixed | best rule | unit - best fixed | unit - best rule | verdict |",
              "|---|---|---|---|---|---|---|---|"]
-    for r in rows(pooled):
-        rl = r.get("RL with these")
-        p = passive[r["class"]]
-        lines.append(f"| {r['class']} | {r['level']:.1f} | {p['mean_power_w']:.2f} W ({p['accel_vs_passive']:.2f}) | "
-                     f"{_cell(r.get('fixed'))} | {_cell(r.get('heuristic'))} | {_cell(rl)} | "
-                     f"{_diff(rl.get('vs_heuristic')) if rl else ''} | {verdict(r)} |")
+    for c in rows:
+        u = c["unit"]
+        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
+                     f"{u['ride_hi']:.3f}]) | {pick_cell(c, 'fixed')} | {pick_cell(c, 'best rule')} | "
+                     f"{_diff(u['vs'].get('fixed'))} | {_diff(u['vs'].get('best rule'))} | {verdict(c)} |")
     return "\n".join(lines + ["", END])
 
 
-def results_page(pooled: dict, passive: dict, records: list) -> str:
-    """docs/RESULTS.md: the protocol, one verdict per class and ride level with its interval, the units, the
-    configuration, the version, the commands and the shipped models."""
-    from rhes_gym.manual import _defaults
+def results_page(data: dict) -> str:
+    from agents.reports.at_ride import per_seed
 
-    env, sets = _defaults(), _roads(records)
-    held, sel = sets["held_out"], sets["selection"]
-    per_class = ", ".join(f"{n} {c}" for c, n in held["roads"].items())
+    rows = cells(data)
+    first = rows[0]["result"]
     lines = ["# Results: power at a chosen ride", "",
-             "How much power each kind of controller harvests on `RHESSemiActive-v0` (3 bar pre-charge, load and "
-             "bypass) when its ride may be no rougher than a level: the RMS body acceleration at most that many "
-             "times the passive damper's on the same roads. Generated from the records by "
-             "`python -m studies.front.results`; the study behind them is the [front study report](FRONT.md).", "",
+             "How much `python train.py --ride-limit L` harvests on `RHESSemiActive-v0` (3 bar pre-charge, load and "
+             "bypass) when the ride may be no rougher than `L` times the passive damper's, against every baseline "
+             "family at the same ride. Generated from the sweep records in `docs/ride_limit/` by `python -m "
+             "studies.front.results`; the recipe is [training for a ride limit](guides/ride-limit.md), the study "
+             "that found it the [front study report](FRONT.md).", "",
              "## Protocol", "",
-             f"- **Roads**: ISO 8608 classes {', '.join(c for c in held['roads'] if c != 'mixed')} and mixed roads "
-             f"({env['mixed_segment']:g} m segments of random classes), {env['speed']:g} m/s, "
-             f"{env['episode_length']:g} m scored after a {env['warmup_distance']:g} m warm-up. Selection roads "
-             f"(seeds {sel['first']:,} + k) pick each family's unit; held-out roads (seeds {held['first']:,} + k: "
-             f"{per_class}) score it. No unit is trained or picked on a held-out road.",
-             "- **Ride**: a unit's mean RMS body acceleration over the passive damper's on the same held-out "
-             "roads.",
-             "- **Families**: the passive damper; the fixed settings (a grid of loads and bypass openings); the "
-             "rules (on/off skyhook and groundhook, the pressure rule, the mixed skyhook-ADD rule of Savaresi & "
-             "Spelta 2007, each over a grid of hard and soft settings); learned units (SAC, PPO and residual "
-             "policies on a rule, trained at ride limits with an episode-level Lagrange multiplier; each unit the "
-             "seed mean of its training seeds).",
-             "- **Intervals**: paired power differences on the same held-out roads, 95 % intervals of a two-level "
-             "bootstrap over training seeds and roads.", "",
+             f"- **Units**: one a cell (class, limit), {len(rows[0]['unit']['per_seed'])} training seeds each, every "
+             "seed trained by the same command with its seed; nothing tuned per class or limit.",
+             f"- **Roads** (10 m/s, 100 m scored after a 10 m warm-up): {first['selection_roads']} selection roads a "
+             f"class (mixed: {2 * first['selection_roads']}) pick each baseline family's member; "
+             f"{first['held_out_roads']} held-out roads a class (mixed: {2 * first['held_out_roads']}) score it, "
+             "the unit and the passive damper. The training's own evaluation and base roads are other seeds.",
+             "- **Ride**: the mean RMS body acceleration over the passive damper's on the same held-out roads; its "
+             "interval and the power differences' are 95 % intervals of a two-level bootstrap over training seeds "
+             "and roads.",
+             f"- **Acceptance** of a cell: the unit rides at or below `L` (seed mean, upper interval at most `L` + "
+             f"{TOLERANCE:g}) and harvests more than the best fixed setting and the best rule riding at or below `L` "
+             "(paired interval above 0). Where no member of a family rides that softly on the selection roads, its "
+             "softest is compared (marked *).", "",
              "## Verdicts", "",
-             "| class | ride <= | best fixed | best rule | best learned (seeds) | learned - best fixed | "
-             "learned - best rule | verdict |", "|---|---|---|---|---|---|---|---|"]
-    for r in rows(pooled):
-        rl = r.get("RL with these")
-        seeds = f" ({rl['seeds']})" if rl else ""
-        lines.append(f"| {r['class']} | {r['level']:.1f} | {_cell(r.get('fixed'))} | {_cell(r.get('heuristic'))} | "
-                     f"{_cell(rl)}{seeds} | {_diff(rl.get('vs_fixed')) if rl else ''} | "
-                     f"{_diff(rl.get('vs_heuristic')) if rl else ''} | {verdict(r)} |")
-    lines += ["", "The passive damper harvests nothing (it has no generator) and rides 1 by definition. Where no "
-              "fixed setting or rule rides at or below a level, the verdict says so.", "", "## The units", "",
-              "| class | ride <= | family | unit | shipped model |", "|---|---|---|---|---|"]
-    for r in rows(pooled):
-        for fam in ("fixed", "heuristic", "RL with these"):
-            u = r.get(fam)
-            if u is None:
-                continue
-            ship = SHIPPED.get(u["unit"], "")
-            shipped = f"`agents/pretrained/{ship}`" if ship and (ROOT / "agents" / "pretrained" / ship).is_dir() else (
-                "not shipped" if fam == "RL with these" else "")
-            name = {"heuristic": "best rule", "RL with these": "best learned"}.get(fam, "best fixed")
-            lines.append(f"| {r['class']} | {r['level']:.1f} | {name} | {u['unit']} | {shipped} |")
-    lines += ["", "## Configuration, version and commands", "",
-              f"- Records: `docs/front/every_unit.json` ({pooled['units']} learned units of {pooled['trials']} "
-              "trials pooled with the study's own) and `docs/front/records.json`, made with rhes-gym "
-              f"{RECORDS_VERSION} (these records predate the version stamp that records now carry).",
-              "- Environment: `RHESSemiActive-v0` with `opening_exponent=3` (half of the bypass action covers "
-              "openings 0-12.5 %) and `load_jump=\"resolve\"`, as the units were trained.",
-              "- The pooled comparison (each round's command in its JSON, `docs/front/per_class*.json`):", "",
-              "```bash", _today(pooled["command"]), "```", "",
-              "- Play a shipped unit: `python -m rl_zoo3.enjoy --algo ppo --env RHESSemiActive-v0 -f "
-              "agents/pretrained/front/<folder>` (the `[zoo]` extra), or score it with `python evaluate.py "
-              "--model agents/pretrained/front/<folder>/ppo/RHESSemiActive-v0_1`.", ""]
+             "| class | ride <= | unit: power (ride [95 %]) | share of the road's input | best fixed | best rule | "
+             "its base | unit - best fixed | unit - best rule | unit - its base | verdict | met |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+    for c in rows:
+        u = c["unit"]
+        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
+                     f"{u['ride_hi']:.3f}]) | {100 * u['harvest_share']:.1f} % | {pick_cell(c, 'fixed')} | "
+                     f"{pick_cell(c, 'best rule')} | {pick_cell(c, 'its base')} | {_diff(u['vs'].get('fixed'))} | "
+                     f"{_diff(u['vs'].get('best rule'))} | {_diff(u['vs'].get('its base'))} | {verdict(c)} | "
+                     f"{'yes' if met(c) else 'no'} |")
+    n_met = sum(met(c) for c in rows)
+    lines += ["", f"{n_met} of {len(rows)} cells meet the acceptance. Learning helps where the verdict says *above*; "
+              "where it says *level with* or *below*, the rule or fixed setting named there does as well or better "
+              "at that ride, and a user who needs that ride should start from it.", "",
+              "## The picks and the bases", "",
+              "| class | ride <= | best fixed | best rule | its base (each seed's run picks its own on its base roads) |",
+              "|---|---|---|---|---|"]
+    for c in rows:
+        vs = c["unit"]["vs"]
+        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {vs['fixed']['against'] if 'fixed' in vs else ''} | "
+                     f"{vs['best rule']['against'] if 'best rule' in vs else ''} | "
+                     f"{vs['its base']['against'] if 'its base' in vs else ''} |")
+    lines += ["", "## Every seed", ""]
+    for c in rows:
+        lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
+    lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
+              "## Configuration, version and commands", "",
+              f"- Records: {', '.join(f'`{f}`' for f in data['files'])}, rhes-gym "
+              f"{', '.join(sorted(set(data['versions'])))}; env "
+              f"`{first['env_id']}` with {first['env_kwargs']} (the recipe's bypass curve).",
+              "- Training time a run (2-core machine, as the records say): "
+              + ", ".join(f"{c['class']} {_lim(c['limit'])}: {', '.join(f'{t:.0f} s' for t in c['result']['train_s'] if t)}"
+                          for c in rows) + ".",
+              "- The sweeps that made them (each trains what is missing and scores its cells; the same command with "
+              "`--ship agents/pretrained/ride_limit` ships their units, `--no-evaluation` without scoring again):",
+              "", "```bash", *data["commands"], "```", "",
+              "- Score a shipped unit again (every seed of it): `python evaluate.py --at-ride L --road-classes K "
+              "--model agents/pretrained/ride_limit/<K>_<L>`; play one with `python -m rl_zoo3.enjoy --algo ppo --env "
+              "RHESSemiActive-v0 -f agents/pretrained/ride_limit/<K>_<L> --exp-id 1` (the `[zoo]` extra).", ""]
     return "\n".join(lines)
 
 
-def figure(pooled: dict, path: Path = FIGURE) -> Path:
-    """Power against ride per class: at every ride level of the records, the best fixed setting, the best rule
-    and the best learned unit riding at or below it (held-out power and ride)."""
+def figure(data: dict, path: Path = FIGURE) -> Path:
+    """Power against ride per class: each cell's unit (with its ride interval), best fixed setting and best rule
+    (held-out power and ride), the limits as dotted lines."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    style = {"fixed": ("0.45", "s", "best fixed setting"), "heuristic": ("tab:red", "^", "best rule"),
-             "RL with these": ("tab:blue", "o", "best learned unit")}
-    fig, axes = plt.subplots(1, len(CLASSES), figsize=(3.3 * len(CLASSES), 3.2), squeeze=False)
-    for ax, cls in zip(axes[0], CLASSES):
-        for fam, (color, marker, label) in style.items():
-            pts = sorted({(r[fam]["ride"], r[fam]["power_w"]) for r in pooled["comparison"][cls] if r.get(fam)})
+    rows = cells(data)
+    classes = [c for c in CLASS_ORDER if any(r["class"] == c for r in rows)]
+    style = {"fixed": ("0.45", "s", "best fixed setting"), "best rule": ("tab:red", "^", "best rule")}
+    fig, axes = plt.subplots(1, len(classes), figsize=(3.4 * len(classes), 3.3), squeeze=False)
+    for ax, cls in zip(axes[0], classes):
+        mine = [r for r in rows if r["class"] == cls]
+        for key, (color, marker, label) in style.items():
+            pts = []
+            for c in mine:
+                d = c["unit"]["vs"].get(key)
+                row = next((b for b in c["baselines"].values() if d and b["unit"] == d["against"]), None)
+                if row is not None:
+                    pts.append((row["ride"], row["power_w"]))
             if pts:
-                ax.plot(*zip(*pts), marker=marker, color=color, lw=1, ms=5, label=label)
-        ax.axvline(1.0, color="k", lw=0.6, ls=":")
+                ax.plot(*zip(*sorted(set(pts))), marker=marker, color=color, lw=0.8, ms=5, ls="--", label=label)
+        u = sorted((c["unit"]["ride"], c["unit"]["power_w"], c["unit"]["ride_lo"], c["unit"]["ride_hi"]) for c in mine)
+        ax.errorbar([p[0] for p in u], [p[1] for p in u], xerr=[[p[0] - p[2] for p in u], [p[3] - p[0] for p in u]],
+                    color="tab:blue", marker="o", ms=6, lw=1.2, capsize=3, label="ride-limit unit (3 seeds)")
+        for c in mine:
+            ax.axvline(c["limit"], color="k", lw=0.5, ls=":")
         ax.set_title(f"class {cls}" if cls != "mixed" else "mixed roads", fontsize=10)
         ax.set_xlabel("ride (RMS body accel. / passive)")
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("power [W]")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle("RHESSemiActive-v0, held-out roads at 10 m/s: the most power at each ride", fontsize=10)
+    fig.suptitle("RHESSemiActive-v0, held-out roads at 10 m/s: train.py --ride-limit against the best baselines "
+                 "at each limit (dotted)", fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
     plt.close(fig)
     return path
-
-
-def _today(command: str) -> str:
-    """A record's command in today's spelling (the per-class benchmark became a study module)."""
-    return command.replace("python benchmarks/front_per_class.py", "python -m studies.front.per_class")
 
 
 def _fill(text: str, begin: str, end: str, block: str) -> str:
@@ -223,17 +244,17 @@ def render() -> tuple[str, str]:
     """(the results page, the README with its tables rendered: the ids, from the code, and the results)."""
     from rhes_gym.manual import ids_table
 
-    pooled, passive, records = load()
-    readme = _fill(README.read_text(), BEGIN, END, readme_table(pooled, passive))
+    data = load()
+    readme = _fill(README.read_text(), BEGIN, END, readme_table(data))
     readme = _fill(readme, IDS_BEGIN, IDS_END, "\n".join([IDS_BEGIN, ids_table(), IDS_END]))
-    return results_page(pooled, passive, records), readme
+    return results_page(data), readme
 
 
 def main(argv=None) -> int:
     page, readme = render()
     RESULTS.write_text(page)
     README.write_text(readme)
-    figure(load()[0])
+    figure(load())
     print(f"wrote {RESULTS}, {FIGURE} and the tables of {README}")
     return 0
 
