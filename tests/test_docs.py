@@ -29,8 +29,9 @@ def test_an_env_page_carries_every_observation_name_and_registered_setting():
 
 
 def test_the_readme_is_short_and_its_tables_are_the_records():
-    """The README's ids table (from the code) and results table (from the front study's records), and
-    docs/RESULTS.md, are what ``python -m studies.front.results`` renders now; the README stays short."""
+    """The README's ids table (from the code) and results table (from the ride-limit sweep's records in
+    docs/ride_limit/), and docs/RESULTS.md, are what ``python -m studies.front.results`` renders now; the README
+    stays short."""
     from studies.front import results
 
     page, readme = results.render()
@@ -69,3 +70,27 @@ def test_the_robustness_report_renders_its_committed_page_from_its_records_alone
         return [line for line in t.splitlines() if not line.startswith("*A dated study report")]
 
     assert body(text) == body(committed)
+
+
+@pytest.mark.slow
+def test_evaluate_at_ride_reproduces_the_readmes_row_of_a_shipped_unit(tmp_path):
+    """``evaluate.py --at-ride 1.0 --model agents/pretrained/ride_limit/C_1.00`` gives the figures of the record
+    behind the README's row (bitwise on the host the records were made on; torch's kernels elsewhere move a
+    policy's episodes by up to ``agents.models.CROSS_HOST_REL``)."""
+    import json
+    import subprocess
+    import sys
+
+    from agents.models import CROSS_HOST_REL
+    from studies.front import results
+
+    cell = next(c for c in results.cells(results.load()) if c["class"] == "C" and c["limit"] == 1.0)
+    out = tmp_path / "r.json"
+    proc = subprocess.run([sys.executable, "evaluate.py", "--at-ride", "1.0", "--road-classes", "C", "--model",
+                           "agents/pretrained/ride_limit/C_1.00", "--json", str(out), "--out", str(tmp_path),
+                           "--no-progress"], cwd=ROOT, capture_output=True, text=True, timeout=1800)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    model = next(r for r in json.loads(out.read_text())["rows"] if r["kind"] == "model")
+    for key in ("power_w", "ride"):
+        assert model[key] == pytest.approx(cell["unit"][key], rel=CROSS_HOST_REL)
+    assert model["vs"]["best rule"]["against"] == cell["unit"]["vs"]["best rule"]["against"]

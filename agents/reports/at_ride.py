@@ -18,8 +18,9 @@ def _diff(d: dict) -> str:
 def verdict(row: dict, limit: float) -> str:
     """A model row in words: does it ride within the limit, and does it harvest more than each family's pick."""
     rides = (f"rides {row['ride']:.3f} [{row['ride_lo']:.3f}, {row['ride_hi']:.3f}]: "
-             + ("within the limit" if row["ride_hi"] <= limit + 0.01 else
-                "at the limit within its interval" if row["ride"] <= limit else "above the limit"))
+             + ("within the limit" if row["ride"] <= limit and row["ride_hi"] <= limit + 0.01 else
+                "within the limit on average, its interval reaching beyond it" if row["ride"] <= limit
+                else "above the limit"))
     # the verdict is against the best fixed setting, the best rule and its base; the table has every family
     vs = {k: row["vs"][k] for k in ("fixed", "best rule", "its base") if k in row["vs"]}
     above = [f for f, d in vs.items() if d["lo"] > 0]

@@ -105,6 +105,12 @@ def met(cell: dict) -> bool:
     return ride_ok and all(u["vs"][k]["lo"] > 0 for k in ("fixed", "best rule") if k in u["vs"])
 
 
+def not_below(cell: dict) -> bool:
+    """The weaker item (the issue's for class D): the unit is not below the best rule by more than its interval."""
+    d = cell["unit"]["vs"].get("best rule")
+    return d is None or d["hi"] >= 0.0
+
+
 def readme_table(data: dict) -> str:
     rows = cells(data)
     lines = [BEGIN, "",
@@ -150,17 +156,19 @@ def results_page(data: dict) -> str:
              "softest is compared (marked *).", "",
              "## Verdicts", "",
              "| class | ride <= | unit: power (ride [95 %]) | share of the road's input | best fixed | best rule | "
-             "its base | unit - best fixed | unit - best rule | unit - its base | verdict | met |",
-             "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "its base | unit - best fixed | unit - best rule | unit - its base | verdict | met | not below the best "
+             "rule |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in rows:
         u = c["unit"]
         lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
                      f"{u['ride_hi']:.3f}]) | {100 * u['harvest_share']:.1f} % | {pick_cell(c, 'fixed')} | "
                      f"{pick_cell(c, 'best rule')} | {pick_cell(c, 'its base')} | {_diff(u['vs'].get('fixed'))} | "
                      f"{_diff(u['vs'].get('best rule'))} | {_diff(u['vs'].get('its base'))} | {verdict(c)} | "
-                     f"{'yes' if met(c) else 'no'} |")
+                     f"{'yes' if met(c) else 'no'} | {'yes' if not_below(c) else 'no'} |")
     n_met = sum(met(c) for c in rows)
-    lines += ["", f"{n_met} of {len(rows)} cells meet the acceptance. Learning helps where the verdict says *above*; "
+    lines += ["", f"{n_met} of {len(rows)} cells meet the acceptance (*met*); {sum(not_below(c) for c in rows)} of "
+              f"{len(rows)} are not below the best rule by more than the interval (*not below the best rule*, the "
+              "issue's item for class D). Learning helps where the verdict says *above*; "
               "where it says *level with* or *below*, the rule or fixed setting named there does as well or better "
               "at that ride, and a user who needs that ride should start from it.", "",
               "## The picks and the bases", "",
@@ -224,8 +232,8 @@ def figure(data: dict, path: Path = FIGURE) -> Path:
         ax.grid(alpha=0.3)
     axes[0][0].set_ylabel("power [W]")
     axes[0][0].legend(fontsize=7)
-    fig.suptitle("RHESSemiActive-v0, held-out roads at 10 m/s: train.py --ride-limit against the best baselines "
-                 "at each limit (dotted)", fontsize=9)
+    fig.suptitle("train.py --ride-limit against the best baselines at each limit (dotted)\nRHESSemiActive-v0, "
+                 "held-out roads at 10 m/s", fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=110)
