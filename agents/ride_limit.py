@@ -9,8 +9,9 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
    rule of Savaresi & Spelta 2007, on/off skyhook and groundhook, fixed settings) drives the *base roads*
    (training-side roads of the training classes, ``agents.seeds`` block ``ride_limit_base``) beside the passive
    damper. The base is the one with the most power riding at or below ``L`` there, or, where none does, the
-   softest (``choose_base``). At the passive damper's ride it is a skyhook-ADD rule on classes B and C; at
-   looser limits a fixed setting or an on/off rule may lead.
+   softest (``choose_base``). In the shipped units (docs/RESULTS.md) it came out a skyhook-ADD rule at ride 1.0
+   on classes B, C, D and mixed roads, on/off skyhook at 1.1 and a fixed setting at 1.2 on class C and mixed
+   roads.
 2. **Learn a correction to it.** The policy's action is added to the base's (``agents.residual``), so a policy
    whose action is 0 is the base: learning starts on its point of the power/comfort plane.
 3. **Hold the ride with a PID Lagrangian.** The reward is the env's with the comfort weight replaced by a
@@ -52,20 +53,19 @@ BASE_LOADS = (200.0, 500.0)  # [ohm] hard, soft
 BASE_HARD_LOADS = (5.0, 20.0, 50.0)  # [ohm] an env without a bypass (RHES-v0): the hard load instead, 500 soft
 FIXED_LOADS = (50.0, 200.0, 500.0)  # [ohm]
 FIXED_OPENINGS = (0.0, 0.02, 0.05, 0.1, 0.15, 0.25, 0.5, 1.0)  # [-] (the trade-off bends below 0.25)
-FIXED_LOADS_1D = (2.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0, 500.0)  # [ohm] an env without a bypass
 
 
 def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
     """The controllers ``choose_base`` picks from, for an env of these action inputs (the residual's bases:
     ``agents.residual.RULES``)."""
-    from .controllers import heuristic_grid
+    from .controllers import LOADS_1D, heuristic_grid
 
     hard_load, soft_load = BASE_LOADS
     if "bypass" not in action_inputs:
         shadd = [ControllerSpec.rule("SkyhookADDRule", crossover_hz=hz, hard_load=hl, soft_load=soft_load,
                                      hard_bypass=None, soft_bypass=None)
                  for hz in BASE_CROSSOVERS_HZ for hl in BASE_HARD_LOADS]
-        fixed = [ControllerSpec.fixed(load=load) for load in FIXED_LOADS_1D]
+        fixed = [ControllerSpec.fixed(load=load) for load in LOADS_1D]  # an env without a bypass: the load alone
         mode = "load"
     else:
         shadd = [ControllerSpec.rule("SkyhookADDRule", crossover_hz=hz, hard_load=hard_load, soft_load=soft_load,
