@@ -171,8 +171,8 @@ def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
             "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
             "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs])),
             "ride_vs_passive": float(np.mean([r.ride_vs_passive for r in recs])),
-            # the roughest class's mean ride: a per-class ride limit (agents.lagrangian.ClassMultipliers) holds
-            # on every class only if it holds here
+            # the roughest class's mean ride: a ride limit meant for each class holds on every class only if
+            # it holds here (the front study's per-class multipliers ranked their checkpoints by it)
             "ride_worst_class": float(max(np.mean([r.ride_vs_passive for r in recs if r.road_class == c])
                                           for c in {r.road_class for r in recs}))}
 

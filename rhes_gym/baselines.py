@@ -145,7 +145,7 @@ class SkyhookADDRule(_TwoState):
     ``crossover_hz``: below the crossover the body's motion is slow and skyhook damps it; above it a harder damper
     lowers the body's acceleration at once exactly when ``a * rate > 0`` (the damper's force on the body is
     ``-c * rate``), the acceleration-driven damper (ADD). ``crossover_hz`` 0 is ADD alone, a large one skyhook
-    alone. The hard and soft settings are ``_TwoState``'s; the study sweeps them (studies.front.study.baselines)."""
+    alone. The hard and soft settings are ``_TwoState``'s; ``agents.ride_limit.base_grid`` sweeps them."""
 
     def __init__(self, env, crossover_hz: float = 1.5, **settings):
         lo, hi = CROSSOVER_RANGE

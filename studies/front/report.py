@@ -1,5 +1,8 @@
-"""The report of the learned-front study (``python -m studies.front.study``): ``FRONT.md``, one power/ride figure,
-``records.json`` (a row per controller and class, with the per-road values) and ``trials.json``.
+"""The report of the learned-front study: ``FRONT.md``, one power/ride figure, ``records.json`` (a row per
+controller and class, with the per-road values) and ``trials.json``. The study's trial code (``studies.front.study``,
+``per_class``, ``shadow``) was removed once its finding became ``train.py --ride-limit``; its records in docs/front
+are data, and ``python -m studies.front.report`` renders the page's appended sections from them (the names of the
+removed code in the page's text are the page's history).
 
 Units of comparison: a fixed setting, a rule or the passive damper is one controller; an RL *point* (an
 algorithm at a ride limit, or the conditioned policy at a weight) is the mean over its training seeds, road by
