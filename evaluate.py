@@ -95,8 +95,8 @@ def _at_ride(ap, args, argv, overrides) -> int:
     from agents.reports import at_ride as R
 
     env_id = args.env[0] if len(args.env) == 1 else A.ENV_ID
-    rc = args.road_classes
-    classes = rc.split(",") if "," in rc else [rc] if rc == "mixed" else list(rc)
+    rc = args.road_classes  # "BCD", "mixed" or a comma list, as train.py takes it (rhes_gym.env.parse_road_classes)
+    classes = rc.split(",") if "," in rc else rc
     try:
         result = A.run(args.at_ride, args.model or [], env_id, classes, args.selection_seeds, args.seeds,
                        overrides or None, args.workers, not args.no_progress)

@@ -25,20 +25,18 @@ from pathlib import Path
 
 import numpy as np
 
-from .controllers import ControllerSpec
+from .controllers import RULE_NAMES, ControllerSpec
 from .seeds import road_seed
 
 ENV_ID = "RHESSemiActive-v0"
 CLASSES = ("B", "C", "D", "mixed")
-FAMILY_OF = {"FixedSetting": "fixed", "SkyhookRule": "skyhook", "GroundhookRule": "groundhook",
-             "SkyhookADDRule": "skyhook-ADD", "PressureRule": "pressure"}
+FAMILY_OF = {"FixedSetting": "fixed", **RULE_NAMES}  # a baseline's family by its factory
 FAMILIES = ("fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure")
 RULE_FAMILIES = FAMILIES[1:]
 SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out side)
 HELD_OUT_ROADS = 20
 SPEED = 10.0  # [m/s]
 _PLAYED: dict = {}  # the baselines' episodes played in this process (an Episode names its env, road and controller)
-_PLAYED_NOW: dict = {}
 
 
 def baselines(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
@@ -90,135 +88,140 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     """The comparison at ride ``limit`` (module docstring). ``units``: one list of model paths per unit (each a
     model, a run folder or a zoo log folder). Returns ``{"limit", "env_id", "env_kwargs", "classes", "rows",
     "points"}``: per class, ``rows`` (one per model and family pick, with the paired differences) and ``points``
-    (every controller's held-out or selection figures, for the figure)."""
+    (every controller's held-out or selection figures, for the figure). ``env_kwargs`` go over the models' own
+    env settings (which must agree) for every controller; ``names``: the units' display names (default
+    ``unit_name``'s)."""
     import gymnasium as gym
 
-    import rhes_gym  # noqa: F401
+    from rhes_gym.env import parse_road_classes
 
-    from .evaluation import honoured_kwargs
-    from .harness import Episode, env_kwargs as kw_tuple, run_episodes
-    from .models import check_model
+    from .harness import Episode, env_kwargs as kw_tuple
     from .ride_limit import check_limit
 
     limit = check_limit(limit)
     for name, v in (("selection_roads", selection_roads), ("held_out_roads", held_out_roads)):
         if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
             raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
-    runs = [[r for p in unit for r in model_runs(p)] for unit in units]
-    if names is not None and len(names) != len(units):
-        raise ValueError(f"names = {names!r}: one a unit ({len(units)} units)")
-    # the models' own env settings (the bypass curve, the reward), the same for every controller; they must agree
-    kwargs = dict(env_kwargs or {})
-    found = {}
-    probe = gym.make(env_id, **kwargs)
-    specs = []
-    for given, unit in zip(units, runs):
-        seeds = []
-        for r in unit:
-            files = check_model(r, probe)
-            seeds.append(files.spec(label=str(r)))
-            found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
-        specs.append((names[len(specs)] if names else unit_name(given), seeds))
-    names = [n for n, _ in specs]
-    if len(set(names)) < len(names):
-        raise ValueError(f"two units share a name ({names}); give each unit's runs from its own folder")
-    if len(found) > 1:
-        listing = "; ".join(f"{dict(k) or 'the defaults'}: {', '.join(v)}" for k, v in found.items())
-        raise ValueError(f"the models were trained with different env settings ({listing}); score them separately")
-    if found:  # the models' settings, with the caller's over them
-        kwargs = {**dict(next(iter(found))), **kwargs}
-    probe.close()
+    classes = list(parse_road_classes(CLASSES if classes is None else classes))
+    specs, kwargs = _units(units, names, env_id, env_kwargs)
     probe = gym.make(env_id, **kwargs)
     action_inputs = probe.unwrapped.action_inputs
-    if classes is None:
-        classes = CLASSES
-    classes = list(classes)
-    for c in classes:
-        if c not in ("A", "B", "C", "D", "E", "F", "G", "H", "mixed"):
-            raise ValueError(f"road class = {c!r} is not an ISO 8608 class A-H or 'mixed'")
+    probe.close()
     kw = kw_tuple(**kwargs)
-    base = [ControllerSpec.passive(), *baselines(action_inputs)]
 
     def episodes(spec_list, held_out, n):
         return [Episode(env_id, s, c, SPEED, seed, kw) for s in spec_list for c in classes
                 for seed in roads(c, n, held_out)]
 
     def play(eps, desc):  # a baseline's episode is played once a process (a sweep scores several limits)
+        from .harness import run_episodes
+
         todo = [e for e in eps if e not in _PLAYED]
-        for e, r in zip(todo, run_episodes(todo, workers, progress, desc=desc) if todo else []):
-            if e.controller.family != "rl":
-                _PLAYED[e] = r
-            else:
-                _PLAYED_NOW[e] = r
-        out = [_PLAYED[e] if e in _PLAYED else _PLAYED_NOW.pop(e) for e in eps]
-        return out
+        fresh = dict(zip(todo, run_episodes(todo, workers, progress, desc=desc))) if todo else {}
+        _PLAYED.update({e: r for e, r in fresh.items() if e.controller.family != "rl"})
+        return [fresh[e] if e in fresh else _PLAYED[e] for e in eps]
 
     # 1. every baseline on the selection roads
-    sel_eps = episodes(base, False, selection_roads)
+    sel_eps = episodes([ControllerSpec.passive(), *baselines(action_inputs)], False, selection_roads)
     sel = _tables(sel_eps, play(sel_eps, "at ride: selection roads"))
     picks = {c: _picks(sel[c], limit) for c in classes}
-    # 2. the picks, the passive damper and the models on the held-out roads
+    # 2. the picks, the passive damper, the models and their bases on the held-out roads
     bases = {name: b for name, seeds in specs if (b := base_of(seeds[0])) is not None}
-    chosen = {ControllerSpec.passive(), *bases.values()} | {p["spec"] for c in classes for p in picks[c].values()}
     model_specs = [s for _, seeds in specs for s in seeds]
-    held_eps = [e for e in episodes([*sorted(chosen, key=lambda s: s.name), *model_specs], True, held_out_roads)
-                if e.controller in model_specs or e.controller == ControllerSpec.passive()
-                or e.controller in bases.values()
-                or any(p["spec"] == e.controller for p in picks[e.road_class].values())]
+    common = {ControllerSpec.passive(), *bases.values(), *model_specs}
+    needed = {c: common | {p["spec"] for p in picks[c].values()} for c in classes}
+    ordered = sorted(set().union(*needed.values()) - set(model_specs), key=lambda s: s.name) + model_specs
+    held_eps = [e for e in episodes(ordered, True, held_out_roads) if e.controller in needed[e.road_class]]
     held = _tables(held_eps, play(held_eps, "at ride: held-out roads"))
     rng = np.random.default_rng(seed)
     out_rows, points = [], {}
-    from .stats import two_level_difference, two_level_ratio
-
     for c in classes:
-        h = held[c]
-        passive = h[ControllerSpec.passive().name]["accel"][0]
-        points[c] = {"selection": {n: _figures(v, sel[c][ControllerSpec.passive().name]["accel"][0])
-                                   for n, v in sel[c].items()},
-                     "held_out": {}}
-        for fam, p in picks[c].items():
-            if fam == "best rule":  # one of the rule families' rows
-                continue
-            v = h[p["spec"].name]
-            ride, lo, hi = two_level_ratio(v["accel"], passive, rng)
-            out_rows.append({"road_class": c, "kind": "baseline", "family": fam, "unit": p["spec"].name,
-                             "within_limit_on_selection": p["within"], "selection_ride": p["ride"],
-                             "power_w": float(np.mean(v["power"])), "ride": ride, "ride_lo": lo, "ride_hi": hi,
-                             "seeds": 1})
-            points[c]["held_out"][p["spec"].name] = {"family": fam, "power_w": float(np.mean(v["power"])), "ride": ride}
-        for name, seeds in specs:
-            base = bases.get(name)
-            if base is not None:
-                v = h[base.name]
-                b_ride, b_lo, b_hi = two_level_ratio(v["accel"], passive, rng)
-                out_rows.append({"road_class": c, "kind": "base", "family": f"base of {name}", "unit": base.name,
-                                 "within_limit_on_selection": True, "power_w": float(np.mean(v["power"])),
-                                 "ride": b_ride, "ride_lo": b_lo, "ride_hi": b_hi, "seeds": 1})
-                points[c]["held_out"][base.name] = {"family": FAMILY_OF[base.factory], "power_w": float(np.mean(v["power"])),
-                                                    "ride": b_ride}
-            acc = np.array([h[s.name]["accel"][0] for s in seeds])
-            pw = np.array([h[s.name]["power"][0] for s in seeds])
-            road_input = np.array([h[s.name]["road_power"][0] for s in seeds])
-            ride, lo, hi = two_level_ratio(acc, passive, rng)
-            row = {"road_class": c, "kind": "model", "family": "model", "unit": name, "seeds": len(seeds),
-                   "power_w": float(pw.mean()), "ride": ride, "ride_lo": lo, "ride_hi": hi,
-                   "harvest_share": float(pw.mean() / road_input.mean()),
-                   "per_seed": [{"run": s.label, "power_w": float(p_.mean()), "ride": float(a_.mean() / passive.mean())}
-                                for s, p_, a_ in zip(seeds, pw, acc)], "vs": {}}
-            against = dict(picks[c])
-            if base is not None:
-                against["its base"] = {"spec": base, "within": True}
-            for fam, p in against.items():
-                m, dlo, dhi = two_level_difference(pw, h[p["spec"].name]["power"], rng)
-                row["vs"][fam] = {"against": p["spec"].name, "within_limit_on_selection": p["within"],
-                                  "mean": m, "lo": dlo, "hi": dhi}
-            out_rows.append(row)
-            points[c]["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride,
-                                           "ride_lo": lo, "ride_hi": hi}
-        points[c]["held_out"]["passive damper"] = {"family": "passive", "power_w": 0.0, "ride": 1.0}
-    probe.close()
+        rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], specs, bases, rng)
+        out_rows += rows
     return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
             "selection_roads": selection_roads, "held_out_roads": held_out_roads, "rows": out_rows, "points": points}
+
+
+def _units(units, names, env_id: str, env_kwargs: dict | None) -> tuple[list, dict]:
+    """Each unit's (display name, its runs' specs), checked against the env, and the env kwargs every controller
+    is scored with: the models' own settings (the bypass curve, the reward; they must agree) with the caller's
+    over them."""
+    import gymnasium as gym
+
+    import rhes_gym  # noqa: F401
+
+    from .evaluation import honoured_kwargs
+    from .models import check_model
+
+    runs = [[r for p in unit for r in model_runs(p)] for unit in units]
+    if names is not None and len(names) != len(units):
+        raise ValueError(f"names = {names!r}: one a unit ({len(units)} units)")
+    kwargs = dict(env_kwargs or {})
+    found: dict = {}
+    probe = gym.make(env_id, **kwargs)
+    specs = []
+    for k, (given, unit) in enumerate(zip(units, runs)):
+        seeds = []
+        for r in unit:
+            files = check_model(r, probe)
+            seeds.append(files.spec(label=str(r)))
+            found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
+        specs.append((names[k] if names else unit_name(given), seeds))
+    probe.close()
+    shown = [n for n, _ in specs]
+    if len(set(shown)) < len(shown):
+        raise ValueError(f"two units share a name ({shown}); give each unit's runs from its own folder")
+    if len(found) > 1:
+        listing = "; ".join(f"{dict(k) or 'the defaults'}: {', '.join(v)}" for k, v in found.items())
+        raise ValueError(f"the models were trained with different env settings ({listing}); score them separately")
+    return specs, ({**dict(next(iter(found))), **kwargs} if found else kwargs)
+
+
+def _class_rows(c: str, sel: dict, held: dict, picks: dict, specs, bases: dict, rng) -> tuple[list, dict]:
+    """One class's rows (each family's pick, each model's base, each model with its paired differences) and the
+    figure's points, from its selection and held-out tables."""
+    from .stats import two_level_difference, two_level_ratio
+
+    passive = held[ControllerSpec.passive().name]["accel"][0]
+    points = {"selection": {n: _figures(v, sel[ControllerSpec.passive().name]["accel"][0]) for n, v in sel.items()},
+              "held_out": {}}
+    rows = []
+
+    def baseline_row(kind, family, spec, within, **extra):
+        v = held[spec.name]
+        ride, lo, hi = two_level_ratio(v["accel"], passive, rng)
+        power = float(np.mean(v["power"]))
+        rows.append({"road_class": c, "kind": kind, "family": family, "unit": spec.name,
+                     "within_limit_on_selection": within, **extra, "power_w": power, "ride": ride, "ride_lo": lo,
+                     "ride_hi": hi, "seeds": 1})
+        points["held_out"][spec.name] = {"family": FAMILY_OF[spec.factory], "power_w": power, "ride": ride}
+
+    for fam, p in picks.items():
+        if fam != "best rule":  # that one is one of the rule families' rows
+            baseline_row("baseline", fam, p["spec"], p["within"], selection_ride=p["ride"])
+    for name, seeds in specs:
+        base = bases.get(name)
+        if base is not None:
+            baseline_row("base", f"base of {name}", base, True)
+        acc = np.array([held[s.name]["accel"][0] for s in seeds])
+        pw = np.array([held[s.name]["power"][0] for s in seeds])
+        road_input = np.array([held[s.name]["road_power"][0] for s in seeds])
+        ride, lo, hi = two_level_ratio(acc, passive, rng)
+        row = {"road_class": c, "kind": "model", "family": "model", "unit": name, "seeds": len(seeds),
+               "power_w": float(pw.mean()), "ride": ride, "ride_lo": lo, "ride_hi": hi,
+               "harvest_share": float(pw.mean() / road_input.mean()),
+               "per_seed": [{"run": s.label, "power_w": float(p_.mean()), "ride": float(a_.mean() / passive.mean())}
+                            for s, p_, a_ in zip(seeds, pw, acc)], "vs": {}}
+        against = {**picks, **({"its base": {"spec": base, "within": True}} if base is not None else {})}
+        for fam, p in against.items():
+            m, dlo, dhi = two_level_difference(pw, held[p["spec"].name]["power"], rng)
+            row["vs"][fam] = {"against": p["spec"].name, "within_limit_on_selection": p["within"],
+                              "mean": m, "lo": dlo, "hi": dhi}
+        rows.append(row)
+        points["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride, "ride_lo": lo,
+                                    "ride_hi": hi}
+    points["held_out"]["passive damper"] = {"family": "passive", "power_w": 0.0, "ride": 1.0}
+    return rows, points
 
 
 def base_of(spec: ControllerSpec) -> ControllerSpec | None:
