@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from .controllers import ControllerSpec
-from .seeds import road_seed
+from .seeds import cycled_roads
 from .hooks import TrainingHooks
 from .lagrangian import PIDLagrangian, check_limit  # noqa: F401  (check_limit: train()'s)
 
@@ -77,9 +77,24 @@ def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
     return [*shadd, *on_off, *fixed]
 
 
-def _road_list(classes, n: int, use: str) -> list[tuple[str, int]]:
-    """``n`` training-side roads of ``use``'s block, cycling over ``classes``."""
-    return [(classes[k % len(classes)], road_seed(use, k, held_out=False)) for k in range(n)]
+SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0}  # the ride_limit entry's optional keys
+REQUIRED_SETTINGS = ("kp", "ki", "kd")
+
+
+def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagrangian]:
+    """The hyperparameter file's ``ride_limit`` entry with its defaults, and the multiplier it describes: each
+    key and gain checked by name before any episode is played."""
+    settings = dict(settings or {})
+    missing = [k for k in REQUIRED_SETTINGS if k not in settings]
+    if missing:
+        raise ValueError(f"ride_limit needs {', '.join(missing)} in the hyperparameter file's train_py ride_limit "
+                         f"entry (it has {sorted(settings)})")
+    unknown = set(settings) - {*REQUIRED_SETTINGS, *SETTING_DEFAULTS}
+    if unknown:
+        raise ValueError(f"ride_limit settings {sorted(unknown)} are not known; valid: "
+                         f"{', '.join((*REQUIRED_SETTINGS, *SETTING_DEFAULTS))}")
+    settings = {**SETTING_DEFAULTS, **settings}
+    return settings, PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"], settings["initial"])
 
 
 def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int, action_inputs=("load", "bypass"),
@@ -89,7 +104,7 @@ def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int
     from .harness import Episode, env_kwargs as kw_tuple, run_episodes
 
     kw = kw_tuple(**env_kwargs)
-    road_list = _road_list(list(classes), roads, "ride_limit_base")
+    road_list = cycled_roads("ride_limit_base", classes, roads)
     specs = [ControllerSpec.passive(), *base_grid(action_inputs)]
     eps = [Episode(env_id, s, c, None, seed, kw) for s in specs for c, seed in road_list]
     recs = run_episodes(eps, workers, progress, desc="ride limit: bases")
@@ -125,21 +140,15 @@ def power_at_limit(power_w: float, ride: float, limit: float) -> float:
 
 
 class RideLimitHooks(TrainingHooks):
-    """The recipe (module docstring) as ``train()``'s hooks, for PPO or SAC. ``settings``: the hyperparameter
-    file's ``ride_limit`` entry (``kp``, ``ki``, ``kd``, ``initial``); ``passive_accel`` [m/s^2]: the passive
-    damper's mean RMS on the periodic evaluation roads; ``comfort_weight``: the env's."""
+    """The recipe (module docstring) as ``train()``'s hooks, for PPO or SAC. ``multiplier``: the ride limit's
+    (``recipe_settings``); ``passive_accel`` [m/s^2]: the passive damper's mean RMS on the periodic evaluation
+    roads; ``comfort_weight``: the env's."""
 
-    def __init__(self, algo: str, limit: float, comfort_weight: float, passive_accel: float, settings: dict):
-        unknown = set(settings) - {"kp", "ki", "kd", "initial", "base_roads", "scale"}
-        if unknown:
-            raise ValueError(f"ride_limit settings {sorted(unknown)} are not known; valid: kp, ki, kd, initial, "
-                             "base_roads, scale")
-        self.algo, self.limit, self.w_env = algo, check_limit(limit), float(comfort_weight)
+    def __init__(self, algo: str, multiplier: PIDLagrangian, comfort_weight: float, passive_accel: float):
+        self.algo, self.multiplier, self.limit, self.w_env = algo, multiplier, multiplier.limit, float(comfort_weight)
         if not (math.isfinite(passive_accel) and passive_accel > 0):
             raise ValueError(f"passive_accel = {passive_accel!r} m/s^2 must be finite and above 0")
         self.passive_accel = float(passive_accel)
-        self.multiplier = PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"],
-                                        settings.get("initial", 1.0))
 
     def on_evaluation(self, evaluation):
         ride = float(evaluation["rms_body_accel_mps2"] / self.passive_accel)

@@ -48,3 +48,10 @@ def offset(use: str) -> int:
     if use not in OFFSETS:
         raise ValueError(f"use = {use!r} is not a road-seed use; valid: {', '.join(OFFSETS)}")
     return OFFSETS[use][0]
+
+
+def cycled_roads(use: str, classes, n: int, held_out: bool = False) -> list[tuple[str, int]]:
+    """``n`` roads of ``use``'s block as (class, seed) pairs, the classes taken in turn (road k is of
+    ``classes[k % len(classes)]``); a road beyond the block is refused (``road_seed``)."""
+    classes = list(classes)
+    return [(classes[k % len(classes)], road_seed(use, k, held_out)) for k in range(n)]

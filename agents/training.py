@@ -39,7 +39,7 @@ HYPERPARAMS_DIR = Path(__file__).resolve().parent / "hyperparams"
 from .controllers import ALGOS
 from .policies import Composed, env_wrappers, wrap_env
 from .hooks import TrainingHooks  # noqa: F401  (train()'s hooks; studies subclass it)
-from .seeds import TRAIN_SEED, offset
+from .seeds import OFFSETS, cycled_roads
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
 PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup", "ride_limit")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
@@ -93,7 +93,7 @@ NUMERIC = {
     "ent_coef": (0.0, 10.0, False), "vf_coef": (0.0, 10.0, False), "max_grad_norm": (1e-6, 1e6, False),
     "buffer_size": (1, 1e9, True), "learning_starts": (0, 1e9, True), "train_freq": (1, 1e6, True),
     "gradient_steps": (-1, 1e6, True), "tau": (0.0, 1.0, False), "eval_freq": (1, 1e10, True),
-    "eval_roads": (1, 1e4, True), "critic_warmup": (0, 1e10, True),
+    "eval_roads": (1, OFFSETS["training_eval"][1], True),  # the roads of its seed block (agents.seeds) "critic_warmup": (0, 1e10, True),
 }
 
 
@@ -119,8 +119,7 @@ def check_env_id(env_id: str) -> None:
 
 def eval_roads(env, n: int, classes=None) -> list[tuple[str, int]]:
     """Fixed evaluation roads for training: (class, seed) pairs cycling over ``classes`` (default: the env's)."""
-    classes = list(env.unwrapped.road_classes if classes is None else classes)
-    return [(classes[k % len(classes)], TRAIN_SEED + offset("training_eval") + k) for k in range(n)]
+    return cycled_roads("training_eval", env.unwrapped.road_classes if classes is None else classes, n)
 
 
 class _Normalised:
@@ -402,29 +401,25 @@ def key_values(items, flag: str) -> dict:
 def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, progress):
     """The ride-limit recipe's hooks, with the base rule it picks written into ``hp`` as the env_wrapper (unless
     the hyperparameters name one), and the record of the choice for run.yml."""
-    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accel_on
+    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accel_on, recipe_settings
 
-    settings = dict(hp.get("ride_limit") or {})
-    for key in ("kp", "ki", "kd"):
-        if key not in settings:
-            raise ValueError(f"ride_limit needs {key} in the hyperparameter file's train_py ride_limit entry "
-                             f"(it has {sorted(settings)})")
+    settings, multiplier = recipe_settings(limit, hp.get("ride_limit"))
     if env.reward_spec.mode != "weighted":
         raise ValueError(f"reward_mode = {env.reward_spec.mode!r}: the ride limit replaces the env's comfort weight "
                          "in its weighted reward; use reward_mode='weighted'")
     record = {"limit": limit, "settings": settings}
     if not hp.get("env_wrapper"):
-        spec, table = choose_base(env_id, env_kwargs, classes, limit, int(settings.get("base_roads", 12)),
+        spec, table = choose_base(env_id, env_kwargs, classes, limit, int(settings["base_roads"]),
                                   env.action_inputs, workers=None, progress=progress)
-        hp["env_wrapper"] = [base_wrapper(spec, float(settings.get("scale", 1.0)))]
+        hp["env_wrapper"] = [base_wrapper(spec, float(settings["scale"]))]
         record.update(base=spec.name, base_candidates=table)
         if progress:
             chosen = next(t for t in table if t["rule"] == spec.name)
             print(f"ride limit {limit:g}: base {spec.name} ({chosen['power_w']:.2f} W at ride {chosen['ride']:.3f} "
-                  f"on {settings.get('base_roads', 16)} base roads of {', '.join(classes)})")
+                  f"on {settings['base_roads']} base roads of {', '.join(classes)})")
     passive = passive_accel_on(env_id, env_kwargs, roads)
     record["passive_accel_mps2"] = passive
-    return RideLimitHooks(algo, limit, env.reward_spec.comfort_weight, passive, settings), record
+    return RideLimitHooks(algo, multiplier, env.reward_spec.comfort_weight, passive), record
 
 
 def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,
