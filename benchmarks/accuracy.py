@@ -1,11 +1,16 @@
 """The fast solver's errors against the stored reference, per case, at several tolerances, with its speed.
 
-    python benchmarks/accuracy.py [--rtol 1e-3 1e-4] [--load-jump resolve settle]
+    python benchmarks/accuracy.py [--rtol 1e-3 1e-4] [--load-jump resolve settle] [--fuzz-steps 1000000]
 
 Each case runs through ``simulate`` and through the envs' compiled step: every case alone in the single env's
 serial call, and all of them as the cars of one batch in the batched env's parallel call (the two must agree
 bitwise; the table shows the batch). Reads tests/data/reference_runs.json (regenerate with
 benchmarks/make_reference_data.py).
+
+Then the ledger, fuzzed (``rhes_gym.accuracy.ledger_fuzz``): ``--fuzz-steps`` car-steps over classes A-H at
+5-40 m/s with extreme, bang-bang and random actions on three action modes, and every episode's own
+``ledger_residual_rel`` against the budget, by how the episode ended (about 3 minutes for 10^6 steps on 2
+cores; ``--fuzz-steps 0`` skips it).
 """
 
 from __future__ import annotations
@@ -14,7 +19,8 @@ import argparse
 import json
 from pathlib import Path
 
-from rhes_gym.accuracy import BUDGET, LEDGER_BUDGET, cases, relative_errors, run_case, run_cases_engine
+from rhes_gym.accuracy import (BUDGET, LEDGER_BUDGET, cases, fuzz_summary, ledger_fuzz, relative_errors, run_case,
+                               run_cases_engine)
 from rhes_gym.solvers import LOAD_JUMPS
 
 DATA = Path(__file__).resolve().parents[1] / "tests" / "data" / "reference_runs.json"
@@ -25,7 +31,12 @@ def main() -> None:
     ap.add_argument("--rtol", type=float, nargs="*", default=[1e-3, 1e-4])
     ap.add_argument("--load-jump", nargs="+", default=["resolve", "settle"], choices=LOAD_JUMPS,
                     help="how the fast solver integrates a change of the load (default: both, one table each)")
+    ap.add_argument("--fuzz-steps", type=int, default=1_000_000,
+                    help="car-steps of the ledger fuzz (default 10^6; 0 skips it)")
+    ap.add_argument("--fuzz-seed", type=int, default=1)
     args = ap.parse_args()
+    if args.fuzz_steps < 0:
+        ap.error(f"--fuzz-steps = {args.fuzz_steps} is outside its valid range [0, inf)")
     ref = json.loads(DATA.read_text())["cases"]
     budget = ", ".join(f"{k} {100 * v:g} %" for k, v in BUDGET.items())
     print(f"budget: {budget}, ledger residual {LEDGER_BUDGET:g} of the road work")
@@ -40,6 +51,24 @@ def main() -> None:
             _table(f"fast solver at rtol {rtol:g}, load_jump={jump!r}, through {path}", names, results, ref)
         print(f"  single env's serial call and the batched env's parallel call: "
               f"{'bitwise identical' if same else 'DIFFERENT'} on every case")
+    if args.fuzz_steps:
+        fuzz(args.fuzz_steps, args.fuzz_seed)
+
+
+def fuzz(steps: int, seed: int) -> bool:
+    """The ledger fuzz's table: episodes and the worst |ledger_residual_rel| by how they ended."""
+    print(f"\nthe ledger, fuzzed: {steps:,} car-steps, seed {seed} (every episode's own ledger_residual_rel)")
+    episodes = ledger_fuzz(steps, seed=seed, progress=lambda g, n: print(f"  group {g}/{n}", end="\r", flush=True))
+    print()
+    print(f"  {'ended by':55s} {'episodes':>8s} {'worst':>9s}  its setting")
+    ok = True
+    for kind, row in sorted(fuzz_summary(episodes).items()):
+        w = row["worst"]
+        ok &= abs(w["ledger_residual_rel"]) <= LEDGER_BUDGET
+        print(f"  {kind:55s} {row['episodes']:8d} {w['ledger_residual_rel']:+9.1e}  {w['mode']}, class "
+              f"{w['road_class']}, {w['speed_mps']:.1f} m/s, {w['pattern']}, {w['steps']} steps")
+    print(f"  {len(episodes)} episodes: {'every one within' if ok else 'NOT ALL within'} {LEDGER_BUDGET:g}")
+    return ok
 
 
 def _table(title: str, names, results, ref) -> None:

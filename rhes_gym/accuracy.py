@@ -176,3 +176,78 @@ def run_cases_engine(specs: list[dict], rtol: float | None = None, batched: bool
                       "road_work_j": road_j, "ledger_residual_rel": row[L.I_LED_RES] / road_j if road_j > 0 else 0.0,
                       "termination": int(row[L.I_CODE]), "wall_time_s": wall / len(group)}
     return out
+
+
+# ------------------------------------------------------------------------------- the ledger, fuzzed
+# The budget cases above are a handful of episodes; a ledger that fails only in a rare episode (an impact on a
+# particular bump, the pressure limit crossed within a step) needs many. ``ledger_fuzz`` drives the batched env
+# (bitwise the single env) over every road class, speeds drawn over the envs' range and the action patterns a
+# controller can produce at its extremes, and reports every episode's own ``ledger_residual_rel``.
+FUZZ_MODES = ("load", "load+bypass", "load+valve")
+FUZZ_PATTERNS = ("held at -1", "held at a random corner", "bang-bang", "uniform")
+FUZZ_CLASSES = "ABCDEFGH"
+FUZZ_SPEEDS = (5.0, 40.0)  # [m/s]
+FUZZ_EPISODE = 20.0  # [m] short episodes, so that many end (and close their ledgers)
+FUZZ_WARMUP = 2.0  # [m]
+
+
+def ledger_fuzz(steps: int, seed: int = 0, cars: int = 32, classes: str = FUZZ_CLASSES, modes=FUZZ_MODES,
+                speed=FUZZ_SPEEDS, progress=None) -> list[dict]:
+    """Every episode's ledger over about ``steps`` car-steps of seeded fuzzing: ``cars`` cars per (action
+    mode, road class) group, car i driving pattern ``FUZZ_PATTERNS[i % 4]``, each group
+    ``steps // (groups * cars)`` control steps long. Returns one dict per episode that ended (terminated or
+    truncated): its mode, class, speed [m/s], pattern, termination ('' when truncated), length in steps, road
+    work [J] and ``ledger_residual_rel``. ``progress``: called with (group, groups) after each group."""
+    import gymnasium as gym
+    from gymnasium.vector import AutoresetMode
+
+    from . import validation as V
+
+    steps = V.integer("steps", steps, 1)
+    cars = V.integer("cars", cars, len(FUZZ_PATTERNS))
+    groups = [(m, c) for m in modes for c in classes]
+    per_group = max(1, steps // (len(groups) * cars))
+    rng = np.random.default_rng(seed)
+    out = []
+    for g, (mode, cls) in enumerate(groups):
+        env = gym.make_vec("RHES-v0", num_envs=cars, autoreset_mode=AutoresetMode.SAME_STEP, action_mode=mode,
+                           road_classes=(cls,), speed=speed, episode_length=FUZZ_EPISODE,
+                           warmup_distance=FUZZ_WARMUP)
+        env.reset(seed=int(rng.integers(1 << 30)))
+        n_act = env.single_action_space.shape[0]
+        pattern = np.arange(cars) % len(FUZZ_PATTERNS)
+        corner = rng.choice([-1.0, 1.0], size=(cars, n_act))
+        length = np.zeros(cars, dtype=np.int64)
+        for _ in range(per_group):
+            a = rng.uniform(-1.0, 1.0, size=(cars, n_act))
+            a[pattern == 0] = -1.0
+            a[pattern == 1] = corner[pattern == 1]
+            bang = rng.choice([-1.0, 1.0], size=(cars, n_act))
+            a[pattern == 2] = bang[pattern == 2]
+            _, _, term, trunc, info = env.step(a.astype(np.float32))
+            length += 1
+            for i in np.flatnonzero(term | trunc):
+                final = info["final_info"]
+                ended = "_termination" in final and final["_termination"][i]
+                out.append({"mode": mode, "road_class": cls, "speed_mps": float(final["speed_mps"][i]),
+                            "pattern": FUZZ_PATTERNS[pattern[i]], "termination": final["termination"][i] if ended else "",
+                            "steps": int(length[i]), "road_work_j": float(final["ledger_road_work_j"][i]),
+                            "ledger_residual_rel": float(final["ledger_residual_rel"][i])})
+                length[i] = 0
+        env.close()
+        if progress is not None:
+            progress(g + 1, len(groups))
+    return out
+
+
+def fuzz_summary(episodes: list[dict]) -> dict:
+    """The fuzz's episodes by how they ended (truncated, or each termination): their number and the worst
+    ``|ledger_residual_rel|`` with its episode."""
+    out = {}
+    for ep in episodes:
+        kind = ep["termination"] or "truncated"
+        row = out.setdefault(kind, {"episodes": 0, "worst": None})
+        row["episodes"] += 1
+        if row["worst"] is None or abs(ep["ledger_residual_rel"]) > abs(row["worst"]["ledger_residual_rel"]):
+            row["worst"] = ep
+    return out

@@ -58,3 +58,29 @@ def test_the_budget_catches_a_small_model_difference():
     name, spec = "C-20ohm", dict(CASES)["C-20ohm"]
     err = relative_errors(run_case(spec, "fast", changes={"motor__eta_m": 0.80}), DATA[name]["summary"])
     assert abs(err["mean_power_w"]) > BUDGET["mean_power_w"], err
+
+
+def _fuzzed_ledgers(steps, seed):
+    from rhes_gym.accuracy import fuzz_summary, ledger_fuzz
+
+    episodes = ledger_fuzz(steps, seed=seed)
+    summary = fuzz_summary(episodes)
+    # the fuzz reaches every way an episode ends, so the bound below is held where it is hardest
+    assert {"truncated", "hard end-stop impact", "pressure above 400 bar (outside the model's validity)"} <= set(summary)
+    worst = max(episodes, key=lambda e: abs(e["ledger_residual_rel"]))
+    assert abs(worst["ledger_residual_rel"]) <= LEDGER_BUDGET, worst  # every episode, not a mean
+    return episodes
+
+
+def test_every_fuzzed_episode_closes_its_ledger():
+    """Seeded fuzzing (classes A-H, 5-40 m/s, extreme, bang-bang and random actions on three action modes): the
+    env's own ledger_residual_rel of every episode, each way it ended, within the ledger budget."""
+    episodes = _fuzzed_ledgers(40_000, seed=0)
+    assert len(episodes) > 300
+
+
+@pytest.mark.slow
+def test_every_episode_of_a_million_fuzzed_steps_closes_its_ledger():
+    """The issue-32 scale: 10^6 car-steps, about 11,000 episodes (benchmarks/accuracy.py --fuzz-steps prints it)."""
+    episodes = _fuzzed_ledgers(1_000_000, seed=1)
+    assert len(episodes) > 5000
