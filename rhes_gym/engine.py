@@ -6,8 +6,8 @@ tuple of arrays, which numba compiles as a struct, so no kernel takes a long pos
 of one type could be swapped in). A control step of a car maps its action onto the commands, advances the
 fast solver over the interval (``solvers.fast.interval``) and then, in ``finish``, builds the observation,
 the reward terms and their combination (``rewards``), the termination, the ledger at an episode's end and
-the info values; ``step_cars`` runs it for many cars in one call, on the machine's cores (numba ``prange``;
-the serial twin ``step_cars_serial`` serves the single env). Both call the same ``car_step``, so car i of a
+the info values; ``run_cars`` starts or steps many cars in one call, on the machine's cores (numba ``prange``;
+the serial twin ``run_cars_serial`` serves the single env). Both call the same ``car_step``, so car i of a
 batch and a single env driven alike give the same numbers, to the bit. The Python side resets cars (roads,
 normalisers, rest state) and reads the results.
 
@@ -280,38 +280,34 @@ def car_start(i, n_w, t_w, S):
     return True
 
 
-# Each loop twice, on the machine's cores (a batch) and serial (one car: no thread start per step). They are
+# One loop that starts the cars (``n_w`` given: car_start, on a reset) or steps them (car_step): one parallel
+# loop to compile instead of two (a fresh process compiled start and step loops in 15 s, this one in 11 s).
+# The loop twice, on the machine's cores (a batch) and serial (one car: no thread start per step). They are
 # separate functions, not one function compiled twice: numba's cache keys an entry by the function, so two
 # dispatchers of one function would load each other's compiled code (a parallel loop would run serially).
 # Python calls them with the bundle's arrays spread (``*cars.arrays``, in CarArrays' own order) and they bundle
 # them again: numba types a call's separate arrays in C but a named tuple in Python, which costs the single
 # env a measurable share of its step; spread, the bundle runs at the speed of separate arrays.
 @njit(cache=True, error_model="numpy", parallel=True)
-def step_cars(cars, A, *arrays):
+def run_cars(cars, A, n_w, t_w, ok, *arrays):
     S = CarArrays(*arrays)
+    start = n_w.size > 0
     for k in prange(cars.size):
-        car_step(cars[k], S, A)
+        if start:
+            ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
+        else:
+            car_step(cars[k], S, A)
 
 
 @njit(cache=True, error_model="numpy")
-def step_cars_serial(cars, A, *arrays):
+def run_cars_serial(cars, A, n_w, t_w, ok, *arrays):
     S = CarArrays(*arrays)
+    start = n_w.size > 0
     for k in range(cars.size):
-        car_step(cars[k], S, A)
-
-
-@njit(cache=True, error_model="numpy", parallel=True)
-def start_cars(cars, n_w, t_w, ok, *arrays):
-    S = CarArrays(*arrays)
-    for k in prange(cars.size):
-        ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
-
-
-@njit(cache=True, error_model="numpy")
-def start_cars_serial(cars, n_w, t_w, ok, *arrays):
-    S = CarArrays(*arrays)
-    for k in range(cars.size):
-        ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
+        if start:
+            ok[k] = car_start(cars[k], n_w[k], t_w[k], S)
+        else:
+            car_step(cars[k], S, A)
 
 
 @dataclass(frozen=True)
@@ -395,8 +391,10 @@ class Cars:
             ES=np.zeros((n, N_ES)))
         self.roads = [None] * n
         self.all_cars = np.arange(n, dtype=np.int64)
-        self._step = step_cars if parallel else step_cars_serial
-        self._start = start_cars if parallel else start_cars_serial
+        self._run = run_cars if parallel else run_cars_serial
+        # the arguments of the other half of run_cars, typed as the real ones (one compiled signature)
+        self._no_start = (np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0, dtype=np.bool_))
+        self._no_action = np.zeros((0, 1))
 
     def set_road(self, i: int, road) -> None:
         """Car i drives ``road`` (a ``Road``) from now on."""
@@ -444,7 +442,7 @@ class Cars:
     def start(self, cars: np.ndarray, n_w: np.ndarray, t_w: np.ndarray) -> np.ndarray:
         """Warm the given cars up (in one compiled call); True where the solver got through."""
         ok = np.zeros(cars.size, dtype=np.bool_)
-        self._start(cars, n_w, t_w, ok, *self.arrays)
+        self._run(cars, self._no_action, n_w, t_w, ok, *self.arrays)
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
@@ -454,7 +452,7 @@ class Cars:
         if actions.shape[0] != self.n:
             raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
                              "(car i's in row i, whichever cars step)")
-        self._step(cars, actions, *self.arrays)
+        self._run(cars, actions, *self._no_start, *self.arrays)
 
 
 for _name in CarArrays._fields:  # each array read by name: cars.X is cars.arrays.X (read-only)
@@ -466,17 +464,19 @@ def make_cars(config: CarConfig, n: int, params_row: np.ndarray, parallel: bool 
     """A batch of ``n`` cars of one configuration (``CarConfig``) and packed parameters (``model.pack``), each
     at rest on no road yet (``Cars.set_road`` and ``Cars.place`` put it on one). ``parallel``: its steps run on
     the machine's cores (a batch) or serially (one car: no thread start per step)."""
+    if parallel:
+        warm_up(parallel=True)  # the batch loops compile on a batch's first use, not on a single env's
     return Cars(int(n), config, params_row, parallel)
 
 
-_WARM = {"done": False, "busy": False}
+_WARM = {"serial": False, "parallel": False, "busy": False}
 
 
-def warm_up() -> None:
-    """Compile (or load from numba's cache) every kernel the envs and ``simulate`` call, once per process and
-    under ``_jitcache.compile_lock``, so that processes starting together never compile the cache at once. It
-    drives a car of its own on a flat road (no env, no ``simulate``)."""
-    if _WARM["done"] or _WARM["busy"]:
+def warm_up(parallel: bool = False) -> None:
+    """Compile (or load from numba's cache) every kernel the single env and ``simulate`` call, and with
+    ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once per process and under ``_jitcache.compile_lock``, so that processes starting together
+    never compile the cache at once. It drives a car of its own on a flat road (no env, no ``simulate``)."""
+    if _WARM["busy"] or (_WARM["serial"] and (_WARM["parallel"] or not parallel)):
         return
     from ._jitcache import compile_lock
     from .params import RHESParams
@@ -495,12 +495,17 @@ def warm_up() -> None:
                                reward=tuple(RewardSpec().as_vector().tolist()), action_inputs=("load",),
                                sensors=L.SENSOR_FIELDS.names, sensor_scales=tuple(s for _, s, _ in L.FULL_SENSORS),
                                preview=(0.0, 0), opening_exponent=1.0, settle=True)
-            for parallel in (False, True):
-                cars = make_cars(config, 1, p, parallel)
+            for batch in (False, True) if parallel else (False,):
+                if _WARM["parallel" if batch else "serial"]:
+                    continue
+                cars = make_cars(config, 1, p, batch)
                 cars.set_road(0, road)
                 cars.place(0, x0, 10.0, 1.5, Normalisers(1.0, 1.0, "warm-up"), (20.0, 1.0, 0.0), (0.0,))
                 cars.start(cars.all_cars, np.array([1]), np.array([0.01]))
                 cars.step(cars.all_cars, np.zeros((1, 1)))
+                _WARM["parallel"] = _WARM["parallel"] or batch
+            if _WARM["serial"]:
+                return
             S, track = cars.arrays, cars.road_arrays(0)
             apply_action(0, np.zeros((1, 1)), S)  # the reference solver's path calls these three itself
             finish(0, False, S, *track)
@@ -514,7 +519,7 @@ def warm_up() -> None:
             u[:] = road_inputs(0.0, *track, road.x_start, 10.0) + (20.0, 1.0, 0.0)
             M.outputs(sol.x, u, p, out, scratch)
             M.stored_energy(sol.x, 0.0, p, stored)
-        _WARM["done"] = True
+            _WARM["serial"] = True
     finally:
         _WARM["busy"] = False
         notice.close()

@@ -221,6 +221,22 @@ def test_render_of_one_car():
     envs.close()
 
 
+def test_a_single_env_does_not_load_the_batch_loop_and_a_batch_does():
+    """The parallel batch loop (a sixth of a cold compile) is compiled or loaded when a batch is first made,
+    not by a single env: a fresh process, so no other test's batch has loaded it."""
+    code = textwrap.dedent("""
+        import gymnasium as gym, numpy as np, rhes_gym
+        from rhes_gym import engine as E
+        env = gym.make("RHES-v0"); env.reset(seed=0); env.step(np.zeros(1, dtype=np.float32))
+        assert not E.run_cars.signatures and E.run_cars_serial.signatures
+        envs = gym.make_vec("RHES-v0", num_envs=2); envs.reset(seed=0); envs.step(np.zeros((2, 1), np.float32))
+        assert len(E.run_cars.signatures) == 1 and len(E.run_cars_serial.signatures) == 1
+        print("ok")
+    """)
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0 and proc.stdout.strip().endswith("ok"), proc.stderr[-2000:]
+
+
 @pytest.mark.slow  # two cold compiles of every kernel at once: about 110 s
 def test_two_processes_compile_a_cold_cache_together(tmp_path):
     """numba's cache compiled by two processes starting at once (Ray workers, SubprocVecEnv): no crash, and
