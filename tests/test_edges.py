@@ -173,26 +173,49 @@ def run(*args, timeout=600):
     return subprocess.run([sys.executable, *args], cwd=ROOT, capture_output=True, text=True, timeout=timeout, env=env)
 
 
-@pytest.mark.parametrize(
-    "args, match",
-    [
-        (("-m", "rhes_gym", "simulate", "--duration", "0.1", "--json", "/nonexistent/r.json", "--quiet"),
-         r"--json = '/nonexistent/r.json': the folder '/nonexistent' does not exist"),
-        (("-m", "rhes_gym", "simulate", "--duration", "0.1", "--plot", "/nonexistent/r.png", "--quiet"),
-         "--plot = '/nonexistent/r.png'"),
-        (("-m", "rhes_gym", "paper", "--duration", "-1"), r"--duration = -1.0 s is outside its valid range"),
-        (("-m", "rhes_gym", "simulate", "--speed", "1e-3", "--quiet"), "work limit"),
-        (("-m", "rhes_gym", "simulate", "--length", "1e9", "--quiet"), "work limit"),
-        (("train.py", "--env", "RHES-v9"), "env = 'RHES-v9' is not a registered env id"),
-        (("train.py", "--hyperparams", "n_steps=-1"), r"n_steps = -1 is outside its valid range"),
-        (("train.py", "--hyperparams", "learning_rate=abc"), "learning_rate = 'abc' must be a number"),
-        (("train.py", "--seed", "-1"), r"seed = -1 is outside its valid range"),
-    ],
-)
+CLI_MISTAKES = [
+    (("-m", "rhes_gym", "simulate", "--duration", "0.1", "--json", "/nonexistent/r.json", "--quiet"),
+     r"--json = '/nonexistent/r.json': the folder '/nonexistent' does not exist"),
+    (("-m", "rhes_gym", "simulate", "--duration", "0.1", "--plot", "/nonexistent/r.png", "--quiet"),
+     "--plot = '/nonexistent/r.png'"),
+    (("-m", "rhes_gym", "paper", "--duration", "-1"), r"--duration = -1.0 s is outside its valid range"),
+    (("-m", "rhes_gym", "simulate", "--speed", "1e-3", "--quiet"), "work limit"),
+    (("-m", "rhes_gym", "simulate", "--length", "1e9", "--quiet"), "work limit"),
+    (("train.py", "--env", "RHES-v9"), "env = 'RHES-v9' is not a registered env id"),
+    (("train.py", "--hyperparams", "n_steps=-1"), r"n_steps = -1 is outside its valid range"),
+    (("train.py", "--hyperparams", "learning_rate=abc"), "learning_rate = 'abc' must be a number"),
+    (("train.py", "--seed", "-1"), r"seed = -1 is outside its valid range"),
+]
+
+
+def _cli_args(args, tmp_path):
+    return (*args, "--log-dir", str(tmp_path)) if args[0] == "train.py" else args
+
+
+@pytest.mark.parametrize("args, match", [CLI_MISTAKES[0], CLI_MISTAKES[5]])
 def test_command_line_mistakes_end_in_one_clear_line(args, match, tmp_path):
-    proc = run(*args, "--log-dir", str(tmp_path)) if args[0] == "train.py" else run(*args)
+    """As a user meets them: a fresh process of each program, exit code 2, one line, no traceback."""
+    proc = run(*_cli_args(args, tmp_path))
     assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
     assert re.search(match, proc.stderr), proc.stderr[-2000:]
+
+
+@pytest.mark.parametrize("args, match", CLI_MISTAKES)
+def test_every_command_line_mistake_is_refused_by_name(args, match, tmp_path, capsys):
+    """Every mistake through the program's own ``main`` (the one its process calls, as the test above shows):
+    exit code 2 and the message, without a process start per case."""
+    import train
+    from rhes_gym.__main__ import main as rhes_main
+
+    argv = list(_cli_args(args, tmp_path))
+    main, argv = (train.main, argv[1:]) if argv[0] == "train.py" else (rhes_main, argv[2:])
+    try:
+        code = main(argv)
+    except SystemExit as exc:  # argparse's own refusals
+        code = exc.code
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err, err[-2000:]
+    assert re.search(match, err), err[-2000:]
 
 
 @pytest.fixture(scope="module")
@@ -214,12 +237,19 @@ def broken_models(tmp_path_factory):
         ("RHESSemiActive-v0", None, r"takes observations of shape \(13,\), the env RHESSemiActive-v0 gives \(14,\)"),
     ],
 )
-def test_evaluate_refuses_a_model_it_cannot_score_before_any_work(env_id, model, match, broken_models, tmp_path):
+def test_evaluate_refuses_a_model_it_cannot_score_before_any_work(env_id, model, match, broken_models, tmp_path,
+                                                                  capsys):
+    """Through evaluate.py's ``main``, as its process calls it (a fresh process of evaluate.py is tested by
+    test_agents' refusal of a missing model)."""
+    import evaluate
+
     path = broken_models / model if model else ROOT / "agents" / "pretrained" / "sac" / "RHES-v0_1" / "RHES-v0.zip"
-    proc = run("evaluate.py", "--env", env_id, "--model", str(path), "--seeds", "1", "--out", str(tmp_path),
-               "--no-progress", timeout=300)
-    assert proc.returncode == 2 and "Traceback" not in proc.stderr, proc.stderr[-2000:]
-    assert re.search(match, proc.stderr), proc.stderr[-2000:]
+    code = evaluate.main(["--env", env_id, "--model", str(path), "--seeds", "1", "--out", str(tmp_path),
+                          "--no-progress"])
+    err = capsys.readouterr().err
+    assert code == 2 and "Traceback" not in err, err[-2000:]
+    assert re.search(match, err), err[-2000:]
+    assert not any(tmp_path.iterdir())  # refused before any work: nothing written
 
 
 def test_a_sac_model_named_like_a_ppo_one_is_scored_as_sac(tmp_path):

@@ -293,12 +293,14 @@ def test_mixed_roads_are_normalised_by_their_mean_roughness():
     assert -1.6 < np.mean(means) < -0.6, means
 
 
-@pytest.mark.parametrize("road_class", ["G", pytest.param("H", marks=pytest.mark.slow)])  # H: 61 s of reference
+@pytest.mark.parametrize("road_class", ["G", "H"])
 def test_both_solvers_end_an_impact_episode_within_one_step(road_class):
-    """The reference solver finds end-stop impacts inside a control interval, as the fast one does."""
+    """The reference solver finds end-stop impacts inside a control interval, as the fast one does. A short
+    warm-up (2 m): the reference integrates the warm-up too, and on class G the default 10 m took 13 of the
+    test's 17 s (this road's impact comes 9 steps in)."""
     ends = {}
     for solver in ("fast", "reference"):
-        env = gym.make("RHES-v0", solver=solver, road_classes=road_class, speed=15.0)
+        env = gym.make("RHES-v0", solver=solver, road_classes=road_class, speed=15.0, warmup_distance=2.0)
         env.reset(seed=1)
         n, info = 0, {}
         while n < 300:

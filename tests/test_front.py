@@ -183,13 +183,16 @@ def test_the_sweep_trains_each_cell_with_the_recipe_scores_it_and_ships_it(tmp_p
     assert again.returncode == 0 and (tmp_path / "runs" / "ppo" / "C_1.00_s0" / "RHESSemiActive-v0.zip").stat().st_mtime_ns == stamp
 
 
-def test_the_sweep_refuses_a_bad_cell_by_name(tmp_path):
-    proc = subprocess.run([sys.executable, "-m", "studies.front.sweep", "--cells", "C:9"], cwd=ROOT, env=ENV,
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 2 and "ride_limit = 9.0" in proc.stderr
-    proc = subprocess.run([sys.executable, "-m", "studies.front.sweep", "--cells", "C1.0"], cwd=ROOT, env=ENV,
-                          capture_output=True, text=True, timeout=300)
-    assert proc.returncode == 2 and "must be CLASS:LIMIT" in proc.stderr
+def test_the_sweep_refuses_a_bad_cell_by_name(capsys):
+    from studies.front import sweep
+
+    for cells, match in (("C:9", "ride_limit = 9.0"), ("C1.0", "must be CLASS:LIMIT")):
+        try:
+            code = sweep.main(["--cells", cells])
+        except SystemExit as exc:  # argparse's own refusals
+            code = exc.code
+        err = capsys.readouterr().err
+        assert code == 2 and match in err and "Traceback" not in err, err
 
 
 @pytest.mark.ray

@@ -34,8 +34,9 @@ def test_damping_force_falls_with_displacement_and_with_load(records):
 
 
 def test_paper_command_writes_table_json_and_figures(tmp_path):
+    """One worker process: the pool of --jobs 2 is test_cli's pre-charge command's."""
     out = subprocess.run(
-        [sys.executable, "-m", "rhes_gym", "paper", "--duration", "0.05", "--jobs", "2", "--out", str(tmp_path),
+        [sys.executable, "-m", "rhes_gym", "paper", "--duration", "0.05", "--jobs", "1", "--out", str(tmp_path),
          "--json", str(tmp_path / "paper.json")],
         capture_output=True, text=True, timeout=600,
     )

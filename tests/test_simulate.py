@@ -31,7 +31,7 @@ def test_ledger_closes_on_10_s_runs_fast_solver(params, road_class, damper):
 @pytest.mark.parametrize("damper", ["rhes", "passive"])
 def test_ledger_closes_reference_solver(params, damper):
     road = Road.iso8608("D", 100.0, seed=2)
-    tr = simulate(params, road, 10.0, 20.0, duration=1.0, damper=damper, solver="reference")
+    tr = simulate(params, road, 10.0, 20.0, duration=0.5, damper=damper, solver="reference")  # 10 s: the slow twin below
     assert abs(tr.summary()["ledger_residual_rel"]) < 1e-6, tr.energy
 
 
