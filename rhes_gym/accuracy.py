@@ -230,7 +230,8 @@ def ledger_fuzz(steps: int, seed: int = 0, cars: int = 32, classes: str = FUZZ_C
                 final = info["final_info"]
                 ended = "_termination" in final and final["_termination"][i]
                 out.append({"mode": mode, "road_class": cls, "speed_mps": float(final["speed_mps"][i]),
-                            "pattern": FUZZ_PATTERNS[pattern[i]], "termination": final["termination"][i] if ended else "",
+                            "pattern": FUZZ_PATTERNS[pattern[i]],
+                            "termination": final["termination"][i] if ended else "",
                             "steps": int(length[i]), "road_work_j": float(final["ledger_road_work_j"][i]),
                             "ledger_residual_rel": float(final["ledger_residual_rel"][i])})
                 length[i] = 0

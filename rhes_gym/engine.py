@@ -474,8 +474,9 @@ _WARM = {"serial": False, "parallel": False, "busy": False}
 
 def warm_up(parallel: bool = False) -> None:
     """Compile (or load from numba's cache) every kernel the single env and ``simulate`` call, and with
-    ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once per process and under ``_jitcache.compile_lock``, so that processes starting together
-    never compile the cache at once. It drives a car of its own on a flat road (no env, no ``simulate``)."""
+    ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once
+    per process and under ``_jitcache.compile_lock``, so that processes starting together never compile the
+    cache at once. It drives a car of its own on a flat road (no env, no ``simulate``)."""
     if _WARM["busy"] or (_WARM["serial"] and (_WARM["parallel"] or not parallel)):
         return
     from ._jitcache import compile_lock

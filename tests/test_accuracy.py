@@ -66,7 +66,8 @@ def _fuzzed_ledgers(steps, seed):
     episodes = ledger_fuzz(steps, seed=seed)
     summary = fuzz_summary(episodes)
     # the fuzz reaches every way an episode ends, so the bound below is held where it is hardest
-    assert {"truncated", "hard end-stop impact", "pressure above 400 bar (outside the model's validity)"} <= set(summary)
+    ends = {"truncated", "hard end-stop impact", "pressure above 400 bar (outside the model's validity)"}
+    assert ends <= set(summary)
     worst = max(episodes, key=lambda e: abs(e["ledger_residual_rel"]))
     assert abs(worst["ledger_residual_rel"]) <= LEDGER_BUDGET, worst  # every episode, not a mean
     return episodes

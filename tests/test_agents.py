@@ -188,7 +188,8 @@ def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     model = trained["ppo"] / "best_model.zip"
     proc = run("evaluate.py", "--env", "RHESSemiActive-v0", "--model", str(model), "--seeds", "2", "--fast-seeds",
                "1", "--mixed-seeds", "1", "--train-seeds", "1", "--classes", "C", "--out", str(tmp_path),
-               "--json", str(tmp_path / "r.json"), "--no-progress", "--env-kwarg", "episode_length=25")
+               "--json", str(tmp_path / "r.json"), "--no-progress", "--env-kwarg", "episode_length=25",
+               "--workers", "1")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rows = json.loads((tmp_path / "r.json").read_text())
     for r in rows:
