@@ -89,7 +89,7 @@ class CarArrays(NamedTuple):
     ES: np.ndarray
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def apply_action(i, A, S):
     """Clip car i's action to [-1, 1] and map it onto its commands: the load on a log scale over
     [CF_LO, CF_HI] ohm, the openings as ((a + 1) / 2) ** CF_OPEN_EXP over [0, 1] (linear at 1)."""
@@ -106,7 +106,7 @@ def apply_action(i, A, S):
             CMD[i, inp] = ((v + 1.0) / 2.0) ** CFG[CF_OPEN_EXP]
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def observe(i, S, knots, z, dz):
     """Car i's physical outputs (``model.outputs``, into its ES_OUT scratch) and its observation row: the chosen
     sensors over their scales, the last action, the speed, and the road preview (the heights of the road's
@@ -176,7 +176,7 @@ def _ledger(i, S, knots, z, dz):
     row[L.I_LED_REL] = residual / scale if scale > 0.0 else 0.0
 
 
-@njit(cache=True, error_model="numpy", inline="always")
+@njit(cache=True, error_model="numpy")
 def finish(i, failed, S, knots, z, dz):
     """After car i's interval: observation, reward terms and reward, termination, truncation, ledger, info."""
     observe(i, S, knots, z, dz)
