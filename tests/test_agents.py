@@ -12,7 +12,9 @@ import pytest
 import yaml
 
 ROOT = Path(__file__).resolve().parent.parent
-ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+# one thread each for torch and numba: pytest runs a test per core, and a two-thread numba loop beside a busy
+# core waits at every step for its descheduled thread (evaluate.py on the tiny set: 47 s instead of 24 s)
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
 REQUIRED_KEYS = ("env_id", "controller", "kind", "road_class", "speed", "episodes", "mean_reward", "ci95_reward",
                  "mean_power_w", "rms_body_accel_mps2")
 

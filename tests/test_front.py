@@ -13,7 +13,9 @@ import numpy as np
 import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
-ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+# one thread each for torch and numba: pytest runs a test per core, and a two-thread numba loop beside a busy
+# core waits at every step for its descheduled thread (evaluate.py on the tiny set: 47 s instead of 24 s)
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
 
 
 def test_the_replay_buffer_reweighs_stored_rewards_with_the_current_multiplier():

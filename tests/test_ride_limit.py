@@ -20,7 +20,9 @@ from agents.lagrangian import PIDLagrangian
 from agents.ride_limit import base_grid, choose_base, power_at_limit
 
 ROOT = Path(__file__).resolve().parent.parent
-ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+# one thread each for torch and numba: pytest runs a test per core, and a two-thread numba loop beside a busy
+# core waits at every step for its descheduled thread (evaluate.py on the tiny set: 47 s instead of 24 s)
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
 SHORT = {"episode_length": 10.0, "warmup_distance": 2.0}  # 100 scored steps at 10 m/s
 
 

@@ -14,7 +14,9 @@ pytestmark = pytest.mark.zoo
 pytest.importorskip("rl_zoo3", reason="the [zoo] extra is not installed: pip install -e '.[zoo]'")
 
 ROOT = Path(__file__).resolve().parent.parent
-ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1"}
+# one thread each for torch and numba: pytest runs a test per core, and a two-thread numba loop beside a busy
+# core waits at every step for its descheduled thread (evaluate.py on the tiny set: 47 s instead of 24 s)
+ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1", "NUMBA_NUM_THREADS": "1"}
 TINY = {"ppo": ["n_envs:2", "n_steps:64", "batch_size:64", "n_epochs:1"],
         "sac": ["n_envs:1", "learning_starts:50", "batch_size:32"]}
 
