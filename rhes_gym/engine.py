@@ -465,7 +465,7 @@ def make_cars(config: CarConfig, n: int, params_row: np.ndarray, parallel: bool 
     at rest on no road yet (``Cars.set_road`` and ``Cars.place`` put it on one). ``parallel``: its steps run on
     the machine's cores (a batch) or serially (one car: no thread start per step)."""
     if parallel:
-        warm_up(parallel=True)  # the batch loops compile on a batch's first use, not on a single env's
+        warm_up(parallel=True)  # the batch loop compiles on a batch's first use, not on a single env's
     return Cars(int(n), config, params_row, parallel)
 
 
