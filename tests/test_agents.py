@@ -261,7 +261,7 @@ def test_evaluate_names_a_missing_model(tmp_path):
 def test_the_authority_study_on_a_tiny_set(tmp_path):
     proc = run("-m", "studies.authority.study", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
                "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--confirm-seeds",
-               "2", "--out", str(tmp_path), "--no-progress")
+               "2", "--out", str(tmp_path), "--no-progress", "--workers", "1")  # beside pytest's workers, no pool
     assert proc.returncode == 0, proc.stderr[-3000:]
     study = json.loads((tmp_path / "control_study.json").read_text())
     assert [c["action_mode"] for c in study["configurations"]] == ["load", "load+bypass"]
