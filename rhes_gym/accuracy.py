@@ -226,8 +226,8 @@ def ledger_fuzz(steps: int, seed: int = 0, cars: int = 32, classes: str = FUZZ_C
             a[pattern == 2] = bang[pattern == 2]
             _, _, term, trunc, info = env.step(a.astype(np.float32))
             length += 1
+            final = info.get("final_info", {})
             for i in np.flatnonzero(term | trunc):
-                final = info["final_info"]
                 ended = "_termination" in final and final["_termination"][i]
                 out.append({"mode": mode, "road_class": cls, "speed_mps": float(final["speed_mps"][i]),
                             "pattern": FUZZ_PATTERNS[pattern[i]],

@@ -310,6 +310,12 @@ def run_cars_serial(cars, A, n_w, t_w, ok, *arrays):
             car_step(cars[k], S, A)
 
 
+# The arguments of run_cars' other half (no warm-up steps when stepping, no action when starting), typed as the
+# real ones so that starting and stepping share one compiled signature
+_NO_START = (np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0, dtype=np.bool_))
+_NO_ACTION = np.zeros((0, 1))
+
+
 @dataclass(frozen=True)
 class CarConfig:
     """The settings every car of a batch shares, by name (``arrays`` packs them as the kernels read them).
@@ -392,9 +398,6 @@ class Cars:
         self.roads = [None] * n
         self.all_cars = np.arange(n, dtype=np.int64)
         self._run = run_cars if parallel else run_cars_serial
-        # the arguments of the other half of run_cars, typed as the real ones (one compiled signature)
-        self._no_start = (np.zeros(0, dtype=np.int64), np.zeros(0), np.zeros(0, dtype=np.bool_))
-        self._no_action = np.zeros((0, 1))
 
     def set_road(self, i: int, road) -> None:
         """Car i drives ``road`` (a ``Road``) from now on."""
@@ -442,7 +445,7 @@ class Cars:
     def start(self, cars: np.ndarray, n_w: np.ndarray, t_w: np.ndarray) -> np.ndarray:
         """Warm the given cars up (in one compiled call); True where the solver got through."""
         ok = np.zeros(cars.size, dtype=np.bool_)
-        self._run(cars, self._no_action, n_w, t_w, ok, *self.arrays)
+        self._run(cars, _NO_ACTION, n_w, t_w, ok, *self.arrays)
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
@@ -452,7 +455,7 @@ class Cars:
         if actions.shape[0] != self.n:
             raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
                              "(car i's in row i, whichever cars step)")
-        self._run(cars, actions, *self._no_start, *self.arrays)
+        self._run(cars, actions, *_NO_START, *self.arrays)
 
 
 for _name in CarArrays._fields:  # each array read by name: cars.X is cars.arrays.X (read-only)
@@ -477,7 +480,8 @@ def warm_up(parallel: bool = False) -> None:
     ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once
     per process and under ``_jitcache.compile_lock``, so that processes starting together never compile the
     cache at once. It drives a car of its own on a flat road (no env, no ``simulate``)."""
-    if _WARM["busy"] or (_WARM["serial"] and (_WARM["parallel"] or not parallel)):
+    parts = [part for part in ("serial", "parallel")[: 2 if parallel else 1] if not _WARM[part]]
+    if _WARM["busy"] or not parts:
         return
     from ._jitcache import compile_lock
     from .params import RHESParams
@@ -496,34 +500,34 @@ def warm_up(parallel: bool = False) -> None:
                                reward=tuple(RewardSpec().as_vector().tolist()), action_inputs=("load",),
                                sensors=L.SENSOR_FIELDS.names, sensor_scales=tuple(s for _, s, _ in L.FULL_SENSORS),
                                preview=(0.0, 0), opening_exponent=1.0, settle=True)
-            for batch in (False, True) if parallel else (False,):
-                if _WARM["parallel" if batch else "serial"]:
-                    continue
-                cars = make_cars(config, 1, p, batch)
+            for part in parts:
+                cars = make_cars(config, 1, p, part == "parallel")
                 cars.set_road(0, road)
                 cars.place(0, x0, 10.0, 1.5, Normalisers(1.0, 1.0, "warm-up"), (20.0, 1.0, 0.0), (0.0,))
                 cars.start(cars.all_cars, np.array([1]), np.array([0.01]))
                 cars.step(cars.all_cars, np.zeros((1, 1)))
-                _WARM["parallel"] = _WARM["parallel"] or batch
-            if _WARM["serial"]:
-                return
-            S, track = cars.arrays, cars.road_arrays(0)
-            apply_action(0, np.zeros((1, 1)), S)  # the reference solver's path calls these three itself
-            finish(0, False, S, *track)
-            car_start(0, 0, 0.0, S)
-            # what simulate and the solvers call from Python
-            sol = F.FastSolver(p, road, 10.0)
-            sol.reset(x0)
-            sol.advance_many(np.array([0.001, 0.002]), 20.0, 1.0, 0.0)
-            u, out = np.zeros(M.N_INPUT), np.empty(M.N_OUT)
-            scratch, stored = np.empty(M.OUTPUTS_SCRATCH), np.empty(M.N_STORED)
-            u[:] = road_inputs(0.0, *track, road.x_start, 10.0) + (20.0, 1.0, 0.0)
-            M.outputs(sol.x, u, p, out, scratch)
-            M.stored_energy(sol.x, 0.0, p, stored)
-            _WARM["serial"] = True
+                if part == "serial":
+                    _warm_python_calls(cars, p, road, x0)
+                _WARM[part] = True
     finally:
         _WARM["busy"] = False
         notice.close()
+
+
+def _warm_python_calls(cars: Cars, p: np.ndarray, road, x0: np.ndarray) -> None:
+    """The kernels Python calls itself: the reference solver's path, ``simulate`` and the solvers."""
+    S, track = cars.arrays, cars.road_arrays(0)
+    apply_action(0, np.zeros((1, 1)), S)
+    finish(0, False, S, *track)
+    car_start(0, 0, 0.0, S)
+    sol = F.FastSolver(p, road, 10.0)
+    sol.reset(x0)
+    sol.advance_many(np.array([0.001, 0.002]), 20.0, 1.0, 0.0)
+    u, out = np.zeros(M.N_INPUT), np.empty(M.N_OUT)
+    scratch, stored = np.empty(M.OUTPUTS_SCRATCH), np.empty(M.N_STORED)
+    u[:] = road_inputs(0.0, *track, road.x_start, 10.0) + (20.0, 1.0, 0.0)
+    M.outputs(sol.x, u, p, out, scratch)
+    M.stored_energy(sol.x, 0.0, p, stored)
 
 
 class _CompileNotice:
