@@ -304,10 +304,9 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies) is a
     ``TrainingHooks``. ``ride_limit`` L trains with the ride-limit recipe (``agents.ride_limit``): its
     hyperparameter file ``hyperparams/ride_limit/<algo>.yml`` unless ``conf_file``, a residual on the best
-    skyhook-ADD rule at L, the PID Lagrangian, the best model the most power within L."""
+    baseline riding at or below L on base roads, the PID Lagrangian, the best model the most power within L."""
     import gymnasium as gym
     import torch
-    from stable_baselines3.common.vec_env import VecNormalize
 
     import rhes_gym
 
@@ -333,13 +332,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
     wrappers = env_wrappers(hp)
-    venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"), wrappers)
     hooks = hooks or TrainingHooks()
-    venv = hooks.wrap_venv(venv, run_dir)
-    normalize = hp.get("normalize", False)
-    if normalize:
-        norm_kw = normalize if isinstance(normalize, dict) else {}
-        venv = VecNormalize(venv, **{"norm_obs": True, "norm_reward": False, **norm_kw})
+    venv = _training_venv(env_id, n_envs, seed, env_kwargs, hp, wrappers, hooks, run_dir)
     model = _build_model(algo, hp, venv, seed, run_dir, hooks.algo_kwargs(run_dir))
     params_dir = run_dir / env_id
     params_dir.mkdir(parents=True, exist_ok=True)  # only now: bad hyperparameters have failed above
@@ -349,9 +343,9 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     args = {"algo": algo, "env": env_id, "env_kwargs": env_kwargs, "seed": seed, "n_timesteps": timesteps,
             "gym_packages": ["rhes_gym"], "log_folder": str(Path(log_dir)), "trained_by": "train.py"}
     config = {
-        "env_id": env_id, "algo": algo, "seed": seed, "conf_file": str(conf_file) if conf_file else None, "timesteps": timesteps, "n_envs": n_envs,
-        "env_kwargs": env_kwargs, "hyperparams": hp, "eval_roads": [list(r) for r in roads],
-        "eval_freq": eval_freq,
+        "env_id": env_id, "algo": algo, "seed": seed, "conf_file": str(conf_file) if conf_file else None,
+        "timesteps": timesteps, "n_envs": n_envs, "env_kwargs": env_kwargs, "hyperparams": hp,
+        "eval_roads": [list(r) for r in roads], "eval_freq": eval_freq,
         **({"ride_limit": ride_record} if ride_record is not None else {}),
         "versions": {"rhes_gym": rhes_gym.__version__, "python": platform.python_version(),
                      "torch": str(torch.__version__), "stable_baselines3": _version("stable_baselines3")},
@@ -366,22 +360,42 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         extra_cbs.append(critic_warmup_callback(int(hp["critic_warmup"])))
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
-    norm = model.get_vec_normalize_env()
-    model.save(str(run_dir / env_id))
-    if norm is not None:
-        with open(params_dir / "vecnormalize.pkl", "wb") as f:
-            pickle.dump(norm, f)
-    config["wall_time_s"] = round(time.time() - t0, 1)
-    config["trained_timesteps"] = int(model.num_timesteps)
-    best = max(cb.rows, key=lambda r: r["score"]) if cb.rows else {"mean_reward": cb.best}
-    config["best_eval_reward"] = best["mean_reward"]
-    config["best_eval_score"] = cb.best
-    _write_yaml(params_dir / "run.yml", config)
+    _save_run(model, cb, config, run_dir / env_id, time.time() - t0)
     venv.close()
     eval_env.close()
     if batched is not None:
         batched[0].close()
     return run_dir
+
+
+def _training_venv(env_id, n_envs, seed, env_kwargs, hp, wrappers, hooks, run_dir):
+    """The training env: ``n_envs`` cars (``make_training_env``), the hooks' wrapper, and SB3's VecNormalize
+    where the hyperparameters ask for it (observations only unless they say otherwise)."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    venv = make_training_env(env_id, n_envs, seed, env_kwargs, hp.get("vec_env", "batched"), wrappers)
+    venv = hooks.wrap_venv(venv, run_dir)
+    normalize = hp.get("normalize", False)
+    if normalize:
+        norm_kw = normalize if isinstance(normalize, dict) else {}
+        venv = VecNormalize(venv, **{"norm_obs": True, "norm_reward": False, **norm_kw})
+    return venv
+
+
+def _save_run(model, cb, config: dict, params_dir: Path, wall_s: float) -> None:
+    """After training: the final model (``<run>/<env_id>.zip``), its VecNormalize statistics, and run.yml
+    completed with the wall time, the steps trained and the best evaluation."""
+    norm = model.get_vec_normalize_env()
+    model.save(str(params_dir))
+    if norm is not None:
+        with open(params_dir / "vecnormalize.pkl", "wb") as f:
+            pickle.dump(norm, f)
+    config["wall_time_s"] = round(wall_s, 1)
+    config["trained_timesteps"] = int(model.num_timesteps)
+    best = max(cb.rows, key=lambda r: r["score"]) if cb.rows else {"mean_reward": cb.best}
+    config["best_eval_reward"] = best["mean_reward"]
+    config["best_eval_score"] = cb.best
+    _write_yaml(params_dir / "run.yml", config)
 
 
 def key_values(items, flag: str) -> dict:
