@@ -1,8 +1,8 @@
-"""The report of the learned-front study: ``FRONT.md``, one power/ride figure, ``records.json`` (a row per
-controller and class, with the per-road values) and ``trials.json``. The study's trial code (``studies.front.study``,
-``per_class``, ``shadow``) was removed once its finding became ``train.py --ride-limit``; its records in docs/front
-are data, and ``python -m studies.front.report`` renders the page's appended sections from them (the names of the
-removed code in the page's text are the page's history).
+"""The report of the learned-front study, ``docs/FRONT.md``. The study's trial code (``studies.front.study``,
+``per_class``, ``shadow``) and the renderer of the page's own part were removed once its finding became
+``train.py --ride-limit``; its records in docs/front are data, and ``python -m studies.front.report`` renders
+the page's appended sections from them (the names of the removed code in the page's text are the page's
+history).
 
 Units of comparison: a fixed setting, a rule or the passive damper is one controller; an RL *point* (an
 algorithm at a ride limit, or the conditioned policy at a weight) is the mean over its training seeds, road by
@@ -17,88 +17,16 @@ Why one long file: every section of docs/FRONT.md, each rendered from the record
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
 import numpy as np
 
-from agents.stats import BOOTSTRAP, ci95, pareto_front, two_level_difference
+from agents.stats import two_level_difference
 
 LEVELS = (0.95, 1.0, 1.1, 1.2, 1.3)  # ride levels of the power-at-equal-ride table (the study's limits too)
 FAMILIES = ("fixed", "heuristic", "SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC", "passive")
-STYLE = {"fixed": ("0.35", "s"), "heuristic": ("tab:red", "^"), "SAC": ("tab:orange", "P"), "PPO": ("tab:blue", "o"),
-         "residual SAC": ("tab:green", "X"), "residual PPO": ("tab:cyan", "v"),
-         "conditioned SAC": ("tab:purple", "D"), "passive": ("black", "*")}
-# the first line of *Acceptance, in words*: its verdicts are the study's units' alone
-POOLED_POINTER = ("These verdicts are over the study's own units. *Acceptance with every unit*, where "
-                  "`studies/front/per_class.py --combine` has run, pools the per-class benchmark's units with them.")
 # the learned families; a residual policy (agents.residual) is learned on top of the skyhook rule
 RL_FAMILIES = ("SAC", "PPO", "residual SAC", "residual PPO", "conditioned SAC")
-
-
-def unit_of(rec: dict) -> str:
-    """The comparison unit of an episode record: the controller, or for RL its point (seeds pooled)."""
-    if rec["family"] == "conditioned SAC":
-        return f"conditioned SAC w={rec['weight']:g}"
-    if rec["family"] in RL_FAMILIES:
-        return f"{rec['family']} ride<={rec['limit']:.2f}"
-    return rec["controller"]
-
-
-def tables(episodes: list[dict], classes) -> dict:
-    """{class: {unit: {"family", "seeds": {train seed: {"power": [..], "accel": [..]}}, "roads": [...]}}}, the
-    per-road values in the order of the class's roads, and the passive damper's per road."""
-    out: dict = {}
-    for cls in classes:
-        recs = [r for r in episodes if r["road_class"] == cls]
-        roads = sorted({r["seed"] for r in recs})
-        idx = {s: k for k, s in enumerate(roads)}
-        units: dict = {}
-        for r in recs:
-            u = units.setdefault(unit_of(r), {"family": r["family"], "seeds": {}, "roads": roads})
-            d = u["seeds"].setdefault(r.get("train_seed", 0), {k: [math.nan] * len(roads) for k in
-                                                               ("power", "accel", "wk", "road_power", "travel", "tyre",
-                                                                "hits")})
-            k = idx[r["seed"]]
-            d["power"][k], d["accel"][k] = r["mean_power_w"], r["rms_body_accel_mps2"]
-            d["wk"][k] = r.get("wk_rms_body_accel_mps2", math.nan)
-            d["road_power"][k], d["travel"][k] = r["road_power_w"], r["rms_travel_m"]
-            d["tyre"][k], d["hits"][k] = r["rms_tyre_load_n"], r["end_stop_hits"]
-        out[cls] = units
-    return out
-
-
-def _seed_mean(unit: dict, key: str) -> np.ndarray:
-    return np.mean([np.asarray(v[key], float) for v in unit["seeds"].values()], axis=0)
-
-
-def summary(units: dict) -> dict:
-    """Per unit (seed means, road by road): power, ride (mean RMS over the passive's mean RMS), W_k ride, harvest
-    share, travel, tyre load, end-stop hits, each with its 95 % half-width over the roads."""
-    passive = units["passive damper"]["seeds"][0]
-    pa, pw = np.asarray(passive["accel"]), np.asarray(passive["wk"])
-    has_wk = bool(np.isfinite(pw).all())
-    out = {}
-    for name, u in units.items():
-        p, a = _seed_mean(u, "power"), _seed_mean(u, "accel")
-        share = p / _seed_mean(u, "road_power")
-        seeds = {s: {"power_w": float(np.mean(v["power"])), "ride": float(np.mean(v["accel"]) / pa.mean())}
-                 for s, v in u["seeds"].items()}
-        wk = _seed_mean(u, "wk")
-        out[name] = {
-            "family": u["family"], "n_seeds": len(u["seeds"]), "episodes": int(p.size),
-            "mean_power_w": float(p.mean()), "ci95_power_w": ci95(p),
-            "rms_body_accel_mps2": float(a.mean()), "accel_vs_passive": float(a.mean() / pa.mean()),
-            "ci95_accel_vs_passive": ci95(a / pa),
-            "wk_vs_passive": float(wk.mean() / pw.mean()) if has_wk else None,
-            "ci95_wk_vs_passive": ci95(wk / pw) if has_wk else None,
-            "harvest_share": float(p.mean() / _seed_mean(u, "road_power").mean()), "ci95_harvest_share": ci95(share),
-            "rms_travel_m": float(_seed_mean(u, "travel").mean()), "ci95_rms_travel_m": ci95(_seed_mean(u, "travel")),
-            "rms_tyre_load_n": float(_seed_mean(u, "tyre").mean()), "ci95_rms_tyre_load_n": ci95(_seed_mean(u, "tyre")),
-            "end_stop_hits": float(_seed_mean(u, "hits").mean()), "ci95_end_stop_hits": ci95(_seed_mean(u, "hits")),
-            "per_seed": seeds,
-        }
-    return out
 
 
 def pick(sel: dict, family: str, level: float) -> str | None:
@@ -231,225 +159,6 @@ def checks(rows, test_sum, classes, test_units=None) -> list[str]:
                        + (": with these controllers even hindsight does not reach 10 %" if h["share"] < 0.10 else "")
                        + "; no bound on every controller is computed.")
     return out
-
-
-def figure(test_sum, classes, path: Path) -> Path:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    n = len(classes)
-    ncol = min(3, n)
-    nrow = math.ceil((n + 1) / ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(4.6 * ncol, 3.8 * nrow), squeeze=False)
-    flat, handles = list(axes.flat), {}
-    for ax, cls in zip(flat, classes):
-        s = test_sum[cls]
-        fixed = {k: {"power_w": v["mean_power_w"], "accel_mps2": v["accel_vs_passive"]} for k, v in s.items()
-                 if v["family"] == "fixed"}
-        if fixed:
-            ax.scatter([p["accel_mps2"] for p in fixed.values()], [p["power_w"] for p in fixed.values()], s=10,
-                       c="0.75", zorder=1)
-            fr = [fixed[k] for k in pareto_front(fixed)]
-            (h,) = ax.plot([p["accel_mps2"] for p in fr], [p["power_w"] for p in fr], "-", c="0.35", lw=1.3, zorder=2)
-            handles.setdefault("fixed-setting front (fine grid)", h)
-        for fam in FAMILIES:
-            if fam == "fixed":
-                continue
-            colour, marker = STYLE[fam]
-            pts = sorted(((v["accel_vs_passive"], v) for v in s.values() if v["family"] == fam), key=lambda t: t[0])
-            if not pts:
-                continue
-            for _, v in pts:
-                h = ax.errorbar(v["accel_vs_passive"], v["mean_power_w"], xerr=v["ci95_accel_vs_passive"],
-                                yerr=v["ci95_power_w"], fmt=marker, color=colour, ms=7 if fam != "passive" else 12,
-                                mec="black", mew=0.4, capsize=4, elinewidth=1.2, zorder=4)
-                handles.setdefault(fam if fam != "passive" else "passive damper", h)
-                if fam in RL_FAMILIES and v["n_seeds"] > 1:
-                    ax.scatter([q["ride"] for q in v["per_seed"].values()], [q["power_w"] for q in v["per_seed"].values()],
-                               s=9, color=colour, alpha=0.45, zorder=3)
-            if fam in RL_FAMILIES and len(pts) > 1:
-                ax.plot([t[0] for t in pts], [t[1]["mean_power_w"] for t in pts], "--", color=colour, lw=1.0)
-        for level in LEVELS:
-            ax.axvline(level, color="0.85", lw=0.6, zorder=0)
-        ax.set_title(f"class {cls}, 10 m/s" if cls != "mixed" else "mixed roads, 10 m/s", fontsize=10)
-        ax.set_xlabel("RMS body acceleration / passive damper's [-]", fontsize=9)
-        ax.set_ylabel("mean regenerated power [W]", fontsize=9)
-        ax.grid(alpha=0.3)
-        ax.tick_params(labelsize=8)
-    for ax in flat[n:]:
-        ax.axis("off")
-    flat[n].legend(list(handles.values()), list(handles), loc="center", fontsize=8, frameon=False,
-                   title="bars: 95 % CI over roads; small points: training seeds", title_fontsize=7)
-    fig.suptitle("RHESSemiActive-v0: power against ride on held-out roads, learned and fixed fronts", fontsize=11)
-    fig.tight_layout(rect=(0, 0, 1, 0.96))
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return path
-
-
-def family_name(algo: str, residual: bool = False) -> str:
-    """A trained policy's family in the report: ``SAC``, ``PPO``, ``residual SAC``, ``residual PPO``."""
-    return ("residual " if residual else "") + algo.upper()
-
-
-def _fixed_bases(bases: dict) -> str:
-    """The residual policies' fixed-setting bases in words (the study's ``RESIDUAL_BASES``)."""
-    if not bases:
-        return ""
-    kw = {lim: next(iter(w.values())) for lim, w in sorted(bases.items())}
-    return (f"At limits {' and '.join(f'{lim:g}' for lim in kw)} the base is the fixed front's setting there ("
-            + "; ".join(f"{k['load']:g} ohm, bypass {100 * k['bypass']:g} % open" for k in kw.values())
-            + "): level with the fixed pick is where such a policy starts, not what it achieved. ")
-
-
-def method(meta, trials) -> list[str]:
-    """The study's training choices, from the constants the study ran with (``meta["method"]``: its dual
-    ascent, the residual's scale and hyperparameters, the fixed bases), and the probes that led to them."""
-    M = meta["method"]
-    by_algo: dict = {}
-    for t in trials:
-        fam = family_name(t["trial"]["algo"], t["trial"].get("residual", False))
-        by_algo.setdefault(fam, []).append(t)
-    steps = "; ".join(f"{a}: {len(ts)} trials of {ts[0]['trial']['timesteps']:,} steps, "
-                      f"{np.mean([t['wall_time_s'] or 0 for t in ts]):.0f} s each on one core"
-                      for a, ts in by_algo.items())
-    return [
-        "- **Ride limits, not comfort weights.** A weight reaches only the points of the front's convex hull "
-        "(the fixed front is not convex in ride^2: time-sharing two fixed settings beats the partial openings "
-        "between them), and which ride a weight gives depends on the roads; a user states a ride. Each point "
-        "maximises power subject to the *episode's* RMS body acceleration at most L times the passive "
-        "damper's, by an adapted Lagrange multiplier (`agents/lagrangian.py`): the env's per-step "
-        "`reward_mode=\"constrained\"` penalises each 10 ms step's ride and made the policy timid "
-        "(0.37 W at limit 1.0 in the issue's probe).",
-        f"- **The multiplier starts small** ({M['dual']['initial']:g}; dual ascent on log lambda with rate "
-        f"{M['dual']['rate']:g} per window of {M['dual']['window']['sac']:,} SAC / {M['dual']['window']['ppo']:,} PPO "
-        "transitions): power first, so the policy finds the harvesting regime before the constraint bites. "
-        "Started at 1 (the env's weight), SAC at limit 1.0 stayed in the soft regime (0.40 W at ride 0.999 on "
-        "the 8 evaluation roads); started at 0.05, 6.62 W at ride 0.999 after 20 k steps (one seed each, "
-        "an earlier sitting's probes with this trial code).",
-        f"- **A bypass curve** `opening = ((a + 1) / 2)^{meta.get('opening_exponent', 3):g}` (env kwarg "
-        "`opening_exponent`): half of the action range covers openings 0-12.5 %, where the fixed front bends. "
-        "`python benchmarks/front_ablation.py` (limit 1.3, seed 0, 40 k steps): with the curve the policy "
-        "harvested 11.8 W (ride 1.32) at its first evaluation, 1.3 W (ride 1.04) without; neither settled "
-        "within 40 k steps (linear: 9.3, 13.4, 4.2 W at rides 1.09, 2.25, 1.15; cubic: 14.0, 21.6, 5.6 W at "
-        "1.53, 2.07, 1.05), so the curve is chosen for the front's geometry more than on that one seed.",
-        "- **The deterministic policy rides rougher than the stochastic one it was trained as** (at 30 k steps "
-        "of that probe: training window 1.54, deterministic evaluation 2.07 times passive): the multiplier "
-        "follows the training ride, so each trial keeps the periodic evaluation (8 roads of classes A-D and "
-        "mixed) with the most power at or below its limit (`ConstraintHooks.score`), never the one with the "
-        "best episode reward.",
-        "- **Residual policies start at the rule** (`agents/residual.py`): the env's action is "
-        f"`clip(skyhook(obs) + {M['residual_scale']:g} * a, -1, 1)`, the rule the "
-        "best on/off skyhook at ride 1.0 (200 ohm, bypass 25 % open when hard; 500 ohm, fully open when soft), "
-        "so a policy whose deterministic action is 0 is the rule, and the constraint holds from the start. "
-        + _fixed_bases(M.get("residual_bases", {})) +
-        "From scratch, every SAC seed at limits 0.95 and 1.0 settled in the soft regime (0.48-1.26 W on the "
-        "evaluation roads, where the rule harvests 2.78 W at ride 0.964), PPO at 1.0 near the rule there "
-        "(2.80-3.24 W) and below it on the held-out roads. "
-        f"Residual SAC trains with target entropy {M['residual_hyperparams']['sac']['target_entropy']:g} (SB3's "
-        "default -2 for two actions): the multiplier constrains the noisy policy's ride, the deterministic "
-        "policy is what is scored, and less noise narrows that gap; its periodic evaluations (the checkpoints "
-        f"the best model is chosen from) come every {M['residual_hyperparams']['sac']['eval_freq']:,} steps "
-        f"(PPO {M['residual_hyperparams']['ppo']['eval_freq']:,}). Probes at limit 1.0, seed 0, on those 8 "
-        "roads: default entropy 2.99, 2.16, 1.48 W at "
-        "10, 20, 30 k steps (rides 0.96, 0.93, 0.92); entropy -6 2.61, 3.02, 3.47, 1.88, 7.86, 2.10 W every 5 k "
-        "steps (rides 0.93-0.99): the checkpoints swing, which is why they are scored again on the held-out "
-        "roads. The zoo plays a shipped residual policy unchanged: its `config.yml` names the wrapper as "
-        "`env_wrapper`.",
-        f"- **Budgets**: {steps}. SAC trains on classes A-D and mixed roads, PPO on A-D (its recipe: mixed "
-        "roads in PPO's training lowered its evaluation reward, docs/PERFORMANCE.md).",
-    ]
-
-
-def markdown(rows, test_sum, trials, meta, fig_name, classes, test_units=None) -> str:
-    from studies import study_note
-
-    lines = ["# The learned front: power at every level of ride comfort", "", study_note(), "",
-             f"Generated by `{meta['command']}` (training {meta['train_s']:.0f} s, evaluation "
-             f"{meta['eval_s']:.0f} s on {meta.get('cpus', 'all')} CPUs; a trial trained by an earlier run is read "
-             "from its run folder, not trained again: each trial's own wall time is in *Every trial*; episodes an "
-             "earlier run played for an unchanged controller are reused from `<runs>/episodes.json`). "
-             f"`RHESSemiActive-v0` (3 bar pre-charge, load + bypass), classes {', '.join(classes)} at 10 m/s. "
-             f"RL points: ride limits {', '.join(f'{x:g}' for x in meta['limits'])} times the passive damper's RMS "
-             "body acceleration, trained with an episode-level Lagrangian constraint (`agents/lagrangian.py`), "
-             "residual policies (the action a learned correction added to a base controller's, the skyhook rule's "
-             "or a fixed setting's, `agents/residual.py`) at some of them, and one weight-conditioned SAC. How units are picked and compared: "
-             "`studies/front/report.py`.", "",
-             f"![power against ride]({fig_name})", "", "## Acceptance, in words", "", POOLED_POINTER, ""]
-    lines += checks(rows, test_sum, classes, test_units)
-    lines += ["", "## How the points were trained, and what mattered", ""] + method(meta, trials)
-    lines += ["", "## Power at equal ride", "",
-              "Per class and ride level (RMS body acceleration over the passive damper's), each family's pick: the "
-              "unit with the most power on the selection roads among those riding at or below the level there. "
-              "Each cell: its held-out power [W] (ride), and for the learned families its paired power difference "
-              "against the fixed pick, with the 95 % interval over training seeds and roads (two-level bootstrap). "
-              "`-`: the family has no unit at or below that level.", ""]
-    fams = [f for f in FAMILIES if f != "passive"] + ["RL"]
-    lines += ["| class | ride | " + " | ".join(f if f != "RL" else "best RL" for f in fams) + " |",
-              "|---|---|" + "---|" * len(fams)]
-
-    def cell(r):
-        if r is None or r.get("power_w") is None:
-            return "-"
-        text = f"{r['power_w']:.2f} ({r['ride']:.2f})"
-        d = r.get("vs_fixed") if r["family"] != "fixed" else None
-        return text + (f"; {d['mean']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]" if d else "")
-
-    for cls in classes:
-        for level in LEVELS:
-            here = {r["family"]: r for r in rows if r["road_class"] == cls and r["level"] == level}
-            lines.append(f"| {cls} | {level:g} | " + " | ".join(cell(here.get(f)) for f in fams) + " |")
-    lines += ["", "Against the heuristic pick at the same level (paired power difference [W], 95 % interval):", "",
-              "| class | ride | " + " | ".join(f if f != "RL" else "best RL" for f in fams
-                                               if f not in ("fixed", "heuristic")) + " |",
-              "|---|---|" + "---|" * len([f for f in fams if f not in ("fixed", "heuristic")])]
-    for cls in classes:
-        for level in LEVELS:
-            here = {r["family"]: r for r in rows if r["road_class"] == cls and r["level"] == level}
-            cells = []
-            for f in fams:
-                if f in ("fixed", "heuristic"):
-                    continue
-                d = (here.get(f) or {}).get("vs_heuristic")
-                cells.append("-" if d is None else f"{d['mean']:+.2f} [{d['lo']:+.2f}, {d['hi']:+.2f}]")
-            lines.append(f"| {cls} | {level:g} | " + " | ".join(cells) + " |")
-    lines += ["", "## Per controller", "",
-              "Per class, the units picked at some ride level, and the passive damper, on the held-out roads: each "
-              "value is the mean over the roads (an RL point: of its seed means) with its 95 % half-width. Ride and "
-              "W_k ride: RMS and ISO 2631-1 W_k-weighted RMS body acceleration over the passive damper's; share: "
-              "regenerated power over the road's input power; hits: end-stop impacts per episode. Every "
-              "controller's values are in `records.json` and `trials.json`.", "",
-              "| class | unit | seeds | power [W] | ride | W_k ride | share [%] | travel [mm] | tyre load [N] | hits |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
-
-    def pm(v, ci, fmt):
-        return "-" if v is None else f"{v:{fmt}} ± {ci:{fmt}}"
-
-    for cls in classes:
-        picked = sorted({r["unit"] for r in rows if r["road_class"] == cls and r.get("power_w") is not None
-                         and r["family"] != "RL"},
-                        key=lambda n: test_sum[cls][n]["accel_vs_passive"]) + ["passive damper"]
-        for name in picked:
-            t = test_sum[cls][name]
-            lines.append(f"| {cls} | {name} | {t['n_seeds']} | {pm(t['mean_power_w'], t['ci95_power_w'], '.2f')} | "
-                         f"{pm(t['accel_vs_passive'], t['ci95_accel_vs_passive'], '.3f')} | "
-                         f"{pm(t['wk_vs_passive'], t['ci95_wk_vs_passive'] or 0.0, '.3f')} | "
-                         f"{pm(100 * t['harvest_share'], 100 * t['ci95_harvest_share'], '.1f')} | "
-                         f"{pm(1e3 * t['rms_travel_m'], 1e3 * t['ci95_rms_travel_m'], '.1f')} | "
-                         f"{pm(t['rms_tyre_load_n'], t['ci95_rms_tyre_load_n'], '.0f')} | "
-                         f"{pm(t['end_stop_hits'], t['ci95_end_stop_hits'], '.2f')} |")
-    lines += ["", "## Every trial", "", "| algorithm | point | seed | steps | wall [s] | eval power [W] | eval ride | score |",
-              "|---|---|---|---|---|---|---|---|"]
-    for t in trials:
-        fam = family_name(t["trial"]["algo"], t["trial"].get("residual", False))
-        lines.append(f"| {fam} | {t['point']} | {t['trial']['seed']} | {t['timesteps']} | "
-                     f"{t['wall_time_s']} | {t['power_w']:.2f} | {t['ride_vs_passive']:.3f} | {t['score']:.2f} |")
-    if meta.get("shipped"):
-        lines += ["", f"Shipped ({len(meta['shipped'])} policies, rl-zoo3 layout): " +
-                  ", ".join(f"`{p}`" for p in meta["shipped"][:3]) + (" ..." if len(meta["shipped"]) > 3 else "")]
-    return "\n".join(lines) + "\n"
 
 
 def preview_section(paths) -> list[str]:
@@ -714,51 +423,6 @@ def _own_ride_table(own: dict) -> list[str]:
             diff = "-" if v is None else f"{v['mean']:+.2f} [{v['lo']:+.2f}, {v['hi']:+.2f}]"
             lines.append(f"| {cls} | {r['unit']} | {r['power_w']:.2f} ({r['ride']:.2f}) | {seeds} | {ref} | {diff} |")
     return lines
-
-
-def write_report(out: Path, records: dict, trials: list[dict], sets: dict, meta: dict,
-                 report: Path | None = None) -> list[Path]:
-    """Write ``records.json``, ``trials.json`` and the figure into ``out``, the markdown to ``report`` (default
-    ``out/FRONT.md``); returns the paths."""
-    import os
-
-    out.mkdir(parents=True, exist_ok=True)
-    classes = meta["classes"]
-    sel_units, test_units = tables(records["selection"], classes), tables(records["held_out"], classes)
-    sel_sum = {c: summary(sel_units[c]) for c in classes}
-    test_sum = {c: summary(test_units[c]) for c in classes}
-    rows = equal_ride(sel_units, test_units, sel_sum, test_sum, classes)
-    fig = figure(test_sum, classes, out / "front_power_ride.png")
-    flat = []
-    for name, by in (("held_out", test_units), ("selection", sel_units)):
-        for cls in classes:
-            for unit, u in by[cls].items():
-                for seed, v in u["seeds"].items():
-                    recs = [r for r in records[name] if r["road_class"] == cls and unit_of(r) == unit
-                            and r.get("train_seed", 0) == seed]
-                    r0 = recs[0]
-                    p = np.asarray(v["power"], float)
-                    flat.append({"set": name, "env_id": r0["env_id"], "env_kwargs": r0.get("env_kwargs", {}),
-                                 "controller": r0["controller"], "unit": unit, "family": u["family"],
-                                 "algo": r0.get("algo"), "training_seed": r0.get("train_seed"),
-                                 "trade_off_point": r0.get("point"), "road_class": cls, "speed": r0["speed"],
-                                 "episodes": int(p.size), "mean_power_w": float(p.mean()), "ci95_power_w": ci95(p),
-                                 "rms_body_accel_mps2": float(np.mean(v["accel"])),
-                                 "accel_vs_passive": float(np.mean(v["accel"]) /
-                                                           np.mean(by[cls]["passive damper"]["seeds"][0]["accel"])),
-                                 "road_seeds": u["roads"], "power_w_by_road": v["power"],
-                                 "rms_accel_by_road": v["accel"]})
-    (out / "records.json").write_text(json.dumps(flat, indent=0))
-    from rhes_gym import __version__
-
-    (out / "trials.json").write_text(json.dumps({"rhes_gym_version": __version__, "trials": trials, "sets": sets,
-                                                 "equal_ride": rows}, indent=1))
-    md = Path(report) if report is not None else out / "FRONT.md"
-    md.parent.mkdir(parents=True, exist_ok=True)
-    text = markdown(rows, test_sum, trials, meta, Path(os.path.relpath(fig, md.parent)).as_posix(), classes,
-                    test_units)
-    md.write_text(text + "".join(line + "\n" for line in extra_sections(out)))
-    return [md, fig, out / "records.json", out / "trials.json"]
 
 
 # The headings of the sections appended from the benchmarks' JSONs, in the order they come

@@ -4,7 +4,7 @@ Trains one unit (``--seeds`` training seeds) per road class and ride limit with 
 (``agents.ride_limit``: nothing here changes it), scores each cell with ``evaluate.py --at-ride``'s comparison
 (``agents.at_ride``) on that class's held-out roads, writes every cell's record and ships the units in
 rl-baselines3-zoo's layout. A run folder that holds its final model is not trained again, so a sweep may span
-several sittings; ``--ray`` runs the trainings as Ray Tune trials (the ``[ray]`` extra), one at a time on a
+several invocations; ``--ray`` runs the trainings as Ray Tune trials (the ``[ray]`` extra), one at a time on a
 2-core machine since each uses both cores (the batched engine's threads).
 
     python -m studies.front.sweep --cells C:1.0,1.1,1.2 mixed:1.0,1.1,1.2 B:1.0 D:1.0,1.1 --seeds 3 \\
