@@ -22,6 +22,7 @@ a batch belong together: a kernel and the bundle it reads change together.
 
 from __future__ import annotations
 
+import ctypes
 import math
 from dataclasses import dataclass
 from typing import NamedTuple
@@ -31,6 +32,8 @@ from numba import njit, prange
 
 from . import layout as L
 from . import model as M
+from . import native as N
+from . import validation as V
 from .layout import (CF_ACT_POWER, CF_CLIP, CF_DT, CF_HI, CF_HMAX, CF_LO, CF_OPEN_EXP, CF_PMAX, CF_PREV_DIST,
                      CF_PREV_SCALE, CF_RTOL, CF_SCALE, CF_SETTLE, CF_SPEC, CF_SPEED_SCALE, CMD_BYPASS, CMD_LOAD,
                      CMD_VALVE, IC_ACT, IC_BYPASS_ACT, IC_NACT, IC_NPREV, IC_NSENS, IC_SENS, IC_VALVE_ACT, N_SC,
@@ -383,7 +386,7 @@ class Cars:
     The roads' tables are kept concatenated (``knots``, ``z``, ``dz``, car i's in ``off[i]:off[i + 1]``),
     rebuilt only when a car's new road has another table size."""
 
-    def __init__(self, n: int, config: CarConfig, p_row: np.ndarray, parallel: bool):
+    def __init__(self, n: int, config: CarConfig, p_row: np.ndarray, parallel: bool, engine: str | None = None):
         cfg, icfg = config.arrays()
         self.n, self.config = n, config
         ws, piv = F.workspace(n)
@@ -397,7 +400,31 @@ class Cars:
             ES=np.zeros((n, N_ES)))
         self.roads = [None] * n
         self.all_cars = np.arange(n, dtype=np.int64)
+        self.engine = _engine(engine)  # "c": the compiled core runs the steps; "numba": the numba kernels
+        self.threads = _threads() if parallel else 1  # the core's threads (numba's are numba.set_num_threads')
         self._run = run_cars if parallel else run_cars_serial
+        self._actions = np.zeros((n, max(len(config.action_inputs), 1)))  # the core reads the actions from here
+        self._bind()
+
+    def _bind(self) -> None:
+        """The core's view of the arrays (``native.cars_struct``) and the addresses a step of every car passes,
+        checked once, here; None on numba."""
+        self._struct = self._step_args = None
+        if self.engine == "c":
+            self._struct = N.cars_struct(self.arrays)
+            self._step_args = (ctypes.addressof(self._struct), self.all_cars.ctypes.data, self.n,
+                               self._actions.ctypes.data, self._actions.shape[1], 0, 0, 0, 0)
+
+    def __getstate__(self):  # a pickle (an env's copy, a SubprocVecEnv) keeps the arrays, not their addresses
+        state = self.__dict__.copy()
+        state["_struct"] = state["_step_args"] = None
+        return state
+
+    def __setstate__(self, state):
+        self.__dict__.update(state)
+        if self.engine == "c" and N.ENGINE != "c":  # unpickled where the core is not used: numba steps the cars
+            self.engine = "numba"
+        self._bind()
 
     def set_road(self, i: int, road) -> None:
         """Car i drives ``road`` (a ``Road``) from now on."""
@@ -412,6 +439,9 @@ class Cars:
         roads = [r for r in self.roads if r is not None]
         self.arrays = S._replace(knots=np.concatenate([r.knots for r in roads]),
                                  z=np.concatenate([r.z for r in roads]), dz=np.concatenate([r.dz for r in roads]))
+        if self._struct is not None:  # the core's pointers follow the new tables (the struct keeps its address)
+            fresh = N.cars_struct(self.arrays)
+            ctypes.memmove(ctypes.addressof(self._struct), ctypes.addressof(fresh), ctypes.sizeof(fresh))
 
     def road_arrays(self, i: int):
         """Car i's road table: knots [m], heights [m] and slopes [-]."""
@@ -445,7 +475,12 @@ class Cars:
     def start(self, cars: np.ndarray, n_w: np.ndarray, t_w: np.ndarray) -> np.ndarray:
         """Warm the given cars up (in one compiled call); True where the solver got through."""
         ok = np.zeros(cars.size, dtype=np.bool_)
-        self._run(cars, _NO_ACTION, n_w, t_w, ok, *self.arrays)
+        if self._struct is not None:
+            N.run_cars(self._struct, np.ascontiguousarray(cars, dtype=np.int64), _NO_ACTION,
+                       np.ascontiguousarray(n_w, dtype=np.int64), np.ascontiguousarray(t_w, dtype=np.float64), ok, True,
+                       self.threads)
+        else:
+            self._run(cars, _NO_ACTION, n_w, t_w, ok, *self.arrays)
         return ok
 
     def step(self, cars: np.ndarray, actions: np.ndarray) -> None:
@@ -455,7 +490,42 @@ class Cars:
         if actions.shape[0] != self.n:
             raise ValueError(f"actions has {actions.shape[0]} rows; the batch has {self.n} cars, one row each "
                              "(car i's in row i, whichever cars step)")
-        self._run(cars, actions, *_NO_START, *self.arrays)
+        if self._struct is not None:
+            if actions.shape != self._actions.shape:
+                raise ValueError(f"actions has shape {actions.shape}; the batch takes {self._actions.shape}")
+            self._actions[...] = actions
+            if cars is self.all_cars:
+                N.CORE.run_cars(*self._step_args, self.threads)
+            else:
+                N.run_cars(self._struct, np.ascontiguousarray(cars, dtype=np.int64), self._actions, *_NO_START, False,
+                           self.threads)
+        else:
+            self._run(cars, actions, *_NO_START, *self.arrays)
+
+
+    # The parts of a step, for the reference solver's path (the env drives the interval itself): on the core where
+    # the batch runs on it, else the numba kernels
+    def apply_action(self, i: int, actions: np.ndarray) -> None:
+        """Car i's action (row i of ``actions``) clipped and mapped onto its held commands (``apply_action``)."""
+        if self._struct is not None:
+            N.car_part(self._struct, "apply_action", i, np.ascontiguousarray(actions, dtype=np.float64))
+        else:
+            apply_action(i, actions, self.arrays)
+
+    def finish(self, i: int, failed: bool) -> None:
+        """After car i's interval: its observation, reward, termination and info (``finish``)."""
+        if self._struct is not None:
+            N.car_part(self._struct, "finish", i, failed=failed)
+        else:
+            finish(i, failed, self.arrays, *self.road_arrays(i))
+
+    def begin(self, i: int) -> None:
+        """Car i's episode begins where it stands: zero integrals, the ledger's start and the first observation
+        (``car_start`` with no warm-up interval)."""
+        if self._struct is not None:
+            N.car_part(self._struct, "begin", i)
+        else:
+            car_start(i, 0, 0.0, self.arrays)
 
 
 for _name in CarArrays._fields:  # each array read by name: cars.X is cars.arrays.X (read-only)
@@ -463,23 +533,46 @@ for _name in CarArrays._fields:  # each array read by name: cars.X is cars.array
 del _name
 
 
-def make_cars(config: CarConfig, n: int, params_row: np.ndarray, parallel: bool = True) -> Cars:
+def make_cars(config: CarConfig, n: int, params_row: np.ndarray, parallel: bool = True,
+              engine: str | None = None) -> Cars:
     """A batch of ``n`` cars of one configuration (``CarConfig``) and packed parameters (``model.pack``), each
     at rest on no road yet (``Cars.set_road`` and ``Cars.place`` put it on one). ``parallel``: its steps run on
-    the machine's cores (a batch) or serially (one car: no thread start per step)."""
-    if parallel:
-        warm_up(parallel=True)  # the batch loop compiles on a batch's first use, not on a single env's
-    return Cars(int(n), config, params_row, parallel)
+    the machine's cores (a batch) or serially (one car: no thread start per step). ``engine``: ``"c"`` (the
+    compiled core), ``"numba"`` or None (``native.ENGINE``, the core where it is built)."""
+    engine = _engine(engine)
+    if engine == "numba":  # the batch loop compiles on a batch's first use, not on a single env's
+        warm_up(parallel=parallel, numba=True)
+    return Cars(int(n), config, params_row, parallel, engine)
+
+
+def _engine(engine: str | None) -> str:
+    if engine is None:
+        return N.ENGINE
+    V.choice("engine", engine, N.ENGINES)
+    if engine == "c" and N.ENGINE != "c":
+        raise ValueError(f"engine = 'c' is not available here: {N.WHY_NUMBA}")
+    return engine
+
+
+def _threads() -> int:
+    """The threads a batch runs on: numba's setting (``NUMBA_NUM_THREADS``, by default the machine's cores)."""
+    from numba.core import config
+
+    return int(config.NUMBA_NUM_THREADS)
 
 
 _WARM = {"serial": False, "parallel": False, "busy": False}
 
 
-def warm_up(parallel: bool = False) -> None:
-    """Compile (or load from numba's cache) every kernel the single env and ``simulate`` call, and with
+def warm_up(parallel: bool = False, numba: bool = False) -> None:
+    """Compile (or load from numba's cache) every numba kernel the single env and ``simulate`` call, and with
     ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once
     per process and under ``_jitcache.compile_lock``, so that processes starting together never compile the
-    cache at once. It drives a car of its own on a flat road (no env, no ``simulate``)."""
+    cache at once. It drives a car of its own on a flat road (no env, no ``simulate``). With the compiled core
+    (``native.ENGINE == "c"``) the fast path needs none of them: it returns at once unless ``numba`` asks for
+    them (the reference solver's path runs the numba model)."""
+    if N.ENGINE == "c" and not numba:
+        return
     parts = [part for part in ("serial", "parallel")[: 2 if parallel else 1] if not _WARM[part]]
     if _WARM["busy"] or not parts:
         return
@@ -501,7 +594,7 @@ def warm_up(parallel: bool = False) -> None:
                                sensors=L.SENSOR_FIELDS.names, sensor_scales=tuple(s for _, s, _ in L.FULL_SENSORS),
                                preview=(0.0, 0), opening_exponent=1.0, settle=True)
             for part in parts:
-                cars = make_cars(config, 1, p, part == "parallel")
+                cars = make_cars(config, 1, p, part == "parallel", engine="numba")
                 cars.set_road(0, road)
                 cars.place(0, x0, 10.0, 1.5, Normalisers(1.0, 1.0, "warm-up"), (20.0, 1.0, 0.0), (0.0,))
                 cars.start(cars.all_cars, np.array([1]), np.array([0.01]))

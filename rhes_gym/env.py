@@ -16,6 +16,7 @@ import numpy as np
 from gymnasium import spaces
 
 from . import engine as E
+from . import kernels as K
 from . import layout as L
 from . import model as M
 from . import validation as V
@@ -24,7 +25,7 @@ from .layout import (ACTION_INPUTS, CAR_SENSORS, FULL_SENSORS, INFO_KEYS, LEDGER
 from .params import Accumulator, RHESParams, check_field
 from .readout import Readout, step_info
 from .rewards import Normalisers, NoNormaliser, RewardSpec
-from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, road_inputs, table_points
+from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, table_points
 from .solvers import fast as F
 from .solvers import load_jump_of, make_solver, solver_name, solver_rtol
 
@@ -379,7 +380,7 @@ class RHESEnv(gym.Env):
         if params_row is None and ep.params is not None:  # a randomised car: its own parameter row
             params_row = M.pack(ep.params, self.damper)
         p = self.params_row if params_row is None else params_row
-        w0 = road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
+        w0 = K.road_inputs(0.0, r.knots, r.z, r.dz, r.x_start, ep.speed)[0]
         x0 = M.rest_state(p, w0, valve=self.valve, bypass=self.bypass)
         cars.place(i, x0, ep.speed, ep.x_end, ep.norm, L.commands(self.load, self.valve, self.bypass),
                    self.action_of(self.load, self.valve, self.bypass), params_row)
@@ -426,10 +427,10 @@ class RHESEnv(gym.Env):
         cars.X[0], cars.SC[0, L.SC_T] = self._solver.x, self._solver.t
         self._solver.max_penetration()
         # the engine's own start with no interval left: zero integrals, the ledger's start, the observation
-        E.car_start(0, 0, 0.0, cars.arrays)
+        cars.begin(0)
 
     def _step_reference(self, cars, a):
-        E.apply_action(0, a, cars.arrays)
+        cars.apply_action(0, a)
         t1 = cars.SC[0, L.SC_T] + self.dt
         self._solver.q[:] = 0.0
         failed = False
@@ -439,7 +440,7 @@ class RHESEnv(gym.Env):
             failed = True
         cars.X[0], cars.Q[0], cars.SC[0, L.SC_T] = self._solver.x, self._solver.q, t1
         cars.ST[0, F.ST_MAXPEN] = self._solver.max_penetration()
-        E.finish(0, failed, cars.arrays, *cars.road_arrays(0))
+        cars.finish(0, failed)
 
     # ----------------------------------------------------------------------------------------------- step
     def action_of(self, load: float, valve: float, bypass: float) -> np.ndarray:

@@ -130,7 +130,7 @@ def pack(params: RHESParams, damper: str = "rhes") -> np.ndarray:
     p[P_PASSIVE] = 1.0 if damper == "passive" else 0.0
     # The return pressure as the EOS returns it from its own coordinate (equal to 1 bar within 1e-15), and
     # F_h at the initial pressures (carried by the spring preload), so that the rest state is exactly at rest.
-    p[P_PR] = eos_pressure(z_of_pressure(val.p_return, p), p)[0]
+    p[P_PR] = eos_pressure.py_func(z_of_pressure(val.p_return, p), p)[0]  # the kernel's own code, uncompiled
     p[P_FH0] = p[P_PR] * cyl.area_a - p[P_PR] * cyl.area_b
     return p
 

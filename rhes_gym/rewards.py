@@ -214,7 +214,7 @@ def passive_run(road: Road, speed: float, params, t_start: float, t_end: float, 
     roughest CONCENTRATION_WINDOW of the scored time holding more than CONCENTRATION_LIMIT of the squared
     acceleration; a stationary road holds about that window's share)."""
     from . import model as M
-    from .road import road_inputs
+    from .kernels import road_inputs
     from .solvers import FastSolver
 
     p = M.pack(params, "passive")

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from . import native
 from . import validation as V
 
 ISO_CLASSES = "ABCDEFGH"
@@ -450,5 +451,5 @@ def _hermite_many(xq, knots, z, dz):
     flat = np.ascontiguousarray(np.asarray(xq, dtype=float).ravel())
     oz = np.empty(flat.size)
     odz = np.empty(flat.size)
-    _hermite_arrays(flat, knots, z, dz, oz, odz)
+    (native.hermite_many if native.ENGINE == "c" else _hermite_arrays)(flat, knots, z, dz, oz, odz)
     return oz.reshape(np.shape(xq)), odz.reshape(np.shape(xq))

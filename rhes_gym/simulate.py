@@ -14,10 +14,11 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kernels as K
 from . import model as M
 from . import validation as V
 from .params import RHESParams
-from .road import Road, road_inputs
+from .road import Road
 from .solvers import make_solver
 
 SPEED_MAX = 60.0  # [m/s]
@@ -171,9 +172,9 @@ class _Recorder:
 
     def record(self, i, xs, cmd):
         r, u, out = self.road, self._u, self._out
-        u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(self.times[i], r.knots, r.z, r.dz, r.x_start, self.speed)
+        u[M.U_W], u[M.U_WD], u[M.U_WDD] = K.road_inputs(self.times[i], r.knots, r.z, r.dz, r.x_start, self.speed)
         u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd
-        M.outputs(xs, u, self.p, out, self._scratch)
+        K.outputs(np.ascontiguousarray(xs, dtype=float), u, self.p, out, self._scratch)
         row = (
             self.times[i], u[M.U_W], xs[M.X_S], xs[M.V_S], xs[M.X_US], xs[M.V_US], out[M.O_ACC], out[M.O_TRAVEL],
             out[M.O_PA], out[M.O_PB], out[M.O_PM], out[M.O_PAC], max(xs[M.V_ACF], 0.0), xs[M.OMEGA],
@@ -282,12 +283,12 @@ def simulate(
     x = M.rest_state(p, w0, valve=cmd[1], bypass=cmd[2])  # at rest on the road; the valves where commanded
     sol.reset(x, 0.0)
     stored0 = np.empty(M.N_STORED)
-    M.stored_energy(x, w0, p, stored0)
+    K.stored_energy(x, w0, p, stored0)
     start = time.perf_counter()
     _drive(sol, inputs, rec, cmd, per_control, progress)
     wall = time.perf_counter() - start
     stored1 = np.empty(M.N_STORED)
-    M.stored_energy(sol.x, float(rec.data["w"][-1]), p, stored1)
+    K.stored_energy(sol.x, float(rec.data["w"][-1]), p, stored1)
     bound = road.input_power(speed, params.car.k_t) if road.is_standard_iso else None
     integrals = {"body_accel_sq": float(sol.q[M.Q_ACC2]), "tyre_load_sq": float(sol.q[M.Q_TYRE2])}
     return Trajectory(rec.data, _ledger(sol, stored0, stored1), damper, solver, speed, bound, sol.stats(), wall,

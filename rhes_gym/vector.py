@@ -244,6 +244,9 @@ class RHESVectorEnv(VectorEnv):
         return self._readout.observe(self.cars.OBS, cars, self._rngs, fresh)
 
     def _set_threads(self) -> None:
+        if self.cars.engine == "c":
+            self.cars.threads = self.num_threads
+            return
         import numba
 
         if numba.get_num_threads() != self.num_threads:

@@ -221,9 +221,10 @@ def test_render_of_one_car():
     envs.close()
 
 
-def test_a_single_env_does_not_load_the_batch_loop_and_a_batch_does():
-    """The parallel batch loop (a sixth of a cold compile) is compiled or loaded when a batch is first made,
-    not by a single env: a fresh process, so no other test's batch has loaded it."""
+def test_on_numba_a_single_env_does_not_load_the_batch_loop_and_a_batch_does():
+    """On the numba kernels (no compiled core), the parallel batch loop (a sixth of a cold compile) is compiled or
+    loaded when a batch is first made, not by a single env: a fresh process, so no other test's batch has loaded
+    it."""
     code = textwrap.dedent("""
         import gymnasium as gym, numpy as np, rhes_gym
         from rhes_gym import engine as E
@@ -233,14 +234,15 @@ def test_a_single_env_does_not_load_the_batch_loop_and_a_batch_does():
         assert len(E.run_cars.signatures) == 1 and len(E.run_cars_serial.signatures) == 1
         print("ok")
     """)
-    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600)
+    env = {**os.environ, "RHES_GYM_ENGINE": "numba", "NUMBA_NUM_THREADS": "1"}
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0 and proc.stdout.strip().endswith("ok"), proc.stderr[-2000:]
 
 
 @pytest.mark.slow  # two cold compiles of every kernel at once: about 110 s
 def test_two_processes_compile_a_cold_cache_together(tmp_path):
-    """numba's cache compiled by two processes starting at once (Ray workers, SubprocVecEnv): no crash, and
-    both then step the batched env."""
+    """numba's cache (the kernels without the compiled core) compiled by two processes starting at once (Ray
+    workers, SubprocVecEnv): no crash, and both then step the batched env."""
     code = textwrap.dedent("""
         import gymnasium as gym, numpy as np, rhes_gym
         envs = gym.make_vec("RHES-v0", num_envs=2)
@@ -248,7 +250,7 @@ def test_two_processes_compile_a_cold_cache_together(tmp_path):
         obs, *_ = envs.step(np.zeros((2, 1), dtype=np.float32))
         print(float(obs.sum()))
     """)
-    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache")}
+    env = {**os.environ, "NUMBA_CACHE_DIR": str(tmp_path / "cache"), "RHES_GYM_ENGINE": "numba"}
     procs = [subprocess.Popen([sys.executable, "-c", code], env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                               text=True) for _ in range(2)]
     outs = [p.communicate(timeout=900) for p in procs]

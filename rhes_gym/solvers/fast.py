@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from .. import model as M
+from .. import native
 from .. import validation
 from ..road import road_inputs
 
@@ -554,6 +555,9 @@ class FastSolver:
         hmax: largest step [s].
         load_jump: ``"settle"`` (take a load change's electrical transient as a closed-form layer,
             ``settle_current``; the default) or ``"resolve"`` (integrate it).
+
+    Each interval runs on the compiled core (``native.interval``, the same numbers to the bit) where it is built,
+    else on ``interval`` here.
     """
 
     name = "fast"
@@ -605,9 +609,14 @@ class FastSolver:
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve and bypass openings held."""
-        h = interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
-                     float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats, self.hmax,
-                     self._ws, self._piv, self.settle)
+        if native.ENGINE == "c":
+            h = native.interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed,
+                                self.t, float(t1), self.h, float(load), float(valve), float(bypass), self.rtol,
+                                self._stats, self.hmax, self.settle)
+        else:
+            h = interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
+                         float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats,
+                         self.hmax, self._ws, self._piv, self.settle)
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h

@@ -11,8 +11,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.integrate import solve_ivp
 
+from .. import kernels as K
 from .. import model as M
-from ..road import road_inputs
 
 NS, NQ = M.N_STATE, M.N_QUAD
 
@@ -50,7 +50,6 @@ class ReferenceSolver:
         self._jq = np.zeros((NQ, NS))
         self._ft = np.empty(NS)
         self._qt = np.empty(NQ)
-        self._dummy = np.empty((1, 1))
         self._wk = M.jacobian_workspace()
         self.x = None
         self.q = np.zeros(NQ)
@@ -64,7 +63,7 @@ class ReferenceSolver:
 
     def _set_road(self, t):
         r = self.road
-        self.u[M.U_W], self.u[M.U_WD], self.u[M.U_WDD] = road_inputs(t, r.knots, r.z, r.dz, r.x_start, self.speed)
+        self.u[M.U_W], self.u[M.U_WD], self.u[M.U_WDD] = K.road_inputs(t, r.knots, r.z, r.dz, r.x_start, self.speed)
 
     def stats(self) -> dict:
         """Right-hand sides, Jacobians and LU factorisations as scipy counts them; it reports no steps."""
@@ -77,12 +76,12 @@ class ReferenceSolver:
 
     def _fun(self, t, ya):
         self._set_road(t)
-        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._dummy, self._dummy, self._ft, self._qt, self._dummy)
+        K.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, False, self._jac, self._jq, self._ft, self._qt, self._wk)
         return np.concatenate([self._f, self._pw])
 
     def _jacobian(self, t, ya):
         self._set_road(t)
-        M.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt, self._wk)
+        K.evaluate(ya[:NS], self.u, self.p, self._f, self._pw, True, self._jac, self._jq, self._ft, self._qt, self._wk)
         full = np.zeros((NS + NQ, NS + NQ))
         full[:NS, :NS] = self._jac
         full[NS:, :NS] = self._jq
@@ -114,7 +113,7 @@ class ReferenceSolver:
         # the deepest penetration lies at an extreme of the deflection: a zero of its rate inside the
         # interval (located on Radau's dense output) or the interval's end
         for y in [*sol.y_events[0], self.x]:
-            self._max_pen = max(self._max_pen, M.end_stop_penetration(y[M.X_S] - y[M.X_US], self.p))
+            self._max_pen = max(self._max_pen, K.end_stop_penetration(y[M.X_S] - y[M.X_US], self.p))
         self.q += sol.y[NS:, -1]
         self.t = t1
         return sol.y[:NS].T

@@ -1,0 +1,60 @@
+"""Build the compiled core (rhes_gym/native/rhes_core.c) as an extension at install; everything else is in
+pyproject.toml.
+
+The core is optional: without a C compiler the install still succeeds and the envs run the numba kernels
+(rhes_gym.native says why). The flags keep its arithmetic numba's (no fast-math, no contraction into fused
+multiply-adds), so that the two give the same numbers to the bit; OpenMP runs a batch's cars on the cores.
+"""
+
+import hashlib
+import sys
+from pathlib import Path
+
+from setuptools import Extension, setup
+from setuptools.command.build_ext import build_ext
+
+HERE = Path(__file__).resolve().parent
+NATIVE = HERE / "rhes_gym" / "native"
+SOURCES = ("rhes_core.c", "constants.h")  # rhes_gym.native.SOURCES
+
+
+def _digest() -> str:
+    h = hashlib.sha256()
+    for name in SOURCES:
+        h.update((NATIVE / name).read_bytes())
+    return h.hexdigest()
+
+
+class OptionalBuild(build_ext):
+    """Build the core with OpenMP if the compiler has it, without if not, and go on without the core (saying so)
+    if there is no compiler at all."""
+
+    def build_extension(self, ext):
+        print("rhes-gym: compiling the core (rhes_gym/native/rhes_core.c) ...", file=sys.stderr, flush=True)
+        try:
+            super().build_extension(ext)
+            return
+        except Exception as err:  # no OpenMP: try again without it
+            first = err
+        ext.extra_compile_args = [a for a in ext.extra_compile_args if a != "-fopenmp"]
+        ext.extra_link_args = [a for a in ext.extra_link_args if a != "-fopenmp"]
+        try:
+            super().build_extension(ext)
+            print("rhes-gym: built the core without OpenMP: a batch's cars step on one thread", file=sys.stderr)
+        except Exception as err:
+            print(f"rhes-gym: the compiled core was not built ({first}; {err}); the envs will run the numba "
+                  "kernels, which compile on first use", file=sys.stderr)
+
+
+unix = sys.platform != "win32"
+core = Extension(
+    "rhes_gym.native._core",
+    sources=["rhes_gym/native/rhes_core.c"],
+    depends=["rhes_gym/native/constants.h"],
+    define_macros=[("RHES_SOURCE_DIGEST", f'"{_digest()}"')],
+    extra_compile_args=(["-O2", "-fno-fast-math", "-ffp-contract=off", "-fopenmp", "-fvisibility=hidden"] if unix
+                        else ["/O2", "/fp:precise", "/openmp"]),
+    extra_link_args=["-fopenmp"] if unix else [],
+)
+
+setup(ext_modules=[core], cmdclass={"build_ext": OptionalBuild})
