@@ -171,20 +171,26 @@ def repository_root(rev: str) -> str:
 
 
 def export_revision(rev: str, folder: str) -> str:
-    """``rev`` of this repository's history as a plain tree in ``folder`` (git archive): its path."""
+    """``rev`` of this repository's history as a plain tree in ``folder`` (git archive), its compiled core built in
+    place where it has one (rhes-gym 0.7.0 on; else it would run on numba): its path."""
     archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True, cwd=repository_root(rev))
     subprocess.run(["tar", "-x", "-C", folder], input=archive.stdout, check=True)
+    if os.path.exists(os.path.join(folder, "rhes_gym", "native", "rhes_core.c")):
+        print(f"building {rev}'s compiled core ...", flush=True)
+        subprocess.run([sys.executable, "setup.py", "-q", "build_ext", "--inplace"], cwd=folder, check=True,
+                       capture_output=True)
     return folder
 
 
 def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
-    """Env steps per second of each worker ``(tree, env_id, kwargs)``, random actions: the single env through
-    ``gym.make``, or with ``num_envs`` in ``kwargs`` the batched env (car-steps per second). The workers take
-    turns for ``rounds`` rounds of ``seconds``; one list of rates each."""
+    """Env steps per second of each worker ``(tree, env_id, kwargs, environment)``, random actions: the single env
+    through ``gym.make``, or with ``num_envs`` in ``kwargs`` the batched env (car-steps per second); ``environment``:
+    variables set for it (``RHES_GYM_ENGINE``). The workers take turns for ``rounds`` rounds of ``seconds``; one
+    list of rates each."""
     procs = []
     try:
-        for tree, env_id, kwargs in workers:
-            env = dict(os.environ, PYTHONPATH=tree)
+        for tree, env_id, kwargs, extra in workers:
+            env = dict(os.environ, PYTHONPATH=tree, **extra)
             p = subprocess.Popen([sys.executable, "-c", WORKER, tree, env_id, repr(kwargs)], stdin=subprocess.PIPE,
                                  stdout=subprocess.PIPE, text=True, env=env, cwd=tempfile.gettempdir())
             if p.stdout.readline().strip() != "ready":
@@ -205,9 +211,10 @@ def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
 
 def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[tuple[str, float, float, float]]:
     """Taking turns: the single env of ``rev`` (and its batched env, where ``rev`` has one), and this tree's
-    single env and batched env (64 cars on ``threads`` threads), each as it is and with ``load_jump='resolve'``.
-    (what, median rate, median paired ratio to ``rev``'s env of the same kind (single or batched; its single
-    env where it has no batched one), median paired ratio to this tree's single env) for each."""
+    single env and batched env (64 cars on ``threads`` threads), each as it is and with ``load_jump='resolve'``,
+    and on the numba kernels (``RHES_GYM_ENGINE=numba``, where this tree has the compiled core). (what, median
+    rate, median paired ratio to ``rev``'s env of the same kind (single or batched; its single env where it has no
+    batched one), median paired ratio to this tree's single env) for each."""
     import statistics
 
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -222,13 +229,19 @@ def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[t
                  5 if old_batched else 0)]
         if old_batched:
             runs.append((f"{env_id} at {rev}, batched, 64 cars, {threads} threads", old, batched, 5))
-        rates = paired_rates([(tree, env_id, kw) for _, tree, kw, _ in runs], rounds, 1.0)
+        runs = [(*r, {}) for r in runs]
+        if os.path.exists(os.path.join(here, "rhes_gym", "native", "rhes_core.c")):
+            numba = {"RHES_GYM_ENGINE": "numba"}
+            runs += [(f"{env_id}, gym.make, numba kernels", here, {}, 0, numba),
+                     (f"{env_id}, batched, 64 cars, {threads} threads, numba kernels", here, batched,
+                      5 if old_batched else 0, numba)]
+        rates = paired_rates([(tree, env_id, kw, extra) for _, tree, kw, _, extra in runs], rounds, 1.0)
 
     def ratio(r, to):
         return statistics.median([a / b for a, b in zip(r, to)])
 
     return [(what, statistics.median(r), ratio(r, rates[ref]), ratio(r, rates[1]))
-            for (what, _, _, ref), r in zip(runs, rates)]
+            for (what, _, _, ref, _), r in zip(runs, rates)]
 
 
 FIRST_STEP = (
@@ -238,8 +251,10 @@ FIRST_STEP = (
 )
 
 
-def first_step_seconds(env_id: str, cache_dir: str) -> float:
-    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir)
+def first_step_seconds(env_id: str, cache_dir: str, engine: str = "c") -> float:
+    """A fresh process's import, ``gym.make``, reset and first step [s], with numba's cache in ``cache_dir``, on the
+    compiled core (``engine="c"``, numba's fallback where it is not built) or on the numba kernels."""
+    env = dict(os.environ, NUMBA_CACHE_DIR=cache_dir, RHES_GYM_ENGINE=engine)
     out = subprocess.run([sys.executable, "-c", FIRST_STEP.format(env=env_id)], env=env, capture_output=True,
                          text=True, check=True)
     return float(out.stdout.strip().splitlines()[-1])
@@ -321,11 +336,18 @@ def main(argv=None) -> None:
     paired = paired_section(args, threads) if args.baseline != "none" else None
     startup = None
     if not args.no_startup:
-        with tempfile.TemporaryDirectory() as cache:
-            startup = (first_step_seconds(args.env, cache), first_step_seconds(args.env, cache))
-        print("\nfresh process, make the env and take its first step:")
+        from rhes_gym import native
+
+        with tempfile.TemporaryDirectory() as cache, tempfile.TemporaryDirectory() as numba_cache:
+            startup = (first_step_seconds(args.env, cache), first_step_seconds(args.env, cache),
+                       first_step_seconds(args.env, numba_cache, "numba"), first_step_seconds(args.env, numba_cache,
+                                                                                             "numba"))
+        print(f"\nfresh process, import, make the env and take its first step ({native.ENGINE} engine):")
         print(f"  cold (empty numba cache)  {startup[0]:6.1f} s")
-        print(f"  compiled code cached      {startup[1]:6.1f} s")
+        print(f"  numba's cache filled      {startup[1]:6.1f} s")
+        print("on the numba kernels (RHES_GYM_ENGINE=numba, the fallback without a C compiler):")
+        print(f"  cold (empty numba cache)  {startup[2]:6.1f} s")
+        print(f"  compiled code cached      {startup[3]:6.1f} s")
     if args.markdown:
         write_markdown(args.markdown, machine, rows, base, parts, startup, argv, paired, args)
 
@@ -359,8 +381,9 @@ def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None,
         lines += [f"| {what} | {rate:,.0f} | {to_rev:.3f} | {to_single:.3f} |"
                   for what, rate, to_rev, to_single in paired]
     if startup:
-        lines += ["", f"Fresh process to the first step: {startup[0]:.1f} s with an empty numba cache, "
-                  f"{startup[1]:.1f} s with the compiled code cached."]
+        lines += ["", f"Fresh process to the first step (import, make, reset, step): {startup[0]:.1f} s with an empty "
+                  f"numba cache, {startup[1]:.1f} s with it filled; on the numba kernels (RHES_GYM_ENGINE=numba) "
+                  f"{startup[2]:.1f} s cold and {startup[3]:.1f} s with their compiled code cached."]
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     print(f"\nwrote {path}")
