@@ -24,18 +24,19 @@ def test_a_revision_is_exported_as_committed(tmp_path):
         pytest.skip("not a git checkout")
     tree = Path(env_speed.export_revision("HEAD", str(tmp_path)))
     assert (tree / "rhes_gym" / "env.py").read_bytes() == committed
+    assert list((tree / "rhes_gym" / "native").glob("_core*")), "the exported tree's core was not built"
     with pytest.raises(ValueError, match="--baseline = 'no-such-rev' is not a revision of this repository"):
         env_speed.export_revision("no-such-rev", str(tmp_path))
 
 
 def test_workers_take_turns_and_time_their_own_tree(tmp_path):
-    workers = [(str(ROOT), "RHES-v0", {}), (str(ROOT), "RHES-v0", env_speed.RESOLVE),
-               (str(ROOT), "RHES-v0", {"num_envs": 4, "num_threads": 1})]  # the batched env counts car-steps
+    workers = [(str(ROOT), "RHES-v0", {}, {}), (str(ROOT), "RHES-v0", env_speed.RESOLVE, {}),
+               (str(ROOT), "RHES-v0", {"num_envs": 4, "num_threads": 1}, {})]  # the batched env counts car-steps
     rates = env_speed.paired_rates(workers, rounds=2, seconds=0.2)
     assert [len(r) for r in rates] == [2, 2, 2] and all(v > 0 for r in rates for v in r)
     # a tree without the package: the worker would time the installed one, so it refuses to start
     with pytest.raises(RuntimeError, match="did not start"):
-        env_speed.paired_rates([(str(tmp_path), "RHES-v0", {})], rounds=1, seconds=0.1)
+        env_speed.paired_rates([(str(tmp_path), "RHES-v0", {}, {})], rounds=1, seconds=0.1)
 
 
 def test_learning_curves_keep_the_committed_curves_they_have_no_run_for(tmp_path):

@@ -1,6 +1,7 @@
 """The compiled core (rhes_gym.native): built here, current with its sources and the Python layout, and the numba
 kernels' twin to the bit: the model, the road, the fast solver, and the single and batched envs over action modes,
-road classes, speeds and every way an episode ends."""
+road classes, speeds and every way an episode ends. The twin tests compile the numba kernels (about a minute), so
+they carry the ``numba`` marker: ``python -m pytest -m numba -n 2`` runs them (``.ci/run`` does, on every change)."""
 
 import os
 import subprocess
@@ -62,12 +63,13 @@ def test_a_stale_build_or_an_unknown_engine_falls_back_or_refuses(monkeypatch):
 
 
 def test_asking_for_the_core_where_it_is_not_used_is_refused(monkeypatch):
+    config, p = gym.make("RHES-v0").unwrapped.engine_config(), M.pack(RHESParams())
+    with pytest.raises(ValueError, match="engine = 'gpu' is not valid"):
+        E.make_cars(config, 1, p, False, engine="gpu")
     monkeypatch.setattr(N, "ENGINE", "numba")
     monkeypatch.setattr(N, "WHY_NUMBA", "no compiler")
     with pytest.raises(ValueError, match="engine = 'c' is not available here: no compiler"):
-        E.make_cars(gym.make("RHES-v0").unwrapped.engine_config(), 1, M.pack(RHESParams()), False, engine="c")
-    with pytest.raises(ValueError, match="engine = 'gpu'"):
-        E.make_cars(gym.make("RHES-v0").unwrapped.engine_config(), 1, M.pack(RHESParams()), False, engine="gpu")
+        E.make_cars(config, 1, p, False, engine="c")
 
 
 @needs_core
@@ -102,6 +104,7 @@ def _states(n, seed=0):
     return out
 
 
+@pytest.mark.numba
 @needs_core
 @pytest.mark.parametrize("damper,pipe_law", [("rhes", "laminar"), ("rhes", "churchill"), ("passive", "laminar")])
 def test_the_model_is_numbas_to_the_bit(damper, pipe_law):
@@ -126,6 +129,7 @@ def test_the_model_is_numbas_to_the_bit(damper, pipe_law):
         np.testing.assert_array_equal(s1, s2)
 
 
+@pytest.mark.numba
 @needs_core
 def test_the_road_is_numbas_to_the_bit():
     """road_inputs and the tables' heights and slopes, on a uniform table (ISO, mixed) and a measured one
@@ -145,6 +149,7 @@ def test_the_road_is_numbas_to_the_bit():
                 t, road.knots, road.z, road.dz, road.x_start, 13.7)
 
 
+@pytest.mark.numba
 @needs_core
 @pytest.mark.parametrize("damper,settle", [("rhes", True), ("rhes", False), ("passive", False)])
 def test_the_fast_solvers_intervals_are_numbas_to_the_bit(damper, settle):
@@ -209,6 +214,7 @@ def _actions(rng, space, ep, k):
     return rng.uniform(-1.2, 1.2, space.shape)
 
 
+@pytest.mark.numba
 @needs_core
 @pytest.mark.parametrize("env_id,kw,endings", CASES, ids=[f"case{i}" for i in range(len(CASES))])
 def test_the_env_on_the_core_is_the_env_on_numba_to_the_bit(env_id, kw, endings):
@@ -241,6 +247,7 @@ def test_the_env_on_the_core_is_the_env_on_numba_to_the_bit(env_id, kw, endings)
     assert all(any(e.startswith(want) for e in ends) for want in endings), ends
 
 
+@pytest.mark.numba
 @needs_core
 def test_the_batch_on_the_core_is_the_batch_on_numba_to_the_bit():
     """16 cars on two threads, resets included, with every car's ledger at its end."""
@@ -266,6 +273,7 @@ def test_the_batch_on_the_core_is_the_batch_on_numba_to_the_bit():
     assert done >= 16
 
 
+@pytest.mark.numba
 def test_numba_runs_the_envs_when_asked(tmp_path):
     """RHES_GYM_ENGINE=numba: the fallback a machine without a compiler gets, in a fresh process."""
     code = textwrap.dedent("""
@@ -280,6 +288,7 @@ def test_numba_runs_the_envs_when_asked(tmp_path):
     assert proc.returncode == 0 and proc.stdout.strip().endswith("ok"), proc.stderr[-2000:]
 
 
+@pytest.mark.numba
 def test_the_kernels_python_calls_run_where_the_engine_runs():
     """kernels.* gives the same numbers as the numba kernels whichever engine is used."""
     p = M.pack(RHESParams())

@@ -221,6 +221,7 @@ def test_render_of_one_car():
     envs.close()
 
 
+@pytest.mark.numba  # compiles the numba kernels in a fresh process: about a minute
 def test_on_numba_a_single_env_does_not_load_the_batch_loop_and_a_batch_does():
     """On the numba kernels (no compiled core), the parallel batch loop (a sixth of a cold compile) is compiled or
     loaded when a batch is first made, not by a single env: a fresh process, so no other test's batch has loaded
