@@ -172,7 +172,7 @@ def repository_root(rev: str) -> str:
 
 def export_revision(rev: str, folder: str) -> str:
     """``rev`` of this repository's history as a plain tree in ``folder`` (git archive), its compiled core built in
-    place where it has one (rhes-gym 0.7.0 on; else it would run on numba): its path."""
+    place where it has one (from rhes-gym 0.6.0; else it would run on numba): its path."""
     archive = subprocess.run(["git", "archive", rev], capture_output=True, check=True, cwd=repository_root(rev))
     subprocess.run(["tar", "-x", "-C", folder], input=archive.stdout, check=True)
     if os.path.exists(os.path.join(folder, "rhes_gym", "native", "rhes_core.c")):
@@ -375,7 +375,7 @@ def write_markdown(path, machine, rows, base, parts, startup, argv, paired=None,
                   f"compiled call ({parts['attempt_us']:.2f} us per attempt), {parts['python_us']:.2f} us of Python "
                   f"around it; {parts['resolve_attempts']:.2f} attempts with `load_jump='resolve'`."]
     if paired:
-        lines += ["", f"Taking turns with {args.baseline} (issue 11's baseline tree), {args.rounds} rounds of 1 s "
+        lines += ["", f"Taking turns with {args.baseline} (the baseline tree), {args.rounds} rounds of 1 s "
                   "each (median rate; median of the rounds' paired ratios), random actions:", "",
                   f"| env | steps/s | x the same kind of env at {args.baseline} | x single env |", "|---|---:|---:|---:|"]
         lines += [f"| {what} | {rate:,.0f} | {to_rev:.3f} | {to_single:.3f} |"
