@@ -7,15 +7,16 @@ import numpy as np
 import pytest
 
 import rhes_gym  # noqa: F401
+from rhes_gym import kernels as K
 from rhes_gym import layout as L
 from rhes_gym import model as M
 from rhes_gym.engine import CarConfig
-from rhes_gym.road import road_inputs
 
 
 def test_each_sensor_entry_is_the_quantity_it_is_named_after():
     """After a step, each observed sensor times its scale is that quantity computed from the car's state by the
-    model itself (``model.outputs``): the engine fills the sensors by the layout's names, not by position."""
+    model itself (``model.outputs``, on the core where it is built): the engine fills the sensors by the layout's
+    names, not by position."""
     env = gym.make("RHES-v0", sensors="full").unwrapped
     env.reset(seed=4, options={"road_class": "C"})
     for _ in range(30):
@@ -24,10 +25,10 @@ def test_each_sensor_entry_is_the_quantity_it_is_named_after():
     cmd = env._engine.CMD[0]
     u = np.zeros(M.N_INPUT)
     r = env.road
-    u[M.U_W], u[M.U_WD], u[M.U_WDD] = road_inputs(t, r.knots, r.z, r.dz, r.x_start, env.speed)
+    u[M.U_W], u[M.U_WD], u[M.U_WDD] = K.road_inputs(t, r.knots, r.z, r.dz, r.x_start, env.speed)
     u[M.U_RL], u[M.U_VALVE], u[M.U_BYPASS] = cmd[L.CMD_LOAD], cmd[L.CMD_VALVE], cmd[L.CMD_BYPASS]
     out, p = np.empty(M.N_OUT), env.params_row
-    M.outputs(x, u, p, out, np.empty(M.OUTPUTS_SCRATCH))
+    K.outputs(np.ascontiguousarray(x), u, p, out)
     pr = p[M.P_PR]
     physical = {"travel": out[M.O_TRAVEL], "travel_rate": x[M.V_S] - x[M.V_US], "body_velocity": x[M.V_S],
                 "wheel_velocity": x[M.V_US], "body_accel": out[M.O_ACC], "p_a": out[M.O_PA] - pr,

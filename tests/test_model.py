@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from rhes_gym import RHESParams
+from rhes_gym import kernels as K
 from rhes_gym import model as M
 
 
@@ -29,7 +30,7 @@ def eval_all(x, u, p):
     f, pw = np.empty(M.N_STATE), np.empty(M.N_QUAD)
     jac, jq = np.empty((M.N_STATE, M.N_STATE)), np.empty((M.N_QUAD, M.N_STATE))
     ft, qt = np.empty(M.N_STATE), np.empty(M.N_QUAD)
-    M.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, M.jacobian_workspace())
+    K.evaluate(x, u, p, f, pw, True, jac, jq, ft, qt, M.jacobian_workspace())  # the core's where it is built
     return f, pw, jac, jq, ft, qt
 
 
@@ -125,6 +126,7 @@ def test_the_jacobians_have_the_structure_the_fast_solver_skips_by(rng):
     assert np.array_equal(seen_q, allowed_q) and all(seen.values()), seen
 
 
+@pytest.mark.numba  # the numba solver's own parts (the core's twins are held to them by tests/test_native.py)
 def test_the_written_out_stage_is_the_loop_over_the_structure_to_the_bit(rng):
     """``_quad_stage`` (J_q's non-zeros written out) against the loop it replaced (over ``_JQ_COLUMNS``,
     each row in column order), bitwise; ``_solve`` (the eliminated rows added where CORE_COUPLING says)
