@@ -44,6 +44,8 @@ class OptionalBuild(build_ext):
         except Exception as err:
             print(f"rhes-gym: the compiled core was not built ({first}; {err}); the envs will run the numba "
                   "kernels, which compile on first use", file=sys.stderr)
+            # nothing to copy or install for it (an editable install copies every extension it lists)
+            self.extensions = [e for e in self.extensions if e is not ext]
 
 
 unix = sys.platform != "win32"

@@ -11,6 +11,9 @@ the serial twin ``run_cars_serial`` serves the single env). Both call the same `
 batch and a single env driven alike give the same numbers, to the bit. The Python side resets cars (roads,
 normalisers, rest state) and reads the results.
 
+These numba kernels are the step's definition; ``Cars`` runs their C twin, the compiled core (``native``, the
+same numbers to the bit), where it is built, and the kernels here where it is not (``Cars.engine``).
+
 Every column index comes from ``layout`` (sensors, commands, per-car scalars SC_*, step results I_*, shared
 settings CF_* and IC_*); the rows of ``CarArrays`` are documented on the class. ``CarConfig`` is the shared
 configuration as named values, ``make_cars`` the one factory of a batch; ``warm_up`` compiles every kernel on
@@ -642,8 +645,9 @@ class _CompileNotice:
         import sys
 
         self._shown = True
-        print("rhes_gym: compiling the solver and the engine (numba; once per install, then cached) ...",
-              file=sys.stderr, flush=True)
+        why = N.WHY_NUMBA or "engine='numba' asked for"
+        print(f"rhes_gym: compiling the solver and the engine (numba, once per install, then cached; the compiled "
+              f"core is not used: {why}) ...", file=sys.stderr, flush=True)
 
     def close(self):
         import sys

@@ -252,7 +252,7 @@ class RHESEnv(gym.Env):
         self._engine = None
         self._readout = Readout(1, len(self.sensor_names), self.obs_noise, self.obs_delay)
         self._solver = None  # the reference solver, on that path
-        E.warm_up()  # every kernel compiled (or loaded) once per process, under a lock across processes
+        E.warm_up()  # without the compiled core: numba's kernels compiled (or loaded) once, under a lock
         self._started = False
         self.road: Road | None = None
         self.speed = self.speed_range[0]

@@ -28,10 +28,13 @@ needs_core = pytest.mark.skipif(not ON_CORE, reason=f"the compiled core is not u
 
 
 def test_the_core_is_built_and_used_unless_numba_is_asked_for():
-    """An install with a C compiler builds the core and the envs run on it (CI would otherwise pass on numba)."""
+    """An install with a C compiler builds the core and the envs run on it. On CI (``CI`` set) a missing core
+    fails, so that CI never passes on the numba kernels unnoticed; elsewhere it is skipped, saying why."""
     if os.environ.get(N.ENV_VAR, "").lower() == "numba":
         assert N.ENGINE == "numba" and N.WHY_NUMBA == f"{N.ENV_VAR}=numba"
         return
+    if N.ENGINE != "c" and not os.environ.get("CI"):
+        pytest.skip(f"the envs run the numba kernels here: {N.WHY_NUMBA}")
     assert N.ENGINE == "c", N.WHY_NUMBA
     assert N.CORE.DIGEST == N.source_digest()
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import ctypes
 import hashlib
+import importlib.util
 import os
 from pathlib import Path
 
@@ -45,11 +46,13 @@ def _load():
         raise ValueError(f"{ENV_VAR} = {choice!r} is not valid; choose one of {', '.join(ENGINES)}")
     if choice == "numba":
         return None, f"{ENV_VAR}=numba"
+    if importlib.util.find_spec(f"{__name__}._core") is None:
+        return None, ("the compiled core is not built (no C compiler when rhes-gym was installed?): reinstall "
+                      "with gcc or clang on the PATH (`pip install -e .`)")
     try:
         from . import _core
     except ImportError as err:
-        return None, (f"the compiled core is not built ({err}; no C compiler when rhes-gym was installed?): "
-                      "reinstall with gcc or clang on the PATH, `pip install -e .`")
+        return None, f"the compiled core could not be loaded ({err}): reinstall rhes-gym (`pip install -e .`)"
     try:
         digest = source_digest()
     except OSError:  # installed without its sources beside it: trust the build
