@@ -27,7 +27,7 @@ import math
 import numpy as np
 from numba import njit
 
-from . import validation
+from . import native, validation
 from .params import RHESParams
 
 # ---------------------------------------------------------------------------------------------------------
@@ -770,9 +770,13 @@ def rhs(t: float, x: np.ndarray, u: np.ndarray, params: RHESParams | np.ndarray,
         params: an ``RHESParams`` or a vector from ``pack``.
         damper: ``"rhes"`` or ``"passive"`` (ignored when ``params`` is already packed).
     """
-    p = pack(params, damper) if isinstance(params, RHESParams) else np.asarray(params, float)
+    p = pack(params, damper) if isinstance(params, RHESParams) else np.ascontiguousarray(params, float)
     f = np.empty(N_STATE)
     pw = np.empty(N_QUAD)
+    x, u = np.ascontiguousarray(x, float), np.ascontiguousarray(u, float)
+    if native.ENGINE == "c":  # the compiled core's twin: the same numbers, nothing to compile
+        native.evaluate(x, u, p, f, pw, False, np.empty((N_STATE, N_STATE)), np.empty((N_QUAD, N_STATE)), f, pw)
+        return f
     dummy = np.empty((1, 1))
-    evaluate(np.asarray(x, float), np.asarray(u, float), p, f, pw, False, dummy, dummy, f, pw, dummy)
+    evaluate(x, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
     return f

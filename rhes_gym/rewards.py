@@ -91,11 +91,11 @@ class RewardSpec:
     def combine(self, terms: Mapping[str, float]) -> float:
         """The reward of the terms of one step; in the weighted mode also of terms summed over an episode
         (it is linear in them), which is how episodes are re-scored at other weights."""
-        return float(combine_kernel(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[0])
+        return float(combine_kernel.py_func(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[0])
 
     def comfort_excess(self, terms: Mapping[str, float]) -> float:
         """How far the step's ride is beyond the limit: max(0, (a / a_passive)^2 - comfort_limit^2)."""
-        return float(combine_kernel(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[1])
+        return float(combine_kernel.py_func(np.array([terms[k] for k in REWARD_TERMS]), self.as_vector())[1])
 
 
 # Slots of the terms and of the spec in the compiled kernels
@@ -248,8 +248,8 @@ def step_terms(*, power_w: float, accel_ms: float, travel_m: float, hard_impact:
     """The unweighted reward terms of one control step (see the module docstring): the step's net power [W],
     its mean squared body acceleration [m^2/s^4], the travel at its end [m], whether it ended in a hard
     impact, the road's normalisers and the penalty of a hard impact (``terms_kernel``, as the env computes
-    them)."""
+    them; the kernel's own code, run by Python: nothing to compile for one step)."""
     out = np.empty(len(REWARD_TERMS))
-    terms_kernel(power_w, accel_ms, travel_m, hard_impact, normalisers.road_power, normalisers.passive_accel,
+    terms_kernel.py_func(power_w, accel_ms, travel_m, hard_impact, normalisers.road_power, normalisers.passive_accel,
                  end_stop_penalty, out)
     return dict(zip(REWARD_TERMS, out.tolist()))
