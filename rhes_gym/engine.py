@@ -505,7 +505,6 @@ class Cars:
         else:
             self._run(cars, actions, *_NO_START, *self.arrays)
 
-
     # The parts of a step, for the reference solver's path (the env drives the interval itself): on the core where
     # the batch runs on it, else the numba kernels
     def apply_action(self, i: int, actions: np.ndarray) -> None:
@@ -572,8 +571,8 @@ def warm_up(parallel: bool = False, numba: bool = False) -> None:
     ``parallel`` the batch loop (``run_cars``: a sixth of the compile, which a single env never runs), once
     per process and under ``_jitcache.compile_lock``, so that processes starting together never compile the
     cache at once. It drives a car of its own on a flat road (no env, no ``simulate``). With the compiled core
-    (``native.ENGINE == "c"``) the fast path needs none of them: it returns at once unless ``numba`` asks for
-    them (the reference solver's path runs the numba model)."""
+    (``native.ENGINE == "c"``) nothing needs them: it returns at once unless ``numba`` asks for them (as
+    ``make_cars(..., engine="numba")`` does)."""
     if N.ENGINE == "c" and not numba:
         return
     parts = [part for part in ("serial", "parallel")[: 2 if parallel else 1] if not _WARM[part]]
