@@ -775,8 +775,8 @@ def rhs(t: float, x: np.ndarray, u: np.ndarray, params: RHESParams | np.ndarray,
     pw = np.empty(N_QUAD)
     x, u = np.ascontiguousarray(x, float), np.ascontiguousarray(u, float)
     if native.ENGINE == "c":  # the compiled core's twin: the same numbers, nothing to compile
-        native.evaluate(x, u, p, f, pw, False, np.empty((N_STATE, N_STATE)), np.empty((N_QUAD, N_STATE)), f, pw)
-        return f
-    dummy = np.empty((1, 1))
-    evaluate(x, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
+        native.evaluate(x, u, p, f, pw, False, f, pw, f, pw)  # no Jacobian: its arrays are never touched
+    else:
+        dummy = np.empty((1, 1))
+        evaluate(x, u, p, f, pw, False, dummy, dummy, f, pw, dummy)
     return f

@@ -609,14 +609,12 @@ class FastSolver:
 
     def advance(self, t1: float, load: float, valve: float, bypass: float) -> np.ndarray:
         """Integrate to ``t1`` [s] with the load [ohm] and the valve and bypass openings held."""
-        if native.ENGINE == "c":
-            h = native.interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed,
-                                self.t, float(t1), self.h, float(load), float(valve), float(bypass), self.rtol,
-                                self._stats, self.hmax, self.settle)
+        args = (self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
+                float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats, self.hmax)
+        if native.ENGINE == "c":  # the core has its own workspace
+            h = native.interval(*args, self.settle)
         else:
-            h = interval(self.x, self.q, self.u, self.p, self.knots, self.z, self.dz, self.x_start, self.speed, self.t,
-                         float(t1), self.h, float(load), float(valve), float(bypass), self.rtol, self._stats,
-                         self.hmax, self._ws, self._piv, self.settle)
+            h = interval(*args, self._ws, self._piv, self.settle)
         if h < 0.0:
             raise FloatingPointError(f"fast solver: step size collapsed at t = {self.t:.6f} s")
         self.h = h
