@@ -13,6 +13,13 @@ each baseline family gives *at the same ride*. Per road class:
 3. Per pick, the paired power difference model - pick on the held-out roads with its 95 % interval (two-level
    bootstrap over the unit's seeds and the roads, ``agents.stats.two_level_difference``), and the model's ride
    with its interval (``two_level_ratio``).
+4. At the model's own ride: a pick that rides softer than the model leaves it ride to spend, so each family
+   is also read at the model's ride. The members of the family's Pareto front near the limit (found on the
+   selection roads) drive the held-out roads too, and the family's power at the model's ride is read
+   linearly between its two front members around that ride (``stats.front_difference``, the same
+   bootstrap): what a member tuned between them would give, if the front is straight there. ``rules`` is the
+   best rule family at that ride. A model above the rules there harvests more than the rules' grid gives at
+   its ride; one level with them has bought its power with ride.
 
 The roads are the front study's (``agents.seeds`` block ``front``: selection ``TRAIN_SEED + 50,000 + k``,
 held-out ``HELD_OUT_SEED + 50,000 + k``), so the README's table and this command's are on the same roads. The
@@ -36,6 +43,7 @@ RULE_FAMILIES = FAMILIES[1:]
 SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out side)
 HELD_OUT_ROADS = 20
 SPEED = 10.0  # [m/s]
+FRONT_WINDOW = 0.1  # [-] the rides around the limit whose front members also drive the held-out roads
 _PLAYED: dict = {}  # the baselines' episodes played in this process (an Episode names its env, road and controller)
 
 
@@ -125,18 +133,20 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     sel_eps = episodes([ControllerSpec.passive(), *baselines(action_inputs)], False, selection_roads)
     sel = _tables(sel_eps, play(sel_eps, "at ride: selection roads"))
     picks = {c: _picks(sel[c], limit) for c in classes}
-    # 2. the picks, the passive damper, the models and their bases on the held-out roads
+    fronts = {c: _front_members(sel[c], limit) for c in classes}
+    # 2. the picks, each family's front, the passive damper, the models and their bases on the held-out roads
     bases = {name: b for name, seeds in specs if (b := base_of(seeds[0])) is not None}
     model_specs = [s for _, seeds in specs for s in seeds]
     common = {ControllerSpec.passive(), *bases.values(), *model_specs}
-    needed = {c: common | {p["spec"] for p in picks[c].values()} for c in classes}
+    needed = {c: common | {p["spec"] for p in picks[c].values()} | {m for f in fronts[c].values() for m in f}
+              for c in classes}
     ordered = sorted(set().union(*needed.values()) - set(model_specs), key=lambda s: s.name) + model_specs
     held_eps = [e for e in episodes(ordered, True, held_out_roads) if e.controller in needed[e.road_class]]
     held = _tables(held_eps, play(held_eps, "at ride: held-out roads"))
     rng = np.random.default_rng(seed)
     out_rows, points = [], {}
     for c in classes:
-        rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], specs, bases, rng)
+        rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], fronts[c], specs, bases, rng)
         out_rows += rows
     return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
             "selection_roads": selection_roads, "held_out_roads": held_out_roads, "rows": out_rows, "points": points}
@@ -177,14 +187,22 @@ def _units(units, names, env_id: str, env_kwargs: dict | None) -> tuple[list, di
     return specs, ({**dict(next(iter(found))), **kwargs} if found else kwargs)
 
 
-def _class_rows(c: str, sel: dict, held: dict, picks: dict, specs, bases: dict, rng) -> tuple[list, dict]:
-    """One class's rows (each family's pick, each model's base, each model with its paired differences) and the
-    figure's points, from its selection and held-out tables."""
-    from .stats import two_level_difference, two_level_ratio
+def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs, bases: dict,
+                rng) -> tuple[list, dict]:
+    """One class's rows (each family's pick, each model's base, each model with its paired differences, to the
+    picks and to each family's front at the model's own ride) and the figure's points, from its selection and
+    held-out tables."""
+    from .stats import front_difference, front_indices, two_level_difference, two_level_ratio
 
     passive = held[ControllerSpec.passive().name]["accel"][0]
     points = {"selection": {n: _figures(v, sel[ControllerSpec.passive().name]["accel"][0]) for n, v in sel.items()},
-              "held_out": {}}
+              "held_out": {}, "fronts": {}}
+    members = {fam: [(m.name, held[m.name]["accel"][0], held[m.name]["power"][0]) for m in specs_]
+               for fam, specs_ in fronts.items()}
+    for fam, ms in members.items():
+        figs = [(float(a.mean() / passive.mean()), float(p.mean())) for _, a, p in ms]
+        points["fronts"][fam] = [{"unit": ms[i][0], "ride": figs[i][0], "power_w": figs[i][1]}
+                                 for i in front_indices(figs)]
     rows = []
 
     def baseline_row(kind, family, spec, within, **extra):
@@ -217,6 +235,12 @@ def _class_rows(c: str, sel: dict, held: dict, picks: dict, specs, bases: dict, 
             m, dlo, dhi = two_level_difference(pw, held[p["spec"].name]["power"], rng)
             row["vs"][fam] = {"against": p["spec"].name, "within_limit_on_selection": p["within"],
                               "mean": m, "lo": dlo, "hi": dhi}
+        # at the model's own ride: each family's front there, and the rules' (the best rule family's there)
+        own = {fam: front_difference(pw, acc, passive, ms, rng) for fam, ms in members.items()}
+        rules = [(fam, d) for fam, d in own.items() if fam in RULE_FAMILIES and d is not None]
+        own["rules"] = ({**max(rules, key=lambda f: f[1]["front_power_w"])[1],
+                         "family": max(rules, key=lambda f: f[1]["front_power_w"])[0]} if rules else None)
+        row["at_own_ride"] = own
         rows.append(row)
         points["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride, "ride_lo": lo,
                                     "ride_hi": hi}
@@ -258,6 +282,30 @@ def _tables(eps, recs) -> dict:
 def _figures(v: dict, passive_accel) -> dict:
     return {"family": FAMILY_OF.get(v["spec"].factory, "passive"), "power_w": float(v["power"].mean()),
             "ride": float(v["accel"].mean() / np.mean(passive_accel))}
+
+
+def _front_members(sel: dict, limit: float) -> dict:
+    """Each family's Pareto front on the selection roads near the limit: {family: [specs]}, the members whose ride
+    is within ``FRONT_WINDOW`` of ``limit`` and the nearest one beyond each side (the members a front at a model's
+    ride is read from, on the held-out roads)."""
+    from .stats import front_indices
+
+    passive = sel[ControllerSpec.passive().name]["accel"][0]
+    out = {}
+    for fam in FAMILIES:
+        members = [v for v in sel.values() if FAMILY_OF.get(v["spec"].factory) == fam]
+        if not members:
+            continue
+        figs = [(float(v["accel"].mean() / passive.mean()), float(v["power"].mean())) for v in members]
+        front = front_indices(figs)
+        near = [k for k, i in enumerate(front) if abs(figs[i][0] - limit) <= FRONT_WINDOW]
+        if near:
+            keep = range(max(near[0] - 1, 0), min(near[-1] + 2, len(front)))
+        else:  # the whole front on one side of the window: its member nearest the limit, and its neighbour
+            k = min(range(len(front)), key=lambda k: abs(figs[front[k]][0] - limit))
+            keep = range(max(k - 1, 0), min(k + 2, len(front)))
+        out[fam] = [members[front[k]]["spec"] for k in keep]
+    return out
 
 
 def _picks(sel: dict, limit: float) -> dict:

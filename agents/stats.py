@@ -115,3 +115,62 @@ def two_level_ratio(a, reference, rng, draws: int = BOOTSTRAP) -> tuple[float, f
     stats = np.take_along_axis(w, idx, axis=1).mean(1) / ref[idx].mean(1)
     lo, hi = np.percentile(stats, [2.5, 97.5])
     return float(a.mean(0).mean() / ref.mean()), float(lo), float(hi)
+
+
+# ------------------------------------------------------------ a family's front at a unit's own ride
+def front_indices(points: list[tuple[float, float]]) -> list[int]:
+    """The indices of the points (ride, power) on their Pareto front (each harvests more than every softer
+    one), by increasing ride."""
+    order = sorted(range(len(points)), key=lambda i: (points[i][0], -points[i][1]))
+    front, best = [], -math.inf
+    for i in order:
+        if points[i][1] > best:
+            front.append(i)
+            best = points[i][1]
+    return front
+
+
+def front_difference(power, accel, passive, members: list[tuple], rng, draws: int = BOOTSTRAP) -> dict | None:
+    """A unit's paired power difference to a baseline family's front at the unit's own ride, with its 95 %
+    interval (the two-level bootstrap of ``two_level_difference``: the unit's seeds, then the roads).
+
+    ``power``, ``accel``: the unit's (seeds x roads) mean power [W] and RMS body acceleration [m/s^2];
+    ``passive``: the passive damper's RMS body acceleration on the same roads; ``members``: the family's
+    controllers as (name, accel (roads,), power (roads,)). The family's front is the Pareto front of its
+    members' figures on these roads (``front_indices``; ride: mean RMS acceleration over the passive
+    damper's); at the unit's ride it is read linearly between the two front members around that ride, the
+    figures of a member tuned between them (beyond the roughest member, that member: the family has none that
+    uses more ride). Each draw recomputes the rides and the reading on its roads, the two members staying
+    those of the point estimate. None when the unit rides softer than every member."""
+    power, accel = np.atleast_2d(np.asarray(power, float)), np.atleast_2d(np.asarray(accel, float))
+    passive = np.asarray(passive, float)
+    ref = passive.mean()
+    figs = [(float(np.mean(a) / ref), float(np.mean(p))) for _, a, p in members]
+    front = front_indices(figs)
+    ride = float(accel.mean(0).mean() / ref)
+    rides = [figs[i][0] for i in front]
+    if ride < rides[0]:
+        return None
+    k = int(np.searchsorted(rides, ride, side="right")) - 1
+    ia, ib = front[k], front[min(k + 1, len(front) - 1)]
+    acc_a, pw_a, acc_b, pw_b = (np.asarray(v, float) for v in (*members[ia][1:], *members[ib][1:]))
+
+    def reading(r_a, r_b, r, p_a, p_b):  # the front's power at ride r between a (softer) and b
+        if ia == ib:
+            return p_a, np.ones_like(r)
+        span = r_b - r_a
+        s = np.clip(np.where(span > 0, (r_b - r) / np.where(span > 0, span, 1.0), 1.0), 0.0, 1.0)
+        return s * p_a + (1.0 - s) * p_b, s
+
+    p_front, weight = reading(acc_a.mean() / ref, acc_b.mean() / ref, np.asarray(ride), pw_a.mean(), pw_b.mean())
+    n = passive.size
+    idx = rng.integers(0, n, (draws, n))
+    w = seed_weights(power.shape[0], rng, draws)
+    r_ref = passive[idx].mean(1)
+    m_ride = np.take_along_axis(w @ accel, idx, axis=1).mean(1) / r_ref
+    m_pw = np.take_along_axis(w @ power, idx, axis=1).mean(1)
+    f_pw, _ = reading(acc_a[idx].mean(1) / r_ref, acc_b[idx].mean(1) / r_ref, m_ride, pw_a[idx].mean(1),
+                      pw_b[idx].mean(1))
+    lo, hi = np.percentile(m_pw - f_pw, [2.5, 97.5])
+    return {"between": [members[ia][0], members[ib][0]], "weight": float(weight), "front_power_w": float(p_front),
+            "mean": float(power.mean(0).mean() - p_front), "lo": float(lo), "hi": float(hi)}

@@ -285,6 +285,25 @@ def test_pareto_front_and_front_interpolation():
     assert np.isnan(front_accel_at(pts, front, 5.0))
 
 
+def test_a_familys_front_at_a_units_ride_is_read_between_its_two_front_members_around_it():
+    from agents.stats import front_difference, front_indices
+
+    pts = [(0.9, 1.0), (0.95, 3.0), (1.0, 3.5), (1.05, 6.0), (1.02, 2.0), (1.1, 6.5), (1.2, 6.4)]
+    assert front_indices(pts) == [0, 1, 2, 3, 5]  # (1.02, 2.0) and (1.2, 6.4) harvest less than a softer one
+    rng = np.random.default_rng(0)
+    passive = 1.0 + 0.1 * rng.random(40)
+    members = [(f"m{r}", passive * r, np.full(40, p)) for r, p in pts]  # every road at the member's ride
+    unit_acc = np.stack([passive * 1.025] * 3)
+    between = front_difference(np.full((3, 40), 4.75), unit_acc, passive, members, rng)
+    assert between["between"] == ["m1.0", "m1.05"] and between["weight"] == pytest.approx(0.5)
+    assert between["front_power_w"] == pytest.approx(4.75) and between["mean"] == pytest.approx(0.0, abs=1e-12)
+    above = front_difference(np.full((3, 40), 5.75) + rng.normal(0, 0.3, (3, 40)), unit_acc, passive, members, rng)
+    assert above["lo"] <= above["mean"] <= above["hi"] and above["lo"] > 0.5
+    assert front_difference(np.ones((3, 40)), np.stack([passive * 0.8] * 3), passive, members, rng) is None
+    beyond = front_difference(np.full((3, 40), 7.0), np.stack([passive * 1.3] * 3), passive, members, rng)
+    assert beyond["between"] == ["m1.1", "m1.1"] and beyond["mean"] == pytest.approx(0.5)
+
+
 @pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])
 def test_shipped_controllers_reproduce_their_recorded_rewards(env_id):
     from agents.models import shipped_models

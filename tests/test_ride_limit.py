@@ -163,8 +163,25 @@ def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path)
         members = [p for p in sel.values() if p["family"] == fam and p["ride"] <= 1.0]
         assert sel[d["against"]]["power_w"] == max(p["power_w"] for p in members)
         assert d["lo"] <= d["mean"] <= d["hi"]
+    fronts = res["points"]["C"]["fronts"]  # each family's front on the held-out roads, and the rules' together
+    assert {"fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure", "rules"} == set(model["at_own_ride"])
+    for fam, d in model["at_own_ride"].items():
+        rides = [p["ride"] for p in fronts.get(fam, [])]
+        assert rides == sorted(rides)
+        if d is None:  # the unit rides softer than every member of the family
+            assert fam == "rules" or model["ride"] < rides[0]
+            continue
+        if fam == "rules":  # the best rule family at the unit's ride
+            assert d == {**model["at_own_ride"][d["family"]], "family": d["family"]}
+            assert d["front_power_w"] == max(v["front_power_w"] for f, v in model["at_own_ride"].items()
+                                             if f in at_ride.RULE_FAMILIES and v is not None)
+            continue
+        assert set(d["between"]) <= {p["unit"] for p in fronts[fam]} and 0.0 <= d["weight"] <= 1.0
+        assert d["lo"] <= d["mean"] <= d["hi"]
+        assert d["mean"] == pytest.approx(model["power_w"] - d["front_power_w"])
     assert (out / "at_ride_1.00.png").stat().st_size > 20_000
-    assert "| C | C (2 runs) | model | 2 |" in (out / "at_ride_1.00.md").read_text()
+    md = (out / "at_ride_1.00.md").read_text()
+    assert "| C | C (2 runs) | model | 2 |" in md and "At the model's own ride" in md
 
 
 def test_at_ride_refuses_a_bad_limit_and_a_missing_model(tmp_path):

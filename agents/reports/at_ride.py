@@ -65,7 +65,53 @@ def markdown(result: dict) -> str:
     verdicts = [f"- **{r['road_class']}, {r['unit']}**: {verdict(r, limit)}." for r in result["rows"] if r["kind"] == "model"]
     if verdicts:
         lines += ["", *verdicts]
+    own = own_ride_table(result)
+    if own:
+        lines += ["", own]
     return "\n".join(lines)
+
+
+def own_ride_table(result: dict) -> str:
+    """Each model against each family's front at the model's own ride on the held-out roads (read between the
+    family's two front members around that ride; ``agents.stats.front_difference``)."""
+    models = [r for r in result["rows"] if r["kind"] == "model" and r.get("at_own_ride")]
+    if not models:
+        return ""
+    lines = ["At the model's own ride (held-out roads): each family's front there, read linearly between its two "
+             "Pareto-front members around that ride (the weight is the softer one's; `rules`: the best rule family "
+             "there). A family none of whose members rides as softly as the model has no point there (-).", "",
+             "| class | model | ride | family | front at that ride [W] | from (weight) | model - front [95 %] |",
+             "|---|---|---|---|---|---|---|"]
+    for r in models:
+        for fam, d in r["at_own_ride"].items():
+            if d is None:
+                lines.append(f"| {r['road_class']} | {r['unit']} | {r['ride']:.3f} | {fam} | - | softer than every "
+                             "member | |")
+                continue
+            a, b = d["between"]
+            src = a if a == b else f"{a} ({d['weight']:.2f}), {b} ({1 - d['weight']:.2f})"
+            name = f"rules ({d['family']})" if fam == "rules" else fam
+            lines.append(f"| {r['road_class']} | {r['unit']} | {r['ride']:.3f} | {name} | {d['front_power_w']:.2f} | "
+                         f"{src} | {_diff(d)} |")
+    lines += ["", *(f"- **{r['road_class']}, {r['unit']}** at its own ride {r['ride']:.3f}: {own_verdict(r)}."
+                    for r in models)]
+    return "\n".join(lines)
+
+
+def own_verdict(row: dict) -> str:
+    """A model against the rules' front and the fixed settings' front at its own ride, in words."""
+    parts = []
+    for fam, label in (("rules", "the rules"), ("fixed", "the fixed settings")):
+        d = row.get("at_own_ride", {}).get(fam)
+        if fam not in row.get("at_own_ride", {}):
+            continue
+        if d is None:
+            parts.append(f"softer than every member of {label}")
+        else:
+            word = "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
+            best = f", {d['family']} the best there" if "family" in d else ""
+            parts.append(f"{word} {label} ({_diff(d)}{best})")
+    return "; ".join(parts)
 
 
 def per_seed(result: dict) -> str:
@@ -102,6 +148,10 @@ def figure(result: dict, path: Path) -> Path:
                 else:
                     ax.scatter([p["ride"]], [p["power_w"]], s=60, color=color, marker=marker,
                                **({} if marker == "x" else {"edgecolors": "k"}), label=fam)
+        for fam, front in pts.get("fronts", {}).items():  # each family's front on the held-out roads
+            if fam in FAMILY_STYLE and len(front) > 1:
+                ax.plot([p["ride"] for p in front], [p["power_w"] for p in front], color=FAMILY_STYLE[fam][0],
+                        lw=1.0, alpha=0.8)
         ax.axvline(result["limit"], color="k", ls="--", lw=0.8)
         # the neighbourhood of the limit, where the comparison is made: the picks, the models and the limit
         held = list(pts["held_out"].values())
@@ -118,7 +168,8 @@ def figure(result: dict, path: Path) -> Path:
     if handles:
         axes[0][-1].legend(fontsize=7, loc="upper left")
     fig.suptitle(f"Power at ride <= {result['limit']:g}: each family's pick and the models on held-out roads "
-                 "(large),\nevery baseline on the selection roads (faint)", fontsize=9)
+                 "(large), each family's front there (lines),\nevery baseline on the selection roads (faint)",
+                 fontsize=9)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)
