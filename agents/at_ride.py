@@ -17,9 +17,11 @@ each baseline family gives *at the same ride*. Per road class:
    is also read at the model's ride. The members of the family's Pareto front near the limit (found on the
    selection roads) drive the held-out roads too, and the family's power at the model's ride is read
    linearly between its two front members around that ride (``stats.front_difference``, the same
-   bootstrap): what a member tuned between them would give, if the front is straight there. ``rules`` is the
-   best rule family at that ride. A model above the rules there harvests more than the rules' grid gives at
-   its ride; one level with them has bought its power with ride.
+   bootstrap): what a member tuned between them would give, if the front is straight there. Where the two
+   ride more than ``FRONT_GAP`` apart, a straight line would stand for members nobody measured, and the
+   reading is the softer one's power (the staircase: the most a measured member gives at no rougher a
+   ride). ``rules`` is the best rule family at that ride. A model above the rules there harvests more than
+   the rules' grid gives at its ride; one level with them has bought its power with ride.
 
 The roads are the front study's (``agents.seeds`` block ``front``: selection ``TRAIN_SEED + 50,000 + k``,
 held-out ``HELD_OUT_SEED + 50,000 + k``), so the README's table and this command's are on the same roads. The
@@ -44,6 +46,7 @@ SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out
 HELD_OUT_ROADS = 20
 SPEED = 10.0  # [m/s]
 FRONT_WINDOW = 0.1  # [-] the rides around the limit whose front members also drive the held-out roads
+FRONT_GAP = 0.06  # [-] the widest ride gap between two front members that a family's front is read across
 _PLAYED: dict = {}  # the baselines' episodes played in this process (an Episode names its env, road and controller)
 
 
@@ -149,7 +152,8 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
         rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], fronts[c], specs, bases, rng)
         out_rows += rows
     return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
-            "selection_roads": selection_roads, "held_out_roads": held_out_roads, "rows": out_rows, "points": points}
+            "selection_roads": selection_roads, "held_out_roads": held_out_roads, "front_window": FRONT_WINDOW,
+            "front_gap": FRONT_GAP, "rows": out_rows, "points": points}
 
 
 def _units(units, names, env_id: str, env_kwargs: dict | None) -> tuple[list, dict]:
@@ -236,7 +240,7 @@ def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs,
             row["vs"][fam] = {"against": p["spec"].name, "within_limit_on_selection": p["within"],
                               "mean": m, "lo": dlo, "hi": dhi}
         # at the model's own ride: each family's front there, and the rules' (the best rule family's there)
-        own = {fam: front_difference(pw, acc, passive, ms, rng) for fam, ms in members.items()}
+        own = {fam: front_difference(pw, acc, passive, ms, rng, max_gap=FRONT_GAP) for fam, ms in members.items()}
         rules = [(fam, d) for fam, d in own.items() if fam in RULE_FAMILIES and d is not None]
         own["rules"] = ({**max(rules, key=lambda f: f[1]["front_power_w"])[1],
                          "family": max(rules, key=lambda f: f[1]["front_power_w"])[0]} if rules else None)

@@ -130,7 +130,8 @@ def front_indices(points: list[tuple[float, float]]) -> list[int]:
     return front
 
 
-def front_difference(power, accel, passive, members: list[tuple], rng, draws: int = BOOTSTRAP) -> dict | None:
+def front_difference(power, accel, passive, members: list[tuple], rng, draws: int = BOOTSTRAP,
+                     max_gap: float = math.inf) -> dict | None:
     """A unit's paired power difference to a baseline family's front at the unit's own ride, with its 95 %
     interval (the two-level bootstrap of ``two_level_difference``: the unit's seeds, then the roads).
 
@@ -139,8 +140,10 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
     controllers as (name, accel (roads,), power (roads,)). The family's front is the Pareto front of its
     members' figures on these roads (``front_indices``; ride: mean RMS acceleration over the passive
     damper's); at the unit's ride it is read linearly between the two front members around that ride, the
-    figures of a member tuned between them (beyond the roughest member, that member: the family has none that
-    uses more ride). Each draw recomputes the rides and the reading on its roads, the two members staying
+    figures of a member tuned between them, where their rides are at most ``max_gap`` apart. Where they are
+    further apart (a straight line there would stand for members nobody measured) and beyond the roughest
+    member, it is the softer member's power: the most a measured member gives riding no rougher than the unit
+    (``"staircase": True``). Each draw recomputes the rides and the reading on its roads, the members staying
     those of the point estimate. None when the unit rides softer than every member."""
     power, accel = np.atleast_2d(np.asarray(power, float)), np.atleast_2d(np.asarray(accel, float))
     passive = np.asarray(passive, float)
@@ -153,6 +156,8 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
         return None
     k = int(np.searchsorted(rides, ride, side="right")) - 1
     ia, ib = front[k], front[min(k + 1, len(front) - 1)]
+    if figs[ib][0] - figs[ia][0] > max_gap:
+        ib = ia
     acc_a, pw_a, acc_b, pw_b = (np.asarray(v, float) for v in (*members[ia][1:], *members[ib][1:]))
 
     def reading(r_a, r_b, r, p_a, p_b):  # the front's power at ride r between a (softer) and b
@@ -172,5 +177,6 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
     f_pw, _ = reading(acc_a[idx].mean(1) / r_ref, acc_b[idx].mean(1) / r_ref, m_ride, pw_a[idx].mean(1),
                       pw_b[idx].mean(1))
     lo, hi = np.percentile(m_pw - f_pw, [2.5, 97.5])
-    return {"between": [members[ia][0], members[ib][0]], "weight": float(weight), "front_power_w": float(p_front),
-            "mean": float(power.mean(0).mean() - p_front), "lo": float(lo), "hi": float(hi)}
+    return {"between": [members[ia][0], members[ib][0]], "weight": float(weight), "staircase": ia == ib,
+            "front_power_w": float(p_front), "mean": float(power.mean(0).mean() - p_front), "lo": float(lo),
+            "hi": float(hi)}

@@ -301,7 +301,10 @@ def test_a_familys_front_at_a_units_ride_is_read_between_its_two_front_members_a
     assert above["lo"] <= above["mean"] <= above["hi"] and above["lo"] > 0.5
     assert front_difference(np.ones((3, 40)), np.stack([passive * 0.8] * 3), passive, members, rng) is None
     beyond = front_difference(np.full((3, 40), 7.0), np.stack([passive * 1.3] * 3), passive, members, rng)
-    assert beyond["between"] == ["m1.1", "m1.1"] and beyond["mean"] == pytest.approx(0.5)
+    assert beyond["between"] == ["m1.1", "m1.1"] and beyond["mean"] == pytest.approx(0.5) and beyond["staircase"]
+    gap = front_difference(np.full((3, 40), 4.75), unit_acc, passive, members, rng, max_gap=0.04)
+    assert gap["staircase"] and gap["between"] == ["m1.0", "m1.0"] and gap["front_power_w"] == pytest.approx(3.5)
+    assert not between["staircase"]
 
 
 @pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])

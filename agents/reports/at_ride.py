@@ -79,7 +79,10 @@ def own_ride_table(result: dict) -> str:
         return ""
     lines = ["At the model's own ride (held-out roads): each family's front there, read linearly between its two "
              "Pareto-front members around that ride (the weight is the softer one's; `rules`: the best rule family "
-             "there). A family none of whose members rides as softly as the model has no point there (-).", "",
+             f"there). Where those two ride more than {result.get('front_gap', 0.06):g} apart, or beyond the "
+             "family's roughest member, the "
+             "reading is the softer member's power (marked staircase). A family none of whose members rides as "
+             "softly as the model has no point there (-).", "",
              "| class | model | ride | family | front at that ride [W] | from (weight) | model - front [95 %] |",
              "|---|---|---|---|---|---|---|"]
     for r in models:
@@ -89,7 +92,7 @@ def own_ride_table(result: dict) -> str:
                              "member | |")
                 continue
             a, b = d["between"]
-            src = a if a == b else f"{a} ({d['weight']:.2f}), {b} ({1 - d['weight']:.2f})"
+            src = f"{a} (staircase)" if a == b else f"{a} ({d['weight']:.2f}), {b} ({1 - d['weight']:.2f})"
             name = f"rules ({d['family']})" if fam == "rules" else fam
             lines.append(f"| {r['road_class']} | {r['unit']} | {r['ride']:.3f} | {name} | {d['front_power_w']:.2f} | "
                          f"{src} | {_diff(d)} |")
