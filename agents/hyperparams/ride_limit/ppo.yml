@@ -18,6 +18,11 @@ default: &default
   learning_rate: 1.0e-4
   clip_range: 0.2
   ent_coef: 0.0
+  # the action noise (std 0.37): the deterministic policy that is scored loses power mid-run while the noisy one
+  # trains (class C at 1.1, seed 0: 9.9 -> 3.8 W as the multiplier falls to 0; noise on the base's residual alone
+  # raises its power by 13 %), and the best checkpoint comes before that. log std -2.5 keeps the power (9.0-9.8 W)
+  # but harvests no more on the held-out roads (C 1.1: 9.56 W against 9.52; mixed 1.0: 4.80 against 4.82;
+  # docs/front/recipe_noise.json), so the recipe keeps -1.0
   policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
   # the bypass opening ((a + 1) / 2)^3: half of the action range covers openings 0-12.5 %, where the
   # power/ride trade-off bends (docs/FRONT.md)
