@@ -130,6 +130,22 @@ def front_indices(points: list[tuple[float, float]]) -> list[int]:
     return front
 
 
+def read_front(rides, powers, ride: float, max_gap: float = math.inf) -> tuple[float, int, int, float]:
+    """A front's power at ``ride``: the Pareto front of the points (``front_indices``), read linearly between its
+    two members around ``ride`` where they ride at most ``max_gap`` apart, else (and beyond the roughest member)
+    the softer one's power; softer than every member, the softest's. Returns (power, a, b, weight of a) with a
+    and b indices into the points (a == b: a member's own power)."""
+    pts = list(zip((float(r) for r in rides), (float(p) for p in powers)))
+    front = front_indices(pts)
+    k = max(int(np.searchsorted([pts[i][0] for i in front], ride, side="right")) - 1, 0)
+    a, b = front[k], front[min(k + 1, len(front) - 1)]
+    (r_a, p_a), (r_b, p_b) = pts[a], pts[b]
+    if a == b or r_b - r_a > max_gap or ride <= r_a:
+        return p_a, a, a, 1.0
+    w = (r_b - ride) / (r_b - r_a)
+    return w * p_a + (1.0 - w) * p_b, a, b, w
+
+
 def front_difference(power, accel, passive, members: list[tuple], rng, draws: int = BOOTSTRAP,
                      max_gap: float = math.inf) -> dict | None:
     """A unit's paired power difference to a baseline family's front at the unit's own ride, with its 95 %
@@ -138,45 +154,32 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
     ``power``, ``accel``: the unit's (seeds x roads) mean power [W] and RMS body acceleration [m/s^2];
     ``passive``: the passive damper's RMS body acceleration on the same roads; ``members``: the family's
     controllers as (name, accel (roads,), power (roads,)). The family's front is the Pareto front of its
-    members' figures on these roads (``front_indices``; ride: mean RMS acceleration over the passive
-    damper's); at the unit's ride it is read linearly between the two front members around that ride, the
-    figures of a member tuned between them, where their rides are at most ``max_gap`` apart. Where they are
-    further apart (a straight line there would stand for members nobody measured) and beyond the roughest
-    member, it is the softer member's power: the most a measured member gives riding no rougher than the unit
-    (``"staircase": True``). Each draw recomputes the rides and the reading on its roads, the members staying
-    those of the point estimate. None when the unit rides softer than every member."""
+    members' figures on these roads (ride: mean RMS acceleration over the passive damper's), read at the unit's
+    ride by ``read_front``: linearly between the two front members around it, the figures of a member tuned
+    between them, where their rides are at most ``max_gap`` apart; where they are further apart (a straight
+    line there would stand for members nobody measured) and beyond the roughest member, the softer member's
+    power (``"staircase": True``). Each draw reads the front again on its roads (its own members around the
+    unit's ride in that draw). None when the unit rides softer than every member."""
     power, accel = np.atleast_2d(np.asarray(power, float)), np.atleast_2d(np.asarray(accel, float))
     passive = np.asarray(passive, float)
     ref = passive.mean()
-    figs = [(float(np.mean(a) / ref), float(np.mean(p))) for _, a, p in members]
-    front = front_indices(figs)
+    m_acc = np.array([np.asarray(a, float) for _, a, _ in members])  # (members, roads)
+    m_pw = np.array([np.asarray(p, float) for _, _, p in members])
     ride = float(accel.mean(0).mean() / ref)
-    rides = [figs[i][0] for i in front]
-    if ride < rides[0]:
+    rides = m_acc.mean(1) / ref
+    if ride < rides[front_indices(list(zip(rides, m_pw.mean(1))))[0]]:
         return None
-    k = int(np.searchsorted(rides, ride, side="right")) - 1
-    ia, ib = front[k], front[min(k + 1, len(front) - 1)]
-    if figs[ib][0] - figs[ia][0] > max_gap:
-        ib = ia
-    acc_a, pw_a, acc_b, pw_b = (np.asarray(v, float) for v in (*members[ia][1:], *members[ib][1:]))
-
-    def reading(r_a, r_b, r, p_a, p_b):  # the front's power at ride r between a (softer) and b
-        if ia == ib:
-            return p_a, np.ones_like(r)
-        span = r_b - r_a
-        s = np.clip(np.where(span > 0, (r_b - r) / np.where(span > 0, span, 1.0), 1.0), 0.0, 1.0)
-        return s * p_a + (1.0 - s) * p_b, s
-
-    p_front, weight = reading(acc_a.mean() / ref, acc_b.mean() / ref, np.asarray(ride), pw_a.mean(), pw_b.mean())
+    p_front, ia, ib, weight = read_front(rides, m_pw.mean(1), ride, max_gap)
     n = passive.size
     idx = rng.integers(0, n, (draws, n))
     w = seed_weights(power.shape[0], rng, draws)
     r_ref = passive[idx].mean(1)
-    m_ride = np.take_along_axis(w @ accel, idx, axis=1).mean(1) / r_ref
-    m_pw = np.take_along_axis(w @ power, idx, axis=1).mean(1)
-    f_pw, _ = reading(acc_a[idx].mean(1) / r_ref, acc_b[idx].mean(1) / r_ref, m_ride, pw_a[idx].mean(1),
-                      pw_b[idx].mean(1))
-    lo, hi = np.percentile(m_pw - f_pw, [2.5, 97.5])
+    d_ride = np.take_along_axis(w @ accel, idx, axis=1).mean(1) / r_ref
+    d_pw = np.take_along_axis(w @ power, idx, axis=1).mean(1)
+    d_rides = m_acc[:, idx].mean(2) / r_ref  # (members, draws)
+    d_pows = m_pw[:, idx].mean(2)
+    f_pw = np.array([read_front(d_rides[:, j], d_pows[:, j], d_ride[j], max_gap)[0] for j in range(draws)])
+    lo, hi = np.percentile(d_pw - f_pw, [2.5, 97.5])
     return {"between": [members[ia][0], members[ib][0]], "weight": float(weight), "staircase": ia == ib,
             "front_power_w": float(p_front), "mean": float(power.mean(0).mean() - p_front), "lo": float(lo),
             "hi": float(hi)}
