@@ -151,10 +151,15 @@ def figure(result: dict, path: Path) -> Path:
                 else:
                     ax.scatter([p["ride"]], [p["power_w"]], s=60, color=color, marker=marker,
                                **({} if marker == "x" else {"edgecolors": "k"}), label=fam)
-        for fam, front in pts.get("fronts", {}).items():  # each family's front on the held-out roads
-            if fam in FAMILY_STYLE and len(front) > 1:
-                ax.plot([p["ride"] for p in front], [p["power_w"] for p in front], color=FAMILY_STYLE[fam][0],
-                        lw=1.0, alpha=0.8)
+        gap = result.get("front_gap", float("inf"))
+        for fam, front in pts.get("fronts", {}).items():  # each family's front on the held-out roads, as it is read:
+            if fam not in FAMILY_STYLE:                   # straight between close members, a step across a wide gap
+                continue
+            for a, b in zip(front, front[1:]):
+                close = b["ride"] - a["ride"] <= gap
+                xs, ys = ([a["ride"], b["ride"]], [a["power_w"], b["power_w"]]) if close else \
+                    ([a["ride"], b["ride"], b["ride"]], [a["power_w"], a["power_w"], b["power_w"]])
+                ax.plot(xs, ys, color=FAMILY_STYLE[fam][0], lw=1.0, alpha=0.8, ls="-" if close else ":")
         ax.axvline(result["limit"], color="k", ls="--", lw=0.8)
         # the neighbourhood of the limit, where the comparison is made: the picks, the models and the limit
         held = list(pts["held_out"].values())
@@ -171,8 +176,8 @@ def figure(result: dict, path: Path) -> Path:
     if handles:
         axes[0][-1].legend(fontsize=7, loc="upper left")
     fig.suptitle(f"Power at ride <= {result['limit']:g}: each family's pick and the models on held-out roads "
-                 "(large), each family's front there (lines),\nevery baseline on the selection roads (faint)",
-                 fontsize=9)
+                 "(large),\neach family's front there (lines; dotted: a step across a wide gap),\nevery baseline on "
+                 "the selection roads (faint)", fontsize=8)
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=120)

@@ -99,6 +99,25 @@ def verdict(cell: dict) -> str:
     return ", ".join(words)
 
 
+def own_ride(cell: dict, key: str = "rules") -> str:
+    """The unit against a family's front at the unit's own ride (``agents.at_ride``'s step 4): the difference and,
+    for the rules, the family that is best there; empty for a record made before that step."""
+    own = cell["unit"].get("at_own_ride")
+    if own is None or key not in own:
+        return ""
+    d = own[key]
+    if d is None:
+        return "softer than every member"
+    return _diff(d) + (f" ({d['family']})" if key == "rules" else "")
+
+
+def own_ride_word(cell: dict) -> str:
+    d = (cell["unit"].get("at_own_ride") or {}).get("rules")
+    if d is None:
+        return ""
+    return "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
+
+
 def met(cell: dict) -> bool:
     u, limit = cell["unit"], cell["limit"]
     ride_ok = u["ride"] <= limit and u["ride_hi"] <= limit + TOLERANCE
@@ -118,14 +137,20 @@ def readme_table(data: dict) -> str:
              "--at-ride L` on held-out roads at 10 m/s (`RHESSemiActive-v0`): the unit's seed-mean power (ride, 95 % "
              "interval), the best fixed setting and the best rule riding at or below L on the selection roads (* none "
              "does: the softest), and the unit's paired power difference to each (95 % interval over roads and "
-             "seeds). All of it, every seed, in [docs/RESULTS.md](docs/RESULTS.md).", "",
-             "| class | ride <= | unit | best fixed | best rule | unit - best fixed | unit - best rule | verdict |",
-             "|---|---|---|---|---|---|---|---|"]
+             "seeds). The last column reads the rules at the unit's own ride instead of at the limit (each rule "
+             "family's front on the held-out roads, between its two members around that ride; the best family "
+             "there named): a unit above it harvests more than the rules' grid gives at the unit's ride, one level "
+             "with it has bought its power with ride. All of it, every seed, in [docs/RESULTS.md](docs/RESULTS.md).",
+             "",
+             "| class | ride <= | unit | best fixed | best rule | unit - best fixed | unit - best rule | verdict | "
+             "unit - the rules at its own ride |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for c in rows:
         u = c["unit"]
         lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
                      f"{u['ride_hi']:.3f}]) | {pick_cell(c, 'fixed')} | {pick_cell(c, 'best rule')} | "
-                     f"{_diff(u['vs'].get('fixed'))} | {_diff(u['vs'].get('best rule'))} | {verdict(c)} |")
+                     f"{_diff(u['vs'].get('fixed'))} | {_diff(u['vs'].get('best rule'))} | {verdict(c)} | "
+                     f"{own_ride(c)} |")
     return "\n".join(lines + ["", END])
 
 
@@ -153,24 +178,40 @@ def results_page(data: dict) -> str:
              f"- **Acceptance** of a cell: the unit rides at or below `L` (seed mean, upper interval at most `L` + "
              f"{TOLERANCE:g}) and harvests more than the best fixed setting and the best rule riding at or below `L` "
              "(paired interval above 0). Where no member of a family rides that softly on the selection roads, its "
-             "softest is compared (marked *).", "",
+             "softest is compared (marked *).",
+             "- **At the unit's own ride**: a pick riding softer than the unit leaves it ride to spend. So each "
+             "family is also read at the unit's own held-out ride: the members of its Pareto front near the limit "
+             "drive the held-out roads, and the family's power there is read linearly between its two members "
+             "around that ride (what a member tuned between them would give if the front is straight there; the "
+             f"same bootstrap); where those two ride more than {first.get('front_gap', 0.06):g} apart, the softer "
+             "one's power (no line across members nobody measured). *The rules* are the best rule family there. "
+             "This is not the acceptance; it says whether the unit's power is more than its ride buys from the "
+             "rules.", "",
              "## Verdicts", "",
              "| class | ride <= | unit: power (ride [95 %]) | share of the road's input | best fixed | best rule | "
              "its base | unit - best fixed | unit - best rule | unit - its base | verdict | met | not below the best "
-             "rule |", "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
+             "rule | unit - the rules at its own ride | unit - the fixed settings at its own ride |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in rows:
         u = c["unit"]
         lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
                      f"{u['ride_hi']:.3f}]) | {100 * u['harvest_share']:.1f} % | {pick_cell(c, 'fixed')} | "
                      f"{pick_cell(c, 'best rule')} | {pick_cell(c, 'its base')} | {_diff(u['vs'].get('fixed'))} | "
                      f"{_diff(u['vs'].get('best rule'))} | {_diff(u['vs'].get('its base'))} | {verdict(c)} | "
-                     f"{'yes' if met(c) else 'no'} | {'yes' if not_below(c) else 'no'} |")
+                     f"{'yes' if met(c) else 'no'} | {'yes' if not_below(c) else 'no'} | {own_ride(c)} | "
+                     f"{own_ride(c, 'fixed')} |")
     n_met = sum(met(c) for c in rows)
+    words = [own_ride_word(c) for c in rows]
     lines += ["", f"{n_met} of {len(rows)} cells meet the acceptance (*met*); {sum(not_below(c) for c in rows)} of "
               f"{len(rows)} are not below the best rule by more than the interval (*not below the best rule*, the "
               "issue's item for class D). Learning helps where the verdict says *above*; "
               "where it says *level with* or *below*, the rule or fixed setting named there does as well or better "
-              "at that ride, and a user who needs that ride should start from it.", "",
+              "at that ride, and a user who needs that ride should start from it."]
+    if any(words):
+        lines[-1] += (f" At the unit's own ride, {words.count('above')} of {len(rows)} units harvest more than the "
+                      f"rules there, {words.count('level with')} are level with them and {words.count('below')} "
+                      "below.")
+    lines += ["",
               "## The picks and the bases", "",
               "| class | ride <= | best fixed | best rule | its base (each seed's run picks its own on its base roads) |",
               "|---|---|---|---|---|"]
