@@ -288,39 +288,40 @@ def _figures(v: dict, passive_accel) -> dict:
             "ride": float(v["accel"].mean() / np.mean(passive_accel))}
 
 
+def _family_figures(sel: dict) -> dict:
+    """Each family's members on the selection roads with their figures: {family: [(table entry, ride, power)]}."""
+    passive = sel[ControllerSpec.passive().name]["accel"][0]
+    out = {}
+    for fam in FAMILIES:
+        members = [v for v in sel.values() if FAMILY_OF.get(v["spec"].factory) == fam]
+        if members:
+            out[fam] = [(v, float(v["accel"].mean() / passive.mean()), float(v["power"].mean())) for v in members]
+    return out
+
+
 def _front_members(sel: dict, limit: float) -> dict:
     """Each family's Pareto front on the selection roads near the limit: {family: [specs]}, the members whose ride
     is within ``FRONT_WINDOW`` of ``limit`` and the nearest one beyond each side (the members a front at a model's
     ride is read from, on the held-out roads)."""
     from .stats import front_indices
 
-    passive = sel[ControllerSpec.passive().name]["accel"][0]
     out = {}
-    for fam in FAMILIES:
-        members = [v for v in sel.values() if FAMILY_OF.get(v["spec"].factory) == fam]
-        if not members:
-            continue
-        figs = [(float(v["accel"].mean() / passive.mean()), float(v["power"].mean())) for v in members]
-        front = front_indices(figs)
-        near = [k for k, i in enumerate(front) if abs(figs[i][0] - limit) <= FRONT_WINDOW]
+    for fam, fig in _family_figures(sel).items():
+        front = front_indices([(ride, power) for _, ride, power in fig])
+        near = [k for k, i in enumerate(front) if abs(fig[i][1] - limit) <= FRONT_WINDOW]
         if near:
             keep = range(max(near[0] - 1, 0), min(near[-1] + 2, len(front)))
         else:  # the whole front on one side of the window: its member nearest the limit, and its neighbour
-            k = min(range(len(front)), key=lambda k: abs(figs[front[k]][0] - limit))
+            k = min(range(len(front)), key=lambda k: abs(fig[front[k]][1] - limit))
             keep = range(max(k - 1, 0), min(k + 2, len(front)))
-        out[fam] = [members[front[k]]["spec"] for k in keep]
+        out[fam] = [fig[front[k]][0]["spec"] for k in keep]
     return out
 
 
 def _picks(sel: dict, limit: float) -> dict:
     """Each family's pick on the selection roads: {family: {"spec", "ride", "power_w", "within"}}."""
-    passive = sel[ControllerSpec.passive().name]["accel"][0]
     out = {}
-    for fam in FAMILIES:
-        members = [v for v in sel.values() if FAMILY_OF.get(v["spec"].factory) == fam]
-        if not members:
-            continue
-        fig = [(v, float(v["accel"].mean() / passive.mean()), float(v["power"].mean())) for v in members]
+    for fam, fig in _family_figures(sel).items():
         within = [f for f in fig if f[1] <= limit]
         v, ride, power = (max(within, key=lambda f: f[2]) if within
                           else min((f for f in fig), key=lambda f: f[1]))
