@@ -8,8 +8,9 @@
 ``--at-ride L`` compares at equal ride instead (``agents/at_ride.py``): per class, each baseline family's
 (fixed settings, skyhook, groundhook, skyhook-ADD, pressure rule) best member riding at or below L on selection
 roads, scored with every model on held-out roads, and each model's paired power difference to each pick with
-its 95 % interval; each ``--model`` flag is one unit, its paths its training seeds (a zoo log folder counts
-every run in it). Writes ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
+its 95 % interval, and each family's front read at the model's own ride (is the model's power more than its
+ride buys from the rules?); each ``--model`` flag is one unit, its paths its training seeds (a zoo log folder
+counts every run in it). Writes ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
 40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
@@ -35,7 +36,8 @@ def main(argv=None) -> int:
                     "agents/pretrained/); with --at-ride, each --model flag is one unit of one or more runs")
     ap.add_argument("--at-ride", type=float, default=None, metavar="L",
                     help="compare at equal ride: each baseline family's best at a ride of at most L times the passive "
-                    "damper's, against the models, per road class (--road-classes)")
+                    "damper's, and its front at each model's own ride, against the models, per road class "
+                    "(--road-classes)")
     ap.add_argument("--road-classes", default="B,C,D,mixed",
                     help="with --at-ride: the classes, as BCD, mixed or a comma list (default B,C,D,mixed)")
     ap.add_argument("--selection-seeds", type=int, default=8,
