@@ -94,3 +94,8 @@ def test_evaluate_at_ride_reproduces_the_readmes_row_of_a_shipped_unit(tmp_path)
     for key in ("power_w", "ride"):
         assert model[key] == pytest.approx(cell["unit"][key], rel=CROSS_HOST_REL)
     assert model["vs"]["best rule"]["against"] == cell["unit"]["vs"]["best rule"]["against"]
+    # the README's last column: the rules read at the unit's own ride (a difference of powers: the tolerance is
+    # the replay's on the unit's power)
+    mine, recorded = model["at_own_ride"]["rules"], cell["unit"]["at_own_ride"]["rules"]
+    assert mine["family"] == recorded["family"] and mine["between"] == recorded["between"]
+    assert mine["mean"] == pytest.approx(recorded["mean"], abs=CROSS_HOST_REL * cell["unit"]["power_w"])
