@@ -165,6 +165,10 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
     ref = passive.mean()
     m_acc = np.array([np.asarray(a, float) for _, a, _ in members])  # (members, roads)
     m_pw = np.array([np.asarray(p, float) for _, _, p in members])
+    shapes = {power.shape[1], accel.shape[1], passive.size, m_acc.shape[-1], m_pw.shape[-1]}
+    if not members or len(shapes) != 1 or m_acc.ndim != 2 or m_pw.ndim != 2:
+        raise ValueError(f"the unit, the passive damper and the family's members ({len(members)}) must share their "
+                         f"roads: road counts {sorted(shapes)}")
     ride = float(accel.mean(0).mean() / ref)
     rides = m_acc.mean(1) / ref
     if ride < rides[front_indices(list(zip(rides, m_pw.mean(1))))[0]]:

@@ -305,6 +305,8 @@ def test_a_familys_front_at_a_units_ride_is_read_between_its_two_front_members_a
     gap = front_difference(np.full((3, 40), 4.75), unit_acc, passive, members, rng, max_gap=0.04)
     assert gap["staircase"] and gap["between"] == ["m1.0", "m1.0"] and gap["front_power_w"] == pytest.approx(3.5)
     assert not between["staircase"]
+    with pytest.raises(ValueError, match="must share their roads"):
+        front_difference(np.ones((3, 39)), unit_acc[:, :39], passive, members, rng)
 
 
 @pytest.mark.parametrize("env_id", ["RHESSemiActive-v0", "RHES-v0"])
