@@ -242,8 +242,8 @@ def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs,
         # at the model's own ride: each family's front there, and the rules' (the best rule family's there)
         own = {fam: front_difference(pw, acc, passive, ms, rng, max_gap=FRONT_GAP) for fam, ms in members.items()}
         rules = [(fam, d) for fam, d in own.items() if fam in RULE_FAMILIES and d is not None]
-        own["rules"] = ({**max(rules, key=lambda f: f[1]["front_power_w"])[1],
-                         "family": max(rules, key=lambda f: f[1]["front_power_w"])[0]} if rules else None)
+        best = max(rules, key=lambda f: f[1]["front_power_w"]) if rules else None
+        own["rules"] = None if best is None else {**best[1], "family": best[0]}
         row["at_own_ride"] = own
         rows.append(row)
         points["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride, "ride_lo": lo,

@@ -171,7 +171,7 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
                          f"roads: road counts {sorted(shapes)}")
     ride = float(accel.mean(0).mean() / ref)
     rides = m_acc.mean(1) / ref
-    if ride < rides[front_indices(list(zip(rides, m_pw.mean(1))))[0]]:
+    if ride < rides.min():  # the front's softest member is the softest of all
         return None
     p_front, ia, ib, weight = read_front(rides, m_pw.mean(1), ride, max_gap)
     n = passive.size

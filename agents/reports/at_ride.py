@@ -15,6 +15,11 @@ def _diff(d: dict) -> str:
     return f"{d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}]"
 
 
+def word(d: dict) -> str:
+    """A paired difference's interval in words: "above" (all of it above 0), "below" or "level with"."""
+    return "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
+
+
 def verdict(row: dict, limit: float) -> str:
     """A model row in words: does it ride within the limit, and does it harvest more than each family's pick."""
     rides = (f"rides {row['ride']:.3f} [{row['ride_lo']:.3f}, {row['ride_hi']:.3f}]: "
@@ -103,17 +108,17 @@ def own_ride_table(result: dict) -> str:
 
 def own_verdict(row: dict) -> str:
     """A model against the rules' front and the fixed settings' front at its own ride, in words."""
+    own = row.get("at_own_ride", {})
     parts = []
     for fam, label in (("rules", "the rules"), ("fixed", "the fixed settings")):
-        d = row.get("at_own_ride", {}).get(fam)
-        if fam not in row.get("at_own_ride", {}):
+        if fam not in own:
             continue
+        d = own[fam]
         if d is None:
             parts.append(f"softer than every member of {label}")
         else:
-            word = "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
             best = f", {d['family']} the best there" if "family" in d else ""
-            parts.append(f"{word} {label} ({_diff(d)}{best})")
+            parts.append(f"{word(d)} {label} ({_diff(d)}{best})")
     return "; ".join(parts)
 
 

@@ -14,6 +14,8 @@ import json
 import sys
 from pathlib import Path
 
+from agents.reports.at_ride import word
+
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
 RESULTS = ROOT / "docs" / "RESULTS.md"
@@ -93,9 +95,8 @@ def verdict(cell: dict) -> str:
         d = u["vs"].get(key)
         if d is None:
             continue
-        word = "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
         soft = "" if d["within_limit_on_selection"] else " (none rides so softly: its softest)"
-        words.append(f"{word} the {name}{soft}")
+        words.append(f"{word(d)} the {name}{soft}")
     return ", ".join(words)
 
 
@@ -115,7 +116,7 @@ def own_ride_word(cell: dict) -> str:
     d = (cell["unit"].get("at_own_ride") or {}).get("rules")
     if d is None:
         return ""
-    return "above" if d["lo"] > 0 else "below" if d["hi"] < 0 else "level with"
+    return word(d)
 
 
 def met(cell: dict) -> bool:
