@@ -328,7 +328,8 @@ def _sb3_class(base):
         def step_wait(self):
             obs, rewards, term, trunc, infos = self.env.step(self._actions)
             values = [infos[k] if infos[k].dtype == object else infos[k].tolist() for k in self.info_keys]
-            out = [{k: v[i] for k, v in zip(self.info_keys, values)} for i in range(self.num_envs)]
+            out = ([dict(zip(self.info_keys, row)) for row in zip(*values)] if values  # a car's values, a row
+                   else [{} for _ in range(self.num_envs)])
             done = term | trunc
             for i in np.flatnonzero(done):
                 d = out[i]

@@ -266,7 +266,7 @@ def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
     pytest.importorskip("stable_baselines3")
     from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv
 
-    from rhes_gym.vector import as_sb3
+    from rhes_gym.vector import SB3_INFO_KEYS, as_sb3
 
     kw = {**KW, "episode_length": 1.0}
     n = 3
@@ -285,8 +285,9 @@ def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
         np.testing.assert_array_equal(o1, o2)
         np.testing.assert_array_equal(r1, r2)
         np.testing.assert_array_equal(d1, d2)
+        assert len(i1) == n
         for a, b in zip(i1, i2):
-            assert a["power_w"] == b["power_w"]
+            assert all(a[k] == b[k] for k in SB3_INFO_KEYS)  # each car's own values under each key
             if "terminal_observation" in b:
                 np.testing.assert_array_equal(a["terminal_observation"], b["terminal_observation"])
                 assert a["TimeLimit.truncated"] == b["TimeLimit.truncated"]
@@ -297,6 +298,9 @@ def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
                 assert "terminal_observation" not in a
     assert ends >= 6  # every car ended at least twice (1 s episodes over 2.3 s), impacts on F and H included
     assert ours.get_attr("action_mode") == ["load+bypass"] * n
+    bare = as_sb3(gym.make_vec("RHES-v0", num_envs=n, **kw), info_keys=())  # no step info asked for: an empty
+    bare.reset()                                                           # dict a car, as SB3 needs one each
+    assert bare.step(np.zeros((n, 2), dtype=np.float32))[3] == [{}] * n
 
 
 def test_as_sb3_refuses_other_envs():
