@@ -1,7 +1,7 @@
 """The speed benchmark's comparison against an earlier revision (benchmarks/env_speed.py): the revision is the
 committed tree, and each worker times the tree it was given, not the installed package. The learning curves
 (benchmarks/learning_curves.py) keep the committed curves they have no run for. The front study's probe
-records still render."""
+records still render. The lock-step reading (benchmarks/lockstep.py) counts each car's own attempts."""
 
 import subprocess
 import sys
@@ -14,6 +14,7 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 
 import env_speed  # noqa: E402
 import learning_curves  # noqa: E402
+import lockstep  # noqa: E402
 
 
 def test_a_revision_is_exported_as_committed(tmp_path):
@@ -68,3 +69,31 @@ def test_the_front_reports_probe_sections_render_from_their_committed_records():
     assert noise and any("|" in line for line in noise)
     assert segments and any("|" in line for line in segments)
     assert ride_noise_section(ROOT / "none.json") == [] and ride_by_segment_section(ROOT / "none.json") == []
+
+
+def test_lock_step_efficiency_is_the_cars_attempts_over_their_groups_largest():
+    import numpy as np
+
+    counts = np.array([[1.0, 2.0, 3.0, 4.0, 9.0], [4.0, 4.0, 4.0, 4.0, 9.0], [8.0, 1.0, np.nan, 1.0, 9.0]])
+    # whole groups of the live cars only (the fifth car, then the ended third, leave no whole group of 4):
+    # (10 + 16) / (4 * 4 + 4 * 4); in the third interval the 4 live cars (8, 1, 1, 9) make one group
+    assert lockstep.efficiency(counts[:2], 4) == 26 / 32
+    assert lockstep.efficiency(counts, 4) == (26 + 19) / (32 + 36)
+    assert lockstep.efficiency(counts[1:2], 4) == 1.0
+    # sorted by the previous interval's count: in the second interval the two large cars share a group
+    big = np.array([[1.0, 5.0, 1.0, 5.0], [1.0, 5.0, 1.0, 5.0]])
+    assert lockstep.efficiency(big, 2) == 12 / 20
+    assert lockstep.efficiency(big, 2, regroup=True) == (12 + 12) / (20 + 2 * 1 + 2 * 5)
+    # refilled lanes: a free lane takes the next car; lanes idle only while the interval's last cars finish.
+    # First interval on 4 lanes: cars 1-4 fill them, the 9 goes to the lane free at 1: makespan 10
+    assert lockstep.refilled(counts[:1], 4) == 19 / (4 * 10)
+    assert lockstep.refilled(counts[:2], 4) == (19 + 25) / (4 * 10 + 4 * 13)
+    # in shares of 2 cars, each on 2 lanes of its own; a share smaller than the lanes is left out
+    assert lockstep.refilled(counts[:2], 2, share=2) == (3 + 7 + 8 + 8) / (2 * 2 + 2 * 4 + 2 * 4 + 2 * 4)
+
+
+def test_lock_step_counts_are_the_batched_envs_own_attempts():
+    import numpy as np
+
+    counts = lockstep.attempt_counts("RHES-v0", 4, 5, "walk")
+    assert counts.shape == (5, 4) and np.all(counts >= 1) and np.all(counts == np.round(counts))
