@@ -97,3 +97,8 @@ def test_lock_step_counts_are_the_batched_envs_own_attempts():
 
     counts = lockstep.attempt_counts("RHES-v0", 4, 5, "walk")
     assert counts.shape == (5, 4) and np.all(counts >= 1) and np.all(counts == np.round(counts))
+    # car 0 of a batch, under the same fixed action, takes the attempts it takes alone (its own counts, not
+    # another car's or a share of the batch's)
+    batch, alone = (lockstep.attempt_counts("RHES-v0", n, 5, "fixed") for n in (4, 1))
+    np.testing.assert_array_equal(batch[:, 0], alone[:, 0])
+    assert not np.array_equal(batch[:, 0], batch[:, 1])  # the cars' roads differ, and so do their counts
