@@ -6,7 +6,7 @@ The core is optional: without a C compiler the install still succeeds and the en
 multiply-adds), so that the two give the same numbers to the bit; OpenMP runs a batch's cars on the cores.
 """
 
-import hashlib
+import importlib.util
 import sys
 from pathlib import Path
 
@@ -15,14 +15,17 @@ from setuptools.command.build_ext import build_ext
 
 HERE = Path(__file__).resolve().parent
 NATIVE = HERE / "rhes_gym" / "native"
-SOURCES = ("rhes_core.c", "constants.h")  # rhes_gym.native.SOURCES
 
 
-def _digest() -> str:
-    h = hashlib.sha256()
-    for name in SOURCES:
-        h.update((NATIVE / name).read_bytes())
-    return h.hexdigest()
+def _digest_module():
+    """rhes_gym/native/digest.py, loaded by its path (the package cannot be imported before it is built)."""
+    spec = importlib.util.spec_from_file_location("rhes_gym_native_digest", NATIVE / "digest.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+DIGEST = _digest_module()  # SOURCES and source_digest, declared once there
 
 
 class OptionalBuild(build_ext):
@@ -52,8 +55,8 @@ unix = sys.platform != "win32"
 core = Extension(
     "rhes_gym.native._core",
     sources=["rhes_gym/native/rhes_core.c"],
-    depends=["rhes_gym/native/constants.h"],
-    define_macros=[("RHES_SOURCE_DIGEST", f'"{_digest()}"')],
+    depends=[f"rhes_gym/native/{name}" for name in DIGEST.SOURCES if name != "rhes_core.c"],
+    define_macros=[("RHES_SOURCE_DIGEST", f'"{DIGEST.source_digest(NATIVE)}"')],
     extra_compile_args=(["-O2", "-fno-fast-math", "-ffp-contract=off", "-fopenmp", "-fvisibility=hidden"] if unix
                         else ["/O2", "/fp:precise", "/openmp"]),
     extra_link_args=["-fopenmp"] if unix else [],

@@ -17,26 +17,17 @@ The functions here take numpy arrays, check them (float64 or int64, C-contiguous
 from __future__ import annotations
 
 import ctypes
-import hashlib
 import importlib.util
 import os
 from pathlib import Path
 
 import numpy as np
 
+from .digest import SOURCES, source_digest  # noqa: F401  (one declaration, setup.py's too)
+
 ENGINES = ("c", "numba")
 ENV_VAR = "RHES_GYM_ENGINE"
-SOURCES = ("rhes_core.c", "constants.h")  # what the build's digest covers (setup.py compiles it in)
 _dbl, _i64 = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
-
-
-def source_digest(folder: Path | None = None) -> str:
-    """The sha256 of the core's sources (``SOURCES``), as setup.py compiles it into the build (``_core.DIGEST``)."""
-    folder = Path(__file__).resolve().parent if folder is None else folder
-    h = hashlib.sha256()
-    for name in SOURCES:
-        h.update((folder / name).read_bytes())
-    return h.hexdigest()
 
 
 def _load():
