@@ -1,6 +1,6 @@
 """How evenly a batch's cars spend their solver attempts: what stepping cars side by side in lanes could give.
 
-    python benchmarks/lockstep.py [--cars 256] [--intervals 600] [--markdown PATH]
+    python benchmarks/lockstep.py [--cars 256] [--intervals 600] [--markdown PATH] [--plot PATH]
 
 A vectorised engine (SIMD lanes across cars in a struct of arrays, or a GPU warp of threads) takes one
 attempt of the RODAS4 step (accepted or rejected) in all its k lanes at once. Two ways to feed the lanes:
@@ -112,6 +112,36 @@ def refilled(counts: np.ndarray, k: int, share: int | None = None) -> float:
     return own / lanes_work
 
 
+def plot(counts: dict, path: str, caption: str) -> None:
+    """Left: how many attempts a car takes in an interval (a histogram per id). Right: the lanes' efficiency
+    against their number, in lock-step groups and refilled, on the whole batch and on a thread's share."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    lanes = (1, 2, 4, 8, 16, 32)
+    fig, (ax, bx) = plt.subplots(1, 2, figsize=(11, 4.2))
+    for (env_id, c), colour in zip(counts.items(), ("C0", "C1")):
+        live = c[~np.isnan(c)]
+        ax.hist(live, bins=np.arange(0.5, min(live.max(), 80) + 1.5), histtype="step", color=colour,
+                label=f"{env_id} (mean {live.mean():.1f}, median {np.median(live):.0f})")
+        bx.plot(lanes, [efficiency(c, k) for k in lanes], "o-", color=colour, label=f"{env_id}, lock-step groups")
+        bx.plot(lanes, [refilled(c, k) for k in lanes], "s--", color=colour, label=f"{env_id}, refilled lanes")
+        bx.plot(lanes, [refilled(c, k, share=THREAD_SHARE) for k in lanes], "^:", color=colour,
+                label=f"{env_id}, refilled, {THREAD_SHARE} cars a thread")
+    ax.set(xlabel="a car's RODAS4 attempts in one 10 ms interval", ylabel="car-intervals", yscale="log",
+           title="attempts per interval, random actions")
+    ax.legend(fontsize=8)
+    bx.set(xscale="log", xticks=lanes, xticklabels=[str(k) for k in lanes], ylim=(0, 1.05), xlabel="lanes",
+           ylabel="efficiency: the cars' attempts / the lanes' work", title="what the lanes keep busy")
+    bx.legend(fontsize=7, loc="lower left")
+    fig.text(0.01, 0.01, caption, fontsize=7, color="0.4")
+    fig.tight_layout(rect=(0, 0.04, 1, 1))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def _tree() -> str:
     """This checkout's commit (with "+" where it has changes), or "not a git checkout"."""
     import subprocess
@@ -130,16 +160,19 @@ def main(argv=None) -> int:
     ap.add_argument("--cars", type=int, default=256)
     ap.add_argument("--intervals", type=int, default=600)
     ap.add_argument("--markdown", metavar="PATH", help="write the tables as markdown")
+    ap.add_argument("--plot", metavar="PATH", help="draw the random actions' counts and efficiencies (a PNG)")
     args = ap.parse_args(argv)
     if args.cars < 2 * max(GROUPS):
         raise SystemExit(f"--cars = {args.cars} is outside its valid range [{2 * max(GROUPS)}, inf)")
     if args.intervals < 2:
         raise SystemExit(f"--intervals = {args.intervals} is outside its valid range [2, inf)")
-    rows = []
+    rows, drawn = [], {}
     for env_id in ("RHES-v0", "RHESSemiActive-v0"):
         for pattern in PATTERNS:
             t0 = time.perf_counter()
             c = attempt_counts(env_id, args.cars, args.intervals, pattern)
+            if pattern == "random":
+                drawn[env_id] = c
             live = c[~np.isnan(c)]
             row = {"env": env_id, "pattern": pattern, "intervals": len(c), "mean": float(live.mean()),
                    "median": float(np.median(live)), "p95": float(np.percentile(live, 95)), "max": float(live.max()),
@@ -169,6 +202,8 @@ def main(argv=None) -> int:
               f"{rhes_gym.__version__} ({_tree()}), {args.cars} cars on one thread.")
     text = "\n".join(lines) + "\n" + footer
     print(text)
+    if args.plot:
+        plot(drawn, args.plot, footer.strip().split("\n")[-1])
     if args.markdown:
         with open(args.markdown, "w") as f:
             f.write(text + "\n")
