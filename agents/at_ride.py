@@ -309,11 +309,9 @@ def _front_members(sel: dict, limit: float) -> dict:
     for fam, fig in _family_figures(sel).items():
         front = front_indices([(ride, power) for _, ride, power in fig])
         near = [k for k, i in enumerate(front) if abs(fig[i][1] - limit) <= FRONT_WINDOW]
-        if near:
-            keep = range(max(near[0] - 1, 0), min(near[-1] + 2, len(front)))
-        else:  # the whole front on one side of the window: its member nearest the limit, and its neighbour
-            k = min(range(len(front)), key=lambda k: abs(fig[front[k]][1] - limit))
-            keep = range(max(k - 1, 0), min(k + 2, len(front)))
+        if not near:  # the whole front on one side of the window: its member nearest the limit, and its neighbour
+            near = [min(range(len(front)), key=lambda k: abs(fig[front[k]][1] - limit))]
+        keep = range(max(near[0] - 1, 0), min(near[-1] + 2, len(front)))
         out[fam] = [fig[front[k]][0]["spec"] for k in keep]
     return out
 
