@@ -46,7 +46,10 @@ THREAD_SHARE = 32  # a thread's cars at the batched env's 64 cars on 2 threads
 
 
 def attempt_counts(env_id: str, n: int, intervals: int, pattern: str, seed: int = 0) -> np.ndarray:
-    """Attempts of each car in each interval, an (intervals, n) array, NaN where a car had ended."""
+    """Attempts of each car in each interval, an (intervals, n) array, NaN where a car had ended (fewer rows
+    once half the cars have ended)."""
+    if pattern not in PATTERNS:
+        raise ValueError(f"pattern = {pattern!r} is not valid; choose one of {', '.join(PATTERNS)}")
     envs = gym.make_vec(env_id, num_envs=n, num_threads=1).unwrapped
     envs.reset(seed=seed)
     space = envs.action_space
@@ -67,7 +70,8 @@ def attempt_counts(env_id: str, n: int, intervals: int, pattern: str, seed: int 
             a = np.clip(np.where(a < low, 2 * low - a, a), low, high)
         live = cars.all_cars[cars.SC[:, E.SC_DONE] == 0.0]
         if live.size < n // 2:
-            return counts[:i]
+            counts = counts[:i]
+            break
         before = cars.ST[live, F.ST_STEPS] + cars.ST[live, F.ST_REJECTED]
         cars.step(live, np.clip(a, -1.0, 1.0))
         counts[i, live] = cars.ST[live, F.ST_STEPS] + cars.ST[live, F.ST_REJECTED] - before
