@@ -8,10 +8,11 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
 1. **Start at the best baseline.** Before training, every controller of ``base_grid`` (the mixed skyhook-ADD
    rule of Savaresi & Spelta 2007, on/off skyhook and groundhook, fixed settings) drives the *base roads*
    (training-side roads of the training classes, ``agents.seeds`` block ``ride_limit_base``) beside the passive
-   damper. The base is the one with the most power riding at or below ``L`` there, or, where none does, the
-   softest (``choose_base``). In the shipped units (docs/RESULTS.md) it came out a skyhook-ADD rule at ride 1.0
-   on classes B, C, D and mixed roads, on/off skyhook at 1.1 and a fixed setting at 1.2 on class C and mixed
-   roads.
+   damper. The base is the one with the most power riding at or below ``L (1 + base_slack)`` there (1 % above
+   the limit: the multiplier of step 3 takes the ride down from the base's), or, where none does, the softest
+   (``choose_base``). A base just inside the limit is often the weaker rule: on class C at 1.0 the residual on
+   the skyhook-ADD rule riding 1.003 on the base roads harvested 5.96 W at ride 0.994 in the front study,
+   the one on the rule riding 0.989 4.93 W at 0.988 (docs/RESULTS.md, "earlier rounds").
 2. **Learn a correction to it.** The policy's action is added to the base's (``agents.residual``), so a policy
    whose action is 0 is the base: learning starts on its point of the power/comfort plane.
 3. **Hold the ride with a PID Lagrangian.** The reward is the env's with the comfort weight replaced by a
@@ -77,7 +78,8 @@ def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
     return [*shadd, *on_off, *fixed]
 
 
-SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0}  # the ride_limit entry's optional keys
+SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0, "base_slack": 0.01}  # the optional keys
+BASE_SLACK_RANGE = (0.0, 0.1)  # [-] how far above the limit a base may ride on the base roads, as a fraction of it
 REQUIRED_SETTINGS = ("kp", "ki", "kd")
 
 
@@ -94,13 +96,25 @@ def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagra
         raise ValueError(f"ride_limit settings {sorted(unknown)} are not known; valid: "
                          f"{', '.join((*REQUIRED_SETTINGS, *SETTING_DEFAULTS))}")
     settings = {**SETTING_DEFAULTS, **settings}
+    check_base_slack(settings["base_slack"])
     return settings, PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"], settings["initial"])
 
 
+def check_base_slack(slack) -> float:
+    lo, hi = BASE_SLACK_RANGE
+    if isinstance(slack, bool) or not isinstance(slack, (int, float)) or not (math.isfinite(slack) and lo <= slack <= hi):
+        raise ValueError(f"base_slack = {slack!r} is outside its valid range [{lo:g}, {hi:g}] (a fraction of the "
+                         "ride limit)")
+    return float(slack)
+
+
 def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int, action_inputs=("load", "bypass"),
-                workers: int | None = 1, progress: bool = False) -> tuple[ControllerSpec, list[dict]]:
+                workers: int | None = 1, progress: bool = False,
+                slack: float = SETTING_DEFAULTS["base_slack"]) -> tuple[ControllerSpec, list[dict]]:
     """The base rule of a residual at ``limit`` (module docstring, step 1) and every candidate's figures on the
-    base roads: ``{"rule", "power_w", "ride"}``, ride the mean RMS body acceleration over the passive damper's."""
+    base roads: ``{"rule", "power_w", "ride"}``, ride the mean RMS body acceleration over the passive damper's.
+    The base is the most power riding at or below ``limit * (1 + slack)``, else the softest."""
+    slack = check_base_slack(slack)
     from .harness import Episode, env_kwargs as kw_tuple, run_episodes
 
     kw = kw_tuple(**env_kwargs)
@@ -113,7 +127,7 @@ def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int
     passive = float(np.mean([r.rms_body_accel_mps2 for r in by[0]]))
     table = [{"rule": s.name, "spec": s, "power_w": float(np.mean([r.mean_power_w for r in rs])),
               "ride": float(np.mean([r.rms_body_accel_mps2 for r in rs]) / passive)} for s, rs in zip(specs[1:], by[1:])]
-    within = [t for t in table if t["ride"] <= limit]
+    within = [t for t in table if t["ride"] <= limit * (1.0 + slack)]
     best = max(within, key=lambda t: t["power_w"]) if within else min(table, key=lambda t: t["ride"])
     return best["spec"], [{k: v for k, v in t.items() if k != "spec"} for t in table]
 

@@ -424,7 +424,8 @@ def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, 
     record = {"limit": limit, "settings": settings}
     if not hp.get("env_wrapper"):
         spec, table = choose_base(env_id, env_kwargs, classes, limit, int(settings["base_roads"]),
-                                  env.action_inputs, workers=None, progress=progress)
+                                  env.action_inputs, workers=None, progress=progress,
+                                  slack=float(settings["base_slack"]))
         hp["env_wrapper"] = [base_wrapper(spec, float(settings["scale"]))]
         record.update(base=spec.name, base_candidates=table)
         if progress:

@@ -67,13 +67,32 @@ def test_the_checkpoint_score_is_power_within_the_limit_else_minus_the_excess():
 def test_the_base_is_the_most_power_within_the_limit_or_the_softest():
     # RHES-v0 (20 bar pre-charge, the load alone) rides 2.3-4.2 times the passive damper on these short roads
     env_id, kw = "RHES-v0", dict(SHORT)
-    spec, table = choose_base(env_id, kw, ["C"], 2.65, 2, ("load",))
+    spec, table = choose_base(env_id, kw, ["C"], 2.65, 2, ("load",), slack=0.0)
     assert len(table) == len(base_grid(("load",)))
     within = [t for t in table if t["ride"] <= 2.65]
     assert 0 < len(within) < len(table) and spec.name == max(within, key=lambda t: t["power_w"])["rule"]
     assert spec.name != max(table, key=lambda t: t["power_w"])["rule"]  # the most power of all rides rougher
-    soft, table = choose_base(env_id, kw, ["C"], 1.0, 2, ("load",))
+    soft, table = choose_base(env_id, kw, ["C"], 1.0, 2, ("load",), slack=0.0)
     assert all(t["ride"] > 1.0 for t in table) and soft.name == min(table, key=lambda t: t["ride"])["rule"]
+
+
+def test_the_base_may_ride_base_slack_above_the_limit():
+    env_id, kw = "RHES-v0", dict(SHORT)
+    _, table = choose_base(env_id, kw, ["C"], 2.65, 2, ("load",), slack=0.0)
+
+    def best(limit):
+        return max((t for t in table if t["ride"] <= limit), key=lambda t: t["power_w"])["rule"]
+
+    # a limit just below a candidate's ride, where that candidate (or another within 5 %) is the better base
+    softest = min(t["ride"] for t in table)
+    limits = [t["ride"] / 1.05 for t in table if t["ride"] / 1.05 >= softest]
+    limit = next(lim for lim in limits if best(lim) != best(lim * 1.05))
+    strict, _ = choose_base(env_id, kw, ["C"], limit, 2, ("load",), slack=0.0)
+    loose, table2 = choose_base(env_id, kw, ["C"], limit, 2, ("load",), slack=0.05)
+    assert table2 == table  # the slack changes the choice, not the figures
+    assert strict.name == best(limit) and loose.name == best(limit * 1.05) != strict.name
+    with pytest.raises(ValueError, match=r"base_slack = 0.5 is outside its valid range \[0, 0.1\]"):
+        choose_base(env_id, kw, ["C"], 1.0, 2, ("load",), slack=0.5)
 
 
 # ------------------------------------------------------------------------- train.py --ride-limit, evaluate
@@ -95,7 +114,8 @@ def unit(tmp_path_factory):
 def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the_limit(unit):
     run_dir = unit / "C_s0"
     rec = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
-    within = [t for t in rec["base_candidates"] if t["ride"] <= 1.0]
+    assert rec["settings"]["base_slack"] == 0.01  # the recipe's: a base may ride 1 % above the limit
+    within = [t for t in rec["base_candidates"] if t["ride"] <= 1.01]
     assert rec["limit"] == 1.0 and rec["base"] == max(within, key=lambda t: t["power_w"])["rule"]
     config = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "config.yml").read_text())
     wrapper = config["env_wrapper"][0]["agents.residual.ResidualRule"]
@@ -138,6 +158,9 @@ def test_ride_limit_refusals_name_the_setting(tmp_path):
     proc = run("train.py", "--ride-limit", "1.0", "--reward-mode", "constrained", "--log-dir", str(tmp_path),
                "--no-progress")
     assert proc.returncode == 2 and "reward_mode = 'constrained'" in proc.stderr
+    proc = run("train.py", "--ride-limit", "1.0", "--log-dir", str(tmp_path), "--no-progress", "--hyperparams",
+               "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, base_slack: -0.1}")
+    assert proc.returncode == 2 and "base_slack = -0.1 is outside its valid range [0, 0.1]" in proc.stderr
     assert not (tmp_path / "ppo").exists()
 
 
