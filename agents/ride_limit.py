@@ -101,11 +101,9 @@ def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagra
 
 
 def check_base_slack(slack) -> float:
-    lo, hi = BASE_SLACK_RANGE
-    if isinstance(slack, bool) or not isinstance(slack, (int, float)) or not (math.isfinite(slack) and lo <= slack <= hi):
-        raise ValueError(f"base_slack = {slack!r} is outside its valid range [{lo:g}, {hi:g}] (a fraction of the "
-                         "ride limit)")
-    return float(slack)
+    from rhes_gym import validation
+
+    return validation.number("base_slack", slack, *BASE_SLACK_RANGE, hint="a fraction of the ride limit")
 
 
 def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int, action_inputs=("load", "bypass"),
