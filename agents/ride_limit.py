@@ -10,9 +10,9 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
    (training-side roads of the training classes, ``agents.seeds`` block ``ride_limit_base``) beside the passive
    damper. The base is the one with the most power riding at or below ``L (1 + base_slack)`` there (1 % above
    the limit: the multiplier of step 3 takes the ride down from the base's), or, where none does, the softest
-   (``choose_base``). A base just inside the limit is often the weaker rule: on class C at 1.0 the residual on
-   the skyhook-ADD rule riding 1.003 on the base roads harvested 5.96 W at ride 0.994 in the front study,
-   the one on the rule riding 0.989 4.93 W at 0.988 (docs/RESULTS.md, "earlier rounds").
+   (``choose_base``). A base just inside the limit is often the weaker rule: on class C at 1.0 the units on the
+   skyhook-ADD rule at 2.5 Hz (riding 1.003 on the base roads) harvest 5.51 W at ride 0.995 on the held-out
+   roads, those on the one at 1.5 Hz (0.989) 4.93 W at 0.988 (docs/RESULTS.md, "Earlier rounds").
 2. **Learn a correction to it.** The policy's action is added to the base's (``agents.residual``), so a policy
    whose action is 0 is the base: learning starts on its point of the power/comfort plane.
 3. **Hold the ride with a PID Lagrangian.** The reward is the env's with the comfort weight replaced by a

@@ -43,6 +43,25 @@ def test_the_readme_is_short_and_its_tables_are_the_records():
         assert word not in committed.lower()
 
 
+def test_earlier_rounds_stay_as_data_and_say_what_differed(tmp_path):
+    """The records of an earlier recipe (docs/ride_limit/earlier/<round>/) are on the results page beside
+    today's cells; a round without its ROUND.md is refused by name."""
+    import shutil
+
+    from studies.front import results
+
+    rounds = results.earlier_rounds()
+    assert rounds and all(note for _, note, _ in rounds)
+    page = results.results_page(results.load())
+    for name, _, data in rounds:
+        assert f"### {name}" in page and all(f"`{f}`" in page for f in data["files"])
+    first = sorted((results.EARLIER / rounds[0][0]).glob("*.json"))[0]
+    (tmp_path / "r1").mkdir()
+    shutil.copy(first, tmp_path / "r1" / first.name)
+    with pytest.raises(FileNotFoundError, match="no ROUND.md"):
+        results.earlier_rounds(tmp_path)
+
+
 def test_the_citation_cites_the_software_and_lists_the_paper():
     import yaml
 

@@ -18,6 +18,7 @@ from agents.reports.at_ride import word
 
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
+EARLIER = RECORDS / "earlier"  # a folder a round of an earlier recipe: its sweep JSONs and ROUND.md (what differed)
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
 README = ROOT / "README.md"
@@ -46,6 +47,47 @@ def load(folder: Path = RECORDS) -> dict:
             seen.add(key)
             out["cells"].append(c)
     return out
+
+
+def earlier_rounds(folder: Path = EARLIER) -> list[tuple[str, str, dict]]:
+    """The records of earlier recipes, kept as data: (round, what differed, its records), oldest name first."""
+    if not Path(folder).is_dir():
+        return []
+    out = []
+    for d in sorted(p for p in Path(folder).iterdir() if p.is_dir()):
+        note = d / "ROUND.md"
+        if not note.is_file():
+            raise FileNotFoundError(f"{d} holds an earlier round's records but no ROUND.md saying what differed")
+        out.append((d.name, " ".join(note.read_text().split()), load(d)))
+    return out
+
+
+def earlier_section(rounds, now: dict) -> list[str]:
+    """Each earlier round's cells beside today's: the unit, its base and the verdict by today's acceptance."""
+    if not rounds:
+        return []
+    today = {(c["class"], c["limit"]): c for c in cells(now)}
+    lines = ["## Earlier rounds", "",
+             "The records of earlier recipes stay as data (`docs/ride_limit/earlier/`); each round's cells beside "
+             "today's, judged by the same acceptance.", ""]
+    for name, note, data in rounds:
+        lines += [f"### {name}", "", note, "",
+                  "| class | ride <= | then: unit (ride [95 %]) | then: its base | then: met | now: unit (ride [95 %]) "
+                  "| now: its base | now: met |", "|---|---|---|---|---|---|---|---|"]
+        for c in cells(data):
+            u, n = c["unit"], today.get((c["class"], c["limit"]))
+            then = f"{u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, {u['ride_hi']:.3f}])"
+            base = u["vs"].get("its base", {}).get("against", "")
+            if n is None:
+                lines.append(f"| {c['class']} | {_lim(c['limit'])} | {then} | {base} | {'yes' if met(c) else 'no'} "
+                             "| not run | | |")
+                continue
+            nu = n["unit"]
+            lines.append(f"| {c['class']} | {_lim(c['limit'])} | {then} | {base} | {'yes' if met(c) else 'no'} | "
+                         f"{nu['power_w']:.2f} W ({nu['ride']:.3f} [{nu['ride_lo']:.3f}, {nu['ride_hi']:.3f}]) | "
+                         f"{nu['vs'].get('its base', {}).get('against', '')} | {'yes' if met(n) else 'no'} |")
+        lines += ["", f"Records: {', '.join(f'`{f}`' for f in data['files'])}.", ""]
+    return lines
 
 
 def cells(data: dict) -> list[dict]:
@@ -224,6 +266,7 @@ def results_page(data: dict) -> str:
     lines += ["", "## Every seed", ""]
     for c in rows:
         lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
+    lines += earlier_section(earlier_rounds(), data)
     lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
               "## Configuration, version and commands", "",
               f"- Records: {', '.join(f'`{f}`' for f in data['files'])}, rhes-gym "

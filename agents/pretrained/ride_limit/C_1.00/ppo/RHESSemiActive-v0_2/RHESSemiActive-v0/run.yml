@@ -32,6 +32,7 @@ hyperparams:
   vec_env: batched
   eval_freq: 20000
   eval_roads: 8
+  eval_classes: null
   critic_warmup: 0
   ride_limit:
     kp: 2.0
@@ -39,12 +40,13 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
       rule: SkyhookADDRule
       scale: 1.0
-      crossover_hz: 1.5
+      crossover_hz: 2.5
       hard_bypass: 0.0
       hard_load: 200.0
       soft_bypass: 0.5
@@ -70,13 +72,14 @@ eval_freq: 20000
 ride_limit:
   limit: 1.0
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
-  base: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
+    base_slack: 0.01
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
+  base: skyhook-ADD 2.5 Hz bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
     power_w: 4.650219798193773
@@ -282,10 +285,10 @@ versions:
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 345.9
+wall_time_s: 194.4
 trained_timesteps: 1003520
-best_eval_reward: -855.3222072123992
-best_eval_score: 5.021194412039955
+best_eval_reward: -843.2154941762981
+best_eval_score: 6.192907029673468
 shipped_from:
   run: runs/ride_limit/ppo/C_1.00_s1
   model: best_model.zip

@@ -7,7 +7,7 @@ env_wrapper:
 - agents.residual.ResidualRule:
     rule: SkyhookADDRule
     scale: 1.0
-    crossover_hz: 1.5
+    crossover_hz: 2.5
     hard_bypass: 0.0
     hard_load: 200.0
     soft_bypass: 0.5

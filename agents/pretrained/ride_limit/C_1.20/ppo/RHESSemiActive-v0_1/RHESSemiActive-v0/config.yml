@@ -7,7 +7,7 @@ env_wrapper:
 - agents.residual.ResidualRule:
     rule: FixedSetting
     scale: 1.0
-    bypass: 0.05
+    bypass: 0.02
     load: 500.0
 gae_lambda: 0.95
 gamma: 0.995

@@ -32,6 +32,7 @@ hyperparams:
   vec_env: batched
   eval_freq: 20000
   eval_roads: 8
+  eval_classes: null
   critic_warmup: 0
   ride_limit:
     kp: 2.0
@@ -39,12 +40,13 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
       rule: FixedSetting
       scale: 1.0
-      bypass: 0.05
+      bypass: 0.02
       load: 500.0
 eval_roads:
 - - C
@@ -67,13 +69,14 @@ eval_freq: 20000
 ride_limit:
   limit: 1.2
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
-  base: fixed load=500 bypass=0.05
+    base_slack: 0.01
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
+  base: fixed load=500 bypass=0.02
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
     power_w: 4.650219798193773
@@ -279,10 +282,10 @@ versions:
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 294.5
+wall_time_s: 173.5
 trained_timesteps: 1003520
-best_eval_reward: -1123.2692039474264
-best_eval_score: 13.320162627473337
+best_eval_reward: -1112.4851578849675
+best_eval_score: 13.674320703840804
 shipped_from:
   run: runs/ride_limit/ppo/C_1.20_s0
   model: best_model.zip

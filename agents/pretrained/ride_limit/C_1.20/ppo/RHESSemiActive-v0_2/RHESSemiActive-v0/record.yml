@@ -3,7 +3,7 @@ speed: 10.0
 seed: 1000000
 env_kwargs:
   opening_exponent: 3.0
-episode_reward: -1187.969731716582
-mean_power_w: 13.158026194902488
-rms_body_accel_mps2: 1.0228442528335733
+episode_reward: -1142.0376521690157
+mean_power_w: 12.417836746499706
+rms_body_accel_mps2: 1.0010694012861963
 host: x86_64 torch 2.13.0+cpu AVX2

@@ -40,13 +40,14 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
       rule: SkyhookADDRule
       scale: 1.0
-      crossover_hz: 1.5
-      hard_bypass: 0.1
+      crossover_hz: 2.5
+      hard_bypass: 0.0
       hard_load: 200.0
       soft_bypass: 1.0
       soft_load: 500.0
@@ -71,13 +72,14 @@ eval_freq: 20000
 ride_limit:
   limit: 1.0
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
-  base: skyhook-ADD 1.5 Hz bypass 0.1/1 load 200
+    base_slack: 0.01
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
+  base: skyhook-ADD 2.5 Hz bypass 0/1 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
     power_w: 18.652487662859464
@@ -283,10 +285,10 @@ versions:
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 152.1
+wall_time_s: 237.7
 trained_timesteps: 1003520
-best_eval_reward: -944.7332614845968
-best_eval_score: -0.0015474992533373033
+best_eval_reward: -945.7476618125395
+best_eval_score: -0.011101864617717672
 shipped_from:
   run: runs/ride_limit/ppo/D_1.00_s1
   model: best_model.zip

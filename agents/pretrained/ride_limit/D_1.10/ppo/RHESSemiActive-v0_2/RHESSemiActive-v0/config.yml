@@ -8,7 +8,7 @@ env_wrapper:
     rule: SkyhookRule
     scale: 1.0
     hard_bypass: 0.0
-    hard_load: 500.0
+    hard_load: 200.0
     soft_bypass: 0.5
     soft_load: 500.0
 gae_lambda: 0.95

@@ -40,13 +40,14 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
       rule: SkyhookRule
       scale: 1.0
       hard_bypass: 0.0
-      hard_load: 500.0
+      hard_load: 200.0
       soft_bypass: 0.5
       soft_load: 500.0
 eval_roads:
@@ -70,13 +71,14 @@ eval_freq: 20000
 ride_limit:
   limit: 1.1
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
-  base: skyhook bypass 0/0.5 load 500
+    base_slack: 0.01
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
+  base: skyhook bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
     power_w: 18.652487662859464
@@ -282,10 +284,10 @@ versions:
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 168.9
+wall_time_s: 221.2
 trained_timesteps: 1003520
-best_eval_reward: -1024.7926899909407
-best_eval_score: 29.33880114066904
+best_eval_reward: -1029.9638339159715
+best_eval_score: 29.03386202296395
 shipped_from:
   run: runs/ride_limit/ppo/D_1.10_s1
   model: best_model.zip
