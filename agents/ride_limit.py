@@ -22,7 +22,8 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
    the periodic evaluation roads, the ride that is scored (the training steps' action noise rides rougher).
 4. **Keep the best checkpoint within the limit.** The periodic evaluation's ride is the mean RMS body
    acceleration over the passive damper's own runs on those roads; the best model is the evaluation with the
-   most power whose ride is at most ``L`` (none within: the least excess).
+   most power whose ride is at most ``L`` (none within: the least excess). With ``margin_se`` > 0, steps 3 and
+   4 use the ride plus that many of its standard errors over the evaluation roads (``ride_and_error``).
 
 ``RideLimitHooks`` is the recipe as ``agents.training.TrainingHooks``; ``train(..., ride_limit=L)`` uses it.
 One ride holds over the pooled roads of the training classes (the ratio of mean RMS accelerations, which the
@@ -78,8 +79,9 @@ def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
     return [*shadd, *on_off, *fixed]
 
 
-SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0, "base_slack": 0.01}  # the optional keys
+SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0, "base_slack": 0.01, "margin_se": 0.0}
 BASE_SLACK_RANGE = (0.0, 0.1)  # [-] how far above the limit a base may ride on the base roads, as a fraction of it
+MARGIN_SE_RANGE = (0.0, 5.0)  # [-] standard errors of the evaluated ride the checkpoints keep below the limit
 REQUIRED_SETTINGS = ("kp", "ki", "kd")
 
 
@@ -97,6 +99,9 @@ def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagra
                          f"{', '.join((*REQUIRED_SETTINGS, *SETTING_DEFAULTS))}")
     settings = {**SETTING_DEFAULTS, **settings}
     check_base_slack(settings["base_slack"])
+    from rhes_gym import validation
+
+    validation.number("margin_se", settings["margin_se"], *MARGIN_SE_RANGE, hint="standard errors of the ride")
     return settings, PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"], settings["initial"])
 
 
@@ -135,15 +140,28 @@ def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
 
 
-def passive_accel_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> float:
-    """The passive damper's mean RMS body acceleration [m/s^2] on ``roads`` ((class, seed) pairs), each reset as
-    a periodic evaluation resets it (the env's own speed draw)."""
+def passive_accels_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> np.ndarray:
+    """The passive damper's RMS body acceleration [m/s^2] on each of ``roads`` ((class, seed) pairs), each reset
+    as a periodic evaluation resets it (the env's own speed draw)."""
     from .harness import Episode, env_kwargs as kw_tuple, run_episodes
 
     kw = kw_tuple(**env_kwargs)
     recs = run_episodes([Episode(env_id, ControllerSpec.passive(), c, None, s, kw) for c, s in roads], workers,
                         progress=False)
-    return float(np.mean([r.rms_body_accel_mps2 for r in recs]))
+    return np.array([r.rms_body_accel_mps2 for r in recs], dtype=float)
+
+
+def ride_and_error(accels, passive) -> tuple[float, float]:
+    """The ride over some roads, ``sum(a) / sum(a_passive)`` (the ratio of mean RMS body accelerations), and its
+    standard error over the roads by the delta method for a ratio of paired means:
+    ``sqrt(sum(d^2) / (n (n - 1))) / mean(a_passive)`` with ``d = a - ride a_passive`` (0 for one road)."""
+    a, p = np.asarray(accels, dtype=float), np.asarray(passive, dtype=float)
+    if a.shape != p.shape or a.ndim != 1 or a.size == 0:
+        raise ValueError(f"accels and passive must be 1-D and of one length, got shapes {a.shape} and {p.shape}")
+    ride = float(a.mean() / p.mean())
+    n = a.size
+    se = float(np.sqrt(np.sum((a - ride * p) ** 2) / (n * (n - 1))) / p.mean()) if n > 1 else 0.0
+    return ride, se
 
 
 def power_at_limit(power_w: float, ride: float, limit: float) -> float:
@@ -153,23 +171,37 @@ def power_at_limit(power_w: float, ride: float, limit: float) -> float:
 
 class RideLimitHooks(TrainingHooks):
     """The recipe (module docstring) as ``train()``'s hooks, for PPO or SAC. ``multiplier``: the ride limit's
-    (``recipe_settings``); ``passive_accel`` [m/s^2]: the passive damper's mean RMS on the periodic evaluation
-    roads; ``comfort_weight``: the env's."""
+    (``recipe_settings``); ``passive_accel`` [m/s^2]: the passive damper's RMS on each periodic evaluation road,
+    in their order (or one mean); ``comfort_weight``: the env's; ``margin_se``: the evaluated ride the multiplier
+    holds and the checkpoints are kept on is the ride plus this many of its standard errors over the evaluation
+    roads (``ride_and_error``; 0: the ride itself)."""
 
-    def __init__(self, algo: str, multiplier: PIDLagrangian, comfort_weight: float, passive_accel: float):
+    by_road = True  # train()'s evaluations give each road's RMS, for the ride's standard error
+
+    def __init__(self, algo: str, multiplier: PIDLagrangian, comfort_weight: float, passive_accel,
+                 margin_se: float = 0.0):
         self.algo, self.multiplier, self.limit, self.w_env = algo, multiplier, multiplier.limit, float(comfort_weight)
-        if not (math.isfinite(passive_accel) and passive_accel > 0):
+        passive = np.atleast_1d(np.asarray(passive_accel, dtype=float))
+        if passive.ndim != 1 or passive.size == 0 or not np.all(np.isfinite(passive) & (passive > 0)):
             raise ValueError(f"passive_accel = {passive_accel!r} m/s^2 must be finite and above 0")
-        self.passive_accel = float(passive_accel)
+        self.passive_by_road = passive
+        self.passive_accel = float(passive.mean())
+        self.margin_se = float(margin_se)
 
     def on_evaluation(self, evaluation):
-        ride = float(evaluation["rms_body_accel_mps2"] / self.passive_accel)
+        by_road = evaluation.get("rms_by_road_mps2")
+        if by_road is not None and len(by_road) == self.passive_by_road.size:
+            ride, se = ride_and_error(by_road, self.passive_by_road)
+        else:  # one mean (a caller without the roads' own figures): no standard error
+            ride, se = float(evaluation["rms_body_accel_mps2"] / self.passive_accel), 0.0
         evaluation["ride_vs_passive_runs"] = ride
+        evaluation["ride_se"] = se
+        evaluation["ride_bound"] = ride + self.margin_se * se  # what the multiplier holds and the best model keeps
         evaluation["ride_lambda"] = self.multiplier.value  # the multiplier the evaluated policy was trained under
-        self.multiplier.correct(ride)
+        self.multiplier.correct(evaluation["ride_bound"])
 
     def score(self, evaluation):
-        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_vs_passive_runs"], self.limit)
+        return power_at_limit(evaluation["mean_power_w"], evaluation["ride_bound"], self.limit)
 
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint

@@ -148,13 +148,14 @@ def batched_eval_env(env_id: str, env_kwargs: dict, wrappers, n: int):
     return venv, [cls.controller(venv.proto, **kw).compose for cls, kw in wrappers]
 
 
-def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
+def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None, by_road: bool = False) -> dict:
     """Deterministic episodes of ``model`` on fixed roads: mean reward, power [W], RMS accel [m/s^2], ride
     over the passive damper's; ``wrap(ctrl)`` may wrap the controller (a study's ``TrainingHooks.controller``).
     With ``batched`` (``batched_eval_env``'s) the roads are played together, one car each, instead of one by
     one on ``env``: the same episodes, the policy's forward pass on a batch (its figures may move in the last
     bits) and faster (8 roads of classes A-D and mixed, a 64 x 64 SAC policy on the residual wrapper: 2.0 s
-    against 7.9 s, measured on 2026-12-17 on the 2-core machine)."""
+    against 7.9 s, measured on 2026-12-17 on the 2-core machine). ``by_road``: also each road's RMS body
+    acceleration [m/s^2], in ``roads``' order (``rms_by_road_mps2``, a tuple: not an evaluations.csv column)."""
     from .harness import Episode, play, play_batch
 
     ctrl = _Normalised(model, norm)
@@ -166,7 +167,8 @@ def evaluate_on_roads(model, norm, env, roads, wrap=None, batched=None) -> dict:
     else:
         recs = [play(env, ctrl, road_class, None, seed)[0] for road_class, seed in roads]
     rewards = [r.reward for r in recs]
-    return {"mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
+    extra = {"rms_by_road_mps2": tuple(float(r.rms_body_accel_mps2) for r in recs)} if by_road else {}
+    return {**extra, "mean_reward": float(np.mean(rewards)), "std_reward": float(np.std(rewards)),
             "mean_power_w": float(np.mean([r.mean_power_w for r in recs])),
             "rms_body_accel_mps2": float(np.mean([r.rms_body_accel_mps2 for r in recs])),
             "ride_vs_passive": float(np.mean([r.ride_vs_passive for r in recs])),
@@ -266,11 +268,13 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 
         def _evaluate(self):
             norm = self.model.get_vec_normalize_env()
-            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched)
+            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched,
+                                    by_road=bool(getattr(hooks, "by_road", False)))
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
             if hooks is not None:
                 hooks.on_evaluation(res)
+            res.pop("rms_by_road_mps2", None)  # the hooks' alone: evaluations.csv keeps one value a column
             res["score"] = float(hooks.score(res)) if hooks is not None else res["mean_reward"]
             self.rows.append(res)
             for k in ("mean_reward", "mean_power_w", "rms_body_accel_mps2"):
@@ -415,7 +419,7 @@ def key_values(items, flag: str) -> dict:
 def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, progress):
     """The ride-limit recipe's hooks, with the base rule it picks written into ``hp`` as the env_wrapper (unless
     the hyperparameters name one), and the record of the choice for run.yml."""
-    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accel_on, recipe_settings
+    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accels_on, recipe_settings
 
     settings, multiplier = recipe_settings(limit, hp.get("ride_limit"))
     if env.reward_spec.mode != "weighted":
@@ -432,9 +436,10 @@ def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, 
             chosen = next(t for t in table if t["rule"] == spec.name)
             print(f"ride limit {limit:g}: base {spec.name} ({chosen['power_w']:.2f} W at ride {chosen['ride']:.3f} "
                   f"on {settings['base_roads']} base roads of {', '.join(classes)})")
-    passive = passive_accel_on(env_id, env_kwargs, roads)
-    record["passive_accel_mps2"] = passive
-    return RideLimitHooks(algo, multiplier, env.reward_spec.comfort_weight, passive), record
+    passive = passive_accels_on(env_id, env_kwargs, roads)
+    record["passive_accel_mps2"] = float(np.mean(passive))
+    return RideLimitHooks(algo, multiplier, env.reward_spec.comfort_weight, passive,
+                          float(settings["margin_se"])), record
 
 
 def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,

@@ -17,7 +17,7 @@ import yaml
 import rhes_gym  # noqa: F401
 from agents import at_ride
 from agents.lagrangian import PIDLagrangian
-from agents.ride_limit import base_grid, choose_base, power_at_limit
+from agents.ride_limit import RideLimitHooks, base_grid, choose_base, power_at_limit, recipe_settings, ride_and_error
 
 ROOT = Path(__file__).resolve().parent.parent
 # one thread each for torch and numba: pytest runs a test per core, and a two-thread numba loop beside a busy
@@ -61,6 +61,47 @@ def test_the_pid_lagrangian_refuses_bad_settings_by_name(kwargs, text):
 def test_the_checkpoint_score_is_power_within_the_limit_else_minus_the_excess():
     assert power_at_limit(5.0, 0.99, 1.0) == 5.0
     assert power_at_limit(9.0, 1.02, 1.0) == pytest.approx(-0.02)
+
+
+def test_the_rides_standard_error_is_the_spread_of_the_ride_over_draws_of_roads():
+    """ride_and_error's delta-method error of a ratio of paired means: over many draws of 16 roads from a
+    population whose passive and controlled RMS are correlated (rough roads are rough for both), the ride's
+    spread across draws is the mean estimated error, within 10 %."""
+    rng = np.random.default_rng(0)
+    roughness = rng.lognormal(0.0, 0.5, 100_000)  # a road's roughness: mixed roads vary a lot
+    passive = roughness * rng.normal(1.0, 0.05, roughness.size)
+    accels = roughness * rng.normal(1.02, 0.06, roughness.size)
+    rides, errors = [], []
+    for _ in range(4000):
+        k = rng.integers(0, roughness.size, 16)
+        r, se = ride_and_error(accels[k], passive[k])
+        rides.append(r)
+        errors.append(se)
+    assert np.std(rides) == pytest.approx(np.mean(errors), rel=0.1)
+    assert ride_and_error([2.0, 4.0], [1.0, 2.0]) == (2.0, 0.0)  # every road the same ratio: no error
+    assert ride_and_error([1.1], [1.0])[1] == 0.0
+    with pytest.raises(ValueError, match="of one length"):
+        ride_and_error([1.0, 2.0], [1.0])
+
+
+def test_a_margin_holds_the_ride_plus_its_standard_errors_below_the_limit():
+    """margin_se: the multiplier is corrected with, and a checkpoint kept on, the ride plus margin_se of its
+    standard errors over the evaluation roads; margin 0 is the ride itself."""
+    passive = np.array([0.5, 1.0, 1.5, 2.0])
+    accels = passive * np.array([0.97, 1.01, 0.95, 1.03])
+    ride, se = ride_and_error(accels, passive)
+    assert ride < 1.0 < ride + 2.0 * se
+    for margin, within in ((0.0, True), (2.0, False)):
+        _, mult = recipe_settings(1.0, {"kp": 2.0, "ki": 1.0, "kd": 2.0, "margin_se": margin})
+        hooks = RideLimitHooks("ppo", mult, 1.0, passive, margin)
+        ev = {"mean_power_w": 5.0, "rms_body_accel_mps2": float(np.mean(accels)),
+              "rms_by_road_mps2": tuple(accels)}
+        hooks.on_evaluation(ev)
+        assert ev["ride_vs_passive_runs"] == pytest.approx(ride) and ev["ride_se"] == pytest.approx(se)
+        assert ev["ride_bound"] == pytest.approx(ride + margin * se) and mult.last_ride == ev["ride_bound"]
+        assert (hooks.score(ev) == 5.0) is within
+    with pytest.raises(ValueError, match=r"margin_se = 6 is outside its valid range \[0, 5\]"):
+        recipe_settings(1.0, {"kp": 2.0, "ki": 1.0, "kd": 2.0, "margin_se": 6})
 
 
 # ------------------------------------------------------------------------------------------- the base

@@ -38,7 +38,9 @@ RHES-v0:
 # 20 k steps (the checkpoints the best model is picked from) and the recipe's own settings: the PID gains of
 # the multiplier (agents.ride_limit.PIDLagrangian: on e = ride^2 / L^2 - 1 of each evaluation), its start, the
 # base roads the rule is picked on, how far above the limit the picked rule may ride on them (base_slack, a
-# fraction of L: the multiplier takes the ride down from there) and the residual's reach (agents.residual's scale)
+# fraction of L: the multiplier takes the ride down from there), the margin the multiplier and the best model
+# keep below L in standard errors of the evaluated ride (margin_se; 0: the ride itself) and the residual's reach
+# (agents.residual's scale)
 train_py:
   default: &train_py
     vec_env: batched
@@ -46,4 +48,4 @@ train_py:
     eval_roads: 8
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 0
-    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, scale: 1.0}
+    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0, scale: 1.0}

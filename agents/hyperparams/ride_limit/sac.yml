@@ -31,4 +31,4 @@ train_py:
     eval_roads: 8
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 0
-    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, scale: 1.0}
+    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0, scale: 1.0}
