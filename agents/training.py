@@ -364,6 +364,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         extra_cbs.append(critic_warmup_callback(int(hp["critic_warmup"])))
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
+    if ride_record is not None and cb.rows:
+        _check_ride_kept(ride_record, max(cb.rows, key=lambda r: r["score"]), run_dir)
     _save_run(model, cb, config, run_dir / env_id, time.time() - t0)
     venv.close()
     eval_env.close()
@@ -384,6 +386,22 @@ def _training_venv(env_id, n_envs, seed, env_kwargs, hp, wrappers, hooks, run_di
         norm_kw = normalize if isinstance(normalize, dict) else {}
         venv = VecNormalize(venv, **{"norm_obs": True, "norm_reward": False, **norm_kw})
     return venv
+
+
+def _check_ride_kept(record: dict, best: dict, run_dir: Path) -> None:
+    """Into run.yml's ride_limit record: the best model's evaluated ride and whether it is within the limit; a
+    warning where no periodic evaluation was (the best model is then the least excess, not a unit of that ride)."""
+    import warnings
+
+    ride, bound, limit = best["ride_vs_passive_runs"], best.get("ride_bound", best["ride_vs_passive_runs"]), record["limit"]
+    record["best_ride"] = float(ride)
+    record["best_within_limit"] = bool(bound <= limit)
+    if not record["best_within_limit"]:
+        warnings.warn(f"{run_dir}: no periodic evaluation rode within ride_limit = {limit:g} (its best model rides "
+                      f"{ride:.3f} on the evaluation roads, the least excess); its base "
+                      f"{record.get('base', '(given)')!r} could not be trained down to it: train longer, or set "
+                      "base_slack: 0 in the ride_limit entry for a base within the limit itself", RuntimeWarning,
+                      stacklevel=3)
 
 
 def _save_run(model, cb, config: dict, params_dir: Path, wall_s: float) -> None:

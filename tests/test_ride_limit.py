@@ -179,6 +179,24 @@ def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the
         assert scores[best] == max(float(e["mean_power_w"]) for e in ok)
 
 
+def test_a_run_that_never_rides_within_its_limit_says_so(unit, tmp_path):
+    """run.yml records the best model's ride and whether it is within the limit; a limit no evaluation meets
+    (0.5: nothing rides half as rough as the passive damper) warns by name, and its best model is the least
+    excess."""
+    rec = yaml.safe_load((unit / "C_s0" / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    assert rec["best_within_limit"] == (rec["best_ride"] <= 1.0)
+    proc = run("train.py", "--ride-limit", "0.5", "--road-classes", "C", "--timesteps", "512", "--n-envs", "4",
+               "--log-dir", str(tmp_path), "--run-name", "tight", "--no-progress",
+               "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+               "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}",
+               "--hyperparams", "n_steps=128", "batch_size=128", "n_epochs=1", "eval_freq=256", "eval_roads=2",
+               "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 2}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert "no periodic evaluation rode within ride_limit = 0.5" in proc.stderr and "base_slack: 0" in proc.stderr
+    rec = yaml.safe_load((tmp_path / "ppo" / "tight" / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    assert rec["best_within_limit"] is False and rec["best_ride"] > 0.5
+
+
 def test_sac_trains_for_a_ride_limit_through_the_relabelling_replay_buffer(tmp_path):
     proc = run("train.py", "--algo", "sac", "--ride-limit", "1.0", "--road-classes", "C", "--timesteps", "400",
                "--log-dir", str(tmp_path), "--no-progress", "--env-kwarg", f"episode_length={SHORT['episode_length']}",
