@@ -18,7 +18,7 @@ from agents.reports.at_ride import word
 
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
-EARLIER = RECORDS / "earlier"  # a folder a round of an earlier recipe: its sweep JSONs and ROUND.md (what differed)
+EARLIER = RECORDS / "earlier"  # a folder a round (an earlier recipe, a probed setting): sweep JSONs, ROUND.md
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
 README = ROOT / "README.md"
@@ -50,7 +50,8 @@ def load(folder: Path = RECORDS) -> dict:
 
 
 def earlier_rounds(folder: Path = EARLIER) -> list[tuple[str, str, dict]]:
-    """The records of earlier recipes, kept as data: (round, what differed, its records), oldest name first."""
+    """The records of earlier recipes and probed settings, kept as data: (round, what differed, its records), by
+    folder name."""
     if not Path(folder).is_dir():
         return []
     out = []
@@ -68,12 +69,13 @@ def earlier_section(rounds, now: dict) -> list[str]:
         return []
     today = {(c["class"], c["limit"]): c for c in cells(now)}
     lines = ["## Earlier rounds", "",
-             "The records of earlier recipes stay as data (`docs/ride_limit/earlier/`); each round's cells beside "
+             "The records of earlier recipes, and of probes of settings the recipe does not use, stay as data "
+             "(`docs/ride_limit/earlier/`, each with a ROUND.md saying what differed); each round's cells beside "
              "today's, judged by the same acceptance.", ""]
     for name, note, data in rounds:
         lines += [f"### {name}", "", note, "",
-                  "| class | ride <= | then: unit (ride [95 %]) | then: its base | then: met | now: unit (ride [95 %]) "
-                  "| now: its base | now: met |", "|---|---|---|---|---|---|---|---|"]
+                  "| class | ride <= | that round: unit (ride [95 %]) | its base | met | today: unit (ride [95 %]) "
+                  "| its base | met |", "|---|---|---|---|---|---|---|---|"]
         for c in cells(data):
             u, n = c["unit"], today.get((c["class"], c["limit"]))
             then = f"{u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, {u['ride_hi']:.3f}])"
