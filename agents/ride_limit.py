@@ -223,7 +223,8 @@ def _MultiplierLog(multiplier: PIDLagrangian, path: Path):  # noqa: N802 (SB3 im
     from stable_baselines3.common.callbacks import BaseCallback
 
     class MultiplierLog(BaseCallback):
-        """Logs lambda and the evaluated ride to TensorBoard; writes ``lagrange.csv`` as training goes."""
+        """Logs lambda and the ride it was corrected with (the evaluated ride; with ``margin_se``, its bound) to
+        TensorBoard; writes ``lagrange.csv`` as training goes."""
 
         def __init__(self):
             super().__init__()
