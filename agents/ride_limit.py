@@ -33,10 +33,11 @@ roughest class dominates): train one unit per class for a limit on each.
 from __future__ import annotations
 
 import csv
-import math
 from pathlib import Path
 
 import numpy as np
+
+from rhes_gym import validation
 
 from .controllers import ControllerSpec
 from .seeds import cycled_roads
@@ -99,15 +100,11 @@ def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagra
                          f"{', '.join((*REQUIRED_SETTINGS, *SETTING_DEFAULTS))}")
     settings = {**SETTING_DEFAULTS, **settings}
     check_base_slack(settings["base_slack"])
-    from rhes_gym import validation
-
     validation.number("margin_se", settings["margin_se"], *MARGIN_SE_RANGE, hint="standard errors of the ride")
     return settings, PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"], settings["initial"])
 
 
 def check_base_slack(slack) -> float:
-    from rhes_gym import validation
-
     return validation.number("base_slack", slack, *BASE_SLACK_RANGE, hint="a fraction of the ride limit")
 
 

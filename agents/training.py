@@ -397,8 +397,9 @@ def _check_ride_kept(record: dict, best: dict, run_dir: Path) -> None:
     record["best_ride"] = float(ride)
     record["best_within_limit"] = bool(bound <= limit)
     if not record["best_within_limit"]:
+        margin = f", {bound:.3f} with its margin" if bound != ride else ""
         warnings.warn(f"{run_dir}: no periodic evaluation rode within ride_limit = {limit:g} (its best model rides "
-                      f"{ride:.3f} on the evaluation roads, the least excess); its base "
+                      f"{ride:.3f} on the evaluation roads{margin}, the least excess); its base "
                       f"{record.get('base', '(given)')!r} could not be trained down to it: train longer, or set "
                       "base_slack: 0 in the ride_limit entry for a base within the limit itself", RuntimeWarning,
                       stacklevel=3)
