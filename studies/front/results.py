@@ -78,7 +78,7 @@ def earlier_section(rounds, now: dict) -> list[str]:
                   "| its base | met |", "|---|---|---|---|---|---|---|---|"]
         for c in cells(data):
             u, n = c["unit"], today.get((c["class"], c["limit"]))
-            then = f"{u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, {u['ride_hi']:.3f}])"
+            then = _unit(u)
             base = u["vs"].get("its base", {}).get("against", "")
             if n is None:
                 lines.append(f"| {c['class']} | {_lim(c['limit'])} | {then} | {base} | {'yes' if met(c) else 'no'} "
@@ -86,7 +86,7 @@ def earlier_section(rounds, now: dict) -> list[str]:
                 continue
             nu = n["unit"]
             lines.append(f"| {c['class']} | {_lim(c['limit'])} | {then} | {base} | {'yes' if met(c) else 'no'} | "
-                         f"{nu['power_w']:.2f} W ({nu['ride']:.3f} [{nu['ride_lo']:.3f}, {nu['ride_hi']:.3f}]) | "
+                         f"{_unit(nu)} | "
                          f"{nu['vs'].get('its base', {}).get('against', '')} | {'yes' if met(n) else 'no'} |")
         lines += ["", f"Records: {', '.join(f'`{f}`' for f in data['files'])}.", ""]
     return lines
@@ -111,6 +111,11 @@ def _lim(limit: float) -> str:
 
 def _fmt(power: float, ride: float) -> str:
     return f"{power:.2f} W ({ride:.3f})"
+
+
+def _unit(u: dict) -> str:
+    """A unit's seed-mean power and ride with the ride's interval: 5.51 W (0.995 [0.987, 1.004])."""
+    return f"{u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, {u['ride_hi']:.3f}])"
 
 
 def _diff(d: dict | None) -> str:
@@ -192,8 +197,7 @@ def readme_table(data: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|"]
     for c in rows:
         u = c["unit"]
-        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
-                     f"{u['ride_hi']:.3f}]) | {pick_cell(c, 'fixed')} | {pick_cell(c, 'best rule')} | "
+        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {_unit(u)} | {pick_cell(c, 'fixed')} | {pick_cell(c, 'best rule')} | "
                      f"{_diff(u['vs'].get('fixed'))} | {_diff(u['vs'].get('best rule'))} | {verdict(c)} | "
                      f"{own_ride(c)} |")
     return "\n".join(lines + ["", END])
@@ -239,8 +243,7 @@ def results_page(data: dict) -> str:
              "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for c in rows:
         u = c["unit"]
-        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, "
-                     f"{u['ride_hi']:.3f}]) | {100 * u['harvest_share']:.1f} % | {pick_cell(c, 'fixed')} | "
+        lines.append(f"| {c['class']} | {_lim(c['limit'])} | {_unit(u)} | {100 * u['harvest_share']:.1f} % | {pick_cell(c, 'fixed')} | "
                      f"{pick_cell(c, 'best rule')} | {pick_cell(c, 'its base')} | {_diff(u['vs'].get('fixed'))} | "
                      f"{_diff(u['vs'].get('best rule'))} | {_diff(u['vs'].get('its base'))} | {verdict(c)} | "
                      f"{'yes' if met(c) else 'no'} | {'yes' if not_below(c) else 'no'} | {own_ride(c)} | "
