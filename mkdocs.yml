@@ -26,6 +26,7 @@ markdown_extensions:
 exclude_docs: |
   *.json
   front/TRIALS.md
+  ride_limit/earlier/*/ROUND.md
 not_in_nav: |
   index.md
 nav:
