@@ -9,7 +9,11 @@ from pathlib import Path
 class TrainingHooks:
     """What a study may change in ``train`` (the defaults change nothing): wrap the vector env before
     VecNormalize, add algorithm arguments that are not written to the run's files (objects such as a replay
-    buffer class), add callbacks, and score the periodic evaluations (which one is kept as the best model)."""
+    buffer class), add callbacks, and score the periodic evaluations (which one is kept as the best model).
+    ``by_road``: the evaluations handed to ``on_evaluation`` carry each road's RMS body acceleration
+    (``rms_by_road_mps2``)."""
+
+    by_road = False
 
     def wrap_venv(self, venv, run_dir: Path):
         return venv

@@ -169,11 +169,11 @@ def power_at_limit(power_w: float, ride: float, limit: float) -> float:
 class RideLimitHooks(TrainingHooks):
     """The recipe (module docstring) as ``train()``'s hooks, for PPO or SAC. ``multiplier``: the ride limit's
     (``recipe_settings``); ``passive_accel`` [m/s^2]: the passive damper's RMS on each periodic evaluation road,
-    in their order (or one mean); ``comfort_weight``: the env's; ``margin_se``: the evaluated ride the multiplier
+    in their order; ``comfort_weight``: the env's; ``margin_se``: the evaluated ride the multiplier
     holds and the checkpoints are kept on is the ride plus this many of its standard errors over the evaluation
     roads (``ride_and_error``; 0: the ride itself)."""
 
-    by_road = True  # train()'s evaluations give each road's RMS, for the ride's standard error
+    by_road = True  # the evaluations give each road's RMS, for the ride's standard error
 
     def __init__(self, algo: str, multiplier: PIDLagrangian, comfort_weight: float, passive_accel,
                  margin_se: float = 0.0):
@@ -182,15 +182,10 @@ class RideLimitHooks(TrainingHooks):
         if passive.ndim != 1 or passive.size == 0 or not np.all(np.isfinite(passive) & (passive > 0)):
             raise ValueError(f"passive_accel = {passive_accel!r} m/s^2 must be finite and above 0")
         self.passive_by_road = passive
-        self.passive_accel = float(passive.mean())
         self.margin_se = float(margin_se)
 
     def on_evaluation(self, evaluation):
-        by_road = evaluation.get("rms_by_road_mps2")
-        if by_road is not None and len(by_road) == self.passive_by_road.size:
-            ride, se = ride_and_error(by_road, self.passive_by_road)
-        else:  # one mean (a caller without the roads' own figures): no standard error
-            ride, se = float(evaluation["rms_body_accel_mps2"] / self.passive_accel), 0.0
+        ride, se = ride_and_error(evaluation["rms_by_road_mps2"], self.passive_by_road)
         evaluation["ride_vs_passive_runs"] = ride
         evaluation["ride_se"] = se
         evaluation["ride_bound"] = ride + self.margin_se * se  # what the multiplier holds and the best model keeps

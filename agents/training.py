@@ -269,7 +269,7 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
         def _evaluate(self):
             norm = self.model.get_vec_normalize_env()
             res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched,
-                                    by_road=bool(getattr(hooks, "by_road", False)))
+                                    by_road=hooks is not None and hooks.by_road)
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
             if hooks is not None:
@@ -393,7 +393,7 @@ def _check_ride_kept(record: dict, best: dict, run_dir: Path) -> None:
     warning where no periodic evaluation was (the best model is then the least excess, not a unit of that ride)."""
     import warnings
 
-    ride, bound, limit = best["ride_vs_passive_runs"], best.get("ride_bound", best["ride_vs_passive_runs"]), record["limit"]
+    ride, bound, limit = best["ride_vs_passive_runs"], best["ride_bound"], record["limit"]
     record["best_ride"] = float(ride)
     record["best_within_limit"] = bool(bound <= limit)
     if not record["best_within_limit"]:
