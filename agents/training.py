@@ -93,7 +93,8 @@ NUMERIC = {
     "ent_coef": (0.0, 10.0, False), "vf_coef": (0.0, 10.0, False), "max_grad_norm": (1e-6, 1e6, False),
     "buffer_size": (1, 1e9, True), "learning_starts": (0, 1e9, True), "train_freq": (1, 1e6, True),
     "gradient_steps": (-1, 1e6, True), "tau": (0.0, 1.0, False), "eval_freq": (1, 1e10, True),
-    "eval_roads": (1, OFFSETS["training_eval"][1], True),  # the roads of its seed block (agents.seeds) "critic_warmup": (0, 1e10, True),
+    "eval_roads": (1, OFFSETS["training_eval"][1], True),  # the roads of its seed block (agents.seeds)
+    "critic_warmup": (0, 1e10, True),
 }
 
 

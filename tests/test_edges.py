@@ -185,6 +185,7 @@ CLI_MISTAKES = [
     (("train.py", "--hyperparams", "n_steps=-1"), r"n_steps = -1 is outside its valid range"),
     (("train.py", "--hyperparams", "learning_rate=abc"), "learning_rate = 'abc' must be a number"),
     (("train.py", "--seed", "-1"), r"seed = -1 is outside its valid range"),
+    (("train.py", "--hyperparams", "critic_warmup=abc"), "critic_warmup = 'abc' must be"),
 ]
 
 
