@@ -215,8 +215,8 @@ def _MultiplierLog(multiplier: PIDLagrangian, path: Path):  # noqa: N802 (SB3 im
     from stable_baselines3.common.callbacks import BaseCallback
 
     class MultiplierLog(BaseCallback):
-        """Logs lambda and the ride it was corrected with (the evaluated ride; with ``margin_se``, its bound) to
-        TensorBoard; writes ``lagrange.csv`` as training goes."""
+        """Logs lambda and the ride it was corrected with (``ride_bound``: the evaluated ride, plus ``margin_se``
+        of its standard errors) to TensorBoard; writes ``lagrange.csv`` as training goes."""
 
         def __init__(self):
             super().__init__()
@@ -226,10 +226,10 @@ def _MultiplierLog(multiplier: PIDLagrangian, path: Path):  # noqa: N802 (SB3 im
             if len(multiplier.history) > self._logged:
                 self._logged = len(multiplier.history)
                 self.logger.record("constraint/lambda", multiplier.value)
-                self.logger.record("constraint/ride_vs_passive", multiplier.last_ride)
+                self.logger.record("constraint/ride_bound", multiplier.last_ride)
                 with open(path, "w", newline="") as f:
                     w = csv.writer(f)
-                    w.writerow(["timesteps", "lambda", "ride_vs_passive"])
+                    w.writerow(["timesteps", "lambda", "ride_bound"])
                     w.writerows(multiplier.history)
             return True
 

@@ -169,7 +169,7 @@ def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the
         lam = list(csv.DictReader(f))
     assert len(lam) == len(evals) >= 4  # one multiplier update per periodic evaluation
     for e, row in zip(evals, lam):  # the multiplier follows the evaluated ride over the passive runs
-        assert float(row["ride_vs_passive"]) == pytest.approx(float(e["ride_vs_passive_runs"]))
+        assert float(row["ride_bound"]) == float(e["ride_bound"]) == pytest.approx(float(e["ride_vs_passive_runs"]))
         assert float(e["ride_vs_passive_runs"]) == pytest.approx(float(e["rms_body_accel_mps2"])
                                                                  / rec["passive_accel_mps2"])
     scores = [float(e["score"]) for e in evals]
