@@ -257,8 +257,8 @@ def results_page(data: dict) -> str:
               "at that ride, and a user who needs that ride should start from it."]
     if any(words):
         lines[-1] += (f" At the unit's own ride, {words.count('above')} of {len(rows)} units harvest more than the "
-                      f"rules there, {words.count('level with')} are level with them and {words.count('below')} "
-                      "below.")
+                      f"rules there, {words.count('level with')} {'is' if words.count('level with') == 1 else 'are'} "
+                      f"level with them and {words.count('below')} below.")
     lines += ["",
               "## The picks and the bases", "",
               "| class | ride <= | best fixed | best rule | its base (each seed's run picks its own on its base roads) |",
