@@ -34,7 +34,7 @@ RHESSemiActive-v0:
 RHES-v0:
   <<: *default
 
-# train.py only (see ../ppo.yml): the periodic evaluation on 8 fixed roads of the training classes every
+# train.py only (see ../ppo.yml): the periodic evaluation on 16 fixed roads of the training classes every
 # 20 k steps (the checkpoints the best model is picked from) and the recipe's own settings: the PID gains of
 # the multiplier (agents.ride_limit.PIDLagrangian: on e = ride^2 / L^2 - 1 of each evaluation), its start, the
 # base roads the rule is picked on, how far above the limit the picked rule may ride on them (base_slack, a
@@ -45,7 +45,7 @@ train_py:
   default: &train_py
     vec_env: batched
     eval_freq: 20000
-    eval_roads: 8
+    eval_roads: 16
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 0
     ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0, scale: 1.0}

@@ -31,7 +31,7 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
   eval_classes: null
   critic_warmup: 0
   ride_limit:
@@ -40,6 +40,8 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -67,16 +69,34 @@ eval_roads:
   - 2000506
 - - B
   - 2000507
+- - B
+  - 2000508
+- - B
+  - 2000509
+- - B
+  - 2000510
+- - B
+  - 2000511
+- - B
+  - 2000512
+- - B
+  - 2000513
+- - B
+  - 2000514
+- - B
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.0
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
+    base_slack: 0.01
+    margin_se: 0.0
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
   base: skyhook-ADD 2.5 Hz bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -277,16 +297,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 0.09012716458725284
     ride: 1.0425211911098902
-  passive_accel_mps2: 0.4175629603813058
+  passive_accel_mps2: 0.41933139836176636
+  best_ride: 0.9994301920852027
+  best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 206.0
+wall_time_s: 182.9
 trained_timesteps: 1003520
-best_eval_reward: -846.8201084525087
-best_eval_score: 1.3187952018856972
+best_eval_reward: -846.2185955376979
+best_eval_score: 1.6648480120057414
 shipped_from:
   run: runs/ride_limit/ppo/B_1.00_s2
   model: best_model.zip

@@ -31,7 +31,8 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
+  eval_classes: null
   critic_warmup: 0
   ride_limit:
     kp: 2.0
@@ -39,6 +40,8 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -65,16 +68,34 @@ eval_roads:
   - 2000506
 - - C
   - 2000507
+- - C
+  - 2000508
+- - C
+  - 2000509
+- - C
+  - 2000510
+- - C
+  - 2000511
+- - C
+  - 2000512
+- - C
+  - 2000513
+- - C
+  - 2000514
+- - C
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.1
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
+    base_slack: 0.01
+    margin_se: 0.0
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
   base: skyhook bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -275,16 +296,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 0.5313370570762876
     ride: 1.0115046626121562
-  passive_accel_mps2: 0.8351259366382124
+  passive_accel_mps2: 0.8386628132076059
+  best_ride: 1.0999474500408384
+  best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 522.7
+wall_time_s: 191.5
 trained_timesteps: 1003520
-best_eval_reward: -979.5521595006162
-best_eval_score: 9.522836284423738
+best_eval_reward: -992.4007112513002
+best_eval_score: 9.537844050578633
 shipped_from:
   run: runs/ride_limit/ppo/C_1.10_s2
   model: best_model.zip

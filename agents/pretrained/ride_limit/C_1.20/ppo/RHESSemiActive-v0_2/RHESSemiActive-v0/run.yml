@@ -31,7 +31,7 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
   eval_classes: null
   critic_warmup: 0
   ride_limit:
@@ -41,6 +41,7 @@ hyperparams:
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -65,6 +66,22 @@ eval_roads:
   - 2000506
 - - C
   - 2000507
+- - C
+  - 2000508
+- - C
+  - 2000509
+- - C
+  - 2000510
+- - C
+  - 2000511
+- - C
+  - 2000512
+- - C
+  - 2000513
+- - C
+  - 2000514
+- - C
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.2
@@ -73,6 +90,7 @@ ride_limit:
     base_roads: 12
     scale: 1.0
     base_slack: 0.01
+    margin_se: 0.0
     kp: 2.0
     ki: 1.0
     kd: 2.0
@@ -276,16 +294,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 0.5313370570762876
     ride: 1.0115046626121562
-  passive_accel_mps2: 0.8351259366382124
+  passive_accel_mps2: 0.8386628132076059
+  best_ride: 1.1948052032746637
+  best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 173.9
+wall_time_s: 207.5
 trained_timesteps: 1003520
-best_eval_reward: -1117.60646470953
-best_eval_score: 13.104607943010283
+best_eval_reward: -1130.379339195182
+best_eval_score: 13.084941381963997
 shipped_from:
   run: runs/ride_limit/ppo/C_1.20_s1
   model: best_model.zip

@@ -31,7 +31,7 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
   eval_classes: null
   critic_warmup: 0
   ride_limit:
@@ -41,6 +41,7 @@ hyperparams:
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -68,6 +69,22 @@ eval_roads:
   - 2000506
 - - D
   - 2000507
+- - D
+  - 2000508
+- - D
+  - 2000509
+- - D
+  - 2000510
+- - D
+  - 2000511
+- - D
+  - 2000512
+- - D
+  - 2000513
+- - D
+  - 2000514
+- - D
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.0
@@ -76,6 +93,7 @@ ride_limit:
     base_roads: 12
     scale: 1.0
     base_slack: 0.01
+    margin_se: 0.0
     kp: 2.0
     ki: 1.0
     kd: 2.0
@@ -279,16 +297,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 3.1728100918624285
     ride: 1.0447656717321563
-  passive_accel_mps2: 1.6702519068869597
+  passive_accel_mps2: 1.67727802965033
+  best_ride: 1.0136167153005697
+  best_within_limit: false
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 243.2
+wall_time_s: 257.1
 trained_timesteps: 1003520
-best_eval_reward: -948.5725348046819
-best_eval_score: -0.013474889295881143
+best_eval_reward: -958.0223524616453
+best_eval_score: -0.013616715300569737
 shipped_from:
   run: runs/ride_limit/ppo/D_1.00_s0
   model: best_model.zip

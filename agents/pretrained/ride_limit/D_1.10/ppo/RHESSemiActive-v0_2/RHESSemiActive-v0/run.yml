@@ -31,7 +31,7 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
   eval_classes: null
   critic_warmup: 0
   ride_limit:
@@ -41,6 +41,7 @@ hyperparams:
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -67,6 +68,22 @@ eval_roads:
   - 2000506
 - - D
   - 2000507
+- - D
+  - 2000508
+- - D
+  - 2000509
+- - D
+  - 2000510
+- - D
+  - 2000511
+- - D
+  - 2000512
+- - D
+  - 2000513
+- - D
+  - 2000514
+- - D
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.1
@@ -75,6 +92,7 @@ ride_limit:
     base_roads: 12
     scale: 1.0
     base_slack: 0.01
+    margin_se: 0.0
     kp: 2.0
     ki: 1.0
     kd: 2.0
@@ -278,16 +296,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 3.1728100918624285
     ride: 1.0447656717321563
-  passive_accel_mps2: 1.6702519068869597
+  passive_accel_mps2: 1.67727802965033
+  best_ride: 1.0995323944223754
+  best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 221.2
+wall_time_s: 271.2
 trained_timesteps: 1003520
-best_eval_reward: -1029.9638339159715
-best_eval_score: 29.03386202296395
+best_eval_reward: -1041.7872408167364
+best_eval_score: 29.02321812277505
 shipped_from:
   run: runs/ride_limit/ppo/D_1.10_s1
   model: best_model.zip

@@ -3,7 +3,7 @@ speed: 10.0
 seed: 1000000
 env_kwargs:
   opening_exponent: 3.0
-episode_reward: -973.2729211808577
-mean_power_w: 8.849468098474574
-rms_body_accel_mps2: 0.9093637378964778
+episode_reward: -975.7792628695029
+mean_power_w: 8.805349463991673
+rms_body_accel_mps2: 0.9099591221726502
 host: x86_64 torch 2.13.0+cpu AVX2

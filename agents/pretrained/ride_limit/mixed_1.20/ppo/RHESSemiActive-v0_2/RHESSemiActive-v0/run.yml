@@ -31,7 +31,7 @@ hyperparams:
     opening_exponent: 3.0
   vec_env: batched
   eval_freq: 20000
-  eval_roads: 8
+  eval_roads: 16
   eval_classes: null
   critic_warmup: 0
   ride_limit:
@@ -40,6 +40,8 @@ hyperparams:
     kd: 2.0
     initial: 1.0
     base_roads: 12
+    base_slack: 0.01
+    margin_se: 0.0
     scale: 1.0
   env_wrapper:
   - agents.residual.ResidualRule:
@@ -64,16 +66,34 @@ eval_roads:
   - 2000506
 - - mixed
   - 2000507
+- - mixed
+  - 2000508
+- - mixed
+  - 2000509
+- - mixed
+  - 2000510
+- - mixed
+  - 2000511
+- - mixed
+  - 2000512
+- - mixed
+  - 2000513
+- - mixed
+  - 2000514
+- - mixed
+  - 2000515
 eval_freq: 20000
 ride_limit:
   limit: 1.2
   settings:
-    kp: 2.0
-    ki: 1.0
-    kd: 2.0
     initial: 1.0
     base_roads: 12
     scale: 1.0
+    base_slack: 0.01
+    margin_se: 0.0
+    kp: 2.0
+    ki: 1.0
+    kd: 2.0
   base: fixed load=200 bypass=0.1
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -274,16 +294,18 @@ ride_limit:
   - rule: fixed load=500 bypass=1
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
-  passive_accel_mps2: 0.9372149045351216
+  passive_accel_mps2: 0.9269218358927589
+  best_ride: 1.1853617703616268
+  best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 153.5
+wall_time_s: 250.7
 trained_timesteps: 1003520
-best_eval_reward: -1316.6376404523503
-best_eval_score: 17.565162130866412
+best_eval_reward: -1253.619417554188
+best_eval_score: 14.766720771254658
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.20_s1
   model: best_model.zip
