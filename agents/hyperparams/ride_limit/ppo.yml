@@ -6,7 +6,7 @@
 default: &default
   policy: MlpPolicy
   n_envs: 64               # the batched engine: 64 cars in one compiled call
-  n_timesteps: 1000000     # 3-5 minutes on 2 cores (188-309 s a run on a 2-core AMD EPYC, 2026-12-24)
+  n_timesteps: 1000000     # 4-6 minutes (226-339 s a run, one thread each, two side by side on a 2-core AMD EPYC, 2026-12-24)
   normalize: {norm_obs: true, norm_reward: false}
   n_steps: 64              # 64 x 64 = 4096 steps per update
   batch_size: 1024
