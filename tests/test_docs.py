@@ -62,6 +62,21 @@ def test_earlier_rounds_stay_as_data_and_say_what_differed(tmp_path):
         results.earlier_rounds(tmp_path)
 
 
+def test_the_results_page_names_the_host_and_date_its_records_were_scored_on():
+    """A user page states its figures with the machine, date and version: every sweep record of today's cells
+    carries its scoring host and date (``studies.front.sweep`` writes them), and the page's footer names them."""
+    import json
+
+    from studies.front import results
+
+    data = results.load()
+    page = results.results_page(data)
+    for f in data["files"]:
+        d = json.loads((ROOT / f).read_text())
+        assert d["machine"] and d["date"], f
+        assert f"{d['machine']}, {d['date']}" in page.split("## Configuration, version and commands")[1]
+
+
 def test_the_citation_cites_the_software_and_lists_the_paper():
     import yaml
 

@@ -174,13 +174,33 @@ def main(argv=None) -> int:
         path.parent.mkdir(parents=True, exist_ok=True)
         import rhes_gym
 
-        path.write_text(json.dumps({"command": command, "version": rhes_gym.__version__, "cells": results}, indent=1,
-                                   default=str))
+        path.write_text(json.dumps({"command": command, "version": rhes_gym.__version__, "date": _today(),
+                                    "machine": machine(), "cells": results}, indent=1, default=str))
         print(f"wrote {path}")
     if args.ship:
         for p in ship_all(cells, args.seeds, runs, Path(args.ship)):
             print(f"shipped {p}")
     return 0
+
+
+def machine() -> str:
+    """The scoring host as a user page names it: architecture, cores and the CPU's model where Linux says it."""
+    import os
+    import platform
+
+    model = ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            model = next((line.split(":", 1)[1].strip() for line in f if line.startswith("model name")), "")
+    except OSError:
+        pass
+    return f"{platform.machine()}, {os.cpu_count()} cores" + (f" ({model})" if model else "")
+
+
+def _today() -> str:
+    import datetime
+
+    return datetime.datetime.now(datetime.timezone.utc).date().isoformat()
 
 
 if __name__ == "__main__":
