@@ -50,8 +50,8 @@ def offset(use: str) -> int:
     return OFFSETS[use][0]
 
 
-def cycled_roads(use: str, classes, n: int, held_out: bool = False) -> list[tuple[str, int]]:
-    """``n`` roads of ``use``'s block as (class, seed) pairs, the classes taken in turn (road k is of
-    ``classes[k % len(classes)]``); a road beyond the block is refused (``road_seed``)."""
+def cycled_roads(use: str, classes, n: int, held_out: bool = False, start: int = 0) -> list[tuple[str, int]]:
+    """``n`` roads of ``use``'s block from its road ``start`` on as (class, seed) pairs, the classes taken in turn
+    (the list's road k is of ``classes[k % len(classes)]``); a road beyond the block is refused (``road_seed``)."""
     classes = list(classes)
-    return [(classes[k % len(classes)], road_seed(use, k, held_out)) for k in range(n)]
+    return [(classes[k % len(classes)], road_seed(use, start + k, held_out)) for k in range(n)]

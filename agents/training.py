@@ -41,7 +41,8 @@ from .policies import Composed, env_wrappers, wrap_env
 from .hooks import TrainingHooks  # noqa: F401  (train()'s hooks; studies subclass it)
 from .seeds import OFFSETS, cycled_roads
 PROJECT_SECTION = "train_py"  # the entry of train.py's own settings in the hyperparameter files
-PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_classes", "critic_warmup", "ride_limit")
+PROJECT_KEYS = ("vec_env", "eval_freq", "eval_roads", "eval_roads_by_seed", "eval_classes", "critic_warmup",
+                "ride_limit")
 # keys of a hyperparameter entry that are not arguments of the SB3 algorithm (the zoo's and train.py's)
 META_KEYS = ("n_envs", "n_timesteps", "policy", "normalize", "env_kwargs", "env_wrapper") + PROJECT_KEYS
 
@@ -118,9 +119,18 @@ def check_env_id(env_id: str) -> None:
         raise ValueError(f"env = {env_id!r} is not a registered env id; this project registers {', '.join(ours)}")
 
 
-def eval_roads(env, n: int, classes=None) -> list[tuple[str, int]]:
-    """Fixed evaluation roads for training: (class, seed) pairs cycling over ``classes`` (default: the env's)."""
-    return cycled_roads("training_eval", env.unwrapped.road_classes if classes is None else classes, n)
+def eval_roads(env, n: int, classes=None, seed: int | None = None) -> list[tuple[str, int]]:
+    """Fixed evaluation roads for training: (class, seed) pairs cycling over ``classes`` (default: the env's).
+    With a training ``seed`` (``eval_roads_by_seed``), that seed's own ``n`` roads of the block (seed 0's are the
+    shared ones), so the draw of the evaluation roads enters the spread over training seeds."""
+    classes = env.unwrapped.road_classes if classes is None else classes
+    if seed is None:
+        return cycled_roads("training_eval", classes, n)
+    block = OFFSETS["training_eval"][1]
+    if (seed + 1) * n > block:
+        raise ValueError(f"eval_roads_by_seed: seed = {seed} with eval_roads = {n} needs roads up to "
+                         f"{(seed + 1) * n - 1} of the evaluation block's {block}; valid seeds [0, {block // n - 1}]")
+    return cycled_roads("training_eval", classes, n, start=seed * n)
 
 
 class _Normalised:
@@ -327,7 +337,10 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
     probe = gym.make(env_id, **env_kwargs)  # bad env kwargs fail here, before anything is written
     classes = list(hp.get("eval_classes") or probe.unwrapped.road_classes)
-    roads = eval_roads(probe, int(hp.get("eval_roads", 8)), classes)
+    by_seed = hp.get("eval_roads_by_seed", False)
+    if not isinstance(by_seed, bool):
+        raise ValueError(f"eval_roads_by_seed = {by_seed!r} must be true or false")
+    roads = eval_roads(probe, int(hp.get("eval_roads", 8)), classes, seed if by_seed else None)
     ride_record = None
     if ride_limit is not None:
         hooks, ride_record = _ride_limit_hooks(env_id, algo, float(ride_limit), env_kwargs, hp, classes, roads,

@@ -313,3 +313,21 @@ def test_mo_gymnasiums_linear_reward_gives_back_the_scalar_env(env_id):
         _, r1, *_, info = scalar.step(a)
         _, r2, *_ = env.step(a)
         assert abs(r1 - r2) <= 1e-12 and info["vector_reward"].shape == (3,)
+
+
+def test_evaluation_roads_by_seed_are_each_seeds_own_and_seed_0s_are_the_shared_ones():
+    """``eval_roads_by_seed``: seed s plays the evaluation block's roads s n .. s n + n - 1, so seed 0 keeps the
+    roads every seed shares without it and no two seeds share one; a seed past the block is refused by name."""
+    import gymnasium as gym
+
+    from agents.training import eval_roads
+
+    env = gym.make("RHESSemiActive-v0")
+    shared = eval_roads(env, 16, ["B"])
+    assert eval_roads(env, 16, ["B"], seed=0) == shared
+    one, two = eval_roads(env, 16, ["B"], seed=1), eval_roads(env, 16, ["B"], seed=2)
+    assert len({s for _, s in shared + one + two}) == 48 and [c for c, _ in one] == ["B"] * 16
+    assert one[0][1] == shared[-1][1] + 1
+    with pytest.raises(ValueError, match=r"eval_roads_by_seed: seed = 31 with eval_roads = 16 .* valid seeds \[0, 30\]"):
+        eval_roads(env, 16, ["B"], seed=31)
+    env.close()
