@@ -35,6 +35,7 @@ train_py:
     vec_env: batched
     eval_freq: 200000
     eval_roads: 8
+    eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
     critic_warmup: 0
   RHES-v0:

@@ -35,5 +35,6 @@ train_py:
     vec_env: batched
     eval_freq: 10000
     eval_roads: 8
+    eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
     critic_warmup: 0                    # PPO's alone: SAC's learning_starts is its burn-in

@@ -46,6 +46,7 @@ train_py:
     vec_env: batched
     eval_freq: 20000
     eval_roads: 16
+    eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 0
     ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0, scale: 1.0}
