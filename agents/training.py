@@ -253,6 +253,7 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
         def __init__(self):
             super().__init__()
             self.best = -math.inf
+            self.best_row = None  # the evaluation whose model is best_model.zip
             self.next_eval = eval_freq
             self.rows = []
             self.bar = None
@@ -292,7 +293,7 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
                 self.logger.record(f"eval/{k}", res[k])
             self.logger.dump(self.num_timesteps)
             if res["score"] > self.best:
-                self.best = res["score"]
+                self.best, self.best_row = res["score"], res
                 save_model(self.model, norm, run_dir / "best_model")
             self.bar.set_postfix(eval=f"{res['mean_reward']:.1f}", best=f"{self.best:.1f}")
             with open(run_dir / "evaluations.csv", "w", newline="") as f:
@@ -339,7 +340,9 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     classes = list(hp.get("eval_classes") or probe.unwrapped.road_classes)
     by_seed = hp.get("eval_roads_by_seed", False)
     if not isinstance(by_seed, bool):
-        raise ValueError(f"eval_roads_by_seed = {by_seed!r} must be true or false")
+        from rhes_gym import validation as V
+
+        raise V.type_error("eval_roads_by_seed", by_seed, "true or false")
     roads = eval_roads(probe, int(hp.get("eval_roads", 8)), classes, seed if by_seed else None)
     ride_record = None
     if ride_limit is not None:
@@ -378,8 +381,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
         extra_cbs.append(critic_warmup_callback(int(hp["critic_warmup"])))
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
-    if ride_record is not None and cb.rows:
-        _check_ride_kept(ride_record, max(cb.rows, key=lambda r: r["score"]), run_dir)
+    if ride_record is not None and cb.best_row is not None:
+        _check_ride_kept(ride_record, cb.best_row, run_dir)
     _save_run(model, cb, config, run_dir / env_id, time.time() - t0)
     venv.close()
     eval_env.close()
@@ -429,7 +432,7 @@ def _save_run(model, cb, config: dict, params_dir: Path, wall_s: float) -> None:
             pickle.dump(norm, f)
     config["wall_time_s"] = round(wall_s, 1)
     config["trained_timesteps"] = int(model.num_timesteps)
-    best = max(cb.rows, key=lambda r: r["score"]) if cb.rows else {"mean_reward": cb.best}
+    best = cb.best_row if cb.best_row is not None else {"mean_reward": cb.best}
     config["best_eval_reward"] = best["mean_reward"]
     config["best_eval_score"] = cb.best
     _write_yaml(params_dir / "run.yml", config)
