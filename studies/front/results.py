@@ -34,13 +34,13 @@ def load(folder: Path = RECORDS) -> dict:
     files = sorted(Path(folder).glob("*.json"))
     if not files:
         raise FileNotFoundError(f"{folder} holds no sweep records (*.json): run python -m studies.front.sweep --json")
-    out = {"commands": [], "versions": [], "cells": [], "files": [f.relative_to(ROOT).as_posix() if f.is_relative_to(ROOT) else str(f) for f in files]}
+    out = {"commands": [], "versions": [], "hosts": [], "cells": [], "files": [f.relative_to(ROOT).as_posix() if f.is_relative_to(ROOT) else str(f) for f in files]}
     seen = set()
     for f in files:
         d = json.loads(f.read_text())
         out["commands"].append(d["command"])
         out["versions"].append(d.get("version", "unknown"))
-        out.setdefault("hosts", []).append(f"{d['machine']}, {d['date']}" if "machine" in d and "date" in d else None)
+        out["hosts"].append(f"{d['machine']}, {d['date']}" if "machine" in d and "date" in d else None)
         for c in d["cells"]:
             key = (tuple(c["classes"]), c["limit"])
             if key in seen:
@@ -278,7 +278,7 @@ def results_page(data: dict) -> str:
               f"- Records: {', '.join(f'`{f}`' for f in data['files'])}, rhes-gym "
               f"{', '.join(sorted(set(data['versions'])))}; env "
               f"`{first['env_id']}` with {first['env_kwargs']} (the recipe's bypass curve).",
-              "- Scored on: " + "; ".join(sorted({h for h in data.get("hosts", []) if h}) or {"(not recorded)"}) + ".",
+              "- Scored on: " + "; ".join(sorted({h for h in data["hosts"] if h}) or {"(not recorded)"}) + ".",
               "- Training time a run (2-core machine, as the records say): "
               + ", ".join(f"{c['class']} {_lim(c['limit'])}: {', '.join(f'{t:.0f} s' for t in c['result']['train_s'] if t)}"
                           for c in rows) + ".",

@@ -174,7 +174,7 @@ def main(argv=None) -> int:
         path.parent.mkdir(parents=True, exist_ok=True)
         import rhes_gym
 
-        path.write_text(json.dumps({"command": command, "version": rhes_gym.__version__, "date": _today(),
+        path.write_text(json.dumps({"command": command, "version": rhes_gym.__version__, "date": time.strftime("%Y-%m-%d"),
                                     "machine": machine(), "cells": results}, indent=1, default=str))
         print(f"wrote {path}")
     if args.ship:
@@ -195,12 +195,6 @@ def machine() -> str:
     except OSError:
         pass
     return f"{platform.machine()}, {os.cpu_count()} cores" + (f" ({model})" if model else "")
-
-
-def _today() -> str:
-    import datetime
-
-    return datetime.datetime.now(datetime.timezone.utc).date().isoformat()
 
 
 if __name__ == "__main__":
