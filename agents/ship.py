@@ -2,7 +2,8 @@
 
 Copies the best model of a train.py run (``--final``: the final one) into rl-baselines3-zoo's layout,
 ``<dest>/<algo>/<env_id>_1/<env_id>.zip`` with ``<env_id>/{args.yml, config.yml, vecnormalize.pkl, run.yml}``
-beside it, and writes ``<env_id>/record.yml``: the deterministic episode reward on one held-out road, which
+beside it (and the run's ``evaluations.csv`` and ``lagrange.csv``, its training trace, where it has them), and
+writes ``<env_id>/record.yml``: the deterministic episode reward on one held-out road, which
 ``tests/test_agents.py`` checks the shipped model reproduces. ``rl_zoo3.enjoy -f <dest>`` plays it.
 
 A policy replays its record bitwise only on a host whose torch dispatches to the same CPU kernels
@@ -26,6 +27,7 @@ from .harness import HELD_OUT_SEED, Episode, env_kwargs, run_episode
 from .models import PRETRAINED, _read_yaml, model_files, policy_host, recorded_rewards
 
 RECORD_ROAD = {"road_class": "C", "speed": 10.0, "seed": HELD_OUT_SEED}
+TRACES = ("evaluations.csv", "lagrange.csv")  # the periodic evaluations and, under a ride limit, the multiplier
 TRAINING_ONLY = ("road_classes", "randomize")  # env kwargs of the training distribution, not of the record road
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -64,11 +66,16 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int
         shutil.copy(src_norm, dest / env_id / "vecnormalize.pkl")
     for name in ("args.yml", "config.yml"):
         shutil.copy(params / name, dest / env_id / name)
+    for name in TRACES:  # the run's training trace, where it has one
+        if (run_dir / name).is_file():
+            shutil.copy(run_dir / name, dest / env_id / name)
     run = _read_yaml(params / "run.yml") if (params / "run.yml").is_file() else {}
     source = Path(run_dir).resolve()
     # the run folder relative to the repository (a shipped file names no machine's paths)
     where = source.relative_to(ROOT) if source.is_relative_to(ROOT) else source
     run["shipped_from"] = {"run": where.as_posix(), "model": src_zip.name}
+    if run.get("conf_file") and Path(run["conf_file"]).resolve().is_relative_to(ROOT):
+        run["conf_file"] = Path(run["conf_file"]).resolve().relative_to(ROOT).as_posix()
     (dest / env_id / "run.yml").write_text(yaml.safe_dump(run, sort_keys=False))
     kwargs = record_kwargs(args)
     ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD,

@@ -180,6 +180,9 @@ def test_the_sweep_trains_each_cell_with_the_recipe_scores_it_and_ships_it(tmp_p
     assert model["unit"] == "C_1.00" and "its base" in model["vs"]
     shipped = tmp_path / "ship" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
     assert (shipped / "RHESSemiActive-v0.zip").is_file() and (shipped / "RHESSemiActive-v0" / "record.yml").is_file()
+    for trace in ("evaluations.csv", "lagrange.csv"):  # the unit's training trace ships with it
+        run = tmp_path / "runs" / "ppo" / "C_1.00_s0"
+        assert (shipped / "RHESSemiActive-v0" / trace).read_text() == (run / trace).read_text()
     stamp = (tmp_path / "runs" / "ppo" / "C_1.00_s0" / "RHESSemiActive-v0.zip").stat().st_mtime_ns
     again = _sweep(tmp_path)  # a finished run is not trained again
     assert again.returncode == 0 and (tmp_path / "runs" / "ppo" / "C_1.00_s0" / "RHESSemiActive-v0.zip").stat().st_mtime_ns == stamp
@@ -205,3 +208,6 @@ def test_the_sweep_trains_on_ray_tune_and_ships_the_unit(tmp_path):
     assert model["unit"] == "C_1.00" and model["seeds"] == 1
     shipped = tmp_path / "ship" / "C_1.00" / "ppo" / "RHESSemiActive-v0_1"
     assert (shipped / "RHESSemiActive-v0.zip").is_file() and (shipped / "RHESSemiActive-v0" / "record.yml").is_file()
+    for trace in ("evaluations.csv", "lagrange.csv"):  # the unit's training trace ships with it
+        run = tmp_path / "runs" / "ppo" / "C_1.00_s0"
+        assert (shipped / "RHESSemiActive-v0" / trace).read_text() == (run / trace).read_text()
