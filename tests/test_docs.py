@@ -62,6 +62,32 @@ def test_earlier_rounds_stay_as_data_and_say_what_differed(tmp_path):
         results.earlier_rounds(tmp_path)
 
 
+def test_the_results_page_reads_how_each_run_held_its_ride_from_its_training_trace(tmp_path):
+    """Every shipped unit carries its run's lagrange.csv (agents.ship), and the results page reads from it how
+    the evaluated ride held the limit over the second half of training; an earlier round's traces, kept beside
+    its records, are read the same way."""
+    from studies.front import results
+
+    data = results.load()
+    traces = results.training_traces(data)
+    assert len(traces) == sum(len(c["unit"]["per_seed"]) for c in results.cells(data))  # every seed's trace ships
+    page = results.results_page(data)
+    assert "## How the ride held during training" in page
+    for t in traces:
+        h = results.holding(t)
+        assert f"| {t['class']} | {results._lim(t['limit'])} | {t['seed']} | {h['n']} | {h['mean']:+.4f} |" in page
+    # the figures by hand: a run of four evaluations, the second half 1.0 and 1.02 against a limit of 1.0
+    h = results.holding({"ride": [0.9, 0.95, 1.0, 1.02], "limit": 1.0, "lambda": [1.0, 0.5, 0.2, 0.3]})
+    assert h["n"] == 2 and h["mean"] == pytest.approx(0.01) and h["rms"] == pytest.approx((0.02**2 / 2) ** 0.5)
+    assert h["within"] == 0.5 and h["lambda"] == (0.2, 0.3)
+    (tmp_path / "lagrange").mkdir()
+    trace = "timesteps,lambda,ride_bound\n20000,1.0,0.99\n40000,0.5,1.01\n"
+    (tmp_path / "lagrange" / "C_1.00_s0.csv").write_text(trace)
+    only = [c for c in data["cells"] if c["classes"] == ["C"] and c["limit"] == 1.0]
+    [t] = results.training_traces({**data, "cells": only}, results.round_trace(tmp_path))
+    assert t["steps"] == [20000, 40000] and t["ride"] == [0.99, 1.01] and t["seed"] == 0
+
+
 def test_the_results_page_names_the_host_and_date_its_records_were_scored_on():
     """A user page states its figures with the machine, date and version: every sweep record of today's cells
     carries its scoring host and date (``studies.front.sweep`` writes them), and the page's footer names them."""

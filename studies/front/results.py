@@ -15,12 +15,14 @@ import sys
 from pathlib import Path
 
 from agents.reports.at_ride import word
+from studies.front.sweep import ALGO, ENV_ID, unit_folder
 
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
 EARLIER = RECORDS / "earlier"  # a folder a round (an earlier recipe, a probed setting): sweep JSONs, ROUND.md
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
+TRAINING_FIGURE = ROOT / "docs" / "figures" / "results_ride_training.png"
 README = ROOT / "README.md"
 SHIPPED = ROOT / "agents" / "pretrained" / "ride_limit"
 BEGIN, END = "<!-- results table: python -m studies.front.results -->", "<!-- end of results table -->"
@@ -90,6 +92,13 @@ def earlier_section(rounds, now: dict) -> list[str]:
                          f"{_unit(nu)} | "
                          f"{nu['vs'].get('its base', {}).get('against', '')} | {'yes' if met(n) else 'no'} |")
         lines += ["", f"Records: {', '.join(f'`{f}`' for f in data['files'])}.", ""]
+        then = training_traces(data, round_trace(EARLIER / name))
+        if then:
+            mine = training_traces(now)
+            lines += [f"Its runs' evaluated ride over the second half of training (kept in "
+                      f"`docs/ride_limit/earlier/{name}/lagrange/`): {rms_summary(then)}"
+                      + (f"; today's: {rms_summary(mine)}." if mine else "."), "",
+                      f"![That round's ride and multiplier over training](figures/{round_figure(name).name})", ""]
     return lines
 
 
@@ -272,6 +281,7 @@ def results_page(data: dict) -> str:
     lines += ["", "## Every seed", ""]
     for c in rows:
         lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
+    lines += holding_section(training_traces(data))
     lines += earlier_section(earlier_rounds(), data)
     lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
               "## Configuration, version and commands", "",
@@ -333,6 +343,128 @@ def figure(data: dict, path: Path = FIGURE) -> Path:
     return path
 
 
+def shipped_trace(cls: str, limit: float, seed: int, shipped: Path = SHIPPED) -> Path:
+    """Where a shipped unit's seed keeps its training trace (``agents.ship`` copies the run's ``lagrange.csv``)."""
+    return shipped / unit_folder(cls, limit) / ALGO / f"{ENV_ID}_{seed + 1}" / ENV_ID / "lagrange.csv"
+
+
+def round_trace(folder: Path):
+    """An earlier round's traces, kept as data beside its records: ``<folder>/lagrange/<unit>_s<seed>.csv``."""
+    return lambda cls, limit, seed: Path(folder) / "lagrange" / f"{unit_folder(cls, limit)}_s{seed}.csv"
+
+
+def training_traces(data: dict, where=shipped_trace) -> list[dict]:
+    """Each cell's seeds as their runs trained: the periodic evaluations' ride and the multiplier (the run's
+    ``lagrange.csv``, found by ``where(class, limit, seed)``), one dict a seed: ``{"class", "limit", "seed",
+    "steps", "ride", "lambda"}``, the ride the one the multiplier held (``ride_bound``). A seed without its
+    trace is left out."""
+    import csv
+
+    out = []
+    for c in cells(data):
+        for s in range(len(c["unit"]["per_seed"])):
+            path = where(c["class"], c["limit"], s)
+            if not path.is_file():
+                continue
+            rows = list(csv.DictReader(path.open()))
+            ride_key = "ride_bound" if rows and "ride_bound" in rows[0] else "ride_vs_passive"
+            out.append({"class": c["class"], "limit": c["limit"], "seed": s,
+                        "steps": [int(r["timesteps"]) for r in rows], "ride": [float(r[ride_key]) for r in rows],
+                        "lambda": [float(r["lambda"]) for r in rows]})
+    return out
+
+
+def holding(trace: dict, band: float = TOLERANCE) -> dict:
+    """How the evaluated ride held its limit over the second half of a run's evaluations: its mean and RMS
+    deviation from the limit, the share within ``band`` of it, and the multiplier's range there."""
+    import numpy as np
+
+    half = len(trace["ride"]) // 2
+    dev = np.array(trace["ride"][half:]) - trace["limit"]
+    lam = trace["lambda"][half:]
+    return {"n": int(dev.size), "mean": float(dev.mean()), "rms": float(np.sqrt(np.mean(dev**2))),
+            "within": float(np.mean(np.abs(dev) <= band)), "lambda": (float(min(lam)), float(max(lam)))}
+
+
+def rms_summary(traces: list[dict]) -> str:
+    rms = sorted(holding(t)["rms"] for t in traces)
+    within = sorted(holding(t)["within"] for t in traces)
+    return (f"RMS deviation {rms[0]:.4f}-{rms[-1]:.4f} (median {rms[len(rms) // 2]:.4f}), within ±{TOLERANCE:g} "
+            f"in {100 * within[0]:.0f}-{100 * within[-1]:.0f} % of the evaluations (median "
+            f"{100 * within[len(within) // 2]:.0f} %)")
+
+
+def round_figure(name: str) -> Path:
+    return FIGURE.parent / f"results_ride_training_{name}.png"
+
+
+def holding_section(traces: list[dict]) -> list[str]:
+    if not traces:
+        return []
+    lines = ["## How the ride held during training", "",
+             "The multiplier is set after each periodic evaluation from the deterministic policy's ride on the "
+             "evaluation roads; the issue asks that the ride settle at the limit instead of crossing it. Over the "
+             "second half of each run's evaluations: the evaluated ride's mean and RMS deviation from the limit, "
+             f"the share of evaluations within {TOLERANCE:g} of it, and the multiplier's range (from each shipped "
+             "unit's `lagrange.csv`; the training's roads, not the held-out ones).", "",
+             f"| class | ride <= | seed | evaluations | ride - L: mean | ride - L: RMS | within ±{TOLERANCE:g} | "
+             "multiplier |",
+             "|---|---|---|---|---|---|---|---|"]
+    for t in traces:
+        h = holding(t)
+        lines.append(f"| {t['class']} | {_lim(t['limit'])} | {t['seed']} | {h['n']} | {h['mean']:+.4f} | "
+                     f"{h['rms']:.4f} | {100 * h['within']:.0f} % | {h['lambda'][0]:.2f}-{h['lambda'][1]:.2f} |")
+    lines += ["", f"Over all {len(traces)} runs: {rms_summary(traces)}.", "",
+              "![The evaluated ride and the multiplier over training](figures/results_ride_training.png)", ""]
+    return lines
+
+
+def training_figure(traces: list[dict], path: Path = TRAINING_FIGURE,
+                    title: str = "train.py --ride-limit: the ride on the periodic evaluation roads (limit dashed) "
+                                 "and the PID multiplier") -> Path | None:
+    """The evaluated ride against training steps, a panel a cell (each seed a line, the limit dashed), with the
+    multiplier below it."""
+    if not traces:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    keys = sorted({(t["class"], t["limit"]) for t in traces}, key=lambda k: (CLASS_ORDER.index(k[0]), k[1]))
+    ncol = min(5, len(keys))
+    nrow = -(-len(keys) // ncol)
+    fig, axes = plt.subplots(2 * nrow, ncol, figsize=(2.9 * ncol, 3.6 * nrow), squeeze=False,
+                             gridspec_kw={"height_ratios": [2, 1] * nrow})
+    for ax in axes.flat:
+        ax.set_visible(False)
+    for j, key in enumerate(keys):
+        top, low = axes[2 * (j // ncol)][j % ncol], axes[2 * (j // ncol) + 1][j % ncol]
+        top.set_visible(True)
+        low.set_visible(True)
+        for t in (t for t in traces if (t["class"], t["limit"]) == key):
+            steps = [x / 1e6 for x in t["steps"]]
+            top.plot(steps, t["ride"], lw=0.9, label=f"seed {t['seed']}")
+            low.plot(steps, t["lambda"], lw=0.9)
+        top.axhline(key[1], color="k", ls="--", lw=0.8)
+        top.set_title(f"{key[0]} at {_lim(key[1])}", fontsize=9)
+        top.grid(alpha=0.3)
+        low.grid(alpha=0.3)
+        low.set_xlabel("steps [M]", fontsize=8)
+        for ax in (top, low):
+            ax.tick_params(labelsize=7)
+    for r in range(nrow):
+        axes[2 * r][0].set_ylabel("evaluated ride", fontsize=8)
+        axes[2 * r + 1][0].set_ylabel("multiplier", fontsize=8)
+    axes[0][0].legend(fontsize=6)
+    fig.suptitle(title, fontsize=9)
+    fig.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return path
+
+
 def _fill(text: str, begin: str, end: str, block: str) -> str:
     if begin not in text or end not in text:
         raise ValueError(f"README.md has no block between {begin!r} and {end!r}")
@@ -354,8 +486,15 @@ def main(argv=None) -> int:
     page, readme = render()
     RESULTS.write_text(page)
     README.write_text(readme)
-    figure(load())
-    print(f"wrote {RESULTS}, {FIGURE} and the tables of {README}")
+    data = load()
+    figure(data)
+    drawn = training_figure(training_traces(data))
+    for name, _, then in earlier_rounds():
+        traces = training_traces(then, round_trace(EARLIER / name))
+        if traces:
+            training_figure(traces, round_figure(name), f"The round {name}: the ride on the periodic evaluation "
+                            "roads (limit dashed) and the PID multiplier")
+    print(f"wrote {RESULTS}, {FIGURE}{f', {drawn}' if drawn else ''} and the tables of {README}")
     return 0
 
 

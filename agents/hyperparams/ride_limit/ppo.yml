@@ -41,6 +41,12 @@ RHES-v0:
 # fraction of L: the multiplier takes the ride down from there), the margin the multiplier and the best model
 # keep below L in standard errors of the evaluated ride (margin_se; 0: the ride itself) and the residual's reach
 # (agents.residual's scale)
+# The PID gains: with kp 2, ki 1, kd 2 the multiplier was mostly its integral, and the evaluated ride crossed
+# the limit in slow swings (0.1 either side on mixed roads at 1.2; docs/RESULTS.md, "Earlier rounds"). Probed on
+# C at 1.1 and mixed roads at 1.2, seed 0, the RMS of the evaluated ride less L over each run's second half
+# (its training roads, not the held-out ones): kp 2 ki 1 kd 2: 0.0225 and 0.0731; kp 10 ki 0.5 kd 5: 0.0123
+# and 0.0956; kp 20 ki 0.25 kd 10: 0.0122 and 0.0347; kp 20 ki 1 kd 10 (kept): 0.0075 and 0.0239. Over all
+# 27 units trained again with it, the median is 0.0141 against 0.0215 (docs/RESULTS.md, "How the ride held")
 train_py:
   default: &train_py
     vec_env: batched
@@ -49,4 +55,5 @@ train_py:
     eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 0
-    ride_limit: {kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0, scale: 1.0}
+    ride_limit: {kp: 20.0, ki: 1.0, kd: 10.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0,
+                 scale: 1.0}

@@ -1,7 +1,7 @@
 env_id: RHESSemiActive-v0
 algo: ppo
 seed: 0
-conf_file: /work/main/agents/hyperparams/ride_limit/ppo.yml
+conf_file: agents/hyperparams/ride_limit/ppo.yml
 timesteps: 1000000
 n_envs: 64
 env_kwargs:
@@ -32,12 +32,13 @@ hyperparams:
   vec_env: batched
   eval_freq: 20000
   eval_roads: 16
+  eval_roads_by_seed: false
   eval_classes: null
   critic_warmup: 0
   ride_limit:
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
@@ -94,9 +95,9 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
   base: skyhook-ADD 2.5 Hz bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -298,17 +299,17 @@ ride_limit:
     power_w: 0.09012716458725284
     ride: 1.0425211911098902
   passive_accel_mps2: 0.41933139836176636
-  best_ride: 0.9963948891623399
+  best_ride: 0.9969017420202229
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 176.5
+wall_time_s: 229.0
 trained_timesteps: 1003520
-best_eval_reward: -852.0556186840698
-best_eval_score: 1.5293169875018857
+best_eval_reward: -857.4261358145988
+best_eval_score: 1.4803366467127925
 shipped_from:
   run: runs/ride_limit/ppo/B_1.00_s0
   model: best_model.zip

@@ -1,7 +1,7 @@
 env_id: RHESSemiActive-v0
 algo: ppo
 seed: 2
-conf_file: /work/main/agents/hyperparams/ride_limit/ppo.yml
+conf_file: agents/hyperparams/ride_limit/ppo.yml
 timesteps: 1000000
 n_envs: 64
 env_kwargs:
@@ -32,12 +32,13 @@ hyperparams:
   vec_env: batched
   eval_freq: 20000
   eval_roads: 16
+  eval_roads_by_seed: false
   eval_classes: null
   critic_warmup: 0
   ride_limit:
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
@@ -91,9 +92,9 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
   base: fixed load=500 bypass=0.02
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -295,17 +296,17 @@ ride_limit:
     power_w: 0.5313370570762876
     ride: 1.0115046626121562
   passive_accel_mps2: 0.8386628132076059
-  best_ride: 1.196965013973785
+  best_ride: 1.1937885758648041
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 238.8
+wall_time_s: 316.0
 trained_timesteps: 1003520
-best_eval_reward: -1118.4533331682796
-best_eval_score: 13.857359358964121
+best_eval_reward: -1115.9310116133377
+best_eval_score: 13.629795557996708
 shipped_from:
   run: runs/ride_limit/ppo/C_1.20_s2
   model: best_model.zip

@@ -3,7 +3,7 @@ speed: 10.0
 seed: 1000000
 env_kwargs:
   opening_exponent: 3.0
-episode_reward: -860.6011578977609
-mean_power_w: 3.408520563177644
-rms_body_accel_mps2: 0.81372258934183
+episode_reward: -854.7498694751106
+mean_power_w: 3.348485409099221
+rms_body_accel_mps2: 0.8105961087219387
 host: x86_64 torch 2.13.0+cpu AVX2

@@ -1,7 +1,7 @@
 env_id: RHESSemiActive-v0
 algo: ppo
 seed: 1
-conf_file: /work/main/agents/hyperparams/ride_limit/ppo.yml
+conf_file: agents/hyperparams/ride_limit/ppo.yml
 timesteps: 1000000
 n_envs: 64
 env_kwargs:
@@ -32,12 +32,13 @@ hyperparams:
   vec_env: batched
   eval_freq: 20000
   eval_roads: 16
+  eval_roads_by_seed: false
   eval_classes: null
   critic_warmup: 0
   ride_limit:
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
     initial: 1.0
     base_roads: 12
     base_slack: 0.01
@@ -93,9 +94,9 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
-    kp: 2.0
+    kp: 20.0
     ki: 1.0
-    kd: 2.0
+    kd: 10.0
   base: skyhook bypass 0/0.5 load 200
   base_candidates:
   - rule: skyhook-ADD 1.5 Hz bypass 0/0.5 load 200
@@ -297,17 +298,17 @@ ride_limit:
     power_w: 3.1728100918624285
     ride: 1.0447656717321563
   passive_accel_mps2: 1.67727802965033
-  best_ride: 1.0995323944223754
+  best_ride: 1.0992841953014458
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 271.2
+wall_time_s: 288.3
 trained_timesteps: 1003520
-best_eval_reward: -1041.7872408167364
-best_eval_score: 29.02321812277505
+best_eval_reward: -1041.756817045697
+best_eval_score: 28.931198973871325
 shipped_from:
   run: runs/ride_limit/ppo/D_1.10_s1
   model: best_model.zip

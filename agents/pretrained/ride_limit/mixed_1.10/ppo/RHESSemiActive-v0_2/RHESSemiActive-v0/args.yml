@@ -7,5 +7,5 @@ seed: 1
 n_timesteps: 1000000
 gym_packages:
 - rhes_gym
-log_folder: runs/ride_limit_r16
+log_folder: runs/ride_limit
 trained_by: train.py
