@@ -24,6 +24,11 @@ RHESSemiActive-v0:
 RHES-v0:
   <<: *default
 
+# The PID gains stay kp 2, ki 1, kd 2 here (PPO's are 20, 1, 10): SAC's replay buffer re-weights every stored
+# reward with the multiplier at once, so it answers the multiplier within an evaluation or two, and PPO's gains
+# make it swing. Probed on C at 1.1 and mixed roads at 1.2, seed 0, the RMS of the evaluated ride less L over
+# each run's second half (6 evaluations, its training roads): kp 2 ki 1 kd 2: 0.0295 and 0.1196; kp 20 ki 1
+# kd 10: 0.0967 and 0.1932 (the multiplier between 0 and 8.4, and 0 and 24)
 train_py:
   default: &train_py
     vec_env: batched
