@@ -298,9 +298,19 @@ def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
                 assert "terminal_observation" not in a
     assert ends >= 6  # every car ended at least twice (1 s episodes over 2.3 s), impacts on F and H included
     assert ours.get_attr("action_mode") == ["load+bypass"] * n
-    bare = as_sb3(gym.make_vec("RHES-v0", num_envs=n, **kw), info_keys=())  # no step info asked for: an empty
-    bare.reset()                                                           # dict a car, as SB3 needs one each
-    assert bare.step(np.zeros((n, 2), dtype=np.float32))[3] == [{}] * n
+    # no step info asked for: an empty dict a car, as SB3 needs one each, and at an episode's end only its end
+    # keys. Seeded: on these classes and speeds about one car in 90 ends by a hard impact on its first step
+    # (seed 5: none does; seed 13: the third car does)
+    end_keys = {"terminal_observation", "TimeLimit.truncated", "termination", "ledger_residual_rel",
+                "ledger_road_work_j", "ledger_regenerated_j"}
+    for seed, ended in ((5, [False] * n), (13, [False, False, True])):
+        bare = as_sb3(gym.make_vec("RHES-v0", num_envs=n, **kw), info_keys=())
+        bare.seed(seed)
+        bare.reset()
+        _, _, done, infos = bare.step(np.zeros((n, 2), dtype=np.float32))
+        assert list(done) == ended
+        for info, end in zip(infos, ended):
+            assert set(info) == (end_keys if end else set()), info.keys()
 
 
 def test_as_sb3_refuses_other_envs():
