@@ -299,8 +299,8 @@ def test_as_sb3_steps_like_sb3s_dummy_vec_env_over_single_envs():
     assert ends >= 6  # every car ended at least twice (1 s episodes over 2.3 s), impacts on F and H included
     assert ours.get_attr("action_mode") == ["load+bypass"] * n
     # no step info asked for: an empty dict a car, as SB3 needs one each, and at an episode's end only its end
-    # keys. Seeded: on these classes and speeds about one car in 90 ends by a hard impact on its first step
-    # (seed 5: none does; seed 13: the third car does)
+    # keys. Seeded: on these classes and speeds about one car in 35 ends by a hard impact on its first step
+    # (20 of the car seeds 0-699; seed 5: no car does; seed 13: the third car does)
     end_keys = {"terminal_observation", "TimeLimit.truncated", "termination", "ledger_residual_rel",
                 "ledger_road_work_j", "ledger_regenerated_j"}
     for seed, ended in ((5, [False] * n), (13, [False, False, True])):
