@@ -47,6 +47,12 @@ def record_kwargs(args: dict) -> dict:
     return {k: v for k, v in (args.get("env_kwargs") or {}).items() if k not in TRAINING_ONLY}
 
 
+def _in_repo(path) -> str:
+    """A path relative to the repository where it lies inside it (a shipped file names no machine's paths)."""
+    full = Path(path).resolve()
+    return (full.relative_to(ROOT) if full.is_relative_to(ROOT) else full).as_posix()
+
+
 def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int = 1) -> Path:
     """Ship ``run_dir`` under ``dest_root``; returns the shipped folder ``<dest_root>/<algo>/<env_id>_<exp_id>``
     (the zoo's ``--exp-id``)."""
@@ -70,12 +76,9 @@ def ship(run_dir, final: bool = False, dest_root: Path = PRETRAINED, exp_id: int
         if (run_dir / name).is_file():
             shutil.copy(run_dir / name, dest / env_id / name)
     run = _read_yaml(params / "run.yml") if (params / "run.yml").is_file() else {}
-    source = Path(run_dir).resolve()
-    # the run folder relative to the repository (a shipped file names no machine's paths)
-    where = source.relative_to(ROOT) if source.is_relative_to(ROOT) else source
-    run["shipped_from"] = {"run": where.as_posix(), "model": src_zip.name}
-    if run.get("conf_file") and Path(run["conf_file"]).resolve().is_relative_to(ROOT):
-        run["conf_file"] = Path(run["conf_file"]).resolve().relative_to(ROOT).as_posix()
+    run["shipped_from"] = {"run": _in_repo(run_dir), "model": src_zip.name}
+    if run.get("conf_file"):
+        run["conf_file"] = _in_repo(run["conf_file"])
     (dest / env_id / "run.yml").write_text(yaml.safe_dump(run, sort_keys=False))
     kwargs = record_kwargs(args)
     ep = Episode(env_id, ControllerSpec.sb3(str(dest / f"{env_id}.zip"), algo), **RECORD_ROAD,

@@ -71,6 +71,7 @@ def earlier_section(rounds, now: dict) -> list[str]:
     if not rounds:
         return []
     today = {(c["class"], c["limit"]): c for c in cells(now)}
+    mine = training_traces(now)
     lines = ["## Earlier rounds", "",
              "The records of earlier recipes, and of probes of settings the recipe does not use, stay as data "
              "(`docs/ride_limit/earlier/`, each with a ROUND.md saying what differed); each round's cells beside "
@@ -94,7 +95,6 @@ def earlier_section(rounds, now: dict) -> list[str]:
         lines += ["", f"Records: {', '.join(f'`{f}`' for f in data['files'])}.", ""]
         then = training_traces(data, round_trace(EARLIER / name))
         if then:
-            mine = training_traces(now)
             lines += [f"Its runs' evaluated ride over the second half of training (kept in "
                       f"`docs/ride_limit/earlier/{name}/lagrange/`): {rms_summary(then)}"
                       + (f"; today's: {rms_summary(mine)}." if mine else "."), "",
@@ -387,8 +387,9 @@ def holding(trace: dict, band: float = TOLERANCE) -> dict:
 
 
 def rms_summary(traces: list[dict]) -> str:
-    rms = sorted(holding(t)["rms"] for t in traces)
-    within = sorted(holding(t)["within"] for t in traces)
+    held = [holding(t) for t in traces]
+    rms = sorted(h["rms"] for h in held)
+    within = sorted(h["within"] for h in held)
     return (f"RMS deviation {rms[0]:.4f}-{rms[-1]:.4f} (median {rms[len(rms) // 2]:.4f}), within ±{TOLERANCE:g} "
             f"in {100 * within[0]:.0f}-{100 * within[-1]:.0f} % of the evaluations (median "
             f"{100 * within[len(within) // 2]:.0f} %)")
