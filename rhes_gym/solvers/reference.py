@@ -9,7 +9,6 @@ that jump between calls (a load schedule) never sit inside a step.
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
 from .. import kernels as K
 from .. import model as M
@@ -100,6 +99,8 @@ class ReferenceSolver:
         times = np.asarray(times, dtype=float)
         t1 = float(times[-1])
         y0 = np.concatenate([self.x, np.zeros(NQ)])
+        from scipy.integrate import solve_ivp  # here, not at import: scipy.integrate alone takes 0.6 s to load
+
         sol = solve_ivp(
             self._fun, (self.t, t1), y0, method="Radau", rtol=self.rtol, atol=self.atol, jac=self._jacobian,
             max_step=self.max_step, first_step=min(1e-6, t1 - self.t), t_eval=times, events=_rate,
