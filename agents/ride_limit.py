@@ -17,9 +17,10 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
    whose action is 0 is the base: learning starts on its point of the power/comfort plane.
 3. **Hold the ride with a PID Lagrangian.** The reward is the env's with the comfort weight replaced by a
    multiplier ``lambda`` (``agents.lagrangian.RideConstraint``: ``(power - lambda ride^2 + ...) / (1 + lambda)``),
-   and ``lambda`` is set by ``PIDLagrangian`` (Stooke, Achiam & Abbeel, "Responsive safety in reinforcement
-   learning by PID Lagrangian methods", ICML 2020, Algorithm 2) from the ride of the *deterministic* policy on
-   the periodic evaluation roads, the ride that is scored (the training steps' action noise rides rougher).
+   and ``lambda`` is set by ``agents.multiplier.PIDLagrangian`` (Stooke, Achiam & Abbeel, "Responsive safety
+   in reinforcement learning by PID Lagrangian methods", ICML 2020, Algorithm 2) from the ride of the
+   *deterministic* policy on the periodic evaluation roads, the ride that is scored (the training steps'
+   action noise rides rougher).
 4. **Keep the best checkpoint within the limit.** The periodic evaluation's ride is the mean RMS body
    acceleration over the passive damper's own runs on those roads; the best model is the evaluation with the
    most power whose ride is at most ``L`` (none within: the least excess). With ``margin_se`` > 0, steps 3 and
@@ -42,7 +43,7 @@ from rhes_gym import validation
 from .controllers import ControllerSpec
 from .seeds import cycled_roads
 from .hooks import TrainingHooks
-from .lagrangian import PIDLagrangian, check_limit  # noqa: F401  (check_limit: train()'s)
+from .multiplier import PIDLagrangian, check_limit  # noqa: F401  (check_limit: train()'s)
 
 
 # The base's candidates: the rules a residual can start from (on/off skyhook and groundhook over

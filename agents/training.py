@@ -322,7 +322,6 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     hyperparameter file ``hyperparams/ride_limit/<algo>.yml`` unless ``conf_file``, a residual on the best
     baseline riding at or below L on base roads, the PID Lagrangian, the best model the most power within L."""
     import gymnasium as gym
-    import torch
 
     import rhes_gym
 
@@ -350,6 +349,8 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
                                                probe.unwrapped, progress)
     probe.close()
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
+
+    import torch  # only now: every setting above is checked without waiting seconds for torch to load
 
     torch.set_num_threads(1)  # small MLPs: threads cost more than they give; the cores run envs
     wrappers = env_wrappers(hp)

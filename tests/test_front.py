@@ -21,7 +21,8 @@ ENV = {**os.environ, "PYTHONPATH": str(ROOT), "OMP_NUM_THREADS": "1", "NUMBA_NUM
 def test_the_replay_buffer_reweighs_stored_rewards_with_the_current_multiplier():
     import gymnasium as gym
 
-    from agents.lagrangian import PIDLagrangian, RelabelledReplayBuffer
+    from agents.lagrangian import RelabelledReplayBuffer
+    from agents.multiplier import PIDLagrangian
 
     m = PIDLagrangian(1.0, kp=0.0, ki=1.0, kd=0.0, initial=2.0)
     space = gym.spaces.Box(-1, 1, (3,))
@@ -40,7 +41,8 @@ def test_the_constraint_reward_is_the_lagrangian_over_one_plus_lambda():
     import gymnasium as gym
     from stable_baselines3.common.vec_env import DummyVecEnv
 
-    from agents.lagrangian import PIDLagrangian, RideConstraint
+    from agents.lagrangian import RideConstraint
+    from agents.multiplier import PIDLagrangian
 
     m = PIDLagrangian(1.0, kp=0.0, ki=1.0, kd=0.0, initial=1000.0)
     venv = RideConstraint(DummyVecEnv([lambda: gym.make("RHESSemiActive-v0")]), m, 1.0)

@@ -16,7 +16,7 @@ import yaml
 
 import rhes_gym  # noqa: F401
 from agents import at_ride
-from agents.lagrangian import PIDLagrangian
+from agents.multiplier import PIDLagrangian
 from agents.ride_limit import RideLimitHooks, base_grid, choose_base, power_at_limit, recipe_settings, ride_and_error
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -221,6 +221,18 @@ def test_ride_limit_refusals_name_the_setting(tmp_path):
                "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, base_slack: -0.1}")
     assert proc.returncode == 2 and "base_slack = -0.1 is outside its valid range [0, 0.1]" in proc.stderr
     assert not (tmp_path / "ppo").exists()
+
+
+@pytest.mark.parametrize("script, args", [("train", ["--ride-limit", "0.2"]), ("train", ["--max-minutes", "0"]),
+                                          ("evaluate", ["--at-ride", "0.2"])])
+def test_a_bad_setting_is_refused_before_torch_loads(script, args, tmp_path):
+    """A mistaken flag ends at once: the checks run before torch and stable-baselines3 are imported."""
+    code = (f"import sys, {script}; rc = {script}.main({args + ['--no-progress']!r}); "
+            "print(rc, 'torch' in sys.modules, 'stable_baselines3' in sys.modules)")
+    proc = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env={**ENV, "PYTHONPATH": str(ROOT)},
+                          capture_output=True, text=True, timeout=300)
+    assert proc.stdout.split() == ["2", "False", "False"], proc.stdout + proc.stderr[-2000:]
+    assert "is outside its valid range" in proc.stderr
 
 
 def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path):

@@ -36,7 +36,7 @@ RHES-v0:
 
 # train.py only (see ../ppo.yml): the periodic evaluation on 16 fixed roads of the training classes every
 # 20 k steps (the checkpoints the best model is picked from) and the recipe's own settings: the PID gains of
-# the multiplier (agents.ride_limit.PIDLagrangian: on e = ride^2 / L^2 - 1 of each evaluation), its start, the
+# the multiplier (agents.multiplier.PIDLagrangian: on e = ride^2 / L^2 - 1 of each evaluation), its start, the
 # base roads the rule is picked on, how far above the limit the picked rule may ride on them (base_slack, a
 # fraction of L: the multiplier takes the ride down from there), the margin the multiplier and the best model
 # keep below L in standard errors of the evaluated ride (margin_se; 0: the ride itself) and the residual's reach
