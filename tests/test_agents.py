@@ -190,8 +190,8 @@ def test_evaluate_on_a_tiny_set_writes_records_and_figures(trained, tmp_path):
     model = trained["ppo"] / "best_model.zip"
     proc = run("evaluate.py", "--env", "RHESSemiActive-v0", "--model", str(model), "--seeds", "2", "--fast-seeds",
                "1", "--mixed-seeds", "1", "--train-seeds", "1", "--classes", "C", "--out", str(tmp_path),
-               "--json", str(tmp_path / "r.json"), "--no-progress", "--env-kwarg", "episode_length=25",
-               "--workers", "1")
+               "--json", str(tmp_path / "r.json"), "--no-progress", "--env-kwarg", "episode_length=10",
+               "--env-kwarg", "warmup_distance=2", "--workers", "1")
     assert proc.returncode == 0, proc.stderr[-3000:]
     rows = json.loads((tmp_path / "r.json").read_text())
     for r in rows:
@@ -261,14 +261,17 @@ def test_evaluate_names_a_missing_model(tmp_path):
 def test_the_authority_study_on_a_tiny_set(tmp_path):
     proc = run("-m", "studies.authority.study", "--train-seeds", "1", "--test-seeds", "2", "--modes", "load",
                "load+bypass", "--precharges", "3", "--classes", "C", "--weights", "0.02", "1", "--confirm-seeds",
-               "2", "--out", str(tmp_path), "--no-progress", "--workers", "1")  # beside pytest's workers, no pool
+               "2", "--out", str(tmp_path), "--no-progress", "--workers", "1",  # beside pytest's workers, no pool
+               "--episode-length", "20")  # 20 m episodes: on these roads one candidate passes the screen
     assert proc.returncode == 0, proc.stderr[-3000:]
     study = json.loads((tmp_path / "control_study.json").read_text())
     assert [c["action_mode"] for c in study["configurations"]] == ["load", "load+bypass"]
     res = study["configurations"][1]["classes"]["C"]
     assert len([p for p in res["points"].values() if p["kind"] == "fixed"]) == 25 and res["front"]
     assert set(res["margins"]) == {"0.02", "1"}
+    assert study["confirmation"] and study["confirmation_episodes"] == 4  # one candidate's two rows, 2 roads each
     assert all(c["seeds"] == 2 and set(c["classes"]) == {"C"} for c in study["confirmation"])
+    assert study["env_kwargs"] == {"episode_length": 20.0}
     md = (tmp_path / "CONTROL.md").read_text()
     assert "3 bar, load+bypass" in md and "control_front_3bar.png" in md
     assert (tmp_path / "figures" / "control_front_3bar.png").stat().st_size > 10_000

@@ -17,7 +17,8 @@ the reward at any w is a sum of recorded terms (``EpisodeRecord.reward_at``). Wr
 ``docs/figures/control_front_*.png``.
 
     python -m studies.authority.study                       # the full study, both cores (13 minutes here)
-    python -m studies.authority.study --train-seeds 1 --test-seeds 2 --modes load --classes C --out /tmp/study
+    python -m studies.authority.study --train-seeds 1 --test-seeds 2 --modes load --classes C --out /tmp/study \
+        --episode-length 20                                 # a quick look: 20 m episodes
 """
 
 from __future__ import annotations
@@ -67,24 +68,27 @@ def _config_of(rec) -> tuple:
 
 
 def run_study(modes=MODES, precharges=PRECHARGES, classes="BCD", train_seeds=4, test_seeds=8, weights=WEIGHTS,
-              n_workers=None, progress=True) -> dict:
-    """Run every configuration's episodes and analyse them; returns the study as a JSON-able dict."""
+              n_workers=None, progress=True, episode_length: float | None = None) -> dict:
+    """Run every configuration's episodes and analyse them; returns the study as a JSON-able dict.
+    ``episode_length`` [m]: the scored distance of every episode (default: the env's, 100 m)."""
     episodes = []
+    common = {} if episode_length is None else {"episode_length": float(episode_length)}
     configs = list(configurations(modes, precharges))
     for cfg in configs:
-        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"])
+        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"], **common)
         for c in fixed_grid(cfg["action_mode"]) + heuristic_grid(cfg["action_mode"]):
             for cls in classes:
                 episodes += [Episode(ENV_ID, c, cls, SPEED, TRAIN_SEED + k, kw) for k in range(train_seeds)]
                 episodes += [Episode(ENV_ID, c, cls, SPEED, HELD_OUT_SEED + k, kw) for k in range(test_seeds)]
     passive = ControllerSpec.passive()
     for cls in classes:
-        episodes += [Episode(ENV_ID, passive, cls, SPEED, HELD_OUT_SEED + k) for k in range(test_seeds)]
+        episodes += [Episode(ENV_ID, passive, cls, SPEED, HELD_OUT_SEED + k, env_kwargs(**common))
+                     for k in range(test_seeds)]
     t0 = time.time()
     records = run_episodes(episodes, n_workers=n_workers, progress=progress, desc="authority study")
     wall = time.time() - t0
     out = {"classes": list(classes), "weights": list(weights), "train_seeds": train_seeds, "test_seeds": test_seeds,
-           "speed_mps": SPEED, "episodes": len(episodes), "wall_time_s": round(wall, 1), "configurations": []}
+           "speed_mps": SPEED, "env_kwargs": common, "episodes": len(episodes), "wall_time_s": round(wall, 1), "configurations": []}
     out["passive"] = {cls: _point([r for r in records if r.family == "passive" and r.road_class == cls])
                       for cls in classes}
     for cfg in configs:
@@ -152,11 +156,12 @@ def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B",
     the training roads), on ``n_seeds`` fresh held-out roads per class. Fresh roads keep the screening's
     selection from flattering the margin; more roads pin it down."""
     classes = [c for c in classes if c in study["classes"]]
+    common = study.get("env_kwargs") or {}  # the screening's own episode length
     cands = list(_candidates(study, screen_z, classes))
     episodes, keys = [], set()
     for cfg, w in cands:
         by_name = {c.name: c for c in fixed_grid(cfg["action_mode"]) + heuristic_grid(cfg["action_mode"])}
-        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"])
+        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"], **common)
         for cls in classes:
             m = cfg["classes"][cls]["margins"][_fmt(w)]
             for name in (m["best_fixed"], m["best_heuristic"]):
@@ -171,7 +176,7 @@ def confirm(study: dict, n_seeds: int = 32, screen_z: float = 2.0, classes=("B",
         got.setdefault((ep.controller.name, ep.env_kwargs, ep.road_class), []).append(r)
     out = []
     for cfg, w in cands:
-        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"])
+        kw = env_kwargs(precharge=cfg["precharge_pa"], action_mode=cfg["action_mode"], **common)
         entry = {"configuration": config_name(cfg), "precharge_pa": cfg["precharge_pa"],
                  "action_mode": cfg["action_mode"], "comfort_weight": w, "seeds": n_seeds, "classes": {}}
         for cls in classes:
@@ -202,8 +207,12 @@ def main(argv=None) -> int:
                     help="fresh held-out roads per class for the confirmation stage (0: skip it)")
     ap.add_argument("--from-json", default=None, metavar="PATH",
                     help="reuse a screening saved in control_study.json; run only the confirmation and the report")
+    ap.add_argument("--episode-length", type=float, default=None, metavar="M",
+                    help="scored distance of every episode [m] (default: the env's, 100 m; shorter for a quick look)")
     ap.add_argument("--no-progress", action="store_true")
     args = ap.parse_args(argv)
+    if args.episode_length is not None and not (math.isfinite(args.episode_length) and args.episode_length > 0):
+        ap.error(f"--episode-length = {args.episode_length:g} m is outside its valid range (0, inf)")
     for name in ("train_seeds", "test_seeds"):
         if getattr(args, name) < (0 if name == "train_seeds" else 2):
             ap.error(f"--{name.replace('_', '-')} = {getattr(args, name)} is outside its valid range "
@@ -223,7 +232,7 @@ def main(argv=None) -> int:
         study = json.loads(Path(args.from_json).read_text())
     else:
         study = run_study(args.modes, [p * 1e5 for p in args.precharges], args.classes, args.train_seeds,
-                          args.test_seeds, args.weights, args.workers, not args.no_progress)
+                          args.test_seeds, args.weights, args.workers, not args.no_progress, args.episode_length)
     if args.confirm_seeds >= 2:
         confirm(study, args.confirm_seeds, n_workers=args.workers, progress=not args.no_progress)
     from .report import markdown, plot_fronts
