@@ -323,3 +323,33 @@ def test_a_fresh_process_with_an_empty_numba_cache_compiles_nothing(tmp_path):
     env.pop(N.ENV_VAR, None)
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=600, env=env)
     assert proc.returncode == 0 and proc.stdout.strip().endswith("ok"), proc.stderr[-2000:]
+
+
+@pytest.mark.parametrize("setting, preload, want_env, want_policy", [
+    (None, False, "PASSIVE", "PASSIVE (rhes_gym's default)"),
+    ("ACTIVE", False, "ACTIVE", "ACTIVE (the environment's)"),
+    (None, True, None, "the OpenMP runtime's default"),
+])
+def test_the_batch_threads_wait_passively_unless_the_process_says_otherwise(setting, preload, want_env, want_policy):
+    """OMP_WAIT_POLICY is set to PASSIVE before OpenMP's runtime loads (spinning threads took the cores from
+    every other process between batch steps: benchmarks/wait_policy.py), a user's own setting is kept, and a
+    runtime loaded before rhes_gym (torch imported first) is left alone and said to be."""
+    import ctypes.util
+
+    if preload and ctypes.util.find_library("gomp") is None:
+        pytest.skip("no libgomp on this machine to load first")
+    code = textwrap.dedent(f"""
+        import ctypes, os
+        if {preload}:
+            ctypes.CDLL("libgomp.so.1")
+        import rhes_gym
+        from rhes_gym import native
+        print(repr(os.environ.get("OMP_WAIT_POLICY")), "|", native.WAIT_POLICY)
+    """)
+    env = {k: v for k, v in os.environ.items() if k != "OMP_WAIT_POLICY"}
+    if setting is not None:
+        env["OMP_WAIT_POLICY"] = setting
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=300, env=env)
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    got_env, got_policy = (s.strip() for s in proc.stdout.split("|"))
+    assert got_env == repr(want_env) and got_policy.startswith(want_policy), proc.stdout

@@ -8,6 +8,15 @@ at import speed: numba compiles nothing. Where it is not (no C compiler at insta
 they run the numba kernels, which compile on their first use (about a minute, once per install).
 
 ``ENGINE``, read once at import: ``"c"`` or ``"numba"``; ``WHY_NUMBA`` says why the core is not used, if it is not.
+
+The batched env's threads (OpenMP's, for the core and for numba's ``omp`` layer) wait passively between calls:
+``OMP_WAIT_POLICY`` is set to ``PASSIVE`` unless it is set already. OpenMP's default spins a waiting thread for
+a while after every parallel loop, and a batch step returns to Python in 0.05-2 ms, so its threads spin between
+steps and take the cores from whatever else runs: two processes of 64 cars on 2 threads each on 2 cores took
+2.45 s where passive threads took 1.42 s, and a batch of 4 cars on 2 threads beside another one 3.7-4.0 s
+against 0.9-1.2 s; alone, passive threads were as fast or faster (64 cars: 0.74 s against 0.78-0.99 s;
+2026-12-24, 2-core AMD EPYC). The setting takes effect only if OpenMP's runtime is not loaded yet: import
+rhes_gym before torch, or set ``OMP_WAIT_POLICY=PASSIVE`` yourself. ``WAIT_POLICY`` says what the process got.
 The build is checked against its sources: a core built from other sources (an editable install whose C or layout
 changed since) is not used, and ``WHY_NUMBA`` says to rebuild it with ``pip install -e .``.
 
@@ -28,6 +37,23 @@ from .digest import SOURCES, source_digest  # noqa: F401  (one declaration, setu
 ENGINES = ("c", "numba")
 ENV_VAR = "RHES_GYM_ENGINE"
 _dbl, _i64 = ctypes.POINTER(ctypes.c_double), ctypes.POINTER(ctypes.c_int64)
+
+
+def _wait_policy() -> str:
+    """Set OpenMP's wait policy to passive before its runtime loads (module docstring); what the process got."""
+    if "OMP_WAIT_POLICY" in os.environ:
+        return f"{os.environ['OMP_WAIT_POLICY']} (the environment's)"
+    try:
+        loaded = "libgomp" in Path("/proc/self/maps").read_text()
+    except OSError:  # not Linux: no /proc; libgomp is GCC's runtime anyway
+        loaded = False
+    if loaded:
+        return "the OpenMP runtime's default (it was loaded before rhes_gym, by torch perhaps)"
+    os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
+    return "PASSIVE (rhes_gym's default)"
+
+
+WAIT_POLICY = _wait_policy()
 
 
 def _load():
