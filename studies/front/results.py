@@ -190,10 +190,17 @@ def not_below(cell: dict) -> bool:
     return d is None or d["hi"] >= 0.0
 
 
+def _seeds(rows) -> str:
+    """The cells' training seeds a unit, as the pages say it ("5", or "3-5" where cells differ)."""
+    n = sorted({len(c["unit"]["per_seed"]) for c in rows})
+    return str(n[0]) if len(n) == 1 else f"{n[0]}-{n[-1]}"
+
+
 def readme_table(data: dict) -> str:
     rows = cells(data)
     lines = [BEGIN, "",
-             "`python train.py --ride-limit L --road-classes K`, 3 training seeds a cell, scored by `python evaluate.py "
+             f"`python train.py --ride-limit L --road-classes K`, {_seeds(rows)} training seeds a cell, scored by "
+             "`python evaluate.py "
              "--at-ride L` on held-out roads at 10 m/s (`RHESSemiActive-v0`): the unit's seed-mean power (ride, 95 % "
              "interval), the best fixed setting and the best rule riding at or below L on the selection roads (* none "
              "does: the softest), and the unit's paired power difference to each (95 % interval over roads and "
@@ -225,7 +232,7 @@ def results_page(data: dict) -> str:
              "studies.front.results`; the recipe is [training for a ride limit](guides/ride-limit.md), the study "
              "that found it the [front study report](FRONT.md).", "",
              "## Protocol", "",
-             f"- **Units**: one a cell (class, limit), {len(rows[0]['unit']['per_seed'])} training seeds each, every "
+             f"- **Units**: one a cell (class, limit), {_seeds(rows)} training seeds each, every "
              "seed trained by the same command with its seed; nothing tuned per class or limit.",
              f"- **Roads** (10 m/s, 100 m scored after a 10 m warm-up): {first['selection_roads']} selection roads a "
              f"class (mixed: {2 * first['selection_roads']}) pick each baseline family's member; "
@@ -326,7 +333,7 @@ def figure(data: dict, path: Path = FIGURE) -> Path:
                 ax.plot(*zip(*sorted(set(pts))), marker=marker, color=color, lw=0.8, ms=5, ls="--", label=label)
         u = sorted((c["unit"]["ride"], c["unit"]["power_w"], c["unit"]["ride_lo"], c["unit"]["ride_hi"]) for c in mine)
         ax.errorbar([p[0] for p in u], [p[1] for p in u], xerr=[[p[0] - p[2] for p in u], [p[3] - p[0] for p in u]],
-                    color="tab:blue", marker="o", ms=6, lw=1.2, capsize=3, label="ride-limit unit (3 seeds)")
+                    color="tab:blue", marker="o", ms=6, lw=1.2, capsize=3, label=f"ride-limit unit ({_seeds(rows)} seeds)")
         for c in mine:
             ax.axvline(c["limit"], color="k", lw=0.5, ls=":")
         ax.set_title(f"class {cls}" if cls != "mixed" else "mixed roads", fontsize=10)
