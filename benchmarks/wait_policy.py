@@ -76,9 +76,7 @@ def _measure(workers: list[subprocess.Popen], seconds: float) -> float:
 def run(cars: int, rounds: int, seconds: float) -> list[tuple[str, float, float, float]]:
     rows = []
     for setting in ("alone", "beside a busy core", "two side by side"):
-        per = {pol: [_worker(pol, cars)] * 1 for pol in POLICIES}
-        if setting == "two side by side":
-            per = {pol: [per[pol][0], _worker(pol, cars)] for pol in POLICIES}
+        per = {pol: [_worker(pol, cars) for _ in range(2 if setting == "two side by side" else 1)] for pol in POLICIES}
         busy = subprocess.Popen([sys.executable, "-c", BUSY]) if setting == "beside a busy core" else None
         try:
             rates = {pol: [] for pol in POLICIES}

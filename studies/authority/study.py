@@ -88,7 +88,8 @@ def run_study(modes=MODES, precharges=PRECHARGES, classes="BCD", train_seeds=4, 
     records = run_episodes(episodes, n_workers=n_workers, progress=progress, desc="authority study")
     wall = time.time() - t0
     out = {"classes": list(classes), "weights": list(weights), "train_seeds": train_seeds, "test_seeds": test_seeds,
-           "speed_mps": SPEED, "env_kwargs": common, "episodes": len(episodes), "wall_time_s": round(wall, 1), "configurations": []}
+           "speed_mps": SPEED, "env_kwargs": common, "episodes": len(episodes), "wall_time_s": round(wall, 1),
+           "configurations": []}
     out["passive"] = {cls: _point([r for r in records if r.family == "passive" and r.road_class == cls])
                       for cls in classes}
     for cfg in configs:

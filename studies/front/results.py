@@ -333,7 +333,8 @@ def figure(data: dict, path: Path = FIGURE) -> Path:
                 ax.plot(*zip(*sorted(set(pts))), marker=marker, color=color, lw=0.8, ms=5, ls="--", label=label)
         u = sorted((c["unit"]["ride"], c["unit"]["power_w"], c["unit"]["ride_lo"], c["unit"]["ride_hi"]) for c in mine)
         ax.errorbar([p[0] for p in u], [p[1] for p in u], xerr=[[p[0] - p[2] for p in u], [p[3] - p[0] for p in u]],
-                    color="tab:blue", marker="o", ms=6, lw=1.2, capsize=3, label=f"ride-limit unit ({_seeds(rows)} seeds)")
+                    color="tab:blue", marker="o", ms=6, lw=1.2, capsize=3,
+                    label=f"ride-limit unit ({_seeds(rows)} seeds)")
         for c in mine:
             ax.axvline(c["limit"], color="k", lw=0.5, ls=":")
         ax.set_title(f"class {cls}" if cls != "mixed" else "mixed roads", fontsize=10)
