@@ -17,6 +17,8 @@ steps and take the cores from whatever else runs: two processes of 64 cars on 2 
 against 0.9-1.2 s; alone, passive threads were as fast or faster (64 cars: 0.74 s against 0.78-0.99 s;
 2026-12-24, 2-core AMD EPYC). The setting takes effect only if OpenMP's runtime is not loaded yet: import
 rhes_gym before torch, or set ``OMP_WAIT_POLICY=PASSIVE`` yourself. ``WAIT_POLICY`` says what the process got.
+The setting is the process's (and its children's): a torch imported after rhes_gym shares the runtime, so its
+own threads wait passively too (``train.py`` runs torch on one thread); set ``OMP_WAIT_POLICY`` to keep another.
 The build is checked against its sources: a core built from other sources (an editable install whose C or layout
 changed since) is not used, and ``WHY_NUMBA`` says to rebuild it with ``pip install -e .``.
 
