@@ -12,13 +12,14 @@ they run the numba kernels, which compile on their first use (about a minute, on
 The batched env's threads (OpenMP's, for the core and for numba's ``omp`` layer) wait passively between calls:
 ``OMP_WAIT_POLICY`` is set to ``PASSIVE`` unless it is set already. OpenMP's default spins a waiting thread for
 a while after every parallel loop, and a batch step returns to Python in 0.05-2 ms, so its threads spin between
-steps and take the cores from whatever else runs: two processes of 64 cars on 2 threads each on 2 cores took
-2.45 s where passive threads took 1.42 s, and a batch of 4 cars on 2 threads beside another one 3.7-4.0 s
-against 0.9-1.2 s; alone, passive threads were as fast or faster (64 cars: 0.74 s against 0.78-0.99 s;
-2026-12-24, 2-core AMD EPYC). The setting takes effect only if OpenMP's runtime is not loaded yet: import
-rhes_gym before torch, or set ``OMP_WAIT_POLICY=PASSIVE`` yourself. ``WAIT_POLICY`` says what the process got.
-The setting is the process's (and its children's): a torch imported after rhes_gym shares the runtime, so its
-own threads wait passively too (``train.py`` runs torch on one thread); set ``OMP_WAIT_POLICY`` to keep another.
+steps and take the cores from whatever else runs. Passive against the default (``benchmarks/wait_policy.py``,
+2026-12-24, 2-core AMD EPYC, 2 threads): at 64 cars 1.02 x alone, 1.43 x beside a busy core and 1.68 x for two
+processes side by side; at 4 cars 0.85 x alone (a sleeping thread's wake-up), 2.31 x and 3.66 x. The setting
+takes effect only if OpenMP's runtime is not loaded yet: import rhes_gym before torch, or set
+``OMP_WAIT_POLICY=PASSIVE`` yourself. ``WAIT_POLICY`` says what the process got. The setting is the process's
+(and its children's): a torch imported after rhes_gym shares the runtime, so its own threads wait passively too
+(``train.py`` runs torch on one thread); set ``OMP_WAIT_POLICY`` to keep another.
+
 The build is checked against its sources: a core built from other sources (an editable install whose C or layout
 changed since) is not used, and ``WHY_NUMBA`` says to rebuild it with ``pip install -e .``.
 
