@@ -51,9 +51,9 @@ def test_earlier_rounds_stay_as_data_and_say_what_differed(tmp_path):
     from studies.front import results
 
     rounds = results.earlier_rounds()
-    assert rounds and all(note for _, note, _ in rounds)
+    assert rounds and all(note for _, note, _, _ in rounds)
     page = results.results_page(results.load())
-    for name, _, data in rounds:
+    for name, _, data, _ in rounds:
         assert f"### {name}" in page and all(f"`{f}`" in page for f in data["files"])
     first = sorted((results.EARLIER / rounds[0][0]).glob("*.json"))[0]
     (tmp_path / "r1").mkdir()

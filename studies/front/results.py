@@ -52,9 +52,9 @@ def load(folder: Path = RECORDS) -> dict:
     return out
 
 
-def earlier_rounds(folder: Path = EARLIER) -> list[tuple[str, str, dict]]:
-    """The records of earlier recipes and probed settings, kept as data: (round, what differed, its records), by
-    folder name."""
+def earlier_rounds(folder: Path = EARLIER) -> list[tuple[str, str, dict, list[dict]]]:
+    """The records of earlier recipes and probed settings, kept as data: (round, what differed, its records, its
+    runs' training traces where it kept them, ``training_traces``), by folder name."""
     if not Path(folder).is_dir():
         return []
     out = []
@@ -62,21 +62,22 @@ def earlier_rounds(folder: Path = EARLIER) -> list[tuple[str, str, dict]]:
         note = d / "ROUND.md"
         if not note.is_file():
             raise FileNotFoundError(f"{d} holds an earlier round's records but no ROUND.md saying what differed")
-        out.append((d.name, " ".join(note.read_text().split()), load(d)))
+        records = load(d)
+        out.append((d.name, " ".join(note.read_text().split()), records, training_traces(records, round_trace(d))))
     return out
 
 
-def earlier_section(rounds, now: dict) -> list[str]:
-    """Each earlier round's cells beside today's: the unit, its base and the verdict by today's acceptance."""
+def earlier_section(rounds, now: dict, mine: list[dict]) -> list[str]:
+    """Each earlier round's cells beside today's: the unit, its base and the verdict by today's acceptance, and how
+    its runs held their ride beside ``mine`` (today's ``training_traces``)."""
     if not rounds:
         return []
     today = {(c["class"], c["limit"]): c for c in cells(now)}
-    mine = training_traces(now)
     lines = ["## Earlier rounds", "",
              "The records of earlier recipes, and of probes of settings the recipe does not use, stay as data "
              "(`docs/ride_limit/earlier/`, each with a ROUND.md saying what differed); each round's cells beside "
              "today's, judged by the same acceptance.", ""]
-    for name, note, data in rounds:
+    for name, note, data, theirs in rounds:
         lines += [f"### {name}", "", note, "",
                   "| class | ride <= | that round: unit (ride [95 %]) | its base | met | today: unit (ride [95 %]) "
                   "| its base | met |", "|---|---|---|---|---|---|---|---|"]
@@ -93,10 +94,9 @@ def earlier_section(rounds, now: dict) -> list[str]:
                          f"{_unit(nu)} | "
                          f"{nu['vs'].get('its base', {}).get('against', '')} | {'yes' if met(n) else 'no'} |")
         lines += ["", f"Records: {', '.join(f'`{f}`' for f in data['files'])}.", ""]
-        then = training_traces(data, round_trace(EARLIER / name))
-        if then:
+        if theirs:
             lines += [f"Its runs' evaluated ride over the second half of training (kept in "
-                      f"`docs/ride_limit/earlier/{name}/lagrange/`): {rms_summary(then)}"
+                      f"`docs/ride_limit/earlier/{name}/lagrange/`): {rms_summary(theirs)}"
                       + (f"; today's: {rms_summary(mine)}." if mine else "."), "",
                       f"![That round's ride and multiplier over training](figures/{round_figure(name).name})", ""]
     return lines
@@ -220,7 +220,9 @@ def readme_table(data: dict) -> str:
     return "\n".join(lines + ["", END])
 
 
-def results_page(data: dict) -> str:
+def results_page(data: dict, traces: list[dict] | None = None, rounds=None) -> str:
+    """The results page from the records; ``traces`` (``training_traces(data)``) and ``rounds``
+    (``earlier_rounds()``) are read here unless given."""
     from agents.reports.at_ride import per_seed
 
     rows = cells(data)
@@ -288,8 +290,9 @@ def results_page(data: dict) -> str:
     lines += ["", "## Every seed", ""]
     for c in rows:
         lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
-    lines += holding_section(training_traces(data))
-    lines += earlier_section(earlier_rounds(), data)
+    traces = training_traces(data) if traces is None else traces
+    lines += holding_section(traces)
+    lines += earlier_section(earlier_rounds() if rounds is None else rounds, data, traces)
     lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
               "## Configuration, version and commands", "",
               f"- Records: {', '.join(f'`{f}`' for f in data['files'])}, rhes-gym "
@@ -481,27 +484,28 @@ def _fill(text: str, begin: str, end: str, block: str) -> str:
     return head + block + rest.split(end, 1)[1]
 
 
-def render() -> tuple[str, str]:
-    """(the results page, the README with its tables rendered: the ids, from the code, and the results)."""
+def render(data: dict | None = None, traces: list[dict] | None = None, rounds=None) -> tuple[str, str]:
+    """(the results page, the README with its tables rendered: the ids, from the code, and the results); the
+    records, traces and earlier rounds are read here unless given (``results_page``)."""
     from rhes_gym.manual import ids_table
 
-    data = load()
+    data = load() if data is None else data
     readme = _fill(README.read_text(), BEGIN, END, readme_table(data))
     readme = _fill(readme, IDS_BEGIN, IDS_END, "\n".join([IDS_BEGIN, ids_table(), IDS_END]))
-    return results_page(data), readme
+    return results_page(data, traces, rounds), readme
 
 
 def main(argv=None) -> int:
-    page, readme = render()
+    data = load()  # the records, traces and earlier rounds read once for the page, the README and the figures
+    traces, rounds = training_traces(data), earlier_rounds()
+    page, readme = render(data, traces, rounds)
     RESULTS.write_text(page)
     README.write_text(readme)
-    data = load()
     figure(data)
-    drawn = training_figure(training_traces(data))
-    for name, _, then in earlier_rounds():
-        traces = training_traces(then, round_trace(EARLIER / name))
-        if traces:
-            training_figure(traces, round_figure(name), f"The round {name}: the ride on the periodic evaluation "
+    drawn = training_figure(traces)
+    for name, _, _, then in rounds:
+        if then:
+            training_figure(then, round_figure(name), f"The round {name}: the ride on the periodic evaluation "
                             "roads (limit dashed) and the PID multiplier")
     print(f"wrote {RESULTS}, {FIGURE}{f', {drawn}' if drawn else ''} and the tables of {README}")
     return 0
