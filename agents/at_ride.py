@@ -107,7 +107,7 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     from rhes_gym.env import parse_road_classes
 
     from .harness import Episode, env_kwargs as kw_tuple
-    from .ride_limit import check_limit
+    from .multiplier import check_limit
 
     limit = check_limit(limit)
     for name, v in (("selection_roads", selection_roads), ("held_out_roads", held_out_roads)):

@@ -43,7 +43,7 @@ from rhes_gym import validation
 from .controllers import ControllerSpec
 from .seeds import cycled_roads
 from .hooks import TrainingHooks
-from .multiplier import PIDLagrangian, check_limit  # noqa: F401  (check_limit: train()'s)
+from .multiplier import PIDLagrangian
 
 
 # The base's candidates: the rules a residual can start from (on/off skyhook and groundhook over

@@ -326,7 +326,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     import rhes_gym
 
     if ride_limit is not None:
-        from .ride_limit import check_limit
+        from .multiplier import check_limit
 
         check_limit(ride_limit)
         if hooks is not None:

@@ -31,7 +31,7 @@ ALGO = "ppo"
 
 def parse_cells(items) -> list[tuple[str, float]]:
     """``C:1.0,1.1`` -> [("C", 1.0), ("C", 1.1)]; every limit checked."""
-    from agents.ride_limit import check_limit
+    from agents.multiplier import check_limit
 
     out = []
     for item in items:
