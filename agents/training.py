@@ -439,9 +439,15 @@ def _save_run(model, cb, config: dict, params_dir: Path, wall_s: float) -> None:
     _write_yaml(params_dir / "run.yml", config)
 
 
+# A number as Python writes it. YAML 1.1 (PyYAML) reads "1e-3" and "3E5" as strings, since its floats need a
+# dot ("1.0e-3"); on the command line a user writes them as Python does.
+_NUMBER = re.compile(r"[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?")
+
+
 def key_values(items, flag: str) -> dict:
-    """``["KEY=VALUE", ...]`` of a command-line flag as a dict, each VALUE parsed as YAML; a clear error naming
-    ``flag`` for an item without ``=``."""
+    """``["KEY=VALUE", ...]`` of a command-line flag as a dict, each VALUE parsed as YAML (with ``1e-3`` a number,
+    as Python reads it, where YAML 1.1 would leave a string); a clear error naming ``flag`` for an item without
+    ``=``."""
     import yaml
 
     out = {}
@@ -449,7 +455,10 @@ def key_values(items, flag: str) -> dict:
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ValueError(f"{flag} {item!r} must be KEY=VALUE")
-        out[key] = yaml.safe_load(value)
+        parsed = yaml.safe_load(value)
+        if isinstance(parsed, str) and _NUMBER.fullmatch(parsed.strip()):
+            parsed = float(parsed)
+        out[key] = parsed
     return out
 
 

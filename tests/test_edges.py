@@ -219,6 +219,17 @@ def test_every_command_line_mistake_is_refused_by_name(args, match, tmp_path, ca
     assert re.search(match, err), err[-2000:]
 
 
+def test_a_number_on_the_command_line_is_read_as_python_writes_it():
+    """``--hyperparams learning_rate=1e-3``: PyYAML (YAML 1.1) reads ``1e-3`` as a string, so train.py refused it
+    as 'not a number'; ``key_values`` reads it as the number the user wrote, and leaves other strings alone."""
+    from agents.training import key_values
+
+    got = key_values(["learning_rate=1e-3", "n=3E5", "a=-2e+1", "b=1.0e-3", "c=5", "d=abc", "e=[1, 2]", "f=1e"],
+                     "--hyperparams")
+    assert got == {"learning_rate": 1e-3, "n": 3e5, "a": -20.0, "b": 1e-3, "c": 5, "d": "abc", "e": [1, 2], "f": "1e"}
+    assert isinstance(got["c"], int)
+
+
 @pytest.fixture(scope="module")
 def broken_models(tmp_path_factory):
     d = tmp_path_factory.mktemp("models")
