@@ -154,13 +154,18 @@ def heuristic_grid(mode: str) -> list[ControllerSpec]:
 
 
 def evaluation_heuristics(mode: str) -> list[ControllerSpec]:
-    """The heuristics worth scoring in a mode: the best of each family in the authority study."""
+    """The heuristics worth scoring in a mode: the best of each family in the authority study, and the skyhook-ADD
+    rule (Savaresi & Spelta 2007) with a bypass."""
     if mode == "load":
         return [ControllerSpec.rule(r, hard_load=50.0, soft_load=500.0, hard_bypass=None, soft_bypass=None)
                 for r in ("SkyhookRule", "GroundhookRule")]
     if "bypass" not in mode:
         return []
+    # skyhook-ADD at its defaults (1.5 Hz, the same hard and soft settings): the rule the PPO recipe's action
+    # corrects, and on train.py's 8 evaluation roads the strongest rule here (-787.7 against skyhook's -865.5)
     return [ControllerSpec.rule("SkyhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.25, soft_bypass=1.0),
+            ControllerSpec.rule("SkyhookADDRule", crossover_hz=1.5, hard_load=200.0, soft_load=500.0,
+                                hard_bypass=0.25, soft_bypass=1.0),
             ControllerSpec.rule("GroundhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.25,
                                 soft_bypass=1.0),
             ControllerSpec.rule("PressureRule", threshold=5e5, load=200.0)]

@@ -5,9 +5,9 @@
 
 Each run is ``python train.py`` (alone on the machine: run nothing else beside it, the x axis is wall time) on
 ``RHESSemiActive-v0``: "new" with ``agents/hyperparams/<algo>.yml`` (the batched engine), "old" with
-``benchmarks/learning_curves/before_<algo>.yml`` (rhes-gym 0.1's recipe on SB3's DummyVecEnv), and for SAC
-"scratch" with ``benchmarks/learning_curves/scratch_sac.yml`` (the batched recipe before SAC's policy became a
-residual on the skyhook rule). All evaluate on the same 8 fixed roads (classes A, B, C, D and mixed;
+``benchmarks/learning_curves/before_<algo>.yml`` (rhes-gym 0.1's recipe on SB3's DummyVecEnv), and
+"scratch" with ``benchmarks/learning_curves/scratch_<algo>.yml`` (the batched recipe before the policy's action
+became a correction to a rule's: SAC's to the skyhook rule's, PPO's to the skyhook-ADD rule's). All evaluate on the same 8 fixed roads (classes A, B, C, D and mixed;
 ``eval_classes``), so their rewards compare. A run whose folder already holds ``run.yml`` with a wall time is
 not trained again; a curve in ``--json`` whose run folder is not there (another machine's, or an earlier
 sitting's) is kept as it is. Writes the figure and a JSON of every curve; ``--markdown`` prints the table for
@@ -33,11 +33,11 @@ EVAL_CLASSES = "eval_classes=[A,B,C,D,mixed]"
 CONF_FILES = {"old": "before_{algo}.yml", "scratch": "scratch_{algo}.yml"}  # "new": agents/hyperparams
 SETUPS = ("old", "scratch", "new")
 COLORS = {"old": "0.55", "scratch": "C1", "new": "C0"}
-LABELS = {"old": "old set-up (0.1)", "scratch": "batched, from scratch (SAC)", "new": "new set-up"}
+LABELS = {"old": "old set-up (0.1)", "scratch": "batched, from scratch", "new": "new set-up"}
 
 
 def setups_of(algo: str, setups) -> list[str]:
-    """The set-ups among ``setups`` that ``algo`` has a recipe for (PPO has no "scratch" one)."""
+    """The set-ups among ``setups`` that ``algo`` has a recipe for."""
     here = ROOT / "benchmarks" / "learning_curves"
     return [s for s in setups if s not in CONF_FILES or (here / CONF_FILES[s].format(algo=algo)).is_file()]
 
@@ -100,6 +100,8 @@ def references() -> dict:
     out = {}
     for spec in (ControllerSpec.fixed(load=200.0, bypass=0.5),
                  ControllerSpec.rule("SkyhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.25, soft_bypass=1.0),
+                 ControllerSpec.rule("SkyhookADDRule", crossover_hz=1.5, hard_load=200.0, soft_load=500.0,
+                                     hard_bypass=0.25, soft_bypass=1.0),
                  ControllerSpec.passive()):
         env = gym.make("RHESSemiActive-v0", **({"damper": "passive"} if spec.family == "passive" else {}))
         roads = eval_roads(env, 8, ["A", "B", "C", "D", "mixed"])
@@ -121,9 +123,10 @@ def plot(curves: dict, path: Path, refs: dict | None = None) -> None:
                 ax.plot([w / 60 for w in c["wall_s"]], c["mean_reward"], color=COLORS[setup], lw=1.2,
                         marker="o", ms=2.5, label=LABELS[setup] if k == 0 else None)
         ax.axvline(10, color="k", lw=0.6, ls=":")
-        for (name, value), ls in zip((refs or {}).items(), ("--", "-.", ":")):
-            ax.axhline(value, color="tab:green" if name.startswith("fixed") else "tab:red" if "sky" in name else "k",
-                       lw=0.9, ls=ls, label=name)
+        for (name, value), ls in zip((refs or {}).items(), ("--", "-.", (0, (5, 1, 1, 1, 1, 1)), ":")):
+            color = ("tab:green" if name.startswith("fixed") else "tab:purple" if "ADD" in name
+                     else "tab:red" if "sky" in name else "k")
+            ax.axhline(value, color=color, lw=0.9, ls=ls, label=name)
         ax.set_title(algo.upper())
         ax.set_xlabel("wall time [min]")
         ax.grid(alpha=0.3)
@@ -133,8 +136,8 @@ def plot(curves: dict, path: Path, refs: dict | None = None) -> None:
     for ax in axes:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             handles.setdefault(lab, h)
-    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=5, fontsize=8, frameon=False)
-    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    fig.legend(list(handles.values()), list(handles), loc="lower center", ncol=4, fontsize=8, frameon=False)
+    fig.tight_layout(rect=(0, 0.13, 1, 1))
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=130)
 

@@ -56,7 +56,8 @@ def test_learning_curves_keep_the_committed_curves_they_have_no_run_for(tmp_path
                                     ["new", "old", "scratch"], 2)
     assert curves["sac"]["scratch"]["0"] == kept  # no run folder: the committed curve
     assert curves["sac"]["scratch"]["1"]["mean_reward"] == [-800.0] and not curves["sac"]["scratch"]["1"]["residual"]
-    assert learning_curves.setups_of("ppo", ["new", "old", "scratch"]) == ["new", "old"]  # no PPO recipe from scratch
+    assert learning_curves.setups_of("ppo", ["new", "old", "scratch"]) == ["new", "old", "scratch"]
+    assert learning_curves.setups_of("td3", ["new", "old", "scratch"]) == ["new"]  # no recipe files: new alone
 
 
 def test_the_front_reports_probe_sections_render_from_their_committed_records():

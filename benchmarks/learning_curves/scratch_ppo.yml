@@ -1,0 +1,41 @@
+# PPO's batched recipe from scratch, before its action became a correction to the skyhook-ADD rule's
+# (agents/hyperparams/ppo.yml): the "scratch" set-up of benchmarks/learning_curves.py, kept so that its curves can be
+# made again.
+# One episode is 100 m after a 10 m warm-up: 1000 control steps at 10 m/s.
+default: &default
+  policy: MlpPolicy
+  n_envs: 64               # the batched engine: 64 cars in one compiled call
+  n_timesteps: 3000000
+  normalize: {norm_obs: true, norm_reward: false}
+  n_steps: 64              # 64 x 64 = 4096 steps per update
+  batch_size: 1024
+  n_epochs: 10
+  gamma: 0.995             # a 2 s horizon at 100 Hz: the accumulator and the road's long waves matter
+  gae_lambda: 0.95
+  learning_rate: 1.0e-3
+  clip_range: 0.2
+  ent_coef: 0.0
+  policy_kwargs: {net_arch: [64, 64], log_std_init: -1.0}
+
+RHES-v0:
+  <<: *default
+  n_timesteps: 1000000     # one load per road class to find: the fixed front is the target
+
+RHESSemiActive-v0:
+  <<: *default
+
+# train.py only: vec_env (batched: rhes_gym.vector's one compiled call for all cars; dummy or subproc: SB3's
+# vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many),
+# eval_classes (the classes they cycle over), critic_warmup (env steps whose updates train the value function
+# alone, the policy frozen: agents.training.critic_warmup_callback; PPO only).
+train_py:
+  default: &train_py
+    vec_env: batched
+    eval_freq: 200000
+    eval_roads: 8
+    eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
+    eval_classes: [A, B, C, D, mixed]   # the periodic evaluation cycles over these (default: the env's classes)
+    critic_warmup: 0
+  RHES-v0:
+    <<: *train_py
+    eval_freq: 100000
