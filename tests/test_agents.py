@@ -113,14 +113,15 @@ def test_hyperparams_are_the_zoos_entries_with_train_pys_own_beside_them():
 
 
 def test_a_trained_model_is_scored_like_a_baseline(trained):
-    """SB3Controller follows the same predict protocol and applies the saved observation normaliser."""
+    """SB3Controller follows the same predict protocol and applies the saved observation normaliser (PPO's
+    recipe acts through the skyhook-ADD rule, so the controller is given the env it drives)."""
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
     from agents.models import SB3Controller
 
-    ctrl = SB3Controller(str(trained["ppo"] / "RHESSemiActive-v0.zip"))
     env = gym.make("RHESSemiActive-v0")
+    ctrl = SB3Controller(str(trained["ppo"] / "RHESSemiActive-v0.zip"), env=env)
     obs, _ = env.reset(seed=0)
     action, state = ctrl.predict(obs, episode_start=np.array([True]), deterministic=True)
     assert env.action_space.shape == action.shape and state is None

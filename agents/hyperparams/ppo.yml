@@ -25,6 +25,14 @@ RHES-v0:
 
 RHESSemiActive-v0:
   <<: *default
+  # the learned action a correction to the skyhook-ADD rule's (agents/residual.py), and the first 200 k steps'
+  # updates train the critic alone (train_py's critic_warmup below): learning starts at the strongest rule's
+  # point, and fewer than half the steps suffice. From scratch (benchmarks/learning_curves/scratch_ppo.yml),
+  # 3 M steps reached a best evaluation of -897.6 on the 8 evaluation roads (seeds 0-2), below the rule alone
+  # (-787.7); this recipe -779.6 (docs/PERFORMANCE.md, docs/learning_curves_probes.json)
+  n_timesteps: 1400000
+  env_wrapper:
+    - agents.residual.ResidualRule: {rule: SkyhookADDRule, scale: 1.0}
 
 # train.py only: vec_env (batched: rhes_gym.vector's one compiled call for all cars; dummy or subproc: SB3's
 # vector envs over single envs), eval_freq (env steps between evaluations on fixed roads), eval_roads (how many),
@@ -41,3 +49,6 @@ train_py:
   RHES-v0:
     <<: *train_py
     eval_freq: 100000
+  RHESSemiActive-v0:
+    <<: *train_py
+    critic_warmup: 200000    # without it the residual left the rule in its first updates (best -786.0 against -777.6)
