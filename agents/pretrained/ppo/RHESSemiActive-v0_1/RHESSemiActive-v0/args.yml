@@ -2,8 +2,8 @@ algo: ppo
 env: RHESSemiActive-v0
 env_kwargs: {}
 seed: 0
-n_timesteps: 3000000
+n_timesteps: 1400000
 gym_packages:
 - rhes_gym
-log_folder: /work/main/runs/learning_curves
+log_folder: /tmp/probe/fbA
 trained_by: train.py

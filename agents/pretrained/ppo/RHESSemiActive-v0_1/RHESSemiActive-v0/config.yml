@@ -1,13 +1,17 @@
 batch_size: 1024
 clip_range: 0.2
 ent_coef: 0.0
+env_wrapper:
+- agents.residual.ResidualRule:
+    rule: SkyhookADDRule
+    scale: 1.0
 gae_lambda: 0.95
 gamma: 0.995
 learning_rate: 0.001
 n_envs: 64
 n_epochs: 10
 n_steps: 64
-n_timesteps: 3000000
+n_timesteps: 1400000
 normalize:
   norm_obs: true
   norm_reward: false

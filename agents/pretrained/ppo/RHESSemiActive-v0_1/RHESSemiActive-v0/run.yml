@@ -2,13 +2,13 @@ env_id: RHESSemiActive-v0
 algo: ppo
 seed: 0
 conf_file: null
-timesteps: 3000000
+timesteps: 1400000
 n_envs: 64
 env_kwargs: {}
 hyperparams:
   policy: MlpPolicy
   n_envs: 64
-  n_timesteps: 3000000
+  n_timesteps: 1400000
   normalize:
     norm_obs: true
     norm_reward: false
@@ -25,15 +25,21 @@ hyperparams:
     - 64
     - 64
     log_std_init: -1.0
+  env_wrapper:
+  - agents.residual.ResidualRule:
+      rule: SkyhookADDRule
+      scale: 1.0
   vec_env: batched
   eval_freq: 200000
   eval_roads: 8
+  eval_roads_by_seed: false
   eval_classes:
   - A
   - B
   - C
   - D
   - mixed
+  critic_warmup: 200000
 eval_roads:
 - - A
   - 2000500
@@ -53,14 +59,14 @@ eval_roads:
   - 2000507
 eval_freq: 200000
 versions:
-  rhes_gym: 0.2.0
+  rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 271.5
-trained_timesteps: 3002368
-best_eval_reward: -813.1037490781539
-best_eval_score: -813.1037490781539
+wall_time_s: 149.8
+trained_timesteps: 1400832
+best_eval_reward: -779.792452490153
+best_eval_score: -779.792452490153
 shipped_from:
-  run: runs/learning_curves/ppo/new_s0
+  run: /tmp/probe/fbA/ppo/RHESSemiActive-v0_1
   model: best_model.zip
