@@ -51,4 +51,4 @@ train_py:
     eval_freq: 100000
   RHESSemiActive-v0:
     <<: *train_py
-    critic_warmup: 200000    # without it the residual left the rule in its first updates (best -786.0 against -777.6)
+    critic_warmup: 200000    # without it the residual left the rule in its first updates (1.5 M steps: -786.0 against -777.6)
