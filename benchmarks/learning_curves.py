@@ -93,16 +93,14 @@ def references() -> dict:
 
     sys.path.insert(0, str(ROOT))
     import rhes_gym  # noqa: F401
-    from agents.controllers import ControllerSpec
+    from agents.controllers import ControllerSpec, evaluation_heuristics
     from agents.harness import build, play
     from agents.training import eval_roads
 
+    # the skyhook rules as evaluate.py scores them (the mode of RHESSemiActive-v0)
+    rules = [s for s in evaluation_heuristics("load+bypass") if s.factory in ("SkyhookRule", "SkyhookADDRule")]
     out = {}
-    for spec in (ControllerSpec.fixed(load=200.0, bypass=0.5),
-                 ControllerSpec.rule("SkyhookRule", hard_load=200.0, soft_load=500.0, hard_bypass=0.25, soft_bypass=1.0),
-                 ControllerSpec.rule("SkyhookADDRule", crossover_hz=1.5, hard_load=200.0, soft_load=500.0,
-                                     hard_bypass=0.25, soft_bypass=1.0),
-                 ControllerSpec.passive()):
+    for spec in (ControllerSpec.fixed(load=200.0, bypass=0.5), *rules, ControllerSpec.passive()):
         env = gym.make("RHESSemiActive-v0", **({"damper": "passive"} if spec.family == "passive" else {}))
         roads = eval_roads(env, 8, ["A", "B", "C", "D", "mixed"])
         ctrl = build(spec, env)
