@@ -29,8 +29,10 @@ RHESSemiActive-v0:
   # updates train the critic alone (train_py's critic_warmup below): learning starts at the strongest rule's
   # point, and fewer than half the steps suffice. From scratch (benchmarks/learning_curves/scratch_ppo.yml),
   # 3 M steps reached a best evaluation of -897.6 on the 8 evaluation roads (seeds 0-2), below the rule alone
-  # (-787.7); this recipe -779.6 (docs/PERFORMANCE.md, docs/learning_curves_probes.json)
-  n_timesteps: 1400000
+  # (-787.7); this recipe -768.5 (docs/PERFORMANCE.md, docs/learning_curves_probes.json). The residual learns
+  # faster at the larger learning rate: at 1e-3 it took 1.4 M steps to -779.6; 5e-4 and 3e-3 did worse
+  n_timesteps: 1200000
+  learning_rate: 2.0e-3
   env_wrapper:
     - agents.residual.ResidualRule: {rule: SkyhookADDRule, scale: 1.0}
 
