@@ -7,11 +7,11 @@ env_wrapper:
     scale: 1.0
 gae_lambda: 0.95
 gamma: 0.995
-learning_rate: 0.001
+learning_rate: 0.002
 n_envs: 64
 n_epochs: 10
 n_steps: 64
-n_timesteps: 1400000
+n_timesteps: 1200000
 normalize:
   norm_obs: true
   norm_reward: false

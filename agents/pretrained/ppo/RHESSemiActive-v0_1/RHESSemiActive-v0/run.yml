@@ -2,13 +2,13 @@ env_id: RHESSemiActive-v0
 algo: ppo
 seed: 0
 conf_file: null
-timesteps: 1400000
+timesteps: 1200000
 n_envs: 64
 env_kwargs: {}
 hyperparams:
   policy: MlpPolicy
   n_envs: 64
-  n_timesteps: 1400000
+  n_timesteps: 1200000
   normalize:
     norm_obs: true
     norm_reward: false
@@ -17,7 +17,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.001
+  learning_rate: 0.002
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -63,10 +63,10 @@ versions:
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 149.8
-trained_timesteps: 1400832
-best_eval_reward: -779.792452490153
-best_eval_score: -779.792452490153
+wall_time_s: 95.9
+trained_timesteps: 1200128
+best_eval_reward: -762.233525892801
+best_eval_score: -762.233525892801
 shipped_from:
-  run: /tmp/probe/fbA/ppo/RHESSemiActive-v0_1
+  run: runs/learning_curves/ppo/new_s0
   model: best_model.zip
