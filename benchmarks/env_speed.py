@@ -18,7 +18,8 @@ and with the compiled code cached. ``--markdown PATH`` writes the tables for doc
 Against an earlier revision (``--baseline REV``, default ``af7382a``: the tree issue 11's "today" was
 measured on, before the batched engine): that revision is exported from git into a temporary folder and its
 single env, and this tree's single env and batched env at 64 cars, each as it is and with
-``load_jump='resolve'``, run in worker processes that take turns, ``--rounds`` rounds of one second each (the
+``load_jump='resolve'``, and the single env's engine step call alone (its steps over the time inside that call:
+the single env's ceiling with no Python around the core), run in worker processes that take turns, ``--rounds`` rounds of one second each (the
 baseline compiles its own numba cache first, about a minute). A ratio is the median of the rounds' paired
 ratios, so a machine that slows down for a while slows every worker's round alike (the table above times its
 rows one after another). ``--baseline none`` skips it; ``--paired-only`` runs nothing else.
@@ -135,8 +136,19 @@ tree, env_id, kwargs = sys.argv[1], sys.argv[2], ast.literal_eval(sys.argv[3])
 if not rhes_gym.__file__.startswith(tree):
     raise SystemExit(f"rhes_gym imported from {rhes_gym.__file__}, not from {tree}")
 cars = kwargs.pop("num_envs", 0)  # > 0: the batched env of that many cars (it resets its cars itself)
+call_only = kwargs.pop("call_only", False)  # the single env's steps over the time inside its engine's step alone
 env = gym.make_vec(env_id, num_envs=cars, **kwargs) if cars else gym.make(env_id, **kwargs)
 env.reset(seed=0)
+inside = [0.0]
+if call_only:  # the engine the first reset made, which later resets keep
+    engine = env.unwrapped._engine
+    engine_step = engine.step
+    def timed_step(*a):
+        t = time.perf_counter()
+        out = engine_step(*a)
+        inside[0] += time.perf_counter() - t
+        return out
+    engine.step = timed_step
 low, high = env.action_space.low, env.action_space.high
 actions = np.random.default_rng(0).uniform(low, high, size=(256 if cars else 4096,) + low.shape).astype(low.dtype)
 for a in actions[:300]:
@@ -144,14 +156,14 @@ for a in actions[:300]:
 k = 0
 print("ready", flush=True)
 for line in sys.stdin:
-    t0, n = time.perf_counter(), 0
+    t0, n, inside[0] = time.perf_counter(), 0, 0.0
     while time.perf_counter() - t0 < float(line):
         _, _, term, trunc, _ = env.step(actions[k % len(actions)])
         k += 1
         n += max(cars, 1)
         if not cars and (term or trunc):
             env.reset()
-    print(n / (time.perf_counter() - t0), flush=True)
+    print(n / (inside[0] if call_only else time.perf_counter() - t0), flush=True)
 """
 
 
@@ -212,7 +224,8 @@ def paired_rates(workers, rounds: int, seconds: float) -> list[list[float]]:
 def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[tuple[str, float, float, float]]:
     """Taking turns: the single env of ``rev`` (and its batched env, where ``rev`` has one), and this tree's
     single env and batched env (64 cars on ``threads`` threads), each as it is and with ``load_jump='resolve'``,
-    and on the numba kernels (``RHES_GYM_ENGINE=numba``, where this tree has the compiled core). (what, median
+    the single env's steps over the time inside its engine's step call alone (the rate it would reach with no
+    Python around the compiled call and no resets: its ceiling on this core), and on the numba kernels (``RHES_GYM_ENGINE=numba``, where this tree has the compiled core). (what, median
     rate, median paired ratio to ``rev``'s env of the same kind (single or batched; its single env where it has no
     batched one), median paired ratio to this tree's single env) for each."""
     import statistics
@@ -222,26 +235,30 @@ def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[t
     with tempfile.TemporaryDirectory() as folder:
         old = export_revision(rev, folder)
         old_batched = os.path.exists(os.path.join(old, "rhes_gym", "vector.py"))
-        runs = [(f"{env_id} at {rev}, gym.make", old, {}, 0), (f"{env_id}, gym.make", here, {}, 0),
-                (f"{env_id}, gym.make, load_jump='resolve'", here, RESOLVE, 0),
-                (f"{env_id}, batched, 64 cars, {threads} threads", here, batched, 5 if old_batched else 0),
+        # (what, tree, kwargs, the kind of rev's env its ratio is to, environment)
+        single, vec = "single", ("batched" if old_batched else "single")
+        runs = [(f"{env_id} at {rev}, gym.make", old, {}, single, {}),
+                (f"{env_id}, gym.make", here, {}, single, {}),
+                (f"{env_id}, gym.make, its engine's step call alone", here, {"call_only": True}, single, {}),
+                (f"{env_id}, gym.make, load_jump='resolve'", here, RESOLVE, single, {}),
+                (f"{env_id}, batched, 64 cars, {threads} threads", here, batched, vec, {}),
                 (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='resolve'", here, {**batched, **RESOLVE},
-                 5 if old_batched else 0)]
+                 vec, {})]
         if old_batched:
-            runs.append((f"{env_id} at {rev}, batched, 64 cars, {threads} threads", old, batched, 5))
-        runs = [(*r, {}) for r in runs]
+            runs.append((f"{env_id} at {rev}, batched, 64 cars, {threads} threads", old, batched, vec, {}))
         if os.path.exists(os.path.join(here, "rhes_gym", "native", "rhes_core.c")):
             numba = {"RHES_GYM_ENGINE": "numba"}
-            runs += [(f"{env_id}, gym.make, numba kernels", here, {}, 0, numba),
-                     (f"{env_id}, batched, 64 cars, {threads} threads, numba kernels", here, batched,
-                      5 if old_batched else 0, numba)]
+            runs += [(f"{env_id}, gym.make, numba kernels", here, {}, single, numba),
+                     (f"{env_id}, batched, 64 cars, {threads} threads, numba kernels", here, batched, vec, numba)]
         rates = paired_rates([(tree, env_id, kw, extra) for _, tree, kw, _, extra in runs], rounds, 1.0)
+    of_rev = {kind: rate for (_, tree, kw, kind, _), rate in zip(runs, rates)
+              if tree == old and bool(kw) == (kind == "batched")}  # rev's own single and batched envs
 
     def ratio(r, to):
         return statistics.median([a / b for a, b in zip(r, to)])
 
-    return [(what, statistics.median(r), ratio(r, rates[ref]), ratio(r, rates[1]))
-            for (what, _, _, ref, _), r in zip(runs, rates)]
+    return [(what, statistics.median(r), ratio(r, of_rev[kind]), ratio(r, rates[1]))
+            for (what, _, _, kind, _), r in zip(runs, rates)]
 
 
 FIRST_STEP = (
