@@ -160,7 +160,11 @@ def test_a_ride_limit_run_starts_at_its_base_and_keeps_the_best_power_within_the
     assert rec["limit"] == 1.0 and rec["base"] == max(within, key=lambda t: t["power_w"])["rule"]
     config = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "config.yml").read_text())
     wrapper = config["env_wrapper"][0]["agents.residual.ResidualRule"]
-    assert config["learning_rate"] == 1e-4 and config["env_kwargs"]["opening_exponent"] == 3.0
+    recipe = yaml.safe_load((ROOT / "agents" / "hyperparams" / "ride_limit" / "ppo.yml").read_text())
+    assert config["learning_rate"] == recipe["RHESSemiActive-v0"]["learning_rate"] == 3e-4
+    assert config["env_kwargs"]["opening_exponent"] == 3.0
+    hp = yaml.safe_load((run_dir / "RHESSemiActive-v0" / "run.yml").read_text())["hyperparams"]
+    assert hp["critic_warmup"] == recipe["train_py"]["default"]["critic_warmup"] == 200_000  # the critic first
     spec = at_ride.base_of(at_ride.ControllerSpec.sb3(str(run_dir / "best_model.zip"), "ppo"))
     assert spec.name == rec["base"] and wrapper["scale"] == 1.0
     with open(run_dir / "evaluations.csv") as f:

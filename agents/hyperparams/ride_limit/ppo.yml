@@ -6,16 +6,22 @@
 default: &default
   policy: MlpPolicy
   n_envs: 64               # the batched engine: 64 cars in one compiled call
-  n_timesteps: 1000000     # 4-6 minutes (226-339 s a run, one thread each, two side by side on a 2-core AMD EPYC, 2026-12-24)
+  n_timesteps: 1000000     # 3-4 minutes (155-257 s a run, one thread each, two side by side on a 2-core AMD EPYC, 2026-12-25)
   normalize: {norm_obs: true, norm_reward: false}
   n_steps: 64              # 64 x 64 = 4096 steps per update
   batch_size: 1024
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  # the front study: at 1e-3 and 3e-4 the residual left its base within 200 k steps and ended below it in
-  # power and ride; at 1e-4 it left after about 500 k steps and beat the rule (docs/front/per_class_shadd_lr*.json)
-  learning_rate: 1.0e-4
+  # 3e-4 after the critic's 200 k-step warm-up (train_py's critic_warmup below). Without a warm-up the front
+  # study's residual left its base within 200 k steps at 1e-3 and 3e-4 and ended below it, and beat the rule at
+  # 1e-4 (docs/front/per_class_shadd_lr*.json), the recipe until 2026-12-24. With it, on C at 1.1 (seed 0, best
+  # periodic evaluation) 1e-4 gave 9.66 W, 3e-4 10.59 W and 1e-3 10.42 W against 9.99 W before; over every cell
+  # and 5 seeds on the held-out roads the units of one class harvest more (C at 1.1 10.40 W against 9.83 W, C at
+  # 1.2 14.00 against 13.19 W, B at 1.0 now within its limit), those of mixed roads at 1.0 and 1.1 a little less
+  # (4.71 against 4.77 W, 9.00 against 9.38 W; their best checkpoints come soon after the warm-up; docs/RESULTS.md,
+  # "Earlier rounds", lr1e-4_no_warmup, with the probes)
+  learning_rate: 3.0e-4
   clip_range: 0.2
   ent_coef: 0.0
   # the action noise (std 0.37): the deterministic policy that is scored loses power mid-run while the noisy one
@@ -54,6 +60,6 @@ train_py:
     eval_roads: 16
     eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
-    critic_warmup: 0
+    critic_warmup: 200000    # env steps whose updates train the critic alone, the residual held at its base
     ride_limit: {kp: 20.0, ki: 1.0, kd: 10.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0,
                  scale: 1.0}

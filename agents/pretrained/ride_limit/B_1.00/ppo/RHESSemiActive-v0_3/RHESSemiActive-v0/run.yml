@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -299,17 +299,17 @@ ride_limit:
     power_w: 0.09012716458725284
     ride: 1.0425211911098902
   passive_accel_mps2: 0.41933139836176636
-  best_ride: 0.9997834122838994
+  best_ride: 0.9970401055737824
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 339.9
+wall_time_s: 228.6
 trained_timesteps: 1003520
-best_eval_reward: -860.5958539994513
-best_eval_score: 1.510529662230045
+best_eval_reward: -861.5584610459506
+best_eval_score: 1.4361458797714899
 shipped_from:
   run: runs/ride_limit/ppo/B_1.00_s2
   model: best_model.zip

@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -296,17 +296,17 @@ ride_limit:
     power_w: 0.5313370570762876
     ride: 1.0115046626121562
   passive_accel_mps2: 0.8386628132076059
-  best_ride: 1.1937885758648041
+  best_ride: 1.1962611012724882
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 316.0
+wall_time_s: 182.7
 trained_timesteps: 1003520
-best_eval_reward: -1115.9310116133377
-best_eval_score: 13.629795557996708
+best_eval_reward: -1104.5812907512332
+best_eval_score: 14.417733704801261
 shipped_from:
   run: runs/ride_limit/ppo/C_1.20_s2
   model: best_model.zip

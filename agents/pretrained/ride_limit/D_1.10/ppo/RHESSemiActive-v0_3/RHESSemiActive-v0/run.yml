@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -298,17 +298,17 @@ ride_limit:
     power_w: 3.1728100918624285
     ride: 1.0447656717321563
   passive_accel_mps2: 1.67727802965033
-  best_ride: 1.0985913201064543
+  best_ride: 1.0989872681139004
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 279.6
+wall_time_s: 196.1
 trained_timesteps: 1003520
-best_eval_reward: -1050.903615087555
-best_eval_score: 27.012569092293134
+best_eval_reward: -1043.50429176453
+best_eval_score: 28.501429966422236
 shipped_from:
   run: runs/ride_limit/ppo/D_1.10_s2
   model: best_model.zip

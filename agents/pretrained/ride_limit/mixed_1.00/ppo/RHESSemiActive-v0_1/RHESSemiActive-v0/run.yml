@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -299,17 +299,17 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 0.9943113823540173
+  best_ride: 0.9916875132561256
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 238.3
+wall_time_s: 256.6
 trained_timesteps: 1003520
-best_eval_reward: -950.6267956434147
-best_eval_score: 5.001770863701212
+best_eval_reward: -949.6354701103971
+best_eval_score: 4.792108921623721
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.00_s0
   model: best_model.zip

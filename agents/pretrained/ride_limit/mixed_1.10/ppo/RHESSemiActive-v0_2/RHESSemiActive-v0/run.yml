@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -298,17 +298,17 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.0989432719900283
+  best_ride: 1.0924170685514663
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 278.5
+wall_time_s: 185.3
 trained_timesteps: 1003520
-best_eval_reward: -1136.2597452507348
-best_eval_score: 9.414456544219256
+best_eval_reward: -1146.3444187713478
+best_eval_score: 8.83129226467791
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.10_s1
   model: best_model.zip

@@ -3,7 +3,7 @@ speed: 10.0
 seed: 1000000
 env_kwargs:
   opening_exponent: 3.0
-episode_reward: -962.2320719478279
-mean_power_w: 8.806521841460496
-rms_body_accel_mps2: 0.9046877035733079
-host: x86_64 torch 2.13.0+cpu AVX2
+episode_reward: -1006.5451014347626
+mean_power_w: 8.406098805881868
+rms_body_accel_mps2: 0.9184484770448055
+host: x86_64 torch 2.13.0+cpu AVX512

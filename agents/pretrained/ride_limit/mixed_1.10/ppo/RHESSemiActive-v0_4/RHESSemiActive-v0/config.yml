@@ -13,7 +13,7 @@ env_wrapper:
     soft_load: 500.0
 gae_lambda: 0.95
 gamma: 0.995
-learning_rate: 0.0001
+learning_rate: 0.0003
 n_envs: 64
 n_epochs: 10
 n_steps: 64

@@ -19,7 +19,7 @@ hyperparams:
   n_epochs: 10
   gamma: 0.995
   gae_lambda: 0.95
-  learning_rate: 0.0001
+  learning_rate: 0.0003
   clip_range: 0.2
   ent_coef: 0.0
   policy_kwargs:
@@ -34,7 +34,7 @@ hyperparams:
   eval_roads: 16
   eval_roads_by_seed: false
   eval_classes: null
-  critic_warmup: 0
+  critic_warmup: 200000
   ride_limit:
     kp: 20.0
     ki: 1.0
@@ -296,17 +296,17 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.1946345395779994
+  best_ride: 1.1971392846869133
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 255.8
+wall_time_s: 192.4
 trained_timesteps: 1003520
-best_eval_reward: -1266.7983622670083
-best_eval_score: 15.220121576358933
+best_eval_reward: -1254.8464595341884
+best_eval_score: 16.992026893263095
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.20_s1
   model: best_model.zip
