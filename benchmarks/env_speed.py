@@ -19,10 +19,11 @@ Against an earlier revision (``--baseline REV``, default ``af7382a``: the tree i
 measured on, before the batched engine): that revision is exported from git into a temporary folder and its
 single env, and this tree's single env and batched env at 64 cars, each as it is and with
 ``load_jump='resolve'``, and the single env's engine step call alone (its steps over the time inside that call:
-the single env's ceiling with no Python around the core), run in worker processes that take turns, ``--rounds`` rounds of one second each (the
-baseline compiles its own numba cache first, about a minute). A ratio is the median of the rounds' paired
-ratios, so a machine that slows down for a while slows every worker's round alike (the table above times its
-rows one after another). ``--baseline none`` skips it; ``--paired-only`` runs nothing else.
+the single env's ceiling with no Python around the core), run in worker processes that take turns, ``--rounds``
+rounds of one second each (the baseline compiles its own numba cache first, about a minute). A ratio is the
+median of the rounds' paired ratios, so a machine that slows down for a while slows every worker's round alike
+(the table above times its rows one after another). ``--baseline none`` skips it; ``--paired-only`` runs nothing
+else.
 """
 
 from __future__ import annotations
@@ -225,9 +226,10 @@ def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[t
     """Taking turns: the single env of ``rev`` (and its batched env, where ``rev`` has one), and this tree's
     single env and batched env (64 cars on ``threads`` threads), each as it is and with ``load_jump='resolve'``,
     the single env's steps over the time inside its engine's step call alone (the rate it would reach with no
-    Python around the compiled call and no resets: its ceiling on this core), and on the numba kernels (``RHES_GYM_ENGINE=numba``, where this tree has the compiled core). (what, median
-    rate, median paired ratio to ``rev``'s env of the same kind (single or batched; its single env where it has no
-    batched one), median paired ratio to this tree's single env) for each."""
+    Python around the compiled call and no resets: its ceiling on this core), and on the numba kernels
+    (``RHES_GYM_ENGINE=numba``, where this tree has the compiled core). (what, median rate, median paired ratio
+    to ``rev``'s env of the same kind (single or batched; its single env where it has no batched one), median
+    paired ratio to this tree's single env) for each."""
     import statistics
 
     here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
