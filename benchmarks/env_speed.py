@@ -246,20 +246,20 @@ def against_baseline(rev: str, env_id: str, rounds: int, threads: int) -> list[t
                 (f"{env_id}, batched, 64 cars, {threads} threads", here, batched, vec, {}),
                 (f"{env_id}, batched, 64 cars, {threads} threads, load_jump='resolve'", here, {**batched, **RESOLVE},
                  vec, {})]
+        rev_rows = {"single": 0}  # where rev's own envs are among the runs
         if old_batched:
+            rev_rows["batched"] = len(runs)
             runs.append((f"{env_id} at {rev}, batched, 64 cars, {threads} threads", old, batched, vec, {}))
         if os.path.exists(os.path.join(here, "rhes_gym", "native", "rhes_core.c")):
             numba = {"RHES_GYM_ENGINE": "numba"}
             runs += [(f"{env_id}, gym.make, numba kernels", here, {}, single, numba),
                      (f"{env_id}, batched, 64 cars, {threads} threads, numba kernels", here, batched, vec, numba)]
         rates = paired_rates([(tree, env_id, kw, extra) for _, tree, kw, _, extra in runs], rounds, 1.0)
-    of_rev = {kind: rate for (_, tree, kw, kind, _), rate in zip(runs, rates)
-              if tree == old and bool(kw) == (kind == "batched")}  # rev's own single and batched envs
 
     def ratio(r, to):
         return statistics.median([a / b for a, b in zip(r, to)])
 
-    return [(what, statistics.median(r), ratio(r, of_rev[kind]), ratio(r, rates[1]))
+    return [(what, statistics.median(r), ratio(r, rates[rev_rows[kind]]), ratio(r, rates[1]))
             for (what, _, _, kind, _), r in zip(runs, rates)]
 
 
