@@ -4,6 +4,7 @@
     python train.py --env RHES-v0 --algo sac --timesteps 100000 --seed 1 --n-envs 8 --log-dir runs/
     python train.py --road-classes BC --speed 8 15 --comfort-weight 2.0
     python train.py --ride-limit 1.0 --road-classes C   # the most power at a ride no rougher than passive
+    python train.py --ride-limit 1.0 1.1 1.2 1.3 --road-classes C   # one policy, the limit an input
 
 Writes a run in rl-baselines3-zoo's layout, ``<log-dir>/<algo>/<env>_<n>/`` (n counts up): best_model.zip
 (the best on the periodic evaluation) with its observation normaliser, ``<env>.zip`` (the final model), the
@@ -29,11 +30,12 @@ def parse_args(argv=None):
     ap.add_argument("--run-name", default=None, help="run folder name under <log-dir>/<algo>/ (default <env>_<n>)")
     ap.add_argument("--conf-file", default=None, metavar="PATH",
                     help="hyperparameter file (default agents/hyperparams/<algo>.yml; the zoo's format)")
-    ap.add_argument("--ride-limit", type=float, default=None, metavar="L",
+    ap.add_argument("--ride-limit", type=float, nargs="+", default=None, metavar="L",
                     help="train for the most power at a ride of at most L times the passive damper's RMS body "
                     "acceleration on the training classes' roads: a residual on the best skyhook-ADD rule at L, a "
                     "PID Lagrangian multiplier, the best model the most power within L (agents/ride_limit.py; "
-                    "hyperparameters agents/hyperparams/ride_limit/<algo>.yml)")
+                    "hyperparameters agents/hyperparams/ride_limit/<algo>.yml). Several limits (e.g. 1.0 1.1 1.2 "
+                    "1.3): one policy that takes the limit as an input, for all of them (agents/conditioned.py)")
     ap.add_argument("--no-progress", action="store_true", help="no progress bar")
     ap.add_argument("--max-minutes", type=float, default=None, help="stop training after this much wall time [min]")
     ap.add_argument("--hyperparams", nargs="+", default=[], metavar="KEY=VALUE",

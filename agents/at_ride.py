@@ -114,7 +114,7 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
         if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
             raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
     classes = list(parse_road_classes(CLASSES if classes is None else classes))
-    specs, kwargs = _units(units, names, env_id, env_kwargs)
+    specs, kwargs = _units(units, names, env_id, env_kwargs, limit)
     probe = gym.make(env_id, **kwargs)
     action_inputs = probe.unwrapped.action_inputs
     probe.close()
@@ -156,10 +156,10 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
             "front_gap": FRONT_GAP, "rows": out_rows, "points": points}
 
 
-def _units(units, names, env_id: str, env_kwargs: dict | None) -> tuple[list, dict]:
+def _units(units, names, env_id: str, env_kwargs: dict | None, limit: float | None = None) -> tuple[list, dict]:
     """Each unit's (display name, its runs' specs), checked against the env, and the env kwargs every controller
     is scored with: the models' own settings (the bypass curve, the reward; they must agree) with the caller's
-    over them."""
+    over them. A limit-conditioned unit (``agents.conditioned``) is asked ``limit``."""
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
@@ -178,7 +178,7 @@ def _units(units, names, env_id: str, env_kwargs: dict | None) -> tuple[list, di
         seeds = []
         for r in unit:
             files = check_model(r, probe)
-            seeds.append(files.spec(label=str(r)))
+            seeds.append(files.spec(label=str(r), limit=limit))
             found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
         specs.append((names[k] if names else unit_name(given), seeds))
     probe.close()
@@ -249,17 +249,33 @@ def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs,
         points["held_out"][name] = {"family": "model", "power_w": row["power_w"], "ride": ride, "ride_lo": lo,
                                     "ride_hi": hi}
     points["held_out"]["passive damper"] = {"family": "passive", "power_w": 0.0, "ride": 1.0}
+    # with several units, each one's paired power difference to each other (a limit-conditioned policy against
+    # the units of one limit, a user's policy against a shipped one): two-level over both units' seeds and roads
+    powers = {name: np.array([held[s.name]["power"][0] for s in seeds]) for name, seeds in specs}
+    for row in rows:
+        if row["kind"] == "model" and len(powers) > 1:
+            row["vs_units"] = {}
+            for other, pw in powers.items():
+                if other != row["unit"]:
+                    m, dlo, dhi = two_level_difference(powers[row["unit"]], pw, rng)
+                    row["vs_units"][other] = {"mean": m, "lo": dlo, "hi": dhi, "ratio": float(
+                        powers[row["unit"]].mean() / pw.mean()) if pw.mean() > 0 else None}
     return rows, points
 
 
 def base_of(spec: ControllerSpec) -> ControllerSpec | None:
-    """The baseline a residual model corrects (its ``config.yml``'s ``agents.residual.ResidualRule`` wrapper), or
-    None for a model that acts alone."""
+    """The baseline a residual model corrects (its ``config.yml``'s ``agents.residual.ResidualRule`` wrapper, or a
+    limit-conditioned unit's base at the limit it is asked), or None for a model that acts alone."""
     from .models import model_files
     from .policies import env_wrappers
 
     for cls, kw in env_wrappers(model_files(spec.kwargs()["path"]).hyperparams):
-        if cls.__name__ == "ResidualRule":
+        if cls.__name__ == "LimitConditioned":  # the base of the limit the unit is asked
+            from .conditioned import base_index
+
+            limit = spec.kwargs().get("limit", kw["limits"][0])
+            kw = {**kw["bases"][base_index(sorted(kw["limits"]), limit)], "scale": kw.get("scale")}
+        if cls.__name__ in ("ResidualRule", "LimitConditioned"):
             kw = dict(kw)
             rule = kw.pop("rule", "SkyhookRule")
             kw.pop("scale", None)

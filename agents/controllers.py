@@ -57,8 +57,10 @@ class ControllerSpec:
         return cls("passive", "passive", (), label="passive damper")
 
     @classmethod
-    def sb3(cls, path: str, algo: str, label: str | None = None) -> ControllerSpec:
-        return cls("rl", "sb3", (("path", str(path)),), algo=algo, label=label)
+    def sb3(cls, path: str, algo: str, label: str | None = None, limit: float | None = None) -> ControllerSpec:
+        """An SB3 model (its .zip); ``limit``: the ride limit a limit-conditioned unit is asked (``agents.conditioned``)."""
+        settings = (("limit", float(limit)),) if limit is not None else ()
+        return cls("rl", "sb3", (*settings, ("path", str(path))), algo=algo, label=label)
 
     # ------------------------------------------------------------------------------------------ reading
     def kwargs(self) -> dict:

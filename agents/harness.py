@@ -117,7 +117,7 @@ def build(spec: ControllerSpec, env):
     if spec.family == "rl":
         from .models import SB3Controller
 
-        return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("weight"), env)
+        return SB3Controller(spec.kwargs()["path"], spec.kwargs().get("limit"), env)
     return getattr(baselines, spec.factory)(env, **spec.kwargs())
 
 

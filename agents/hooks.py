@@ -31,6 +31,13 @@ class TrainingHooks:
         """The figure the best model maximises; ``evaluation`` is ``evaluate_on_roads``'s result."""
         return evaluation["mean_reward"]
 
+    def evaluate(self, run) -> dict:
+        """The periodic evaluation: ``run(wrap, composes)`` plays the evaluation roads with the controller
+        wrapped by ``wrap`` (``controller``'s role) and the action compositions ``composes`` (None: the env
+        wrappers'; ``agents.policies``) and returns ``evaluate_on_roads``'s figures. A recipe that evaluates
+        several ways (``agents.conditioned``: once a ride limit) calls it several times."""
+        return run(self.controller, None)
+
     def controller(self, ctrl):
         """The controller the periodic evaluation drives (``ctrl``: the model behind its normaliser)."""
         return ctrl

@@ -17,8 +17,9 @@ the env's ``reward_mode="constrained"`` limits every 10 ms step and makes a poli
 - ``agents.multiplier.PIDLagrangian``: the multiplier, set from a measured ride by the PID Lagrangian method
   (Stooke, Achiam & Abbeel, ICML 2020); plain dual ascent is its integral-only case. It is kept apart, without
   SB3, so that a ride limit is checked before torch loads.
-- ``RideConstraint``: an SB3 ``VecEnvWrapper`` that re-weights the env's reward with the current multiplier; it
-  adds ``ride2`` (the step's ``(a/a_passive)^2``) and ``ride_lambda`` to every info.
+- ``RideConstraint``: an SB3 ``VecEnvWrapper`` that re-weights the env's reward with the current multiplier,
+  every road's terms over one reference pair of normalisers; it adds ``ride2`` (the step's cost, the ride^2
+  the multiplier weighs) and ``ride_lambda`` to every info.
 - ``RelabelledReplayBuffer``: for SAC, a replay buffer that stores each transition's reward without its
   comfort part and its ``ride2``, and re-weights them with the multiplier *at sampling time*, so old
   transitions do not carry stale weights.
@@ -41,26 +42,48 @@ def ride2_of(infos) -> np.ndarray:
 
 class RideConstraint(VecEnvWrapper):
     """The env's reward with ``multiplier.value`` in place of its comfort weight (module docstring). Needs the
-    infos of ``rhes_gym.vector.as_sb3`` (or of the single env): ``body_accel_rms_mps2`` and
-    ``passive_accel_rms_mps2`` of the step. ``multiplier``: anything with ``value`` and ``observe(ride2)``
-    (``PIDLagrangian``)."""
+    infos of ``rhes_gym.vector.as_sb3`` (or of the single env): ``power_w``, ``road_power_w``,
+    ``body_accel_rms_mps2`` and ``passive_accel_rms_mps2`` of the step. ``multiplier``: anything with ``value``
+    and ``observe(ride2)`` (``PIDLagrangian``).
 
-    def __init__(self, venv, multiplier, env_comfort_weight: float):
+    ``reference`` (``rhes_gym``'s ``Normalisers``, with ``power_weight``, the env's) aligns the reward with
+    what a ride limit is scored on, the pooled power (mean watts over roads) and the pooled ride (the ratio of
+    mean RMS accelerations over roads, ``agents.ride_limit.ride_and_error``). The env normalises each road by
+    its own pair, and on mixed roads those vary with the segments' draw (over 16 evaluation roads the passive
+    RMS 4.4 times, the input power 19 times), so a smooth road's watt would weigh up to 19 times a rough
+    one's. With it, the power term is every road's ``P / P_ref`` and the step's cost
+    ``(a / a_passive)^2 a_passive / a_ref``: a road's episode cost is ``ride^2 a_passive / a_ref``, whose
+    gradient in its RMS acceleration, ``2 ride / a_ref``, is nearly the same on every road at a ride near 1, as
+    the pooled ride's is (``(a / a_ref)^2`` would weigh the rough roads by their RMS, ``(a / a_passive)^2`` the
+    smooth ones by its inverse). On one ISO class every road's pair is the reference
+    (``RHESEnv.mean_normalisers``): the reward is then the env's bit for bit."""
+
+    def __init__(self, venv, multiplier, env_comfort_weight: float, reference=None, power_weight: float = 1.0):
         super().__init__(venv)
         self.multiplier, self.w_env = multiplier, float(env_comfort_weight)
+        self.reference, self.w_power = reference, float(power_weight)
 
     def reset(self):
         return self.venv.reset()
 
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
-        lam = float(self.multiplier.value)
-        ride2 = ride2_of(infos)
-        # the env's reward with -w_env ride2 replaced by -lambda ride2, scaled by 1 / (1 + lambda)
-        rewards = ((np.asarray(rewards) + self.w_env * ride2 - lam * ride2) / (1.0 + lam)).astype(np.float32)
-        for i, r2 in zip(infos, ride2):
-            i["ride2"], i["ride_lambda"] = float(r2), lam
-        self.multiplier.observe(ride2)
+        lam = np.asarray(self.multiplier.value, dtype=float)  # one value, or one a car (agents.conditioned)
+        ride2 = ride2_of(infos)  # over each road's own passive RMS: minus the env's comfort term, removed below
+        rewards = np.asarray(rewards)
+        cost = ride2
+        if self.reference is not None:
+            p_road = np.array([i["road_power_w"] for i in infos])
+            share = np.array([i["power_w"] for i in infos]) / p_road  # the env's power term (unclipped)
+            # the power term over the reference: + w_p P/P_road (P_road/P_ref - 1); 0 where P_road is P_ref
+            rewards = rewards + self.w_power * share * (p_road / self.reference.road_power - 1.0)
+            # the cost linear in each road's RMS near ride 1 (docstring); a factor 1 where a_passive is a_ref
+            cost = ride2 * np.array([i["passive_accel_rms_mps2"] / self.reference.passive_accel for i in infos])
+        # the env's reward with -w_env ride2 replaced by -lambda cost, scaled by 1 / (1 + lambda)
+        rewards = ((rewards + self.w_env * ride2 - lam * cost) / (1.0 + lam)).astype(np.float32)
+        for i, c, lam_i in zip(infos, cost, np.broadcast_to(lam, cost.shape)):
+            i["ride2"], i["ride_lambda"] = float(c), float(lam_i)
+        self.multiplier.observe(cost)
         return obs, rewards, dones, infos
 
 
@@ -90,6 +113,8 @@ class RelabelledReplayBuffer(ReplayBuffer):
         else:
             next_obs = self._normalize_obs(self.next_observations[batch_inds, env_indices, :], env)
         lam = self.multiplier.value
+        if np.ndim(lam):  # one a car (agents.conditioned)
+            lam = np.asarray(lam, dtype=np.float32)[env_indices]
         rewards = ((self.rewards[batch_inds, env_indices] - lam * self.ride2[batch_inds, env_indices])
                    / (1.0 + lam)).reshape(-1, 1)
         data = (

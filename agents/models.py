@@ -21,7 +21,6 @@ from __future__ import annotations
 
 import functools
 import json
-import math
 import zipfile
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -119,8 +118,17 @@ class ModelFiles:
         found = _params_dir(self.zip)
         return found
 
-    def spec(self, label: str | None = None) -> ControllerSpec:
-        return ControllerSpec.sb3(str(self.zip.resolve()), self.algo, label)
+    def spec(self, label: str | None = None, limit: float | None = None) -> ControllerSpec:
+        """The model as a controller; ``limit``: the ride limit a limit-conditioned unit is asked (else ignored)."""
+        return ControllerSpec.sb3(str(self.zip.resolve()), self.algo, label, limit if self.conditioned else None)
+
+    @property
+    def conditioned(self) -> bool:
+        """Whether the model is a limit-conditioned unit (``agents.conditioned``: its limit an input)."""
+        from .conditioned import WRAPPER
+
+        wrappers = self.hyperparams.get("env_wrapper") or []
+        return any(isinstance(w, dict) and WRAPPER in w for w in (wrappers if isinstance(wrappers, list) else [wrappers]))
 
 
 def _params_dir(zip_path: Path) -> Path | None:
@@ -176,37 +184,49 @@ def check_model(path, env) -> ModelFiles:
         ctrl = SB3Controller(path, env=env)
     except Exception as exc:  # any file at all can be handed in: say what failed, whatever it was
         raise ValueError(f"model {str(path)!r} cannot be loaded by stable-baselines3 ({type(exc).__name__}: {exc})") from None
-    for what, mine, theirs in (("observation", ctrl.model.observation_space, env.observation_space),
-                               ("action", ctrl.model.action_space, env.action_space)):
-        if mine.shape != theirs.shape:
-            raise ValueError(f"model {str(path)!r} takes {what}s of shape {mine.shape}, the env {env.spec.id if env.spec else ''} "
-                             f"gives {theirs.shape}: it was trained on another env or action mode")
+    n_obs = (env.observation_space.shape[0] + ctrl.extra_inputs,)  # a conditioned unit reads its limit too
+    for what, mine, theirs in (("observation", ctrl.model.observation_space.shape, n_obs),
+                               ("action", ctrl.model.action_space.shape, env.action_space.shape)):
+        if mine != theirs:
+            raise ValueError(f"model {str(path)!r} takes {what}s of shape {mine}, the env {env.spec.id if env.spec else ''} "
+                             f"gives {theirs}: it was trained on another env or action mode")
     return files
 
 
 class SB3Controller:
     """An SB3 model with its saved observation normaliser, behind the same ``predict`` as the baselines. A
     model trained inside an action wrapper (its ``config.yml``'s ``env_wrapper``, such as
-    ``agents.residual.ResidualRule``) acts through it: ``env`` (the env it drives) is then needed."""
+    ``agents.residual.ResidualRule``) acts through it: ``env`` (the env it drives) is then needed. ``limit``:
+    the ride limit a limit-conditioned unit (``agents.conditioned``) is asked; without it, its ``config.yml``'s."""
 
     family = "rl"
 
-    def __init__(self, path, condition: float | None = None, env=None):
+    def __init__(self, path, limit: float | None = None, env=None):
         from stable_baselines3 import PPO, SAC
 
         from .policies import env_wrappers
 
-        self.condition = condition  # a weight-conditioned policy's comfort weight (the front study's, docs/FRONT.md), else None
         files = model_files(path)
         self.files = files
         self._compose = []  # innermost first: the agent's action passes the outermost wrapper first
+        self._augment = []  # observation entries a wrapper appends (a limit-conditioned unit's limit)
+        self.extra_inputs = 0
         for cls, kwargs in env_wrappers(files.hyperparams):
             if not hasattr(cls, "controller"):
                 raise ValueError(f"model {str(path)!r} was trained inside env_wrapper {cls.__name__}, which has no "
                                  "controller form for evaluation")
             if env is None:
                 raise ValueError(f"model {str(path)!r} acts through {cls.__name__}: SB3Controller needs env=")
-            self._compose.append(cls.controller(getattr(env, "unwrapped", env), **kwargs).compose)
+            if limit is not None and "limits" in kwargs:  # a limit-conditioned unit asked this limit
+                kwargs = {**kwargs, "limit": float(limit)}
+            form = cls.controller(getattr(env, "unwrapped", env), **kwargs)
+            self._compose.append(form.compose)
+            if hasattr(form, "augment"):
+                self._augment.append(form.augment)
+                self.extra_inputs += form.extra_inputs
+        if limit is not None and not self._augment:
+            raise ValueError(f"model {str(path)!r} is not limit-conditioned: it takes no limit= (it was given {limit!r})")
+        self.limit = limit
         self.model = {"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu")
         self._norm = None
         if files.normaliser is not None:  # SB3's VecNormalize as train.py saved it, without its env
@@ -216,11 +236,9 @@ class SB3Controller:
                 self._norm = pickle.load(f)
 
     def predict(self, observation, state=None, episode_start=None, deterministic=True):
-        obs = np.asarray(observation, dtype=np.float32)
-        if self.condition is not None:  # the conditioned policy sees log10 of its weight after the env's entries
-            feature = np.full(obs.shape[:-1] + (1,), math.log10(self.condition), dtype=np.float32)
-            obs = np.concatenate([obs, feature], axis=-1)  # one observation or a batch
-        raw = np.asarray(observation, dtype=np.float32)
+        obs = raw = np.asarray(observation, dtype=np.float32)
+        for augment in self._augment:  # one observation or a batch
+            obs = augment(obs)
         if self._norm is not None:
             obs = self._norm.normalize_obs(obs)
         action, state = self.model.predict(obs, state=state, episode_start=episode_start, deterministic=deterministic)

@@ -20,7 +20,10 @@ no per-class or per-limit tuning; its numbers are in ``agents/hyperparams/ride_l
    and ``lambda`` is set by ``agents.multiplier.PIDLagrangian`` (Stooke, Achiam & Abbeel, "Responsive safety
    in reinforcement learning by PID Lagrangian methods", ICML 2020, Algorithm 2) from the ride of the
    *deterministic* policy on the periodic evaluation roads, the ride that is scored (the training steps'
-   action noise rides rougher).
+   action noise rides rougher). Every road's power and ride terms are taken over one pair of normalisers, the
+   training roads' mean (``RHESEnv.mean_normalisers``), so that the reward follows the pooled power and the
+   pooled ride the limit is scored on; on one ISO class that pair is each road's own (the env's reward, bit
+   for bit), on mixed roads it is not (``RideConstraint``).
 4. **Keep the best checkpoint within the limit.** The periodic evaluation's ride is the mean RMS body
    acceleration over the passive damper's own runs on those roads; the best model is the evaluation with the
    most power whose ride is at most ``L`` (none within: the least excess). With ``margin_se`` > 0, steps 3 and
@@ -115,7 +118,14 @@ def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int
     """The base rule of a residual at ``limit`` (module docstring, step 1) and every candidate's figures on the
     base roads: ``{"rule", "power_w", "ride"}``, ride the mean RMS body acceleration over the passive damper's.
     The base is the most power riding at or below ``limit * (1 + slack)``, else the softest."""
-    slack = check_base_slack(slack)
+    check_base_slack(slack)
+    table = base_table(env_id, env_kwargs, classes, roads, action_inputs, workers, progress)
+    return pick_base(table, limit, slack), [{k: v for k, v in t.items() if k != "spec"} for t in table]
+
+
+def base_table(env_id: str, env_kwargs: dict, classes, roads: int, action_inputs=("load", "bypass"),
+               workers: int | None = 1, progress: bool = False) -> list[dict]:
+    """Every candidate of ``base_grid`` on the base roads: ``{"rule", "spec", "power_w", "ride"}``."""
     from .harness import Episode, env_kwargs as kw_tuple, run_episodes
 
     kw = kw_tuple(**env_kwargs)
@@ -126,16 +136,29 @@ def choose_base(env_id: str, env_kwargs: dict, classes, limit: float, roads: int
     n = len(road_list)
     by = [recs[k * n:(k + 1) * n] for k in range(len(specs))]
     passive = float(np.mean([r.rms_body_accel_mps2 for r in by[0]]))
-    table = [{"rule": s.name, "spec": s, "power_w": float(np.mean([r.mean_power_w for r in rs])),
-              "ride": float(np.mean([r.rms_body_accel_mps2 for r in rs]) / passive)} for s, rs in zip(specs[1:], by[1:])]
+    return [{"rule": s.name, "spec": s, "power_w": float(np.mean([r.mean_power_w for r in rs])),
+             "ride": float(np.mean([r.rms_body_accel_mps2 for r in rs]) / passive)} for s, rs in zip(specs[1:], by[1:])]
+
+
+def pick_base(table: list[dict], limit: float, slack: float = SETTING_DEFAULTS["base_slack"]) -> ControllerSpec:
+    """``base_table``'s candidate with the most power riding at or below ``limit * (1 + slack)``, else the softest."""
+    slack = check_base_slack(slack)
     within = [t for t in table if t["ride"] <= limit * (1.0 + slack)]
     best = max(within, key=lambda t: t["power_w"]) if within else min(table, key=lambda t: t["ride"])
-    return best["spec"], [{k: v for k, v in t.items() if k != "spec"} for t in table]
+    return best["spec"]
 
 
 def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
     """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a residual on ``spec`` (a rule or a fixed setting)."""
     return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
+
+
+def conditioned_wrapper(specs, limits, scale: float) -> dict:
+    """The ``env_wrapper`` entry of a limit-conditioned unit (``agents.conditioned``): one base a limit."""
+    from .conditioned import WRAPPER
+
+    return {WRAPPER: {"limits": [float(v) for v in limits], "bases": [{"rule": s.factory, **s.kwargs()} for s in specs],
+                      "scale": float(scale)}}
 
 
 def passive_accels_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> np.ndarray:
@@ -172,18 +195,20 @@ class RideLimitHooks(TrainingHooks):
     (``recipe_settings``); ``passive_accel`` [m/s^2]: the passive damper's RMS on each periodic evaluation road,
     in their order; ``comfort_weight``: the env's; ``margin_se``: the evaluated ride the multiplier
     holds and the checkpoints are kept on is the ride plus this many of its standard errors over the evaluation
-    roads (``ride_and_error``; 0: the ride itself)."""
+    roads (``ride_and_error``; 0: the ride itself); ``reference`` and ``power_weight``: the training reward's
+    one pair of normalisers (``RHESEnv.mean_normalisers``) and the env's power weight (``RideConstraint``)."""
 
     by_road = True  # the evaluations give each road's RMS, for the ride's standard error
 
     def __init__(self, algo: str, multiplier: PIDLagrangian, comfort_weight: float, passive_accel,
-                 margin_se: float = 0.0):
+                 margin_se: float = 0.0, reference=None, power_weight: float = 1.0):
         self.algo, self.multiplier, self.limit, self.w_env = algo, multiplier, multiplier.limit, float(comfort_weight)
         passive = np.atleast_1d(np.asarray(passive_accel, dtype=float))
         if passive.ndim != 1 or passive.size == 0 or not np.all(np.isfinite(passive) & (passive > 0)):
             raise ValueError(f"passive_accel = {passive_accel!r} m/s^2 must be finite and above 0")
         self.passive_by_road = passive
         self.margin_se = float(margin_se)
+        self.reference, self.power_weight = reference, float(power_weight)
 
     def on_evaluation(self, evaluation):
         ride, se = ride_and_error(evaluation["rms_by_road_mps2"], self.passive_by_road)
@@ -199,7 +224,7 @@ class RideLimitHooks(TrainingHooks):
     def wrap_venv(self, venv, run_dir):
         from .lagrangian import RideConstraint
 
-        return RideConstraint(venv, self.multiplier, self.w_env)
+        return RideConstraint(venv, self.multiplier, self.w_env, self.reference, self.power_weight)
 
     def algo_kwargs(self, run_dir):
         if self.algo != "sac":

@@ -187,3 +187,19 @@ def front_difference(power, accel, passive, members: list[tuple], rng, draws: in
     return {"between": [members[ia][0], members[ib][0]], "weight": float(weight), "staircase": ia == ib,
             "front_power_w": float(p_front), "mean": float(power.mean(0).mean() - p_front), "lo": float(lo),
             "hi": float(hi)}
+
+
+# ------------------------------------------------------------------------------ a front's hypervolume
+def hypervolume(points, ride_ref: float, power_ref: float = 0.0) -> float:
+    """The hypervolume [W] of (ride, power) points in the power/comfort plane (less ride and more power are
+    better) against the reference point (``ride_ref``, ``power_ref``): the area of the set of (ride, power) that
+    some point rides softer than and harvests more than, within ride <= ``ride_ref`` and power >= ``power_ref``.
+    Points beyond the reference add nothing; a larger hypervolume is a front that dominates more. For a front
+    read at limits ``L_1 < ... < L_n = ride_ref`` it sums each point's power over the ride up to the next one."""
+    pts = sorted((float(r), float(p)) for r, p in points if r <= ride_ref and p > power_ref)
+    area, best = 0.0, power_ref
+    for k, (r, p) in enumerate(pts):
+        best = max(best, p)
+        nxt = pts[k + 1][0] if k + 1 < len(pts) else ride_ref
+        area += (best - power_ref) * (nxt - r)
+    return float(area)

@@ -280,8 +280,14 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 
         def _evaluate(self):
             norm = self.model.get_vec_normalize_env()
-            res = evaluate_on_roads(self.model, norm, eval_env, roads, hooks.controller if hooks else None, batched,
-                                    by_road=hooks is not None and hooks.by_road)
+            def run(wrap, composes):
+                if composes is not None and batched is None:
+                    raise ValueError("this recipe's evaluation needs the batched engine (solver 'fast', no render)")
+                played = batched if composes is None else (batched[0], composes)
+                return evaluate_on_roads(self.model, norm, eval_env, roads, wrap, played,
+                                         by_road=hooks is not None and hooks.by_road)
+
+            res = hooks.evaluate(run) if hooks is not None else run(None, None)
             res["timesteps"] = self.num_timesteps
             res["wall_s"] = time.time() - self.t0
             if hooks is not None:
@@ -314,25 +320,38 @@ def _callbacks(total, eval_env, roads, eval_freq, run_dir, progress, max_minutes
 def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int | None = None, seed: int = 0,
           n_envs: int | None = None, log_dir: str | os.PathLike = "runs", env_kwargs: dict | None = None,
           hyperparams: dict | None = None, progress: bool = True, run_name: str | None = None,
-          conf_file=None, max_minutes: float | None = None, hooks=None, ride_limit: float | None = None) -> Path:
+          conf_file=None, max_minutes: float | None = None, hooks=None, ride_limit=None) -> Path:
     """Train ``algo`` on ``env_id``; return the run directory (see the module docstring). Env kwargs given here
     override the hyperparameter file's ``env_kwargs``; ``max_minutes`` stops training after that much wall
     time (the last evaluation and the final model are kept as for a full run). ``hooks`` (for studies) is a
     ``TrainingHooks``. ``ride_limit`` L trains with the ride-limit recipe (``agents.ride_limit``): its
     hyperparameter file ``hyperparams/ride_limit/<algo>.yml`` unless ``conf_file``, a residual on the best
-    baseline riding at or below L on base roads, the PID Lagrangian, the best model the most power within L."""
+    baseline riding at or below L on base roads, the PID Lagrangian, the best model the most power within L.
+    Several limits (a list) train one limit-conditioned policy for all of them (``agents.conditioned``), with
+    the recipe's steps, evaluation interval and critic warm-up times their number unless ``timesteps`` or
+    ``hyperparams`` set them, so each limit has the steps and evaluations of a unit of its own."""
     import gymnasium as gym
 
     import rhes_gym
 
+    limits = None
     if ride_limit is not None:
+        from .conditioned import check_limits
         from .multiplier import check_limit
 
-        check_limit(ride_limit)
+        many = isinstance(ride_limit, (list, tuple)) and len(ride_limit) > 1
+        one = ride_limit[0] if isinstance(ride_limit, (list, tuple)) and len(ride_limit) == 1 else ride_limit
+        limits = check_limits(ride_limit) if many else [check_limit(one)]
         if hooks is not None:
             raise ValueError("ride_limit and hooks: the ride-limit recipe is its own hooks; give one of them")
         conf_file = conf_file or HYPERPARAMS_DIR / "ride_limit" / f"{algo}.yml"
     hp = _resolved_hyperparams(env_id, algo, conf_file, hyperparams, n_envs, timesteps, seed, max_minutes)
+    if limits is not None and len(limits) > 1:  # each limit the steps and evaluations of a unit of its own
+        if timesteps is None and "n_timesteps" not in (hyperparams or {}):
+            hp["n_timesteps"] *= len(limits)
+        for key in ("eval_freq", "critic_warmup"):
+            if hp.get(key) and key not in (hyperparams or {}):
+                hp[key] *= len(limits)
     n_envs, timesteps = hp["n_envs"], hp["n_timesteps"]
     env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
     probe = gym.make(env_id, **env_kwargs)  # bad env kwargs fail here, before anything is written
@@ -345,7 +364,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     roads = eval_roads(probe, int(hp.get("eval_roads", 8)), classes, seed if by_seed else None)
     ride_record = None
     if ride_limit is not None:
-        hooks, ride_record = _ride_limit_hooks(env_id, algo, float(ride_limit), env_kwargs, hp, classes, roads,
+        hooks, ride_record = _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads,
                                                probe.unwrapped, progress)
     probe.close()
     run_dir = Path(log_dir) / algo / run_name if run_name else next_run_dir(log_dir, algo, env_id)
@@ -411,6 +430,18 @@ def _check_ride_kept(record: dict, best: dict, run_dir: Path) -> None:
     warning where no periodic evaluation was (the best model is then the least excess, not a unit of that ride)."""
     import warnings
 
+    if "limits" in record:  # a conditioned run: each limit's columns (agents.conditioned.ConditionedHooks)
+        from .conditioned import limit_key
+
+        keys = [limit_key(v) for v in record["limits"]]
+        record["best_ride"] = [float(best[f"ride@{k}"]) for k in keys]
+        outside = [v for k, v in zip(keys, record["limits"]) if best[f"ride_bound@{k}"] > v]
+        record["best_within_limit"] = not outside
+        if outside:
+            warnings.warn(f"{run_dir}: no periodic evaluation rode within every ride limit; its best model rides "
+                          f"above {', '.join(f'{v:g}' for v in outside)} on the evaluation roads (the least total "
+                          "excess): train longer", RuntimeWarning, stacklevel=3)
+        return
     ride, bound, limit = best["ride_vs_passive_runs"], best["ride_bound"], record["limit"]
     record["best_ride"] = float(ride)
     record["best_within_limit"] = bool(bound <= limit)
@@ -462,30 +493,50 @@ def key_values(items, flag: str) -> dict:
     return out
 
 
-def _ride_limit_hooks(env_id, algo, limit, env_kwargs, hp, classes, roads, env, progress):
-    """The ride-limit recipe's hooks, with the base rule it picks written into ``hp`` as the env_wrapper (unless
-    the hyperparameters name one), and the record of the choice for run.yml."""
-    from .ride_limit import RideLimitHooks, base_wrapper, choose_base, passive_accels_on, recipe_settings
+def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env, progress):
+    """The ride-limit recipe's hooks for one limit (``agents.ride_limit``) or several (one limit-conditioned
+    policy, ``agents.conditioned``), with the base rule picked at each limit written into ``hp`` as the
+    env_wrapper (unless the hyperparameters name one, for one limit), and the record of the choice for run.yml."""
+    from .ride_limit import (RideLimitHooks, base_table, base_wrapper, conditioned_wrapper, passive_accels_on,
+                             pick_base, recipe_settings)
 
-    settings, multiplier = recipe_settings(limit, hp.get("ride_limit"))
+    made = [recipe_settings(limit, hp.get("ride_limit")) for limit in limits]
+    settings, multipliers = made[0][0], [m for _, m in made]
     if env.reward_spec.mode != "weighted":
         raise ValueError(f"reward_mode = {env.reward_spec.mode!r}: the ride limit replaces the env's comfort weight "
                          "in its weighted reward; use reward_mode='weighted'")
-    record = {"limit": limit, "settings": settings}
+    several = len(limits) > 1
+    record = {"limits": list(limits)} if several else {"limit": limits[0]}
+    record["settings"] = settings
+    scale = float(settings["scale"])
+    if several and hp.get("env_wrapper"):
+        raise ValueError("env_wrapper: a run for several ride limits picks one base a limit itself; "
+                         "give no env_wrapper")
+    specs = None
     if not hp.get("env_wrapper"):
-        spec, table = choose_base(env_id, env_kwargs, classes, limit, int(settings["base_roads"]),
-                                  env.action_inputs, workers=None, progress=progress,
-                                  slack=float(settings["base_slack"]))
-        hp["env_wrapper"] = [base_wrapper(spec, float(settings["scale"]))]
-        record.update(base=spec.name, base_candidates=table)
+        table = base_table(env_id, env_kwargs, classes, int(settings["base_roads"]), env.action_inputs,
+                           workers=None, progress=progress)
+        specs = [pick_base(table, limit, float(settings["base_slack"])) for limit in limits]
+        hp["env_wrapper"] = [conditioned_wrapper(specs, limits, scale) if several else base_wrapper(specs[0], scale)]
+        names = [s.name for s in specs]
+        record.update({"bases": names} if several else {"base": names[0]})
+        record["base_candidates"] = [{k: v for k, v in t.items() if k != "spec"} for t in table]
         if progress:
-            chosen = next(t for t in table if t["rule"] == spec.name)
-            print(f"ride limit {limit:g}: base {spec.name} ({chosen['power_w']:.2f} W at ride {chosen['ride']:.3f} "
-                  f"on {settings['base_roads']} base roads of {', '.join(classes)})")
+            for limit, spec in zip(limits, specs):
+                chosen = next(t for t in table if t["rule"] == spec.name)
+                print(f"ride limit {limit:g}: base {spec.name} ({chosen['power_w']:.2f} W at ride "
+                      f"{chosen['ride']:.3f} on {settings['base_roads']} base roads of {', '.join(classes)})")
     passive = passive_accels_on(env_id, env_kwargs, roads)
     record["passive_accel_mps2"] = float(np.mean(passive))
-    return RideLimitHooks(algo, multiplier, env.reward_spec.comfort_weight, passive,
-                          float(settings["margin_se"])), record
+    reference = env.mean_normalisers()  # the training reward's one pair for every road (RideConstraint)
+    record["reward_reference"] = {"road_power_w": reference.road_power, "passive_accel_mps2": reference.passive_accel}
+    w, margin, pw = env.reward_spec.comfort_weight, float(settings["margin_se"]), env.reward_spec.power_weight
+    if not several:
+        return RideLimitHooks(algo, multipliers[0], w, passive, margin, reference, pw), record
+    from .conditioned import ConditionedHooks
+
+    bases = hp["env_wrapper"][0][next(iter(hp["env_wrapper"][0]))]["bases"]
+    return ConditionedHooks(algo, multipliers, w, passive, env, limits, bases, scale, margin, reference, pw), record
 
 
 def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,

@@ -25,7 +25,7 @@ from .layout import (ACTION_INPUTS, CAR_SENSORS, FULL_SENSORS, INFO_KEYS, LEDGER
 from .params import Accumulator, RHESParams, check_field
 from .readout import Readout, step_info
 from .rewards import Normalisers, NoNormaliser, RewardSpec
-from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, table_points
+from .road import COMMON_CLASSES, DEFAULT_DX, ISO_CLASSES, Road, check_table_work, iso_phi0, table_points
 from .solvers import fast as F
 from .solvers import load_jump_of, make_solver, solver_name, solver_rtol
 
@@ -265,8 +265,25 @@ class RHESEnv(gym.Env):
     def _road_work(self) -> tuple[float, int]:
         """The longest road an episode drives [m] and how many tables it draws (a mixed road: one a class)."""
         length = self.warmup_distance + self.episode_length + 2.0 * self.speed_range[1] * self.dt + self.preview[0]
-        n_mixed = len({c for c in self.road_classes if c != "mixed"} or set(MIXED_CLASSES))
-        return length, n_mixed if "mixed" in self.road_classes else 1
+        return length, len(set(self.segment_classes())) if "mixed" in self.road_classes else 1
+
+    def segment_classes(self) -> list[str]:
+        """The ISO classes a mixed road's segments are drawn from, uniformly: the ISO classes of
+        ``road_classes``, or ``MIXED_CLASSES`` where it names none."""
+        return [c for c in self.road_classes if c != "mixed"] or list(MIXED_CLASSES)
+
+    def mean_normalisers(self) -> Normalisers:
+        """The reward normalisers of the env's mean road: ``Phi(Omega_0)`` averaged over its draw of roads (a
+        class of ``road_classes`` uniformly; a mixed road's equal segments' classes uniformly, so its mean is
+        the mean of theirs) at the middle of the speed range, for the nominal car. On one ISO class at one
+        speed it is that class's own pair, the very floats each episode uses; over several classes or mixed
+        roads, one pair for every road, whose terms then add up to the roads' pooled power and squared
+        acceleration (``agents.ride_limit``'s training reward)."""
+        mixed = sum(iso_phi0(c) for c in self.segment_classes()) / len(self.segment_classes())
+        phis = [mixed if c == "mixed" else iso_phi0(c) for c in self.road_classes]
+        phi0 = phis[0] if len(set(phis)) == 1 else sum(phis) / len(phis)
+        lo, hi = self.speed_range
+        return Normalisers.of_iso(phi0, lo if lo == hi else 0.5 * (lo + hi), self.params.car, "mean road")
 
     def road_table_points(self) -> int:
         """Knots of the road table an episode keeps (``road.table_points``): what a car's road weighs."""
@@ -303,7 +320,7 @@ class RHESEnv(gym.Env):
     # ------------------------------------------------------------------------------------------- episodes
     def _make_road(self, road_class: str, length: float, rng) -> Road:
         if road_class == "mixed":
-            iso = [c for c in self.road_classes if c != "mixed"] or list(MIXED_CLASSES)
+            iso = self.segment_classes()
             n = max(2, math.ceil(length / self.mixed_segment))
             seq = [iso[int(i)] for i in rng.integers(0, len(iso), size=n)]
             seg = length / n

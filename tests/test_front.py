@@ -55,6 +55,51 @@ def test_the_constraint_reward_is_the_lagrangian_over_one_plus_lambda():
     assert reward[0] == pytest.approx(expect, rel=1e-5) and abs(reward[0]) < 10.0  # bounded at any multiplier
 
 
+def _constraint_steps(road_classes, reference, seed=3, steps=30):
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.lagrangian import RideConstraint
+    from agents.multiplier import PIDLagrangian
+
+    m = PIDLagrangian(1.0, kp=0.0, ki=1.0, kd=0.0, initial=0.7)
+    env = gym.make("RHESSemiActive-v0", road_classes=road_classes)
+    ref = env.unwrapped.mean_normalisers() if reference else None
+    venv = RideConstraint(DummyVecEnv([lambda: env]), m, 1.0, ref, 1.0)
+    venv.seed(seed)
+    venv.reset()
+    rng = np.random.default_rng(0)
+    out = [venv.step(rng.uniform(-1, 1, (1, 2)).astype(np.float32)) for _ in range(steps)]
+    return ref, [(r[0], i[0]) for _, r, _, i in out]
+
+
+def test_on_one_class_the_reference_pair_is_each_roads_own_and_the_reward_is_the_envs_bit_for_bit():
+    ref, with_ref = _constraint_steps("C", True)
+    _, without = _constraint_steps("C", False)
+    assert ref.road_power == with_ref[0][1]["road_power_w"] and ref.passive_accel == with_ref[0][1]["passive_accel_rms_mps2"]
+    assert [r for r, _ in with_ref] == [r for r, _ in without]  # exactly: the recipe's units of one class unchanged
+    assert [i["ride2"] for _, i in with_ref] == [i["ride2"] for _, i in without]
+
+
+def test_on_mixed_roads_every_roads_terms_are_over_the_one_reference_pair():
+    from rhes_gym.road import iso_phi0
+
+    ref, steps = _constraint_steps("mixed", True)
+    env = __import__("gymnasium").make("RHESSemiActive-v0", road_classes="mixed").unwrapped
+    # the mean road: Phi(Omega_0) averaged over the segments' classes A-D, its power linear in it
+    phi = sum(iso_phi0(c) for c in "ABCD") / 4
+    assert ref.road_power == pytest.approx(0.5 * np.pi * env.params.car.k_t * phi * 10.0, rel=1e-12)
+    lam = 0.7
+    for reward, info in steps:
+        assert info["road_power_w"] != ref.road_power  # this road's own pair is not the reference
+        t = info["rewards"]  # the env's own terms over the road's pair
+        a, a_road = info["body_accel_rms_mps2"], info["passive_accel_rms_mps2"]
+        cost = a**2 / (a_road * ref.passive_accel)  # linear in the road's RMS near ride 1, as the pooled ride is
+        expect = (info["power_w"] / ref.road_power + t["end_stop"] - lam * cost) / (1.0 + lam)
+        assert reward == pytest.approx(expect, rel=1e-5, abs=1e-7)
+        assert info["ride2"] == pytest.approx(cost, rel=1e-12)
+
+
 def test_picks_are_made_on_selection_roads_and_the_bootstrap_covers_seeds_and_roads():
     from studies.front.report import paired_interval, pick
 
@@ -213,3 +258,23 @@ def test_the_sweep_trains_on_ray_tune_and_ships_the_unit(tmp_path):
     for trace in ("evaluations.csv", "lagrange.csv"):  # the unit's training trace ships with it
         run = tmp_path / "runs" / "ppo" / "C_1.00_s0"
         assert (shipped / "RHESSemiActive-v0" / trace).read_text() == (run / trace).read_text()
+
+
+def test_the_constraint_reward_weighs_each_car_with_its_own_multiplier():
+    import gymnasium as gym
+    from stable_baselines3.common.vec_env import DummyVecEnv
+
+    from agents.conditioned import PerCarMultiplier
+    from agents.lagrangian import RideConstraint
+    from agents.multiplier import PIDLagrangian
+
+    ms = [PIDLagrangian(1.0, 0.0, 1.0, 0.0, initial=3.0), PIDLagrangian(1.2, 0.0, 1.0, 0.0, initial=0.5)]
+    venv = RideConstraint(DummyVecEnv([lambda: gym.make("RHESSemiActive-v0")] * 2), PerCarMultiplier(ms, 2), 1.0)
+    venv.seed(0)
+    venv.reset()
+    _, reward, _, infos = venv.step(np.zeros((2, 2), dtype=np.float32))
+    for r, info, lam in zip(reward, infos, (3.0, 0.5)):
+        t = info["rewards"]
+        assert info["ride_lambda"] == lam
+        assert r == pytest.approx((t["power"] + t["end_stop"] - lam * info["ride2"]) / (1.0 + lam), rel=1e-5)
+    assert all(m.steps == 2 for m in ms)  # each counts the run's steps

@@ -347,3 +347,106 @@ def test_evaluation_roads_by_seed_are_each_seeds_own_and_seed_0s_are_the_shared_
     with pytest.raises(ValueError, match=r"eval_roads_by_seed: seed = 31 with eval_roads = 16 .* valid seeds \[0, 30\]"):
         eval_roads(env, 16, ["B"], seed=31)
     env.close()
+
+
+# ------------------------------------------------------------------ one limit-conditioned policy for several
+@pytest.fixture(scope="module")
+def conditioned(tmp_path_factory):
+    """A tiny limit-conditioned run (limits 1.0 and 1.2) of PPO on class C, short episodes."""
+    out = tmp_path_factory.mktemp("conditioned")
+    proc = run("train.py", "--ride-limit", "1.2", "1.0", "--road-classes", "C", "--timesteps", "1024", "--n-envs", "4",
+               "--log-dir", str(out), "--run-name", "C_cond", "--no-progress",
+               "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+               "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}",
+               "--hyperparams", "n_steps=128", "batch_size=128", "n_epochs=1", "eval_freq=256", "eval_roads=2",
+               "ride_limit={kp: 2.0, ki: 1.0, kd: 2.0, initial: 1.0, base_roads: 2, scale: 1.0}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    return out / "ppo" / "C_cond"
+
+
+def test_a_conditioned_run_keeps_a_base_and_a_multiplier_a_limit(conditioned):
+    from agents.conditioned import score
+
+    rec = yaml.safe_load((conditioned / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    assert rec["limits"] == [1.0, 1.2] and len(rec["bases"]) == 2  # sorted
+    for limit, base in zip(rec["limits"], rec["bases"]):  # each limit's base is the recipe's pick at that limit
+        within = [t for t in rec["base_candidates"] if t["ride"] <= limit * 1.01]
+        assert base == max(within, key=lambda t: t["power_w"])["rule"]
+    wrapper = yaml.safe_load((conditioned / "RHESSemiActive-v0" / "config.yml").read_text())["env_wrapper"][0]
+    assert list(wrapper) == ["agents.conditioned.LimitConditioned"]
+    with open(conditioned / "evaluations.csv") as f:
+        evals = list(csv.DictReader(f))
+    with open(conditioned / "lagrange.csv") as f:
+        lam = list(csv.DictReader(f))
+    assert len(evals) >= 4 and len(lam) == 2 * len(evals)  # one correction a limit and evaluation
+    for limit in ("1.00", "1.20"):
+        rows = [r for r in lam if f"{float(r['limit']):.2f}" == limit]
+        assert [float(r["ride_bound"]) for r in rows] == [float(e[f"ride_bound@{limit}"]) for e in evals]
+        # each evaluation records the multiplier its policy trained under: the one the last correction set
+        assert [float(e[f"lambda@{limit}"]) for e in evals[1:]] == [float(r["lambda"]) for r in rows[:-1]]
+    for e in evals:  # the score: the mean power over the limits if each is held, else minus the total excess
+        assert float(e["score"]) == pytest.approx(score({k: float(v) for k, v in e.items()}, [1.0, 1.2]))
+
+
+def test_a_conditioned_unit_asked_a_limit_acts_on_that_limits_base(conditioned):
+    from agents.controllers import ControllerSpec
+    from agents.models import SB3Controller, check_model
+    from agents.policies import env_wrappers, wrap_env
+
+    env = gym.make("RHESSemiActive-v0", opening_exponent=3.0, **SHORT)
+    files = check_model(conditioned / "best_model.zip", env)  # its observation: the env's and the limit
+    assert files.conditioned and files.spec(limit=1.1).kwargs()["limit"] == 1.1
+    rec = yaml.safe_load((conditioned / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    for limit, base in ((1.0, rec["bases"][0]), (1.1, rec["bases"][0]), (1.2, rec["bases"][1])):
+        spec = at_ride.base_of(ControllerSpec.sb3(str(files.zip), "ppo", limit=limit))
+        assert spec.name == base  # between two trained limits: the base of the one below
+        ctrl = SB3Controller(files.zip, limit, env)
+        assert ctrl._augment[0](np.zeros((3, 14)))[:, -1] == pytest.approx([limit - 1.0] * 3)
+    with pytest.raises(ValueError, match=r"limit = 1.3 is outside the range this policy was trained on, \[1, 1.2\]"):
+        SB3Controller(files.zip, 1.3, env)
+    wrapped = wrap_env(gym.make("RHESSemiActive-v0", opening_exponent=3.0, **SHORT), env_wrappers(files.hyperparams))
+    obs, _ = wrapped.reset(seed=0)  # the zoo's wrapper (rl_zoo3.enjoy) plays its first limit
+    assert obs.shape == wrapped.observation_space.shape == (15,) and obs[-1] == 0.0
+
+
+def test_the_training_cars_hold_the_limits_in_turn_each_with_its_multiplier():
+    from agents.conditioned import LimitConditioned, PerCarMultiplier
+    from agents.training import make_training_env
+
+    bases = [{"rule": "SkyhookRule"}, {"rule": "FixedSetting", "load": 50.0, "bypass": 1.0}]
+    env = gym.make("RHESSemiActive-v0", opening_exponent=3.0, **SHORT).unwrapped
+    venv = make_training_env("RHESSemiActive-v0", 4, 0, {"opening_exponent": 3.0, **SHORT}, "batched",
+                             [(LimitConditioned, {"limits": [1.0, 1.3], "bases": bases})])
+    obs = venv.reset()
+    assert obs.shape == (4, 15) and obs[:, -1] == pytest.approx([0.0, 0.3, 0.0, 0.3])
+    ms = [PIDLagrangian(v, 1.0, 1.0, 0.0, initial=lam) for v, lam in ((1.0, 2.0), (1.3, 0.5))]
+    assert PerCarMultiplier(ms, 4).value.tolist() == [2.0, 0.5, 2.0, 0.5]
+    venv.close()
+
+
+def test_at_ride_asks_a_conditioned_unit_the_limit_and_pairs_it_with_another_unit(unit, conditioned, tmp_path):
+    proc = run("evaluate.py", "--at-ride", "1.2", "--model", str(unit / "C_s0"), str(unit / "C_s1"),
+               "--model", str(conditioned), "--road-classes", "C", "--seeds", "2", "--selection-seeds", "2",
+               "--out", str(tmp_path), "--json", str(tmp_path / "r.json"), "--workers", "1", "--no-progress",
+               "--env-kwarg", f"episode_length={SHORT['episode_length']}",
+               "--env-kwarg", f"warmup_distance={SHORT['warmup_distance']}")
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    res = json.loads((tmp_path / "r.json").read_text())
+    models = {r["unit"]: r for r in res["rows"] if r["kind"] == "model"}
+    cond, one = models["C_cond"], models["C (2 runs)"]
+    rec = yaml.safe_load((conditioned / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    base = next(r for r in res["rows"] if r["kind"] == "base" and r["family"] == "base of C_cond")
+    assert base["unit"] == rec["bases"][1]  # asked 1.2: the base of its limit 1.2
+    d, back = cond["vs_units"]["C (2 runs)"], one["vs_units"]["C_cond"]
+    assert d["mean"] == pytest.approx(cond["power_w"] - one["power_w"]) and d["lo"] <= d["mean"] <= d["hi"]
+    assert back["mean"] == pytest.approx(-d["mean"]) and d["ratio"] == pytest.approx(cond["power_w"] / one["power_w"])
+
+
+def test_the_hypervolume_is_the_area_a_front_dominates_up_to_the_reference():
+    from agents.stats import hypervolume
+
+    # three points a limit apart: each one's power over the ride up to the next, and the last up to 1.3
+    assert hypervolume([(1.2, 14.0), (1.0, 5.0), (1.1, 10.0)], 1.3) == pytest.approx(5 * 0.1 + 10 * 0.1 + 14 * 0.1)
+    # a dominated point adds nothing, one beyond the reference nothing, a point at no power nothing
+    assert hypervolume([(1.0, 5.0), (1.05, 3.0), (1.2, 14.0), (1.4, 50.0), (0.9, 0.0)], 1.3) == pytest.approx(2.4)
+    assert hypervolume([], 1.3) == 0.0

@@ -20,6 +20,7 @@ from studies.front.sweep import ALGO, ENV_ID, unit_folder
 ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
 EARLIER = RECORDS / "earlier"  # a folder a round (an earlier recipe, a probed setting): sweep JSONs, ROUND.md
+CONDITIONED = RECORDS / "conditioned"  # studies.front.conditioned's records: one policy for several limits
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
 TRAINING_FIGURE = ROOT / "docs" / "figures" / "results_ride_training.png"
@@ -292,6 +293,7 @@ def results_page(data: dict, traces: list[dict] | None = None, rounds=None) -> s
         lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
     traces = training_traces(data) if traces is None else traces
     lines += holding_section(traces)
+    lines += conditioned_section(conditioned_records())
     lines += earlier_section(earlier_rounds() if rounds is None else rounds, data, traces)
     lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
               "## Configuration, version and commands", "",
@@ -309,6 +311,36 @@ def results_page(data: dict, traces: list[dict] | None = None, rounds=None) -> s
               "--model agents/pretrained/ride_limit/<K>_<L>`; play one with `python -m rl_zoo3.enjoy --algo ppo --env "
               "RHESSemiActive-v0 -f agents/pretrained/ride_limit/<K>_<L> --exp-id 1` (the `[zoo]` extra).", ""]
     return "\n".join(lines)
+
+
+def conditioned_records(folder: Path = CONDITIONED) -> list[tuple[Path, dict, Path]]:
+    """``studies.front.conditioned``'s records: (its file, its data, its figure's path)."""
+    files = sorted(Path(folder).glob("*.json")) if Path(folder).is_dir() else []
+    return [(f, json.loads(f.read_text()), ROOT / "docs" / "figures" / f"results_{f.stem}.png") for f in files]
+
+
+def conditioned_section(records) -> list[str]:
+    """One limit-conditioned policy against the units of one limit each, with its figure (``figure`` in
+    ``studies.front.conditioned``, drawn by ``main``)."""
+    from .conditioned import markdown
+
+    if not records:
+        return []
+    lines = ["## One policy for every limit", "",
+             "`python train.py --ride-limit 1.0 1.1 1.2 1.3` trains one policy that takes the limit as an input "
+             "(`agents/conditioned.py`: each limit its base and multiplier, the cars holding the limits in turn, "
+             "each limit the steps and evaluations of a unit of its own). Scored at each limit on the held-out "
+             "roads beside that limit's unit (paired over both units' seeds and the roads); *within 5 %* is the "
+             "issue's aim, the conditioned unit's mean power at least 95 % of the unit's. The hypervolume is the "
+             "area of the power/ride plane a front dominates up to the reference point; the rules' and fixed "
+             "settings' counts every held-out member the comparisons played, more points than limits.", ""]
+    for f, d, png in records:
+        train = ", ".join(f"{t:.0f} s" for t in d.get("train_s", []) if t)
+        lines += [markdown(d["summary"]), "",
+                  f"![The conditioned policy against the units of one limit](figures/{png.name})", "",
+                  f"Record `{f.relative_to(ROOT).as_posix()}` ({d['machine']}, {d['date']}, rhes-gym {d['version']}; "
+                  f"training a conditioned run: {train}): `{d['command']}`.", ""]
+    return lines
 
 
 def figure(data: dict, path: Path = FIGURE) -> Path:
@@ -503,6 +535,10 @@ def main(argv=None) -> int:
     README.write_text(readme)
     figure(data)
     drawn = training_figure(traces)
+    from .conditioned import figure as conditioned_figure
+
+    for _, d, png in conditioned_records():
+        conditioned_figure(d["summary"], png)
     for name, _, _, then in rounds:
         if then:
             training_figure(then, round_figure(name), f"The round {name}: the ride on the periodic evaluation "
