@@ -299,17 +299,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 0.9916875132561256
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 0.9930727187241745
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 256.6
+wall_time_s: 168.6
 trained_timesteps: 1003520
-best_eval_reward: -949.6354701103971
-best_eval_score: 4.792108921623721
+best_eval_reward: -950.2218007318572
+best_eval_score: 4.8327903046337735
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.00_s0
   model: best_model.zip

@@ -298,17 +298,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.0997762132020783
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.097614069303052
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 177.2
+wall_time_s: 195.8
 trained_timesteps: 1003520
-best_eval_reward: -1130.8470187713374
-best_eval_score: 9.730585010791383
+best_eval_reward: -1142.7871675668712
+best_eval_score: 9.06013708024436
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.10_s0
   model: best_model.zip

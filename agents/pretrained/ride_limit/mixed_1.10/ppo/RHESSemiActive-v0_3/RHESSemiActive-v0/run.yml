@@ -298,17 +298,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.0986180500424676
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.0995380497968257
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 194.9
+wall_time_s: 271.4
 trained_timesteps: 1003520
-best_eval_reward: -1126.3973407431668
-best_eval_score: 9.850433964705209
+best_eval_reward: -1125.0404850067619
+best_eval_score: 10.024415022018289
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.10_s2
   model: best_model.zip

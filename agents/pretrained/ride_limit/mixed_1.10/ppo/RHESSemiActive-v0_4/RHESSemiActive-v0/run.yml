@@ -298,17 +298,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.0988049065879013
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.098925350796994
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 257.4
+wall_time_s: 249.9
 trained_timesteps: 1003520
-best_eval_reward: -1145.3782576701801
-best_eval_score: 8.920679903046349
+best_eval_reward: -1144.8899411943228
+best_eval_score: 8.97375027779639
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.10_s3
   model: best_model.zip

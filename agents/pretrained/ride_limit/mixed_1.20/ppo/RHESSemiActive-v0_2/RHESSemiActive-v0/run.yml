@@ -296,17 +296,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.1971392846869133
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.1988032215377706
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 192.4
+wall_time_s: 275.5
 trained_timesteps: 1003520
-best_eval_reward: -1254.8464595341884
-best_eval_score: 16.992026893263095
+best_eval_reward: -1229.4934473571498
+best_eval_score: 17.856593896923453
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.20_s1
   model: best_model.zip

@@ -296,17 +296,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.1968138692036796
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.1998090967923396
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 185.5
+wall_time_s: 295.1
 trained_timesteps: 1003520
-best_eval_reward: -1221.8499835923014
-best_eval_score: 17.81302783815616
+best_eval_reward: -1229.9864579892953
+best_eval_score: 17.699850919460154
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.20_s2
   model: best_model.zip

@@ -296,17 +296,20 @@ ride_limit:
     power_w: 0.8924613039192552
     ride: 1.0846982221653532
   passive_accel_mps2: 0.9269218358927589
-  best_ride: 1.1908070005850357
+  reward_reference:
+    road_power_w: 60.082959499904796
+    passive_accel_mps2: 0.969327314706546
+  best_ride: 1.1979924633099261
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 194.7
+wall_time_s: 238.7
 trained_timesteps: 1003520
-best_eval_reward: -1227.0499612878182
-best_eval_score: 16.875446687286086
+best_eval_reward: -1235.1544901409075
+best_eval_score: 17.738861994870774
 shipped_from:
   run: runs/ride_limit/ppo/mixed_1.20_s3
   model: best_model.zip
