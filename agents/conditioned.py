@@ -39,6 +39,13 @@ from .residual import Residual
 WRAPPER = "agents.conditioned.LimitConditioned"  # its name in a run's config.yml
 
 
+def conditioned_wrapper(specs, limits, scale: float) -> dict:
+    """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a limit-conditioned unit: one base a limit
+    (``ControllerSpec``s of rules or fixed settings, ``agents.ride_limit.pick_base``'s)."""
+    return {WRAPPER: {"limits": [float(v) for v in limits], "bases": [{"rule": s.factory, **s.kwargs()} for s in specs],
+                      "scale": float(scale)}}
+
+
 def limit_feature(limit: float) -> float:
     """The observation entry a conditioned policy reads: the ride limit less 1 (0 at the passive damper's ride)."""
     return float(limit) - 1.0

@@ -124,11 +124,11 @@ class ModelFiles:
 
     @property
     def conditioned(self) -> bool:
-        """Whether the model is a limit-conditioned unit (``agents.conditioned``: its limit an input)."""
-        from .conditioned import WRAPPER
+        """Whether the model is a limit-conditioned unit (``agents.conditioned``: its limit an input; its wrapper
+        takes ``limits``, as ``SB3Controller`` reads it)."""
+        from .policies import env_wrappers
 
-        wrappers = self.hyperparams.get("env_wrapper") or []
-        return any(isinstance(w, dict) and WRAPPER in w for w in (wrappers if isinstance(wrappers, list) else [wrappers]))
+        return any("limits" in kw for _, kw in env_wrappers(self.hyperparams))
 
 
 def _params_dir(zip_path: Path) -> Path | None:

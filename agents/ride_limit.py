@@ -153,13 +153,6 @@ def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
     return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
 
 
-def conditioned_wrapper(specs, limits, scale: float) -> dict:
-    """The ``env_wrapper`` entry of a limit-conditioned unit (``agents.conditioned``): one base a limit."""
-    from .conditioned import WRAPPER
-
-    return {WRAPPER: {"limits": [float(v) for v in limits], "bases": [{"rule": s.factory, **s.kwargs()} for s in specs],
-                      "scale": float(scale)}}
-
 
 def passive_accels_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> np.ndarray:
     """The passive damper's RMS body acceleration [m/s^2] on each of ``roads`` ((class, seed) pairs), each reset

@@ -497,8 +497,8 @@ def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env,
     """The ride-limit recipe's hooks for one limit (``agents.ride_limit``) or several (one limit-conditioned
     policy, ``agents.conditioned``), with the base rule picked at each limit written into ``hp`` as the
     env_wrapper (unless the hyperparameters name one, for one limit), and the record of the choice for run.yml."""
-    from .ride_limit import (RideLimitHooks, base_table, base_wrapper, conditioned_wrapper, passive_accels_on,
-                             pick_base, recipe_settings)
+    from .conditioned import conditioned_wrapper
+    from .ride_limit import RideLimitHooks, base_table, base_wrapper, passive_accels_on, pick_base, recipe_settings
 
     made = [recipe_settings(limit, hp.get("ride_limit")) for limit in limits]
     settings, multipliers = made[0][0], [m for _, m in made]
