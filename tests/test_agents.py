@@ -420,11 +420,19 @@ def test_the_shipped_ride_limit_units_reproduce_their_records(cell):
     models = shipped_models("RHESSemiActive-v0", RIDE_LIMIT_UNITS / cell)
     assert len(models) >= 3, cell  # every training seed of the cell
     road_class, limit = cell.rsplit("_", 1)
+    conditioned = road_class.endswith("_conditioned")  # <class>_conditioned_<lo>-<hi>: one policy for the limits
     for m in models:  # trained by train.py --ride-limit on the cell's class, with the recipe's bypass curve
         run = m.config
-        assert run["ride_limit"]["limit"] == float(limit) and run["env_kwargs"]["road_classes"] == road_class
+        if conditioned:
+            lo, hi = (float(v) for v in limit.split("-"))
+            road_class = road_class.removesuffix("_conditioned")
+            assert m.conditioned and min(run["ride_limit"]["limits"]) == lo and max(run["ride_limit"]["limits"]) == hi
+        else:
+            assert run["ride_limit"]["limit"] == float(limit)
+        assert run["env_kwargs"]["road_classes"] == road_class
         assert m.env_kwargs["opening_exponent"] == 3.0
-        assert next(iter(m.hyperparams["env_wrapper"][0])) == "agents.residual.ResidualRule"
+        wrapper = "agents.conditioned.LimitConditioned" if conditioned else "agents.residual.ResidualRule"
+        assert next(iter(m.hyperparams["env_wrapper"][0])) == wrapper
     assert_records_reproduced(models)
 
 

@@ -1,0 +1,11 @@
+algo: ppo
+env: RHESSemiActive-v0
+env_kwargs:
+  opening_exponent: 3.0
+  road_classes: C
+seed: 0
+n_timesteps: 4000000
+gym_packages:
+- rhes_gym
+log_folder: runs/ride_limit
+trained_by: train.py
