@@ -252,11 +252,9 @@ class ConditionedHooks(TrainingHooks):
         return RideConstraint(venv, self.multiplier, self.w_env, self.reference, self.power_weight)
 
     def algo_kwargs(self, run_dir):
-        if self.algo != "sac":
-            return {}
-        from .lagrangian import RelabelledReplayBuffer
+        from .lagrangian import algo_kwargs_for
 
-        return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": self.multiplier}}
+        return algo_kwargs_for(self.algo, self.multiplier)
 
     def callbacks(self, run_dir):
         return [_LimitsLog(self.limits, self.multipliers, Path(run_dir) / "lagrange.csv")]

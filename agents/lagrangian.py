@@ -125,3 +125,11 @@ class RelabelledReplayBuffer(ReplayBuffer):
             self._normalize_reward(rewards, env),
         )
         return ReplayBufferSamples(*tuple(map(self.to_torch, data)))
+
+
+def algo_kwargs_for(algo: str, multiplier) -> dict:
+    """The algorithm arguments a ride constraint needs: for SAC, the relabelling replay buffer on ``multiplier``
+    (its ``value`` one number or one a car); PPO, on-policy, needs none."""
+    if algo != "sac":
+        return {}
+    return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": multiplier}}

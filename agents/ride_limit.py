@@ -220,11 +220,9 @@ class RideLimitHooks(TrainingHooks):
         return RideConstraint(venv, self.multiplier, self.w_env, self.reference, self.power_weight)
 
     def algo_kwargs(self, run_dir):
-        if self.algo != "sac":
-            return {}
-        from .lagrangian import RelabelledReplayBuffer
+        from .lagrangian import algo_kwargs_for
 
-        return {"replay_buffer_class": RelabelledReplayBuffer, "replay_buffer_kwargs": {"multiplier": self.multiplier}}
+        return algo_kwargs_for(self.algo, self.multiplier)
 
     def callbacks(self, run_dir):
         return [_MultiplierLog(self.multiplier, run_dir / "lagrange.csv")]
