@@ -10,7 +10,9 @@
 roads, scored with every model on held-out roads, and each model's paired power difference to each pick with
 its 95 % interval, and each family's front read at the model's own ride (is the model's power more than its
 ride buys from the rules?); each ``--model`` flag is one unit, its paths its training seeds (a zoo log folder
-counts every run in it). Writes ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
+counts every run in it). A limit-conditioned unit (``train.py --ride-limit L1 L2 ...``) is asked ``L``; with
+several units, each one's paired power difference to each other (a table, and ``vs_units`` in the JSON). Writes
+``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
 40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,

@@ -440,6 +440,8 @@ def test_at_ride_asks_a_conditioned_unit_the_limit_and_pairs_it_with_another_uni
     d, back = cond["vs_units"]["C (2 runs)"], one["vs_units"]["C_cond"]
     assert d["mean"] == pytest.approx(cond["power_w"] - one["power_w"]) and d["lo"] <= d["mean"] <= d["hi"]
     assert back["mean"] == pytest.approx(-d["mean"]) and d["ratio"] == pytest.approx(cond["power_w"] / one["power_w"])
+    md = (tmp_path / "at_ride_1.20.md").read_text()
+    assert "Unit against unit" in md and f"| C | C_cond | C (2 runs) | {d['mean']:+.2f} W" in md
 
 
 def test_the_hypervolume_is_the_area_a_front_dominates_up_to_the_reference():

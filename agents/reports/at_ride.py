@@ -73,6 +73,24 @@ def markdown(result: dict) -> str:
     own = own_ride_table(result)
     if own:
         lines += ["", own]
+    pairs = units_table(result)
+    if pairs:
+        lines += ["", pairs]
+    return "\n".join(lines)
+
+
+def units_table(result: dict) -> str:
+    """With several units: each one's paired power difference to each other on the held-out roads (two-level
+    bootstrap over both units' seeds and the roads), and its power over the other's."""
+    models = [r for r in result["rows"] if r["kind"] == "model" and r.get("vs_units")]
+    if not models:
+        return ""
+    lines = ["Unit against unit (held-out roads, paired over both units' seeds and the roads):", "",
+             "| class | unit | against | unit - it [95 %] | unit / it |", "|---|---|---|---|---|"]
+    for m in models:
+        for other, d in m["vs_units"].items():
+            ratio = f"{d['ratio']:.3f}" if d.get("ratio") is not None else "-"
+            lines.append(f"| {m['road_class']} | {m['unit']} | {other} | {_diff(d)} | {ratio} |")
     return "\n".join(lines)
 
 
