@@ -234,8 +234,8 @@ class ConditionedHooks(TrainingHooks):
             hooks.on_evaluation(res)  # that limit's ride, its bound, and its multiplier corrected
             rows.append(res)
         out = {k: float(np.mean([r[k] for r in rows])) for k in
-               ("mean_reward", "std_reward", "mean_power_w", "rms_body_accel_mps2", "ride_vs_passive", "ride_worst_class",
-                "ride_vs_passive_runs")}
+               ("mean_reward", "std_reward", "mean_power_w", "rms_body_accel_mps2", "ride_vs_passive",
+                "ride_worst_class", "ride_vs_passive_runs")}
         for lim, r in zip(self.limits, rows):
             key = limit_key(lim)
             out[f"power_w@{key}"], out[f"ride@{key}"] = r["mean_power_w"], r["ride_vs_passive_runs"]

@@ -225,7 +225,8 @@ class SB3Controller:
                 self._augment.append(form.augment)
                 self.extra_inputs += form.extra_inputs
         if limit is not None and not self._augment:
-            raise ValueError(f"model {str(path)!r} is not limit-conditioned: it takes no limit= (it was given {limit!r})")
+            raise ValueError(f"model {str(path)!r} is not limit-conditioned: it takes no limit= "
+                             f"(it was given {limit!r})")
         self.limit = limit
         self.model = {"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu")
         self._norm = None

@@ -54,7 +54,8 @@ def summarise(cls: str, limits, results: list[dict]) -> dict:
 
     cond = cond_name(cls, limits)
     per_limit = []
-    points = {"conditioned": [], "per-limit units": [], "best rule at each limit": [], "rules": {}, "fixed settings": {}}
+    points = {"conditioned": [], "per-limit units": [], "best rule at each limit": [], "rules": {},
+              "fixed settings": {}}
     for limit, res in zip(limits, results):
         rows = {r["unit"]: r for r in res["rows"] if r["kind"] == "model"}
         c, u = rows[cond], rows[unit_folder(cls, limit)]
@@ -92,7 +93,8 @@ def markdown(summary: dict) -> str:
         c, u, d, b = r["conditioned"], r["unit"], r["difference"], r["conditioned_vs_best_rule"]
         ratio = f"{d['ratio']:.3f}" if d["ratio"] is not None else "-"
         rule = f"{b['mean']:+.2f} W [{b['lo']:+.2f}, {b['hi']:+.2f}]" if b else "-"
-        out.append(f"| {r['limit']:.2f} | {c['power_w']:.2f} W ({c['ride']:.3f} [{c['ride_lo']:.3f}, {c['ride_hi']:.3f}]) "
+        out.append(f"| {r['limit']:.2f} | {c['power_w']:.2f} W "
+                   f"({c['ride']:.3f} [{c['ride_lo']:.3f}, {c['ride_hi']:.3f}]) "
                    f"| {u['power_w']:.2f} W ({u['ride']:.3f} [{u['ride_lo']:.3f}, {u['ride_hi']:.3f}]) "
                    f"| {d['mean']:+.2f} W [{d['lo']:+.2f}, {d['hi']:+.2f}] | {ratio} | "
                    f"{'yes' if r['within_share'] else 'no'} | {rule} |")
