@@ -27,6 +27,7 @@ exclude_docs: |
   *.json
   front/TRIALS.md
   ride_limit/earlier/*/ROUND.md
+  ride_limit/conditioned/earlier/*/ROUND.md
 not_in_nav: |
   index.md
 nav:

@@ -215,7 +215,8 @@ class ConditionedHooks(TrainingHooks):
     by_road = True
 
     def __init__(self, algo: str, multipliers, comfort_weight: float, passive_accel, env, limits, bases,
-                 scale: float, margin_se: float = 0.0, reference=None, power_weight: float = 1.0):
+                 scale: float, margin_se: float = 0.0, reference=None, power_weight: float = 1.0,
+                 balance: bool = False, gamma: float = 0.99):
         from .ride_limit import RideLimitHooks
 
         self.limits = check_limits(limits)
@@ -226,6 +227,7 @@ class ConditionedHooks(TrainingHooks):
         self.inputs = [LimitInput(env, self.limits, bases, scale, v) for v in self.limits]
         self.w_env, self.reference, self.power_weight = float(comfort_weight), reference, float(power_weight)
         self.multiplier = None  # set in wrap_venv (the cars' count)
+        self.balance, self.gamma = bool(balance), float(gamma)
 
     def evaluate(self, run) -> dict:
         rows = []
@@ -249,7 +251,8 @@ class ConditionedHooks(TrainingHooks):
         from .lagrangian import RideConstraint
 
         self.multiplier = PerCarMultiplier(self.multipliers, venv.num_envs)
-        return RideConstraint(venv, self.multiplier, self.w_env, self.reference, self.power_weight)
+        venv = RideConstraint(venv, self.multiplier, self.w_env, self.reference, self.power_weight)
+        return balanced(venv, len(self.limits), self.gamma) if self.balance else venv
 
     def algo_kwargs(self, run_dir):
         from .lagrangian import algo_kwargs_for
@@ -258,6 +261,36 @@ class ConditionedHooks(TrainingHooks):
 
     def callbacks(self, run_dir):
         return [_LimitsLog(self.limits, self.multipliers, Path(run_dir) / "lagrange.csv")]
+
+
+def balanced(venv, n_limits: int, gamma: float):
+    """``balance_limits``: each limit's rewards over the running standard deviation of its cars' discounted
+    returns (SB3 VecNormalize's reward scaling, one a limit), so that the limit whose rewards vary most (a large
+    multiplier weighing a rough ride) does not outweigh the others in the shared, advantage-normalised update."""
+    from stable_baselines3.common.running_mean_std import RunningMeanStd
+    from stable_baselines3.common.vec_env import VecEnvWrapper
+
+    class LimitsBalanced(VecEnvWrapper):
+        def __init__(self):
+            super().__init__(venv)
+            self.k = np.arange(venv.num_envs) % n_limits
+            self.rms = [RunningMeanStd(shape=()) for _ in range(n_limits)]
+            self.ret = np.zeros(venv.num_envs)
+
+        def reset(self):
+            self.ret[:] = 0.0
+            return self.venv.reset()
+
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            self.ret = self.ret * gamma + rewards
+            for g, rms in enumerate(self.rms):
+                rms.update(self.ret[self.k == g])
+            std = np.sqrt(np.array([rms.var for rms in self.rms]) + 1e-8)[self.k]
+            self.ret[np.asarray(dones, dtype=bool)] = 0.0
+            return obs, (np.asarray(rewards) / std).astype(np.float32), dones, infos
+
+    return LimitsBalanced()
 
 
 class _Asked:

@@ -84,7 +84,8 @@ def base_grid(action_inputs=("load", "bypass")) -> list[ControllerSpec]:
     return [*shadd, *on_off, *fixed]
 
 
-SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0, "base_slack": 0.01, "margin_se": 0.0}
+SETTING_DEFAULTS = {"initial": 1.0, "base_roads": 12, "scale": 1.0, "base_slack": 0.01, "margin_se": 0.0,
+                    "balance_limits": False}  # the last: several limits only (agents.conditioned)
 BASE_SLACK_RANGE = (0.0, 0.1)  # [-] how far above the limit a base may ride on the base roads, as a fraction of it
 MARGIN_SE_RANGE = (0.0, 5.0)  # [-] standard errors of the evaluated ride the checkpoints keep below the limit
 REQUIRED_SETTINGS = ("kp", "ki", "kd")
@@ -104,6 +105,8 @@ def recipe_settings(limit: float, settings: dict | None) -> tuple[dict, PIDLagra
                          f"{', '.join((*REQUIRED_SETTINGS, *SETTING_DEFAULTS))}")
     settings = {**SETTING_DEFAULTS, **settings}
     check_base_slack(settings["base_slack"])
+    if not isinstance(settings["balance_limits"], bool):
+        raise validation.type_error("balance_limits", settings["balance_limits"], "true or false")
     validation.number("margin_se", settings["margin_se"], *MARGIN_SE_RANGE, hint="standard errors of the ride")
     return settings, PIDLagrangian(limit, settings["kp"], settings["ki"], settings["kd"], settings["initial"])
 

@@ -536,7 +536,8 @@ def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env,
     from .conditioned import ConditionedHooks
 
     bases = hp["env_wrapper"][0][next(iter(hp["env_wrapper"][0]))]["bases"]
-    return ConditionedHooks(algo, multipliers, w, passive, env, limits, bases, scale, margin, reference, pw), record
+    return ConditionedHooks(algo, multipliers, w, passive, env, limits, bases, scale, margin, reference, pw,
+                            bool(settings["balance_limits"]), float(hp.get("gamma", 0.99))), record
 
 
 def _resolved_hyperparams(env_id: str, algo: str, conf_file, hyperparams, n_envs, timesteps, seed: int,

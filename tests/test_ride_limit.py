@@ -452,3 +452,47 @@ def test_the_hypervolume_is_the_area_a_front_dominates_up_to_the_reference():
     # a dominated point adds nothing, one beyond the reference nothing, a point at no power nothing
     assert hypervolume([(1.0, 5.0), (1.05, 3.0), (1.2, 14.0), (1.4, 50.0), (0.9, 0.0)], 1.3) == pytest.approx(2.4)
     assert hypervolume([], 1.3) == 0.0
+
+
+def test_balanced_limits_scale_each_limits_rewards_by_its_own_return_spread():
+    from stable_baselines3.common.vec_env import VecEnv
+
+    from agents.conditioned import balanced
+
+    class Fixed(VecEnv):  # two limits in turn: car 0 and 2 rewards of 1, cars 1 and 3 of 100
+        def __init__(self):
+            super().__init__(4, gym.spaces.Box(-1, 1, (1,)), gym.spaces.Box(-1, 1, (1,)))
+            self.rng = np.random.default_rng(0)
+
+        def reset(self):
+            return np.zeros((4, 1), dtype=np.float32)
+
+        def step_async(self, actions):
+            pass
+
+        def step_wait(self):
+            r = np.array([1.0, 100.0, 1.0, 100.0]) * self.rng.uniform(0.5, 1.5, 4)
+            return np.zeros((4, 1), dtype=np.float32), r, np.zeros(4, bool), [{} for _ in range(4)]
+
+        def close(self):
+            pass
+
+        def get_attr(self, *a, **k):
+            return [None] * 4
+
+        def set_attr(self, *a, **k):
+            pass
+
+        def env_method(self, *a, **k):
+            return []
+
+        def env_is_wrapped(self, *a, **k):
+            return [False] * 4
+
+    venv = balanced(Fixed(), 2, 0.9)
+    venv.reset()
+    out = np.array([venv.step(np.zeros((4, 1)))[1] for _ in range(600)])[300:]  # once the scales have settled
+    small, large = out[:, ::2].std(), out[:, 1::2].std()
+    assert small == pytest.approx(large, rel=0.2)  # 100 times apart before, the same spread after
+    with pytest.raises(ValueError, match="balance_limits"):
+        recipe_settings(1.0, {"kp": 1.0, "ki": 1.0, "kd": 0.0, "balance_limits": "yes"})

@@ -340,6 +340,14 @@ def conditioned_section(records) -> list[str]:
                   f"![The conditioned policy against the units of one limit](figures/{png.name})", "",
                   f"Record `{f.relative_to(ROOT).as_posix()}` ({d['machine']}, {d['date']}, rhes-gym {d['version']}; "
                   f"training a conditioned run: {train}): `{d['command']}`.", ""]
+    for round_dir in sorted(p for p in (CONDITIONED / "earlier").glob("*") if p.is_dir()):
+        note = round_dir / "ROUND.md"
+        if not note.is_file():
+            raise FileNotFoundError(f"{round_dir} holds an earlier round's records but no ROUND.md saying what differed")
+        lines += [f"#### Earlier: {round_dir.name}", "", " ".join(note.read_text().split()), ""]
+        for f in sorted(round_dir.glob("*.json")):
+            table = markdown(json.loads(f.read_text())["summary"]).split("\n", 2)[2]  # without its heading
+            lines += [table, "", f"Record `{f.relative_to(ROOT).as_posix()}`.", ""]
     return lines
 
 

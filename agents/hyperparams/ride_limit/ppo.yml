@@ -61,5 +61,8 @@ train_py:
     eval_roads_by_seed: false  # true: each training seed its own evaluation roads (seed 0: the shared ones)
     eval_classes: null       # the training classes (--road-classes): the limit holds on them
     critic_warmup: 200000    # env steps whose updates train the critic alone, the residual held at its base
+    # balance_limits (several limits, agents.conditioned): each limit's rewards over its own running return
+    # scale, so that the limit whose rewards vary most does not steer the shared update (without it, on C at
+    # 1.0-1.3 the multiplier at 1.3 rose to 4-6 and every limit's policy softened: docs/RESULTS.md)
     ride_limit: {kp: 20.0, ki: 1.0, kd: 10.0, initial: 1.0, base_roads: 12, base_slack: 0.01, margin_se: 0.0,
-                 scale: 1.0}
+                 scale: 1.0, balance_limits: true}
