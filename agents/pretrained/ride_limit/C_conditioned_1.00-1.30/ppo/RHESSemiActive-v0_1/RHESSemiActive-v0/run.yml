@@ -44,6 +44,7 @@ hyperparams:
     base_slack: 0.01
     margin_se: 0.0
     scale: 1.0
+    balance_limits: true
   env_wrapper:
   - agents.conditioned.LimitConditioned:
       limits:
@@ -116,6 +117,7 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
+    balance_limits: true
     kp: 20.0
     ki: 1.0
     kd: 10.0
@@ -328,20 +330,20 @@ ride_limit:
     road_power_w: 45.23893421169302
     passive_accel_mps2: 0.8411064726216786
   best_ride:
-  - 0.9833444043632285
-  - 1.0928209792334986
-  - 1.1976607382021878
-  - 1.264953916708892
+  - 0.9891962219791297
+  - 1.0850903423170084
+  - 1.184348323667053
+  - 1.2922308869200836
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 855.6
+wall_time_s: 1048.5
 trained_timesteps: 4001792
-best_eval_reward: -1029.917061087889
-best_eval_score: 11.845539972518024
+best_eval_reward: -1024.949049684948
+best_eval_score: 12.43888115165703
 shipped_from:
   run: runs/ride_limit/ppo/C_conditioned_1.00-1.30_s0
   model: best_model.zip

@@ -7,5 +7,5 @@ seed: 1
 n_timesteps: 4000000
 gym_packages:
 - rhes_gym
-log_folder: runs/ride_limit
+log_folder: /tmp/probe
 trained_by: train.py

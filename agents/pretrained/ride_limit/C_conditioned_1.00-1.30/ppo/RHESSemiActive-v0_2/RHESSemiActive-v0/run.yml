@@ -44,6 +44,7 @@ hyperparams:
     base_slack: 0.01
     margin_se: 0.0
     scale: 1.0
+    balance_limits: true
   env_wrapper:
   - agents.conditioned.LimitConditioned:
       limits:
@@ -116,6 +117,7 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
+    balance_limits: true
     kp: 20.0
     ki: 1.0
     kd: 10.0
@@ -328,20 +330,20 @@ ride_limit:
     road_power_w: 45.23893421169302
     passive_accel_mps2: 0.8411064726216786
   best_ride:
-  - 0.9813040557575368
-  - 1.0989753366352923
-  - 1.1994563647343959
-  - 1.2932634977430366
+  - 0.9982795317210302
+  - 1.0953329888547816
+  - 1.1918845097617115
+  - 1.2953241786480736
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 824.2
+wall_time_s: 1056.1
 trained_timesteps: 4001792
-best_eval_reward: -1037.9645855421702
-best_eval_score: 12.457887776030201
+best_eval_reward: -1025.8913089651
+best_eval_score: 13.140437370795857
 shipped_from:
   run: runs/ride_limit/ppo/C_conditioned_1.00-1.30_s1
   model: best_model.zip

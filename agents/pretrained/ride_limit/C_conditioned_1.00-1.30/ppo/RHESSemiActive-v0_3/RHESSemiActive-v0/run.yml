@@ -44,6 +44,7 @@ hyperparams:
     base_slack: 0.01
     margin_se: 0.0
     scale: 1.0
+    balance_limits: true
   env_wrapper:
   - agents.conditioned.LimitConditioned:
       limits:
@@ -116,6 +117,7 @@ ride_limit:
     scale: 1.0
     base_slack: 0.01
     margin_se: 0.0
+    balance_limits: true
     kp: 20.0
     ki: 1.0
     kd: 10.0
@@ -328,20 +330,20 @@ ride_limit:
     road_power_w: 45.23893421169302
     passive_accel_mps2: 0.8411064726216786
   best_ride:
-  - 0.9372752284328767
-  - 1.0817541376373938
-  - 1.1810134523032896
-  - 1.2884374230794515
+  - 0.9886546982517265
+  - 1.087356894558559
+  - 1.1950341865762655
+  - 1.2962712057600263
   best_within_limit: true
 versions:
   rhes_gym: 0.5.0
   python: 3.11.7
   torch: 2.13.0+cpu
   stable_baselines3: 2.9.2
-wall_time_s: 934.6
+wall_time_s: 1050.1
 trained_timesteps: 4001792
-best_eval_reward: -1016.6710812643048
-best_eval_score: 11.408877922025518
+best_eval_reward: -1026.629397111204
+best_eval_score: 12.809226779525531
 shipped_from:
   run: runs/ride_limit/ppo/C_conditioned_1.00-1.30_s2
   model: best_model.zip
