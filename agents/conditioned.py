@@ -228,6 +228,9 @@ class ConditionedHooks(TrainingHooks):
         self.w_env, self.reference, self.power_weight = float(comfort_weight), reference, float(power_weight)
         self.multiplier = None  # set in wrap_venv (the cars' count)
         self.balance, self.gamma = bool(balance), float(gamma)
+        if self.balance and algo == "sac":  # its replay buffer re-weights the constraint's own rewards at sampling
+            raise ValueError("balance_limits: true is for PPO; SAC's relabelling replay buffer needs the ride "
+                             "constraint's rewards unscaled (set balance_limits: false)")
 
     def evaluate(self, run) -> dict:
         rows = []
