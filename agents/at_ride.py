@@ -274,7 +274,7 @@ def base_of(spec: ControllerSpec) -> ControllerSpec | None:
             from .conditioned import base_index
 
             limit = spec.kwargs().get("limit", kw["limits"][0])
-            kw = {**kw["bases"][base_index(sorted(kw["limits"]), limit)], "scale": kw.get("scale")}
+            kw = kw["bases"][base_index(sorted(kw["limits"]), limit)]
         if cls.__name__ in ("ResidualRule", "LimitConditioned"):
             kw = dict(kw)
             rule = kw.pop("rule", "SkyhookRule")

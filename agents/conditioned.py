@@ -39,11 +39,10 @@ from .residual import Residual
 WRAPPER = "agents.conditioned.LimitConditioned"  # its name in a run's config.yml
 
 
-def conditioned_wrapper(specs, limits, scale: float) -> dict:
+def conditioned_wrapper(bases, limits, scale: float) -> dict:
     """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a limit-conditioned unit: one base a limit
-    (``ControllerSpec``s of rules or fixed settings, ``agents.ride_limit.pick_base``'s)."""
-    return {WRAPPER: {"limits": [float(v) for v in limits], "bases": [{"rule": s.factory, **s.kwargs()} for s in specs],
-                      "scale": float(scale)}}
+    (``agents.ride_limit.base_entry`` of each limit's ``pick_base``)."""
+    return {WRAPPER: {"limits": [float(v) for v in limits], "bases": list(bases), "scale": float(scale)}}
 
 
 def limit_feature(limit: float) -> float:
@@ -97,7 +96,9 @@ class LimitInput:
         return self.residual.compose(observation, residual)
 
 
-def _augmented_space(space: gym.spaces.Box, lo: float, hi: float) -> gym.spaces.Box:
+def _augmented_space(space: gym.spaces.Box, limits) -> gym.spaces.Box:
+    """``space`` with the limit entry appended, bounded by the sorted ``limits``' entries."""
+    lo, hi = limit_feature(limits[0]), limit_feature(limits[-1])
     return gym.spaces.Box(np.append(space.low, np.float32(lo)), np.append(space.high, np.float32(hi)),
                           dtype=space.dtype)
 
@@ -110,9 +111,7 @@ class LimitConditioned(gym.Wrapper):
     def __init__(self, env, limits, bases, scale: float = 1.0, limit: float | None = None):
         super().__init__(env)
         self.input = LimitInput(env.unwrapped, limits, bases, scale, limit)
-        lims = self.input.limits
-        self.observation_space = _augmented_space(env.observation_space, limit_feature(lims[0]),
-                                                  limit_feature(lims[-1]))
+        self.observation_space = _augmented_space(env.observation_space, self.input.limits)
         self._obs = None
 
     def reset(self, **kwargs):
@@ -141,7 +140,7 @@ class LimitConditioned(gym.Wrapper):
         inputs = [LimitInput(env, lims, bases, scale, v) for v in lims]
         groups = [np.arange(k, venv.num_envs, len(lims)) for k in range(len(lims))]
         feature = np.array([inputs[i % len(lims)].feature for i in range(venv.num_envs)], dtype=np.float32)
-        space = _augmented_space(venv.observation_space, limit_feature(lims[0]), limit_feature(lims[-1]))
+        space = _augmented_space(venv.observation_space, lims)
 
         class VecLimitConditioned(VecEnvWrapper):
             def __init__(self):

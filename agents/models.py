@@ -227,7 +227,6 @@ class SB3Controller:
         if limit is not None and not self._augment:
             raise ValueError(f"model {str(path)!r} is not limit-conditioned: it takes no limit= "
                              f"(it was given {limit!r})")
-        self.limit = limit
         self.model = {"ppo": PPO, "sac": SAC}[files.algo].load(str(files.zip), device="cpu")
         self._norm = None
         if files.normaliser is not None:  # SB3's VecNormalize as train.py saved it, without its env

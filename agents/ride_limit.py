@@ -151,10 +151,14 @@ def pick_base(table: list[dict], limit: float, slack: float = SETTING_DEFAULTS["
     return best["spec"]
 
 
+def base_entry(spec: ControllerSpec) -> dict:
+    """A base as a residual wrapper's kwargs name it: ``{"rule": <factory>, **its settings}``."""
+    return {"rule": spec.factory, **spec.kwargs()}
+
+
 def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
     """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a residual on ``spec`` (a rule or a fixed setting)."""
     return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
-
 
 
 def passive_accels_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> np.ndarray:

@@ -336,22 +336,13 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
 
     limits = None
     if ride_limit is not None:
-        from .conditioned import check_limits
-        from .multiplier import check_limit
-
-        many = isinstance(ride_limit, (list, tuple)) and len(ride_limit) > 1
-        one = ride_limit[0] if isinstance(ride_limit, (list, tuple)) and len(ride_limit) == 1 else ride_limit
-        limits = check_limits(ride_limit) if many else [check_limit(one)]
+        limits = _ride_limits(ride_limit)
         if hooks is not None:
             raise ValueError("ride_limit and hooks: the ride-limit recipe is its own hooks; give one of them")
         conf_file = conf_file or HYPERPARAMS_DIR / "ride_limit" / f"{algo}.yml"
     hp = _resolved_hyperparams(env_id, algo, conf_file, hyperparams, n_envs, timesteps, seed, max_minutes)
-    if limits is not None and len(limits) > 1:  # each limit the steps and evaluations of a unit of its own
-        if timesteps is None and "n_timesteps" not in (hyperparams or {}):
-            hp["n_timesteps"] *= len(limits)
-        for key in ("eval_freq", "critic_warmup"):
-            if hp.get(key) and key not in (hyperparams or {}):
-                hp[key] *= len(limits)
+    if limits is not None and len(limits) > 1:
+        _scale_for_limits(hp, len(limits), given=set(hyperparams or {}) | ({"n_timesteps"} if timesteps else set()))
     n_envs, timesteps = hp["n_envs"], hp["n_timesteps"]
     env_kwargs = {**(hp.get("env_kwargs") or {}), **(env_kwargs or {})}
     probe = gym.make(env_id, **env_kwargs)  # bad env kwargs fail here, before anything is written
@@ -493,12 +484,30 @@ def key_values(items, flag: str) -> dict:
     return out
 
 
+def _ride_limits(ride_limit) -> list[float]:
+    """``train(ride_limit=...)`` as checked limits: one (a number, or a list of one) or several, sorted."""
+    from .conditioned import check_limits
+    from .multiplier import check_limit
+
+    given = list(ride_limit) if isinstance(ride_limit, (list, tuple)) else [ride_limit]
+    return check_limits(given) if len(given) > 1 else [check_limit(given[0])]
+
+
+def _scale_for_limits(hp: dict, n_limits: int, given: set) -> None:
+    """A conditioned run's steps, evaluation interval and critic warm-up, each ``n_limits`` times the recipe's
+    (each limit those of a unit of its own), where the caller has not set them (``given``)."""
+    for key in ("n_timesteps", "eval_freq", "critic_warmup"):
+        if hp.get(key) and key not in given:
+            hp[key] *= n_limits
+
+
 def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env, progress):
     """The ride-limit recipe's hooks for one limit (``agents.ride_limit``) or several (one limit-conditioned
     policy, ``agents.conditioned``), with the base rule picked at each limit written into ``hp`` as the
     env_wrapper (unless the hyperparameters name one, for one limit), and the record of the choice for run.yml."""
     from .conditioned import conditioned_wrapper
-    from .ride_limit import RideLimitHooks, base_table, base_wrapper, passive_accels_on, pick_base, recipe_settings
+    from .ride_limit import (RideLimitHooks, base_entry, base_table, base_wrapper, passive_accels_on, pick_base,
+                             recipe_settings)
 
     made = [recipe_settings(limit, hp.get("ride_limit")) for limit in limits]
     settings, multipliers = made[0][0], [m for _, m in made]
@@ -512,12 +521,13 @@ def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env,
     if several and hp.get("env_wrapper"):
         raise ValueError("env_wrapper: a run for several ride limits picks one base a limit itself; "
                          "give no env_wrapper")
-    specs = None
+    bases = None  # one a limit (several limits: always picked here)
     if not hp.get("env_wrapper"):
         table = base_table(env_id, env_kwargs, classes, int(settings["base_roads"]), env.action_inputs,
                            workers=None, progress=progress)
         specs = [pick_base(table, limit, float(settings["base_slack"])) for limit in limits]
-        hp["env_wrapper"] = [conditioned_wrapper(specs, limits, scale) if several else base_wrapper(specs[0], scale)]
+        bases = [base_entry(s) for s in specs]
+        hp["env_wrapper"] = [conditioned_wrapper(bases, limits, scale) if several else base_wrapper(specs[0], scale)]
         names = [s.name for s in specs]
         record.update({"bases": names} if several else {"base": names[0]})
         record["base_candidates"] = [{k: v for k, v in t.items() if k != "spec"} for t in table]
@@ -535,7 +545,6 @@ def _ride_limit_hooks(env_id, algo, limits, env_kwargs, hp, classes, roads, env,
         return RideLimitHooks(algo, multipliers[0], w, passive, margin, reference, pw), record
     from .conditioned import ConditionedHooks
 
-    bases = hp["env_wrapper"][0][next(iter(hp["env_wrapper"][0]))]["bases"]
     return ConditionedHooks(algo, multipliers, w, passive, env, limits, bases, scale, margin, reference, pw,
                             bool(settings["balance_limits"]), float(hp.get("gamma", 0.99))), record
 
