@@ -7,10 +7,10 @@
 
 ``--at-ride L`` compares at equal ride instead (``agents/at_ride.py``): per class, each baseline family's
 (fixed settings, skyhook, groundhook, skyhook-ADD, pressure rule) best member riding at or below L on selection
-roads, scored with every model on held-out roads, and each model's paired power difference to each pick with
-its 95 % interval, and each family's front read at the model's own ride (is the model's power more than its
-ride buys from the rules?); each ``--model`` flag is one unit, its paths its training seeds (a zoo log folder
-counts every run in it). A limit-conditioned unit (``train.py --ride-limit L1 L2 ...``) is asked ``L``; with
+roads, scored with every model on held-out roads (100 a class, mixed roads 200, ``--seeds``), and each model's
+paired power difference to each pick with its 95 % interval, and each family's front read at the model's own
+ride (is the model's power more than its ride buys from the rules?); each ``--model`` flag is one unit, its
+paths its training seeds (a zoo log folder counts every run in it). A limit-conditioned unit (``train.py --ride-limit L1 L2 ...``) is asked ``L``; with
 several units, each one's paired power difference to each other (a table, and ``vs_units`` in the JSON). Writes
 ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
 
@@ -42,11 +42,14 @@ def main(argv=None) -> int:
                     "(--road-classes)")
     ap.add_argument("--road-classes", default="B,C,D,mixed",
                     help="with --at-ride: the classes, as BCD, mixed or a comma list (default B,C,D,mixed)")
-    ap.add_argument("--selection-seeds", type=int, default=8,
-                    help="with --at-ride: selection roads per class that pick each family's member (default 8)")
+    ap.add_argument("--selection-seeds", type=int, default=None,
+                    help="with --at-ride: selection roads per class that pick each family's member (default 8; "
+                    "mixed roads twice as many)")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every record here")
     ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
-    ap.add_argument("--seeds", type=int, default=20, help="held-out roads per class at 10 m/s (default 20)")
+    ap.add_argument("--seeds", type=int, default=None,
+                    help="held-out roads per class at 10 m/s (default 20; with --at-ride 100, mixed roads twice "
+                    "as many)")
     ap.add_argument("--fast-seeds", type=int, default=5, help="held-out roads per class at 20 m/s (default 5)")
     ap.add_argument("--mixed-seeds", type=int, default=40, help="held-out mixed roads at 10 m/s (default 40)")
     ap.add_argument("--train-seeds", type=int, default=5, help="training roads per class for the fixed sweep")
@@ -67,6 +70,7 @@ def main(argv=None) -> int:
         overrides[key] = yaml.safe_load(value)
     if args.at_ride is not None:
         return _at_ride(ap, args, argv, overrides)
+    args.seeds = 20 if args.seeds is None else args.seeds
     if args.model is not None:
         args.model = [p for group in args.model for p in group]
     for name in ("seeds", "fast_seeds", "mixed_seeds", "train_seeds"):
@@ -102,7 +106,9 @@ def _at_ride(ap, args, argv, overrides) -> int:
     rc = args.road_classes  # "BCD", "mixed" or a comma list, as train.py takes it (rhes_gym.env.parse_road_classes)
     classes = rc.split(",") if "," in rc else rc
     try:
-        result = A.run(args.at_ride, args.model or [], env_id, classes, args.selection_seeds, args.seeds,
+        held_out = A.HELD_OUT_ROADS if args.seeds is None else args.seeds
+        selection = A.SELECTION_ROADS if args.selection_seeds is None else args.selection_seeds
+        result = A.run(args.at_ride, args.model or [], env_id, classes, selection, held_out,
                        overrides or None, args.workers, not args.no_progress)
     except (ValueError, TypeError, FileNotFoundError) as exc:
         print(f"evaluate.py: error: {exc}", file=sys.stderr)

@@ -43,7 +43,11 @@ FAMILY_OF = {"FixedSetting": "fixed", **RULE_NAMES}  # a baseline's family by it
 FAMILIES = ("fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure")
 RULE_FAMILIES = FAMILIES[1:]
 SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out side)
-HELD_OUT_ROADS = 20
+# per class (mixed roads: twice as many). The acceptance reads "ride at most L, upper 95 % bound at most L + 0.01",
+# so the interval's half-width must sit well inside 0.01: on 20 roads a class (40 mixed) it was 0.010-0.016 on C
+# and mixed roads (a unit riding at L failed on its bound), on 100 (200) it is 0.003-0.008
+# (docs/ride_limit/earlier/held_out_20/ROUND.md)
+HELD_OUT_ROADS = 100
 SPEED = 10.0  # [m/s]
 FRONT_WINDOW = 0.1  # [-] the rides around the limit whose front members also drive the held-out roads
 FRONT_GAP = 0.06  # [-] the widest ride gap between two front members that a family's front is read across

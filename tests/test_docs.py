@@ -62,6 +62,27 @@ def test_earlier_rounds_stay_as_data_and_say_what_differed(tmp_path):
         results.earlier_rounds(tmp_path)
 
 
+def test_an_earlier_round_is_set_beside_todays_units_on_its_own_held_out_roads():
+    """A round scored on 20 held-out roads a class sits beside today's units scored on those 20 roads (the
+    ``SAME_UNITS_EARLIER_ROADS`` round), not beside today's records on 100: a power differs by the roads too."""
+    from studies.front import results
+
+    rounds = {name: data for name, _, data, _ in results.earlier_rounds()}
+    same = rounds[results.SAME_UNITS_EARLIER_ROADS]
+    roads = results.cells(same)[0]["result"]["held_out_roads"]
+    assert roads != results.cells(results.load())[0]["result"]["held_out_roads"]
+    earlier = next(name for name, d in rounds.items() if name != results.SAME_UNITS_EARLIER_ROADS
+                   and results.cells(d)[0]["result"]["held_out_roads"] == roads)
+    section = "\n".join(results.earlier_section(results.earlier_rounds(), results.load(), []))
+    block = section.split(f"### {earlier}\n", 1)[1].split("\n### ", 1)[0]
+    theirs = {(c["class"], c["limit"]) for c in results.cells(rounds[earlier])}
+    cell = next(c for c in results.cells(same) if (c["class"], c["limit"]) in theirs)
+    row = next(line for line in block.splitlines()
+               if line.startswith(f"| {cell['class']} | {results._lim(cell['limit'])} |"))
+    assert row.split(" | ")[5] == results._unit(cell["unit"])  # today's units on the same 20 roads
+    assert f"today's units ({roads} roads a class)" in block
+
+
 def test_the_results_page_reads_how_each_run_held_its_ride_from_its_training_trace(tmp_path):
     """Every shipped unit carries its run's lagrange.csv (agents.ship), and the results page reads from it how
     the evaluated ride held the limit over the second half of training; an earlier round's traces, kept beside

@@ -24,6 +24,8 @@ import sys
 import time
 from pathlib import Path
 
+from agents.at_ride import HELD_OUT_ROADS, SELECTION_ROADS
+
 from .sweep import ALGO, ENV_ID, machine, train_cell, unit_folder
 
 WITHIN = 0.05  # the conditioned unit's power may fall this share below the per-limit unit's (the aim)
@@ -151,8 +153,9 @@ def main(argv=None) -> int:
     ap.add_argument("--unit-seeds", type=int, default=5, help="training seeds of each limit's unit (default 5)")
     ap.add_argument("--runs", default="runs/ride_limit", help="the run folders (default runs/ride_limit)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps a run (default: the recipe's)")
-    ap.add_argument("--held-out", type=int, default=20, help="held-out roads (default 20)")
-    ap.add_argument("--selection", type=int, default=8, help="selection roads (default 8)")
+    ap.add_argument("--held-out", type=int, default=HELD_OUT_ROADS, help=f"held-out roads (default {HELD_OUT_ROADS})")
+    ap.add_argument("--selection", type=int, default=SELECTION_ROADS,
+                    help=f"selection roads (default {SELECTION_ROADS})")
     ap.add_argument("--json", default=None, metavar="PATH", help="write the comparison here")
     ap.add_argument("--ship", default=None, metavar="DEST", help="ship the conditioned unit under DEST (zoo layout)")
     ap.add_argument("--no-progress", action="store_true")

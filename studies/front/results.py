@@ -29,6 +29,9 @@ SHIPPED = ROOT / "agents" / "pretrained" / "ride_limit"
 BEGIN, END = "<!-- results table: python -m studies.front.results -->", "<!-- end of results table -->"
 IDS_BEGIN, IDS_END = "<!-- ids table: python -m studies.front.results -->", "<!-- end of ids table -->"
 TOLERANCE = 0.01  # [-] the acceptance's margin on the unit's upper ride interval over the limit
+# the earlier round that holds today's units scored on the held-out roads of the rounds before it (20 a class):
+# those rounds are set beside it, like for like, and it beside today's records
+SAME_UNITS_EARLIER_ROADS = "held_out_20"
 CLASS_ORDER = ("A", "B", "C", "D", "E", "F", "G", "H", "mixed")
 
 
@@ -73,15 +76,30 @@ def earlier_section(rounds, now: dict, mine: list[dict]) -> list[str]:
     its runs held their ride beside ``mine`` (today's ``training_traces``)."""
     if not rounds:
         return []
-    today = {(c["class"], c["limit"]): c for c in cells(now)}
+    def by_cell(data):
+        return {(c["class"], c["limit"]): c for c in cells(data)}
+
+    def roads(data):
+        return cells(data)[0]["result"]["held_out_roads"]
+
+    now_roads = roads(now)
+    # today's units on each road count the rounds were scored on: today's records, and the round that scored
+    # today's units again on the earlier rounds' roads
+    today_on = {now_roads: by_cell(now)}
+    today_on.update({roads(d): by_cell(d) for name, _, d, _ in rounds if name == SAME_UNITS_EARLIER_ROADS})
     lines = ["## Earlier rounds", "",
              "The records of earlier recipes, and of probes of settings the recipe does not use, stay as data "
              "(`docs/ride_limit/earlier/`, each with a ROUND.md saying what differed); each round's cells beside "
-             "today's, judged by the same acceptance.", ""]
+             "today's units on the same held-out roads, judged by the same acceptance (the rounds scored on "
+             f"fewer roads beside `{SAME_UNITS_EARLIER_ROADS}`, today's units on those roads; that round beside "
+             "today's records).", ""]
     for name, note, data, theirs in rounds:
+        same = name == SAME_UNITS_EARLIER_ROADS
+        today = today_on[now_roads] if same else today_on.get(roads(data), {})
+        label = f"today ({now_roads} roads a class)" if same else f"today's units ({roads(data)} roads a class)"
         lines += [f"### {name}", "", note, "",
-                  "| class | ride <= | that round: unit (ride [95 %]) | its base | met | today: unit (ride [95 %]) "
-                  "| its base | met |", "|---|---|---|---|---|---|---|---|"]
+                  f"| class | ride <= | that round: unit (ride [95 %]) | its base | met | {label}: unit "
+                  "(ride [95 %]) | its base | met |", "|---|---|---|---|---|---|---|---|"]
         for c in cells(data):
             u, n = c["unit"], today.get((c["class"], c["limit"]))
             then = _unit(u)

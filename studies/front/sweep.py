@@ -25,6 +25,8 @@ import sys
 import time
 from pathlib import Path
 
+from agents.at_ride import HELD_OUT_ROADS, SELECTION_ROADS
+
 ENV_ID = "RHESSemiActive-v0"
 ALGO = "ppo"
 
@@ -136,8 +138,10 @@ def main(argv=None) -> int:
     ap.add_argument("--seeds", type=int, default=3, help="training seeds a cell (default 3)")
     ap.add_argument("--runs", default="runs/ride_limit", help="the run folders (default runs/ride_limit)")
     ap.add_argument("--timesteps", type=int, default=None, help="env steps a run (default: the recipe's)")
-    ap.add_argument("--held-out", type=int, default=20, help="held-out roads a class (mixed: twice; default 20)")
-    ap.add_argument("--selection", type=int, default=8, help="selection roads a class (mixed: twice; default 8)")
+    ap.add_argument("--held-out", type=int, default=HELD_OUT_ROADS,
+                    help=f"held-out roads a class (mixed: twice; default {HELD_OUT_ROADS})")
+    ap.add_argument("--selection", type=int, default=SELECTION_ROADS,
+                    help=f"selection roads a class (mixed: twice; default {SELECTION_ROADS})")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every cell's comparison here")
     ap.add_argument("--ship", default=None, metavar="DEST", help="ship the units under DEST (zoo layout)")
     ap.add_argument("--no-evaluation", action="store_true",
