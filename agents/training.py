@@ -393,7 +393,7 @@ def train(env_id: str = "RHESSemiActive-v0", algo: str = "ppo", timesteps: int |
     t0 = time.time()
     model.learn(total_timesteps=timesteps, callback=[cb, *extra_cbs] if extra_cbs else cb, tb_log_name=algo)
     if ride_record is not None and cb.best_row is not None:
-        _check_ride_kept(ride_record, cb.best_row, run_dir)
+        _check_ride_kept(ride_record, cb.best_row, run_dir, int(hp.get("critic_warmup") or 0))
     _save_run(model, cb, config, run_dir / env_id, time.time() - t0)
     venv.close()
     eval_env.close()
@@ -416,11 +416,22 @@ def _training_venv(env_id, n_envs, seed, env_kwargs, hp, wrappers, hooks, run_di
     return venv
 
 
-def _check_ride_kept(record: dict, best: dict, run_dir: Path) -> None:
-    """Into run.yml's ride_limit record: the best model's evaluated ride and whether it is within the limit; a
-    warning where no periodic evaluation was (the best model is then the least excess, not a unit of that ride)."""
+def _check_ride_kept(record: dict, best: dict, run_dir: Path, warmup: int = 0) -> None:
+    """Into run.yml's ride_limit record: the best model's evaluated ride, whether it is within the limit and
+    whether it is a checkpoint of the critic's ``warmup`` [env steps]; a warning where no periodic evaluation was
+    within (the best model is then the least excess, not a unit of that ride), and one where the best is a
+    warm-up checkpoint (the policy is then its base with the untrained residual: nothing was learned)."""
     import warnings
 
+    step = int(best["timesteps"])
+    record["best_timesteps"] = step
+    record["best_in_warmup"] = bool(warmup and step <= warmup)
+    if record["best_in_warmup"]:
+        base = record.get("base", record.get("bases", "(given)"))
+        warnings.warn(f"{run_dir}: its best model is a checkpoint of the critic's warm-up (step {step:,} of "
+                      f"critic_warmup = {warmup:,}), its base {base!r} with the untrained residual: no later "
+                      "periodic evaluation harvested more within the ride limit, so the unit learned nothing "
+                      "(with margin_se > 0, a smaller margin leaves it more ride)", RuntimeWarning, stacklevel=3)
     if "limits" in record:  # a conditioned run: each limit's columns (agents.conditioned.ConditionedHooks)
         from .conditioned import limit_key
 

@@ -201,6 +201,29 @@ def test_a_run_that_never_rides_within_its_limit_says_so(unit, tmp_path):
     assert rec["best_within_limit"] is False and rec["best_ride"] > 0.5
 
 
+def test_a_best_model_from_the_critics_warm_up_is_named_as_its_base(unit, tmp_path):
+    """A best model saved during the critic's warm-up is the base with the untrained residual: run.yml says so
+    (``best_in_warmup``, ``best_timesteps``) and train() warns by name; one saved after it does neither."""
+    import warnings
+
+    from agents.training import _check_ride_kept
+
+    rec = yaml.safe_load((unit / "C_s0" / "RHESSemiActive-v0" / "run.yml").read_text())["ride_limit"]
+    assert rec["best_in_warmup"] is True and rec["best_timesteps"] <= 1024  # 1024 steps, all in the 200 k warm-up
+    row = {"timesteps": 200_000, "ride_vs_passive_runs": 0.99, "ride_bound": 0.99}
+    record = {"limit": 1.0, "base": "skyhook-ADD 4 Hz bypass 0/1 load 200"}
+    with pytest.warns(RuntimeWarning, match=r"checkpoint of the critic's warm-up \(step 200,000 of critic_warmup = "
+                                            r"200,000\), its base 'skyhook-ADD 4 Hz bypass 0/1 load 200'"):
+        _check_ride_kept(record, row, tmp_path, warmup=200_000)
+    assert record["best_in_warmup"] is True and record["best_within_limit"] is True
+    record = {"limit": 1.0, "base": "b"}
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        _check_ride_kept(record, {**row, "timesteps": 220_032}, tmp_path, warmup=200_000)
+        _check_ride_kept({"limit": 1.0}, row, tmp_path, warmup=0)  # no warm-up: nothing to say
+    assert record["best_in_warmup"] is False and record["best_timesteps"] == 220_032
+
+
 def test_sac_trains_for_a_ride_limit_through_the_relabelling_replay_buffer(tmp_path):
     proc = run("train.py", "--algo", "sac", "--ride-limit", "1.0", "--road-classes", "C", "--timesteps", "400",
                "--log-dir", str(tmp_path), "--no-progress", "--env-kwarg", f"episode_length={SHORT['episode_length']}",
