@@ -118,7 +118,7 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
         if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
             raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
     classes = list(parse_road_classes(CLASSES if classes is None else classes))
-    specs, kwargs = _units(units, names, env_id, env_kwargs, limit)
+    specs, kwargs, warmup = _units(units, names, env_id, env_kwargs, limit)
     probe = gym.make(env_id, **kwargs)
     action_inputs = probe.unwrapped.action_inputs
     probe.close()
@@ -153,17 +153,20 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     rng = np.random.default_rng(seed)
     out_rows, points = [], {}
     for c in classes:
-        rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], fronts[c], specs, bases, rng)
+        rows, points[c] = _class_rows(c, sel[c], held[c], picks[c], fronts[c], specs, bases, rng, warmup)
         out_rows += rows
     return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
             "selection_roads": selection_roads, "held_out_roads": held_out_roads, "front_window": FRONT_WINDOW,
             "front_gap": FRONT_GAP, "rows": out_rows, "points": points}
 
 
-def _units(units, names, env_id: str, env_kwargs: dict | None, limit: float | None = None) -> tuple[list, dict]:
-    """Each unit's (display name, its runs' specs), checked against the env, and the env kwargs every controller
-    is scored with: the models' own settings (the bypass curve, the reward; they must agree) with the caller's
-    over them. A limit-conditioned unit (``agents.conditioned``) is asked ``limit``."""
+def _units(units, names, env_id: str, env_kwargs: dict | None,
+           limit: float | None = None) -> tuple[list, dict, dict]:
+    """Each unit's (display name, its runs' specs), checked against the env, the env kwargs every controller
+    is scored with (the models' own settings, the bypass curve and the reward, which must agree, with the
+    caller's over them), and each run's ``best_in_warmup`` from its run.yml (None where it does not say: a
+    run of another recipe, or older than the record). A limit-conditioned unit (``agents.conditioned``) is
+    asked ``limit``."""
     import gymnasium as gym
 
     import rhes_gym  # noqa: F401
@@ -177,12 +180,13 @@ def _units(units, names, env_id: str, env_kwargs: dict | None, limit: float | No
     kwargs = dict(env_kwargs or {})
     found: dict = {}
     probe = gym.make(env_id, **kwargs)
-    specs = []
+    specs, warmup = [], {}
     for k, (given, unit) in enumerate(zip(units, runs)):
         seeds = []
         for r in unit:
             files = check_model(r, probe)
             seeds.append(files.spec(label=str(r), limit=limit))
+            warmup[seeds[-1].name] = (files.config.get("ride_limit") or {}).get("best_in_warmup")
             found.setdefault(tuple(sorted(honoured_kwargs(files).items())), []).append(str(r))
         specs.append((names[k] if names else unit_name(given), seeds))
     probe.close()
@@ -192,14 +196,15 @@ def _units(units, names, env_id: str, env_kwargs: dict | None, limit: float | No
     if len(found) > 1:
         listing = "; ".join(f"{dict(k) or 'the defaults'}: {', '.join(v)}" for k, v in found.items())
         raise ValueError(f"the models were trained with different env settings ({listing}); score them separately")
-    return specs, ({**dict(next(iter(found))), **kwargs} if found else kwargs)
+    return specs, ({**dict(next(iter(found))), **kwargs} if found else kwargs), warmup
 
 
 def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs, bases: dict,
-                rng) -> tuple[list, dict]:
+                rng, warmup: dict | None = None) -> tuple[list, dict]:
     """One class's rows (each family's pick, each model's base, each model with its paired differences, to the
     picks and to each family's front at the model's own ride) and the figure's points, from its selection and
-    held-out tables."""
+    held-out tables; ``warmup``: each run's ``best_in_warmup`` by spec name (``_units``), into its seed's row."""
+    warmup = warmup or {}
     from .stats import front_difference, front_indices, two_level_difference, two_level_ratio
 
     passive = held[ControllerSpec.passive().name]["accel"][0]
@@ -236,8 +241,8 @@ def _class_rows(c: str, sel: dict, held: dict, picks: dict, fronts: dict, specs,
         row = {"road_class": c, "kind": "model", "family": "model", "unit": name, "seeds": len(seeds),
                "power_w": float(pw.mean()), "ride": ride, "ride_lo": lo, "ride_hi": hi,
                "harvest_share": float(pw.mean() / road_input.mean()),
-               "per_seed": [{"run": s.label, "power_w": float(p_.mean()), "ride": float(a_.mean() / passive.mean())}
-                            for s, p_, a_ in zip(seeds, pw, acc)], "vs": {}}
+               "per_seed": [{"run": s.label, "power_w": float(p_.mean()), "ride": float(a_.mean() / passive.mean()),
+                             "best_in_warmup": warmup.get(s.name)} for s, p_, a_ in zip(seeds, pw, acc)], "vs": {}}
         against = {**picks, **({"its base": {"spec": base, "within": True}} if base is not None else {})}
         for fam, p in against.items():
             m, dlo, dhi = two_level_difference(pw, held[p["spec"].name]["power"], rng)

@@ -275,6 +275,10 @@ def test_at_ride_compares_a_unit_of_seeds_with_each_familys_pick(unit, tmp_path)
     model = next(r for r in res["rows"] if r["kind"] == "model")
     assert model["seeds"] == 2 and model["unit"] == "C (2 runs)"  # what the runs' names share
     assert np.mean([s["power_w"] for s in model["per_seed"]]) == pytest.approx(model["power_w"])
+    # 1024 steps, all in the critic's warm-up: each seed is its base, and the report says so
+    assert [s["best_in_warmup"] for s in model["per_seed"]] == [True, True]
+    assert ("2 of 2 seeds' best models are checkpoints of the critic's warm-up"
+            in (out / "at_ride_1.00.md").read_text())
     assert model["ride_lo"] <= model["ride"] <= model["ride_hi"]
     assert {"fixed", "skyhook", "groundhook", "skyhook-ADD", "pressure", "best rule", "its base"} <= set(model["vs"])
     sel = res["points"]["C"]["selection"]

@@ -41,6 +41,11 @@ def verdict(row: dict, limit: float) -> str:
         parts.append(f"({', '.join(soft)}: none rides at or below the limit; the softest is compared)")
     if level:
         parts.append("level with " + ", ".join(level))
+    seeds = row.get("per_seed", [])
+    untrained = sum(1 for s in seeds if s.get("best_in_warmup"))
+    if untrained:
+        parts.append(f"{untrained} of {len(seeds)} seeds' best models are checkpoints of the critic's warm-up: "
+                     "their base rule with the untrained residual")
     return "; ".join(parts)
 
 
