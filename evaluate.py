@@ -5,14 +5,14 @@
     python evaluate.py --json results.json --out figures/
     python evaluate.py --at-ride 1.0 --model runs/ride_limit/ppo/C_1.0_s0 runs/ride_limit/ppo/C_1.0_s1 --road-classes C
 
-``--at-ride L`` compares at equal ride instead (``agents/at_ride.py``): per class, each baseline family's
-(fixed settings, skyhook, groundhook, skyhook-ADD, pressure rule) best member riding at or below L on selection
-roads, scored with every model on held-out roads (100 a class, mixed roads 200, ``--seeds``), and each model's
-paired power difference to each pick with its 95 % interval, and each family's front read at the model's own
-ride (is the model's power more than its ride buys from the rules?); each ``--model`` flag is one unit, its
-paths its training seeds (a zoo log folder counts every run in it). A limit-conditioned unit (``train.py --ride-limit L1 L2 ...``) is asked ``L``; with
-several units, each one's paired power difference to each other (a table, and ``vs_units`` in the JSON). Writes
-``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
+``--at-ride L`` compares at equal ride instead (``agents/at_ride.py``): per class, each baseline family's (fixed
+settings, skyhook, groundhook, skyhook-ADD, pressure rule) best member riding at or below L on selection roads,
+scored with every model on held-out roads (100 a class, mixed roads 200, ``--seeds``), and each model's paired power
+difference to each pick with its 95 % interval, and each family's front read at the model's own ride (is the model's
+power more than its ride buys from the rules?); each ``--model`` flag is one unit, its paths its training seeds (a
+zoo log folder counts every run in it). A limit-conditioned unit (``train.py --ride-limit L1 L2 ...``) is asked
+``L``; with several units, each one's paired power difference to each other (a table, and ``vs_units`` in the JSON).
+Writes ``at_ride_<L>.md`` and ``at_ride_<L>.png`` under ``--out``.
 
 Every controller drives the same held-out roads: classes A-D, 20 roads each at 10 m/s and 5 at 20 m/s, and
 40 mixed roads at 10 m/s (``--seeds``, ``--fast-seeds``, ``--mixed-seeds``). Prints one line per controller,
@@ -108,6 +108,9 @@ def _at_ride(ap, args, argv, overrides) -> int:
     try:
         held_out = A.HELD_OUT_ROADS if args.seeds is None else args.seeds
         selection = A.SELECTION_ROADS if args.selection_seeds is None else args.selection_seeds
+        for flag, v in (("--seeds", held_out), ("--selection-seeds", selection)):
+            if not 2 <= v <= A.MAX_ROADS:
+                ap.error(f"{flag} = {v} is outside its valid range [2, {A.MAX_ROADS}] (roads a class with --at-ride)")
         result = A.run(args.at_ride, args.model or [], env_id, classes, selection, held_out,
                        overrides or None, args.workers, not args.no_progress)
     except (ValueError, TypeError, FileNotFoundError) as exc:

@@ -48,6 +48,7 @@ SELECTION_ROADS = 8  # per class (mixed roads: twice as many, as on the held-out
 # and mixed roads (a unit riding at L failed on its bound), on 100 (200) it is 0.003-0.008
 # (docs/ride_limit/earlier/held_out_20/ROUND.md)
 HELD_OUT_ROADS = 100
+MAX_ROADS = 500  # per class, either side
 SPEED = 10.0  # [m/s]
 FRONT_WINDOW = 0.1  # [-] the rides around the limit whose front members also drive the held-out roads
 FRONT_GAP = 0.06  # [-] the widest ride gap between two front members that a family's front is read across
@@ -115,8 +116,8 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
 
     limit = check_limit(limit)
     for name, v in (("selection_roads", selection_roads), ("held_out_roads", held_out_roads)):
-        if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= 500:
-            raise ValueError(f"{name} = {v!r} is outside its valid range [2, 500]")
+        if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= MAX_ROADS:
+            raise ValueError(f"{name} = {v!r} is outside its valid range [2, {MAX_ROADS}]")
     classes = list(parse_road_classes(CLASSES if classes is None else classes))
     specs, kwargs, warmup = _units(units, names, env_id, env_kwargs, limit)
     probe = gym.make(env_id, **kwargs)

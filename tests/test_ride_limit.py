@@ -314,6 +314,9 @@ def test_at_ride_refuses_a_bad_limit_and_a_missing_model(tmp_path):
     assert proc.returncode == 2 and "ride_limit = 9.0" in proc.stderr
     proc = run("evaluate.py", "--at-ride", "1.0", "--model", str(tmp_path / "nothing"), "--no-progress")
     assert proc.returncode == 2 and "does not exist" in proc.stderr
+    proc = run("evaluate.py", "--at-ride", "1.0", "--seeds", "1", "--out", str(tmp_path), "--no-progress")
+    assert proc.returncode == 2 and "--seeds = 1 is outside its valid range [2, 500]" in proc.stderr
+    assert not list(tmp_path.iterdir())  # refused before anything is written
 
 
 # -------------------------------------------------------------------------------- the multi-objective form
