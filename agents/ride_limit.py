@@ -158,7 +158,7 @@ def base_entry(spec: ControllerSpec) -> dict:
 
 def base_wrapper(spec: ControllerSpec, scale: float) -> dict:
     """The ``env_wrapper`` entry (rl-baselines3-zoo's form) of a residual on ``spec`` (a rule or a fixed setting)."""
-    return {"agents.residual.ResidualRule": {"rule": spec.factory, "scale": float(scale), **spec.kwargs()}}
+    return {"agents.residual.ResidualRule": {**base_entry(spec), "scale": float(scale)}}
 
 
 def passive_accels_on(env_id: str, env_kwargs: dict, roads, workers: int | None = 1) -> np.ndarray:
