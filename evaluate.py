@@ -28,6 +28,7 @@ from pathlib import Path
 
 
 def main(argv=None) -> int:
+    from agents import at_ride as A
     from agents import evaluation as E
     from agents.reports import evaluation as R
 
@@ -43,13 +44,13 @@ def main(argv=None) -> int:
     ap.add_argument("--road-classes", default="B,C,D,mixed",
                     help="with --at-ride: the classes, as BCD, mixed or a comma list (default B,C,D,mixed)")
     ap.add_argument("--selection-seeds", type=int, default=None,
-                    help="with --at-ride: selection roads per class that pick each family's member (default 8; "
-                    "mixed roads twice as many)")
+                    help="with --at-ride: selection roads per class that pick each family's member (default "
+                    f"{A.SELECTION_ROADS}; mixed roads twice as many)")
     ap.add_argument("--json", default=None, metavar="PATH", help="write every record here")
     ap.add_argument("--out", default="eval", help="folder for the figures (default eval/)")
     ap.add_argument("--seeds", type=int, default=None,
-                    help="held-out roads per class at 10 m/s (default 20; with --at-ride 100, mixed roads twice "
-                    "as many)")
+                    help=f"held-out roads per class at 10 m/s (default {E.SEEDS}; with --at-ride "
+                    f"{A.HELD_OUT_ROADS}, mixed roads twice as many)")
     ap.add_argument("--fast-seeds", type=int, default=5, help="held-out roads per class at 20 m/s (default 5)")
     ap.add_argument("--mixed-seeds", type=int, default=40, help="held-out mixed roads at 10 m/s (default 40)")
     ap.add_argument("--train-seeds", type=int, default=5, help="training roads per class for the fixed sweep")
@@ -70,7 +71,7 @@ def main(argv=None) -> int:
         overrides[key] = yaml.safe_load(value)
     if args.at_ride is not None:
         return _at_ride(ap, args, argv, overrides)
-    args.seeds = 20 if args.seeds is None else args.seeds
+    args.seeds = E.SEEDS if args.seeds is None else args.seeds
     if args.model is not None:
         args.model = [p for group in args.model for p in group]
     for name in ("seeds", "fast_seeds", "mixed_seeds", "train_seeds"):
@@ -108,9 +109,8 @@ def _at_ride(ap, args, argv, overrides) -> int:
     try:
         held_out = A.HELD_OUT_ROADS if args.seeds is None else args.seeds
         selection = A.SELECTION_ROADS if args.selection_seeds is None else args.selection_seeds
-        for flag, v in (("--seeds", held_out), ("--selection-seeds", selection)):
-            if not 2 <= v <= A.MAX_ROADS:
-                ap.error(f"{flag} = {v} is outside its valid range [2, {A.MAX_ROADS}] (roads a class with --at-ride)")
+        A.check_roads("--seeds", held_out)  # by the flags' names, before anything is played
+        A.check_roads("--selection-seeds", selection)
         result = A.run(args.at_ride, args.model or [], env_id, classes, selection, held_out,
                        overrides or None, args.workers, not args.no_progress)
     except (ValueError, TypeError, FileNotFoundError) as exc:

@@ -115,9 +115,8 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     from .multiplier import check_limit
 
     limit = check_limit(limit)
-    for name, v in (("selection_roads", selection_roads), ("held_out_roads", held_out_roads)):
-        if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= MAX_ROADS:
-            raise ValueError(f"{name} = {v!r} is outside its valid range [2, {MAX_ROADS}]")
+    check_roads("selection_roads", selection_roads)
+    check_roads("held_out_roads", held_out_roads)
     classes = list(parse_road_classes(CLASSES if classes is None else classes))
     specs, kwargs, warmup = _units(units, names, env_id, env_kwargs, limit)
     probe = gym.make(env_id, **kwargs)
@@ -159,6 +158,12 @@ def run(limit: float, units: list[list], env_id: str = ENV_ID, classes=None, sel
     return {"limit": limit, "env_id": env_id, "env_kwargs": kwargs, "classes": classes,
             "selection_roads": selection_roads, "held_out_roads": held_out_roads, "front_window": FRONT_WINDOW,
             "front_gap": FRONT_GAP, "rows": out_rows, "points": points}
+
+
+def check_roads(name: str, v) -> None:
+    """Refuse a road count a class (``name``: the parameter or flag that gave it) outside [2, ``MAX_ROADS``]."""
+    if isinstance(v, bool) or not isinstance(v, int) or not 2 <= v <= MAX_ROADS:
+        raise ValueError(f"{name} = {v!r} is outside its valid range [2, {MAX_ROADS}]")
 
 
 def _units(units, names, env_id: str, env_kwargs: dict | None,

@@ -25,6 +25,7 @@ from .stats import ci95
 ENV_IDS = ("RHESSemiActive-v0", "RHES-v0")
 CLASSES = COMMON_CLASSES
 SPEEDS = (10.0, 20.0)  # [m/s]
+SEEDS = 20  # held-out roads a class at 10 m/s (evaluate.py --seeds)
 
 
 def _make(env_id: str, **kwargs):
@@ -134,7 +135,7 @@ def distinct_labels(rl: list) -> list:
     return out
 
 
-def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = 20, fast_seeds: int = 5,
+def evaluate(env_ids=ENV_IDS, models: dict | None = None, seeds: int = SEEDS, fast_seeds: int = 5,
              mixed_seeds: int = 40, train_seeds: int = 5, classes=CLASSES, n_workers=None, progress=True,
              trace_road=("C", 10.0, HELD_OUT_SEED), overrides: dict | None = None) -> dict:
     """Evaluate every controller of each env id; returns {"records": [...], "traces": {...}, "sets": {...}}.
