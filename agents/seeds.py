@@ -20,6 +20,7 @@ OFFSETS = {
     "robustness": (7_000, 3_000),  # the robustness study's held-out roads
     "authority_confirmation": (10_000, 10_000),  # the authority study's confirmation roads
     "front": (50_000, 50_000),  # the front study's held-out and selection roads
+    "road_draw": (100_000, 2_000),  # studies.front.road_draw's fresh roads (both sides: two independent sets)
 }
 
 

@@ -278,3 +278,40 @@ def test_the_constraint_reward_weighs_each_car_with_its_own_multiplier():
         assert info["ride_lambda"] == lam
         assert r == pytest.approx((t["power"] + t["end_stop"] - lam * info["ride2"]) / (1.0 + lam), rel=1e-5)
     assert all(m.steps == 2 for m in ms)  # each counts the run's steps
+
+
+def test_the_road_draw_sets_are_disjoint_and_its_section_reads_the_offsets_from_the_record(tmp_path):
+    from studies.front import results, road_draw
+
+    sets = road_draw.road_sets("mixed", 16, 100)
+    assert {k: len(v) for k, v in sets.items()} == {"evaluation": 16, "held_out": 200, "fresh_a": 400, "fresh_b": 400}
+    seeds = [s for v in sets.values() for _, s in v]
+    assert len(seeds) == len(set(seeds))  # no road in two sets
+    assert road_draw.road_sets("C", 16, 100)["held_out"][0] == ("C", road_draw.road_sets("mixed", 16, 100)["held_out"][0][1])
+
+    def one(unit, picks):
+        return {"unit_ride": unit, "unit_power_w": 1.0, "seed_rides": [unit], "seed_ride_se": [0.002],
+                "pick_rides": picks, "pick_power_w": [0.5] * len(picks)}
+
+    cell = {"class": "C", "limit": 1.1, "roads": {"evaluation": 16, "held_out": 100, "fresh_a": 200, "fresh_b": 200},
+            "picks": [{"family": "skyhook", "name": "s"}],
+            "sets": {"evaluation": one(1.098, [1.10]), "held_out": one(1.101, [1.105]),
+                     "fresh_a": one(1.100, [1.102]), "fresh_b": one(1.098, [1.104])}}
+    o = results.offsets(cell)
+    assert o["unit_held_out"] == pytest.approx(0.002) and o["unit_evaluation"] == pytest.approx(-0.001)
+    assert o["fresh_a_less_b"] == pytest.approx(0.002) and o["picks_held_out"] == [pytest.approx(0.002)]
+    path = tmp_path / "cells.json"
+    path.write_text(json.dumps({"command": "python -m studies.front.road_draw", "version": "0", "date": "d",
+                                "machine": "m", "cells": [cell]}))
+    text = "\n".join(results.draw_section(path))
+    assert "| C | 1.1 | 1.0980 (16) | 1.1010 (100) | 1.1000 (200) | 1.0980 (200) | +0.0020 | -0.0010 | +0.0020 |" in text
+    assert "agree to 0.0020" in text and results.draw_section(tmp_path / "none.json") == []
+
+
+def test_the_road_draw_refuses_a_cell_without_a_record_by_name(capsys):
+    from studies.front import road_draw
+
+    for cells, named in ((["Q:1.0"], "class = 'Q'"), (["C:1.7"], "limit = 1.7 of class 'C'")):
+        with pytest.raises(SystemExit):
+            road_draw.main(["--cells", *cells])
+        assert named in capsys.readouterr().err

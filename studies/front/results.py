@@ -21,6 +21,8 @@ ROOT = Path(__file__).resolve().parents[2]
 RECORDS = ROOT / "docs" / "ride_limit"  # one JSON a sweep command
 EARLIER = RECORDS / "earlier"  # a folder a round (an earlier recipe, a probed setting): sweep JSONs, ROUND.md
 CONDITIONED = RECORDS / "conditioned"  # studies.front.conditioned's records: one policy for several limits
+ROAD_DRAW = RECORDS / "road_draw" / "cells.json"  # studies.front.road_draw's record: the units on other roads
+DRAW_SETS = ("evaluation", "held_out", "fresh_a", "fresh_b")  # its road sets, in its tables' order
 RESULTS = ROOT / "docs" / "RESULTS.md"
 FIGURE = ROOT / "docs" / "figures" / "results_power_ride.png"
 TRAINING_FIGURE = ROOT / "docs" / "figures" / "results_ride_training.png"
@@ -311,6 +313,7 @@ def results_page(data: dict, traces: list[dict] | None = None, rounds=None) -> s
         lines += [f"### {c['class']} at {_lim(c['limit'])}", "", per_seed(c["result"]), ""]
     traces = training_traces(data) if traces is None else traces
     lines += holding_section(traces)
+    lines += draw_section(ROAD_DRAW)
     lines += conditioned_section(conditioned_records())
     lines += earlier_section(earlier_rounds() if rounds is None else rounds, data, traces)
     lines += ["## The figure", "", "![Power against ride per class](figures/results_power_ride.png)", "",
@@ -487,6 +490,61 @@ def holding_section(traces: list[dict]) -> list[str]:
     lines += ["", f"Over all {len(traces)} runs: {rms_summary(traces)}.", "",
               "![The evaluated ride and the multiplier over training](figures/results_ride_training.png)", ""]
     return lines
+
+
+def offsets(m: dict) -> dict:
+    """The held-out and evaluation rides less the two fresh sets' pooled one (the unit's, and each pick's)."""
+    s = m["sets"]
+
+    def fresh(key, k=None):
+        v = [s[f][key] if k is None else s[f][key][k] for f in ("fresh_a", "fresh_b")]
+        return (v[0] + v[1]) / 2
+
+    return {"unit_held_out": s["held_out"]["unit_ride"] - fresh("unit_ride"),
+            "unit_evaluation": s["evaluation"]["unit_ride"] - fresh("unit_ride"),
+            "fresh_a_less_b": s["fresh_a"]["unit_ride"] - s["fresh_b"]["unit_ride"],
+            "picks_held_out": [s["held_out"]["pick_rides"][k] - fresh("pick_rides", k)
+                               for k in range(len(m["picks"]))]}
+
+
+def draw_table(results: list[dict]) -> list[str]:
+    """Per cell, the unit's seed-mean ride on each set and the offsets, as a markdown table."""
+    lines = ["| class | ride <= | evaluation | held-out | fresh a | fresh b | held-out - fresh | "
+             "evaluation - fresh | the picks' held-out - fresh |", "|---|---|---|---|---|---|---|---|---|"]
+    for m in results:
+        s, o = m["sets"], offsets(m)
+        rides = " | ".join(f"{s[k]['unit_ride']:.4f} ({m['roads'][k]})" for k in DRAW_SETS)
+        picks = ", ".join(f"{d:+.4f}" for d in o["picks_held_out"])
+        lines.append(f"| {m['class']} | {m['limit']:g} | {rides} | {o['unit_held_out']:+.4f} | "
+                     f"{o['unit_evaluation']:+.4f} | {picks} |")
+    return lines
+
+
+def draw_section(path: Path) -> list[str]:
+    """How far the held-out roads' draw moves each shipped unit's ride (``studies.front.road_draw``'s record;
+    nothing without it)."""
+    if not Path(path).is_file():
+        return []
+    d = json.loads(Path(path).read_text())
+    o = [offsets(m) for m in d["cells"]]
+    held = [x["unit_held_out"] for x in o]
+    picks = [p for x in o for p in x["picks_held_out"]]
+    ab = [x["fresh_a_less_b"] for x in o]
+    se = [e for m in d["cells"] for e in m["sets"]["held_out"]["seed_ride_se"]]
+    return ["## How much the held-out roads' draw moves a ride", "",
+            "The acceptance reads each unit's ride on one fixed set of held-out roads. Each shipped unit (every "
+            "seed) and its cell's family picks drove four sets beside the passive damper: the training's "
+            "evaluation roads (the ones its best checkpoint was picked on), the held-out roads, and two fresh "
+            "sets of twice as many roads that no controller was trained, picked or scored on; the unit's "
+            "seed-mean ride on each (road counts in brackets), and the held-out and evaluation rides less the "
+            "two fresh sets' mean.", "", *draw_table(d["cells"]), "",
+            f"The two fresh sets agree to {max(abs(x) for x in ab):.4f} on the units' rides. The held-out roads "
+            f"read the units {min(held):+.4f} to {max(held):+.4f} from the fresh ones, the picks {min(picks):+.4f} "
+            f"to {max(picks):+.4f}; one seed's ride on the held-out roads has a standard error of "
+            f"{min(se):.4f}-{max(se):.4f}. A unit held at its limit on its evaluation roads lands within about "
+            "one such error either side of it on any one set of held-out roads.", "",
+            f"Record: `{Path(path).relative_to(ROOT).as_posix() if Path(path).is_relative_to(ROOT) else path}` "
+            f"(`{d['command']}`; {d['machine']}, {d['date']}, rhes-gym {d['version']}).", ""]
 
 
 def training_figure(traces: list[dict], path: Path = TRAINING_FIGURE,
