@@ -305,7 +305,8 @@ def test_the_road_draw_sets_are_disjoint_and_its_section_reads_the_offsets_from_
                                 "machine": "m", "cells": [cell]}))
     text = "\n".join(results.draw_section(path))
     assert "| C | 1.1 | 1.0980 (16) | 1.1010 (100) | 1.1000 (200) | 1.0980 (200) | +0.0020 | -0.0010 | +0.0020 |" in text
-    assert "agree to 0.0020" in text and results.draw_section(tmp_path / "none.json") == []
+    assert "differ by 0.0020-0.0020" in text and "1 of the 1 units ride at or below" in text
+    assert results.draw_section(tmp_path / "none.json") == []
 
 
 def test_the_road_draw_refuses_a_cell_without_a_record_by_name(capsys):

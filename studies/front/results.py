@@ -531,6 +531,8 @@ def draw_section(path: Path) -> list[str]:
     picks = [p for x in o for p in x["picks_held_out"]]
     ab = [x["fresh_a_less_b"] for x in o]
     se = [e for m in d["cells"] for e in m["sets"]["held_out"]["seed_ride_se"]]
+    within = sum((m["sets"]["fresh_a"]["unit_ride"] + m["sets"]["fresh_b"]["unit_ride"]) / 2 <= m["limit"]
+                 for m in d["cells"])
     return ["## How much the held-out roads' draw moves a ride", "",
             "The acceptance reads each unit's ride on one fixed set of held-out roads. Each shipped unit (every "
             "seed) and its cell's family picks drove four sets beside the passive damper: the training's "
@@ -538,11 +540,12 @@ def draw_section(path: Path) -> list[str]:
             "sets of twice as many roads that no controller was trained, picked or scored on; the unit's "
             "seed-mean ride on each (road counts in brackets), and the held-out and evaluation rides less the "
             "two fresh sets' mean.", "", *draw_table(d["cells"]), "",
-            f"The two fresh sets agree to {max(abs(x) for x in ab):.4f} on the units' rides. The held-out roads "
-            f"read the units {min(held):+.4f} to {max(held):+.4f} from the fresh ones, the picks {min(picks):+.4f} "
-            f"to {max(picks):+.4f}; one seed's ride on the held-out roads has a standard error of "
-            f"{min(se):.4f}-{max(se):.4f}. A unit held at its limit on its evaluation roads lands within about "
-            "one such error either side of it on any one set of held-out roads.", "",
+            f"The two fresh sets differ by {min(abs(x) for x in ab):.4f}-{max(abs(x) for x in ab):.4f} on the "
+            f"units' rides. The held-out roads read the units {min(held):+.4f} to {max(held):+.4f} from the fresh "
+            f"ones, the picks {min(picks):+.4f} to {max(picks):+.4f}; one seed's ride on the held-out roads has a "
+            f"standard error of {min(se):.4f}-{max(se):.4f}. On the fresh roads {within} of the {len(o)} units ride "
+            "at or below their limits. A unit that sits at its limit on other roads lands on either side of it on "
+            "one set of held-out roads by that set's draw alone.", "",
             f"Record: `{Path(path).relative_to(ROOT).as_posix() if Path(path).is_relative_to(ROOT) else path}` "
             f"(`{d['command']}`; {d['machine']}, {d['date']}, rhes-gym {d['version']}).", ""]
 
