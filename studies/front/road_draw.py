@@ -13,8 +13,9 @@ or below the limit on the selection roads) beside the passive damper on four roa
 
 Per set it writes each seed's ride (mean RMS body acceleration over the passive damper's on those roads) and
 its standard error (``agents.ride_limit.ride_and_error``), the unit's seed mean, its power, and each pick's ride
-and power. Two fresh sets that agree with each other and not with the held-out roads say that the held-out
-roads' draw, not the recipe, puts the unit on its side of the limit.
+and power. Where the held-out roads read a unit no further from the fresh ones than the two fresh sets read it
+from each other, the draw of the roads, not the recipe, decides on which side of its limit a unit that sits at
+the limit lands.
 
     python -m studies.front.road_draw --json docs/ride_limit/road_draw/cells.json
     python -m studies.front.road_draw --cells C:1.1    # one cell, printed only
@@ -131,7 +132,8 @@ def main(argv=None) -> int:
     if args.json:
         from rhes_gym import __version__
 
-        record = {"command": "python -m studies.front.road_draw " + " ".join(argv if argv is not None else sys.argv[1:]),
+        given = argv if argv is not None else sys.argv[1:]
+        record = {"command": "python -m studies.front.road_draw " + " ".join(given),
                   "version": __version__, "date": time.strftime("%Y-%m-%d"), "machine": machine(),
                   "wall_s": round(time.time() - t0, 1), "cells": results}
         Path(args.json).parent.mkdir(parents=True, exist_ok=True)
