@@ -298,6 +298,7 @@ def test_the_road_draw_sets_are_disjoint_and_its_section_reads_the_offsets_from_
             "sets": {"evaluation": one(1.098, [1.10]), "held_out": one(1.101, [1.105]),
                      "fresh_a": one(1.100, [1.102]), "fresh_b": one(1.098, [1.104])}}
     o = results.offsets(cell)
+    assert o["unit_fresh"] == pytest.approx(1.099)
     assert o["unit_held_out"] == pytest.approx(0.002) and o["unit_evaluation"] == pytest.approx(-0.001)
     assert o["fresh_a_less_b"] == pytest.approx(0.002) and o["picks_held_out"] == [pytest.approx(0.002)]
     path = tmp_path / "cells.json"
@@ -312,7 +313,7 @@ def test_the_road_draw_sets_are_disjoint_and_its_section_reads_the_offsets_from_
 def test_the_road_draw_refuses_a_cell_without_a_record_by_name(capsys):
     from studies.front import road_draw
 
-    for cells, named in ((["Q:1.0"], "class = 'Q'"), (["C:1.7"], "limit = 1.7 of class 'C'")):
+    for cells, named in ((["Q:1.0"], "cell Q:1 is not recorded"), (["C:1.7"], "cell C:1.7 is not recorded")):
         with pytest.raises(SystemExit):
             road_draw.main(["--cells", *cells])
         assert named in capsys.readouterr().err

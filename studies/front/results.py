@@ -493,14 +493,15 @@ def holding_section(traces: list[dict]) -> list[str]:
 
 
 def offsets(m: dict) -> dict:
-    """The held-out and evaluation rides less the two fresh sets' pooled one (the unit's, and each pick's)."""
+    """The two fresh sets' pooled ride of the unit, and the held-out and evaluation rides less it (the unit's,
+    and each pick's)."""
     s = m["sets"]
 
     def fresh(key, k=None):
         v = [s[f][key] if k is None else s[f][key][k] for f in ("fresh_a", "fresh_b")]
         return (v[0] + v[1]) / 2
 
-    return {"unit_held_out": s["held_out"]["unit_ride"] - fresh("unit_ride"),
+    return {"unit_fresh": fresh("unit_ride"), "unit_held_out": s["held_out"]["unit_ride"] - fresh("unit_ride"),
             "unit_evaluation": s["evaluation"]["unit_ride"] - fresh("unit_ride"),
             "fresh_a_less_b": s["fresh_a"]["unit_ride"] - s["fresh_b"]["unit_ride"],
             "picks_held_out": [s["held_out"]["pick_rides"][k] - fresh("pick_rides", k)
@@ -531,8 +532,7 @@ def draw_section(path: Path) -> list[str]:
     picks = [p for x in o for p in x["picks_held_out"]]
     ab = [x["fresh_a_less_b"] for x in o]
     se = [e for m in d["cells"] for e in m["sets"]["held_out"]["seed_ride_se"]]
-    within = sum((m["sets"]["fresh_a"]["unit_ride"] + m["sets"]["fresh_b"]["unit_ride"]) / 2 <= m["limit"]
-                 for m in d["cells"])
+    within = sum(x["unit_fresh"] <= m["limit"] for x, m in zip(o, d["cells"]))
     return ["## How much the held-out roads' draw moves a ride", "",
             "The acceptance reads each unit's ride on one fixed set of held-out roads. Each shipped unit (every "
             "seed) and its cell's family picks drove four sets beside the passive damper: the training's "

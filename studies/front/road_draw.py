@@ -2,7 +2,7 @@
 
 The acceptance reads a unit's ride on one fixed set of held-out roads (``evaluate.py --at-ride``: 100 a class,
 200 mixed). This study drives each shipped ride-limit unit (``agents/pretrained/ride_limit/<class>_<limit>``,
-every seed) and its record's family picks (``docs/ride_limit/<class>.json``: each family's best member riding at
+every seed) and its record's family picks (the sweep records in ``docs/ride_limit/``: each family's best member riding at
 or below the limit on the selection roads) beside the passive damper on four road sets:
 
 - ``evaluation``: the recipe's periodic evaluation roads, the ones the unit's best checkpoint was picked on
@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .results import DRAW_SETS, RECORDS, SHIPPED
+from .results import DRAW_SETS, RECORDS, SHIPPED, cells, load
 
 
 def road_sets(cls: str, eval_roads: int, held_out: int) -> dict[str, list[tuple[str, int]]]:
@@ -47,17 +47,13 @@ def road_sets(cls: str, eval_roads: int, held_out: int) -> dict[str, list[tuple[
 
 
 def cell_record(cls: str, limit: float) -> dict:
-    """The recorded comparison of the cell (``docs/ride_limit/<cls>.json``)."""
-    path = RECORDS / f"{cls}.json"
-    if not path.is_file():
-        have = ", ".join(sorted(f.stem for f in RECORDS.glob("*.json")))
-        raise FileNotFoundError(f"class = {cls!r} has no record {path.name} in {RECORDS}; recorded classes: {have}")
-    cells = json.loads(path.read_text())["cells"]
-    for cell in cells:
-        if abs(cell["limit"] - limit) < 1e-9:
-            return cell
-    have = ", ".join(f"{c['limit']:g}" for c in cells)
-    raise ValueError(f"limit = {limit:g} of class {cls!r} is not recorded; its limits: {have}")
+    """The recorded comparison of the cell (``studies.front.results.load``'s records)."""
+    recorded = cells(load())
+    for c in recorded:
+        if c["class"] == cls and abs(c["limit"] - limit) < 1e-9:
+            return c["result"]
+    have = ", ".join(f"{c['class']}:{c['limit']:g}" for c in recorded)
+    raise ValueError(f"cell {cls}:{limit:g} is not recorded in {RECORDS}; recorded cells: {have}")
 
 
 def measure(cls: str, limit: float, workers: int | None = None, progress: bool = True) -> dict:
@@ -115,17 +111,16 @@ def main(argv=None) -> int:
     if args.workers is not None and args.workers < 1:
         ap.error(f"--workers = {args.workers} must be at least 1")
     if args.cells is None:
-        cells = [(c["classes"][0], c["limit"]) for f in sorted(RECORDS.glob("*.json"))
-                 for c in json.loads(f.read_text())["cells"]]
+        todo = [(c["class"], c["limit"]) for c in cells(load())]
     else:
         try:
-            cells = parse_cells(args.cells)
-            for cls, limit in cells:
+            todo = parse_cells(args.cells)
+            for cls, limit in todo:
                 cell_record(cls, limit)
         except (ValueError, FileNotFoundError) as e:
             ap.error(str(e))
     t0, results = time.time(), []
-    for cls, limit in cells:
+    for cls, limit in todo:
         results.append(measure(cls, limit, args.workers, not args.no_progress))
         print(draw_table(results[-1:])[-1], flush=True)
     print("\n".join(draw_table(results)))
